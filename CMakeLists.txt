@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.25)
+project(cylacc VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless the caller asks otherwise: the structures and the pump generator are
+# meant to be measured, and a Debug build is ten times slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CYLACC_WERROR "Treat warnings as errors" OFF)
+option(CYLACC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CYLACC_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(CYLACC_BUILD_BENCH "Build the benchmark programs under bench/" ON)
+
+# Warnings apply to cylacc's own targets only (see cylacc_target_defaults), never to
+# third-party headers, which are included as SYSTEM.
+add_library(cylacc_warnings INTERFACE)
+target_compile_options(cylacc_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wimplicit-fallthrough
+  $<$<BOOL:${CYLACC_WERROR}>:-Werror>)
+if(CYLACC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# cylacc_library(NAME DIR [DEPS ...]): one static library per folder, its sources found by glob
+# so that adding a file needs no CMake edit. The DEPS of each call are the dependency graph;
+# a folder that holds only headers so far becomes an INTERFACE library.
+function(cylacc_library name dir)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE cylacc_warnings)
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+    target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+# cylacc_tool(NAME SOURCE DEPS...): one of the three command-line programs.
+function(cylacc_tool name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} cylacc_warnings)
+endfunction()
+
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/cylacc_version.h @ONLY)
+
+add_subdirectory(format)
+add_subdirectory(preprocess)
+add_subdirectory(runtime)
+
+if(CYLACC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CYLACC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

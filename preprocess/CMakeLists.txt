@@ -1,0 +1,16 @@
+# preprocess/: everything that reads meshes and writes archives. Only here do CGAL, Embree and
+# OpenMesh appear, each in its own folder so that the rest compiles without them.
+find_package(CGAL REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # CGAL's FindOpenMesh breaks a plain call; use the config
+
+cylacc_library(cylacc_mesh       mesh       DEPS cylacc_format ZLIB::ZLIB pugixml::pugixml)
+cylacc_library(cylacc_synthetic  synthetic  DEPS cylacc_mesh)
+cylacc_library(cylacc_bounds     bounds     DEPS cylacc_format cylacc_mesh)
+cylacc_library(cylacc_structures structures DEPS cylacc_bounds)
+cylacc_library(cylacc_exact      exact      DEPS cylacc_bounds CGAL::CGAL)
+cylacc_library(cylacc_oracles    oracles    DEPS cylacc_bounds embree OpenMeshCore)
+cylacc_library(cylacc_cli        cli        DEPS cylacc_mesh cylacc_synthetic cylacc_bounds cylacc_structures)
+
+cylacc_tool(cylacc-bake     tools/cylacc_bake.cpp     cylacc_cli)
+cylacc_tool(cylacc-validate tools/cylacc_validate.cpp cylacc_cli cylacc_exact cylacc_oracles)

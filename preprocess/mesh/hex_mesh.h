@@ -1,0 +1,68 @@
+#pragma once
+// The in-memory mesh every importer produces and every bake step consumes.
+//
+// Geometry is shared by all time steps (as in the pump data: 80 frames, one topology), so a
+// mesh is one vertex array, one hexahedron array, and per-vertex scalar fields that each hold
+// a number of frames. Frames are produced on demand through Field::read so that an 80-frame
+// field of a multi-million-vertex mesh never has to sit in memory at once.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "format/vec3.h"
+
+namespace cylacc {
+
+// Eight vertex indices in VTK_HEXAHEDRON order: 0-3 the bottom quad, 4-7 the top quad,
+// vertex i+4 above vertex i.
+using Hex = std::array<std::uint32_t, 8>;
+
+struct Field {
+    std::string name;
+    std::size_t frame_count = 0;
+    // Writes frame `frame` (< frame_count) into `out`, which has one slot per mesh vertex.
+    // Throws InputError if the data cannot be produced (a frame file went missing, say).
+    std::function<void(std::size_t frame, std::span<float> out)> read;
+
+    std::vector<float> frame(std::size_t k, std::size_t vertex_count) const {
+        std::vector<float> values(vertex_count);
+        read(k, values);
+        return values;
+    }
+};
+
+// VTK cell type ids the importers know by name (vtkCellType.h).
+enum VtkCellType : int {
+    kVtkVertex = 1, kVtkLine = 3, kVtkTriangle = 5, kVtkQuad = 9, kVtkTetra = 10,
+    kVtkVoxel = 11, kVtkHexahedron = 12, kVtkWedge = 13, kVtkPyramid = 14,
+};
+
+struct HexMesh {
+    std::string name;                  // "rotor", or the input file's stem
+    std::vector<Vec3d> vertices;       // world coordinates, double
+    std::vector<Hex> hexes;            // indices into `vertices`
+    std::vector<Field> fields;         // per-vertex scalars
+    std::vector<double> frame_times;   // one per frame when the input is a time series; may be empty
+
+    // Cells the importer saw, by VTK type id, before any --skip-non-hex filtering.
+    // VTK_VOXEL cells are counted under 11 and appear in `hexes` reordered.
+    std::map<int, std::size_t> input_cell_types;
+    std::size_t skipped_cells = 0;     // non-hexahedral cells dropped by --skip-non-hex
+
+    const Field* find_field(const std::string& field_name) const {
+        for (const Field& f : fields)
+            if (f.name == field_name) return &f;
+        return nullptr;
+    }
+};
+
+// Throws InputError(subject, ...) unless every coordinate is finite, every index is in range,
+// every field has the same frame count, and the mesh has at least one cell.
+void check_mesh(const HexMesh& mesh, const std::string& subject);
+
+}  // namespace cylacc
