@@ -14,13 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "format/hex.h"
 #include "format/vec3.h"
 
 namespace cylacc {
-
-// Eight vertex indices in VTK_HEXAHEDRON order: 0-3 the bottom quad, 4-7 the top quad,
-// vertex i+4 above vertex i.
-using Hex = std::array<std::uint32_t, 8>;
 
 struct Field {
     std::string name;
