@@ -1,0 +1,31 @@
+#pragma once
+// Reading a hexahedral mesh from VTK files: legacy `.vtk` (unstructured grid, ASCII or binary,
+// file versions 2.x-5.1), XML `.vtu` (ascii, inline base64, appended raw or base64, zlib
+// compressed) and `.pvd` time series of such files. See docs in the readers' headers for what
+// each accepts; every malformed or hostile file ends in one InputError naming the file.
+//
+// Point arrays: a 1-component Float32/Float64 array becomes a field of the same name; a
+// 3-component one (velocity, say) becomes the field "<name>_magnitude" when
+// `vector_magnitudes` is set, because the renderer works on scalars; others are skipped.
+#include <filesystem>
+
+#include "preprocess/mesh/hex_mesh.h"
+
+namespace cylacc {
+
+struct ReadOptions {
+    // Drop cells that are not hexahedra or voxels (counted in HexMesh::skipped_cells) instead
+    // of rejecting the file.
+    bool skip_non_hex = false;
+    // Turn 3-component point arrays into "<name>_magnitude" scalar fields.
+    bool vector_magnitudes = true;
+    // For .pvd series, read a frame's values from its file when asked (Field::read) instead of
+    // holding every frame of every field in memory; the frame files must then stay in place.
+    bool lazy_frames = true;
+};
+
+// Dispatches on the extension (.vtk, .vtu, .pvd; case-insensitive) and runs check_mesh on the
+// result. Throws InputError(path, problem) for anything it cannot read.
+HexMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
+
+}  // namespace cylacc

@@ -1,0 +1,133 @@
+// Reading files written by third-party writers (VTK's and meshio's, see data/make_fixtures.py)
+// and comparing with the sidecar the script computed from the arrays it handed the writer.
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "mesh_test_support.h"
+#include "preprocess/mesh/mesh_reader.h"
+
+using namespace cylacc;
+using cylacc::test::fixture;
+
+namespace {
+
+void check_fixture(const std::string& name) {
+    const auto path = fixture(name);
+    const nlohmann::json expected = nlohmann::json::parse(test::slurp(fixture(name + ".json")));
+    ReadOptions options;
+    if (expected.contains("read_options")) options.skip_non_hex = expected["read_options"].value("skip_non_hex", false);
+    const HexMesh mesh = read_mesh(path, options);
+
+    const auto& points = expected["points"];
+    REQUIRE(mesh.vertices.size() == points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        INFO("point " << i);
+        CHECK(mesh.vertices[i].x == points[i][0].get<double>());
+        CHECK(mesh.vertices[i].y == points[i][1].get<double>());
+        CHECK(mesh.vertices[i].z == points[i][2].get<double>());
+    }
+    const auto& hexes = expected["hexes"];
+    REQUIRE(mesh.hexes.size() == hexes.size());
+    for (std::size_t c = 0; c < hexes.size(); ++c)
+        for (std::size_t k = 0; k < 8; ++k) {
+            INFO("cell " << c << " corner " << k);
+            CHECK(mesh.hexes[c][k] == hexes[c][k].get<std::uint32_t>());
+        }
+
+    const auto& fields = expected["fields"];
+    CHECK(mesh.fields.size() == fields.size());
+    for (const auto& [field_name, values] : fields.items()) {
+        INFO("field " << field_name);
+        const Field* f = mesh.find_field(field_name);
+        REQUIRE(f != nullptr);
+        const bool series = values.size() > 0 && values[0].is_array();
+        const std::size_t frames = series ? values.size() : 1;
+        REQUIRE(f->frame_count == frames);
+        for (std::size_t k = 0; k < frames; ++k) {
+            const auto& want = series ? values[k] : values;
+            const std::vector<float> got = f->frame(k, mesh.vertices.size());
+            REQUIRE(got.size() == want.size());
+            for (std::size_t i = 0; i < got.size(); ++i) {
+                INFO("frame " << k << " point " << i);
+                CHECK(got[i] == static_cast<float>(want[i].get<double>()));
+            }
+        }
+    }
+    for (const auto& absent : expected["absent_fields"]) CHECK(mesh.find_field(absent.get<std::string>()) == nullptr);
+
+    std::map<int, std::size_t> types;
+    for (const auto& [type, count] : expected["input_cell_types"].items()) types[std::stoi(type)] = count.get<std::size_t>();
+    CHECK(mesh.input_cell_types == types);
+    CHECK(mesh.skipped_cells == expected["skipped_cells"].get<std::size_t>());
+    if (expected.contains("frame_times")) CHECK(mesh.frame_times == expected["frame_times"].get<std::vector<double>>());
+    else CHECK(mesh.frame_times.empty());
+
+    if (expected.contains("error_without_skip"))
+        test::require_input_error([&] { read_mesh(path); }, path, expected["error_without_skip"].get<std::string>());
+}
+
+}  // namespace
+
+#define FIXTURE_CASE(file) \
+    TEST_CASE("fixture " file, "[fixture]") { check_fixture(file); }
+
+// VTK's vtkUnstructuredGridWriter: ASCII/BINARY x file version 4.2/5.1 x double/float points.
+FIXTURE_CASE("vtk_legacy_ascii_v42_f64.vtk")
+FIXTURE_CASE("vtk_legacy_ascii_v42_f32.vtk")
+FIXTURE_CASE("vtk_legacy_ascii_v51_f64.vtk")
+FIXTURE_CASE("vtk_legacy_ascii_v51_f32.vtk")
+FIXTURE_CASE("vtk_legacy_binary_v42_f64.vtk")
+FIXTURE_CASE("vtk_legacy_binary_v42_f32.vtk")
+FIXTURE_CASE("vtk_legacy_binary_v51_f64.vtk")
+FIXTURE_CASE("vtk_legacy_binary_v51_f32.vtk")
+FIXTURE_CASE("vtk_legacy_voxels.vtk")
+FIXTURE_CASE("vtk_legacy_mixed.vtk")
+
+// VTK's vtkXMLUnstructuredGridWriter in each data mode, encoding, header type and byte order.
+FIXTURE_CASE("vtk_xml_ascii.vtu")
+FIXTURE_CASE("vtk_xml_binary.vtu")
+FIXTURE_CASE("vtk_xml_binary_zlib.vtu")
+FIXTURE_CASE("vtk_xml_appended_raw.vtu")
+FIXTURE_CASE("vtk_xml_appended_base64.vtu")
+FIXTURE_CASE("vtk_xml_appended_raw_zlib.vtu")
+FIXTURE_CASE("vtk_xml_appended_base64_zlib_uint64.vtu")
+FIXTURE_CASE("vtk_xml_appended_raw_uint64.vtu")
+FIXTURE_CASE("vtk_xml_binary_uint64_bigendian.vtu")
+FIXTURE_CASE("vtk_xml_appended_raw_zlib_bigendian_id32.vtu")
+FIXTURE_CASE("vtk_xml_voxels.vtu")
+FIXTURE_CASE("vtk_xml_mixed.vtu")
+
+// meshio's writers.
+FIXTURE_CASE("meshio_zlib.vtu")
+FIXTURE_CASE("meshio_raw.vtu")
+FIXTURE_CASE("meshio_ascii.vtu")
+FIXTURE_CASE("meshio_legacy_v42_ascii.vtk")
+FIXTURE_CASE("meshio_legacy_v42_binary.vtk")
+FIXTURE_CASE("meshio_legacy_v51_ascii.vtk")
+FIXTURE_CASE("meshio_legacy_v51_binary.vtk")
+
+// A three-frame .pvd series of VTK-written frames.
+FIXTURE_CASE("series.pvd")
+
+TEST_CASE("pvd series read eagerly gives the same frames as read lazily", "[fixture]") {
+    ReadOptions eager;
+    eager.lazy_frames = false;
+    const HexMesh a = read_mesh(fixture("series.pvd"));
+    const HexMesh b = read_mesh(fixture("series.pvd"), eager);
+    REQUIRE(a.fields.size() == b.fields.size());
+    for (std::size_t i = 0; i < a.fields.size(); ++i)
+        for (std::size_t k = 0; k < 3; ++k)
+            CHECK(a.fields[i].frame(k, a.vertices.size()) == b.find_field(a.fields[i].name)->frame(k, b.vertices.size()));
+}
+
+TEST_CASE("vector point arrays are skipped when magnitudes are off", "[fixture]") {
+    ReadOptions options;
+    options.vector_magnitudes = false;
+    const HexMesh mesh = read_mesh(fixture("vtk_xml_appended_raw.vtu"), options);
+    CHECK(mesh.find_field("velocity_magnitude") == nullptr);
+    CHECK(mesh.find_field("pressure") != nullptr);
+    const HexMesh legacy = read_mesh(fixture("vtk_legacy_binary_v51_f64.vtk"), options);
+    CHECK(legacy.find_field("velocity_magnitude") == nullptr);
+    CHECK(legacy.find_field("temperature") != nullptr);
+}
