@@ -16,6 +16,7 @@ option(CYLACC_WERROR "Treat warnings as errors" OFF)
 option(CYLACC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CYLACC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(CYLACC_BUILD_BENCH "Build the benchmark programs under bench/" ON)
+option(CYLACC_FUZZ "Build the libFuzzer targets under format/fuzz (clang only)" OFF)
 
 # Warnings apply to cylacc's own targets only (see cylacc_target_defaults), never to
 # third-party headers, which are included as SYSTEM.
@@ -64,7 +65,11 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/cylacc_version
 
 add_subdirectory(format)
 add_subdirectory(preprocess)
+add_subdirectory(shaders)
 add_subdirectory(runtime)
+if(CYLACC_FUZZ)
+  add_subdirectory(format/fuzz)
+endif()
 
 if(CYLACC_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,44 @@
+# shaders/: every *.comp is compiled by glslc to SPIR-V at build time, checked by spirv-val and
+# embedded in the library cylacc_shaders as words: generated/shaders/<name>.spv.h declares
+# `std::span<const std::uint32_t> cylacc::shaders::<name>()`. Shaders include shared headers by
+# their path from the source root (`#include "format/gpu_shared.h"`); glslc's depfile makes an
+# edit to any included header rebuild the shaders that include it. *.glsl and *.h here are
+# include files, not compiled on their own.
+find_package(Vulkan REQUIRED COMPONENTS glslc)
+find_program(CYLACC_SPIRV_VAL spirv-val REQUIRED)
+
+# Vulkan 1.2 is the oldest target with buffer device address in core; the runtime asks for 1.2.
+set(CYLACC_SPIRV_ENV vulkan1.2)
+
+file(GLOB shader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
+set(gen_dir ${PROJECT_BINARY_DIR}/generated/shaders)
+file(MAKE_DIRECTORY ${gen_dir})
+
+set(embedded_sources)
+foreach(src IN LISTS shader_sources)
+  get_filename_component(name ${src} NAME_WE)
+  if(NOT name MATCHES "^[a-z][a-z0-9_]*$")
+    message(FATAL_ERROR "shader ${src}: the name must be a C++ identifier in snake_case")
+  endif()
+  set(spv ${gen_dir}/${name}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O -Werror -I${PROJECT_SOURCE_DIR}
+            -MD -MF ${spv}.d -MT ${spv} -o ${spv} ${src}
+    COMMAND ${CYLACC_SPIRV_VAL} --target-env ${CYLACC_SPIRV_ENV} ${spv}
+    DEPENDS ${src}
+    DEPFILE ${spv}.d
+    COMMENT "glslc + spirv-val ${name}.comp"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${gen_dir}/${name}.spv.h ${gen_dir}/${name}.spv.cpp
+    COMMAND ${CMAKE_COMMAND} -DSPV=${spv} -DNAME=${name} -DOUT_DIR=${gen_dir}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    DEPENDS ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    COMMENT "embed ${name}.spv"
+    VERBATIM)
+  list(APPEND embedded_sources ${gen_dir}/${name}.spv.cpp)
+endforeach()
+
+add_library(cylacc_shaders STATIC ${embedded_sources})
+target_include_directories(cylacc_shaders PUBLIC ${PROJECT_BINARY_DIR}/generated)
