@@ -1,0 +1,211 @@
+// The one translation unit of cylacc_exact that includes CGAL's exact kernel.
+#include "preprocess/exact/exact_bounds_check.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "format/error.h"
+#include "format/hex.h"
+
+namespace cylacc {
+
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using FT = K::FT;
+using P2 = K::Point_2;
+using P3 = K::Point_3;
+using V3 = K::Vector_3;
+
+constexpr double kEta = 1e-12;
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+bool origin_in_closed_triangle(const P2& a, const P2& b, const P2& c) {
+    const P2 o(0, 0);
+    if (CGAL::collinear(a, b, c)) {
+        return K::Segment_2(a, b).has_on(o) || K::Segment_2(b, c).has_on(o) || K::Segment_2(c, a).has_on(o) ||
+               (a == o);
+    }
+    return K::Triangle_2(a, b, c).bounded_side(o) != CGAL::ON_UNBOUNDED_SIDE;
+}
+
+template <std::size_t N>
+bool origin_in_hull(const std::array<P2, N>& p) {
+    for (std::size_t i = 0; i < N; ++i)
+        for (std::size_t j = i + 1; j < N; ++j)
+            for (std::size_t k = j + 1; k < N; ++k)
+                if (origin_in_closed_triangle(p[i], p[j], p[k])) return true;
+    return false;
+}
+
+FT jacobian_det(const std::array<P3, 8>& c, const FT& u, const FT& v, const FT& w) {
+    const FT iu = 1 - u, iv = 1 - v, iw = 1 - w;
+    const V3 ju = (c[1] - c[0]) * (iv * iw) + (c[2] - c[3]) * (v * iw) + (c[5] - c[4]) * (iv * w) + (c[6] - c[7]) * (v * w);
+    const V3 jv = (c[3] - c[0]) * (iu * iw) + (c[2] - c[1]) * (u * iw) + (c[7] - c[4]) * (iu * w) + (c[6] - c[5]) * (u * w);
+    const V3 jw = (c[4] - c[0]) * (iu * iv) + (c[5] - c[1]) * (u * iv) + (c[6] - c[2]) * (u * v) + (c[7] - c[3]) * (iu * v);
+    return CGAL::scalar_product(ju, CGAL::cross_product(jv, jw));
+}
+
+P2 direction(double theta) { return P2(std::cos(theta), std::sin(theta)); }
+
+// Direction of c within the counter-clockwise arc [lo, hi] (radians, hi − lo < 2π), tested
+// with exact orientations against the rational directions of lo and hi.
+bool in_arc(double lo, double hi, const P2& c) {
+    if (hi - lo >= kTwoPi) return true;
+    if (hi < lo) return false;
+    const P2 o(0, 0);
+    const P2 dlo = direction(lo), dhi = direction(hi);
+    if (hi - lo <= std::numbers::pi)
+        return CGAL::orientation(o, dlo, c) != CGAL::RIGHT_TURN && CGAL::orientation(o, c, dhi) != CGAL::RIGHT_TURN;
+    // Outside iff strictly inside the complementary arc (hi, lo + 2π), which is below π.
+    return !(CGAL::orientation(o, dhi, c) == CGAL::LEFT_TURN && CGAL::orientation(o, c, dlo) == CGAL::LEFT_TURN);
+}
+
+enum class ArcVerdict { kInside, kOutside, kUndecided };
+
+ArcVerdict corner_in_boxes(const CellBounds<float>& b, const P2& c) {
+    bool maybe = false;
+    for (int i = 0; i < b.cyl_count; ++i) {
+        const double lo = b.cyl[i].theta_min, hi = b.cyl[i].theta_max;
+        if (hi - lo >= kTwoPi - 2e-7 && lo <= 0) return ArcVerdict::kInside;  // the full circle
+        if (hi - lo > 2 * kEta && in_arc(lo + kEta, hi - kEta, c)) return ArcVerdict::kInside;
+        if (in_arc(lo - kEta, hi + kEta, c)) maybe = true;
+    }
+    return maybe ? ArcVerdict::kUndecided : ArcVerdict::kOutside;
+}
+
+}  // namespace
+
+ExactCheckReport check_bounds_exact(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds,
+                                    const ExactCheckConfig& config) {
+    if (bounds.size() != mesh.hexes.size())
+        throw InputError("cell mesh", "has " + std::to_string(mesh.hexes.size()) + " cells but " +
+                                          std::to_string(bounds.size()) + " bounds");
+    const auto start = std::chrono::steady_clock::now();
+    ExactCheckReport report;
+    const std::size_t cells = mesh.hexes.size();
+    const std::size_t sample = config.max_cells == 0 ? cells : std::min(cells, config.max_cells);
+    double slack_sum = 0;
+    std::size_t slack_count = 0;
+    const FT half = FT(1) / 2;
+
+    for (std::size_t s = 0; s < sample; ++s) {
+        const std::size_t cell = sample == cells ? s : s * cells / sample;
+        const Hex& hex = mesh.hexes[cell];
+        std::array<P3, 8> c3;
+        std::array<P2, 8> c2;
+        std::array<Vec3f, 8> cf;
+        for (int i = 0; i < 8; ++i) {
+            if (hex[i] >= mesh.positions.size())
+                throw InputError("cell mesh", "cell " + std::to_string(cell) + " refers to vertex " +
+                                                  std::to_string(hex[i]) + " of " +
+                                                  std::to_string(mesh.positions.size()));
+            cf[i] = mesh.positions[hex[i]];
+            c3[i] = P3(cf[i].x, cf[i].y, cf[i].z);
+            c2[i] = P2(cf[i].x, cf[i].y);
+        }
+        const CellBounds<float>& b = bounds[cell];
+        ++report.cells_checked;
+        bool bad = false;
+
+        // Cartesian box and h: corner values are exact doubles.
+        bool box_ok = true, h_ok = true;
+        for (const Vec3f& p : cf) {
+            box_ok = box_ok && p.x >= b.box.lo.x && p.x <= b.box.hi.x && p.y >= b.box.lo.y && p.y <= b.box.hi.y &&
+                     p.z >= b.box.lo.z && p.z <= b.box.hi.z;
+            for (int i = 0; i < b.cyl_count; ++i) h_ok = h_ok && p.z >= b.cyl[i].h_min && p.z <= b.cyl[i].h_max;
+        }
+        if (!box_ok) ++report.box_violations;
+        if (!h_ok) ++report.h_violations;
+        bad = bad || !box_ok || !h_ok;
+
+        // Exact inversion: sign change over the corners and the centre.
+        bool pos = false, neg = false;
+        for (int i = 0; i <= 8; ++i) {
+            const CGAL::Sign sign = i < 8 ? CGAL::sign(jacobian_det(c3, kHexCornerUvw[i][0], kHexCornerUvw[i][1],
+                                                                     kHexCornerUvw[i][2]))
+                                          : CGAL::sign(jacobian_det(c3, half, half, half));
+            pos = pos || sign == CGAL::POSITIVE;
+            neg = neg || sign == CGAL::NEGATIVE;
+        }
+        const bool inverted = pos && neg;
+        if (inverted) {
+            ++report.inverted_cells;
+            if (!(b.flags & kCellInverted)) ++report.inverted_unflagged;
+        }
+        const bool whole_hull = inverted || (b.flags & (kCellInverted | kCellDegenerate)) != 0;
+
+        // Axis decision and r_min² over the hulls' boundary segments.
+        bool on_axis = false;
+        FT r_min2 = -1;
+        const P2 o(0, 0);
+        const auto visit = [&](const P2& a, const P2& bb) {
+            const FT d2 = a == bb ? CGAL::squared_distance(o, a) : CGAL::squared_distance(o, K::Segment_2(a, bb));
+            if (r_min2 < 0 || d2 < r_min2) r_min2 = d2;
+        };
+        if (whole_hull) {
+            on_axis = origin_in_hull(c2);
+            for (int i = 0; i < 8; ++i)
+                for (int j = i + 1; j < 8; ++j) visit(c2[i], c2[j]);
+        } else {
+            for (const auto& f : kHexFaces) {
+                const std::array<P2, 4> q{c2[f[0]], c2[f[1]], c2[f[2]], c2[f[3]]};
+                on_axis = on_axis || origin_in_hull(q);
+                for (int i = 0; i < 4; ++i)
+                    for (int j = i + 1; j < 4; ++j) visit(q[i], q[j]);
+            }
+        }
+        // r_max²: the largest corner radius.
+        FT r_max2 = 0;
+        for (const P2& p : c2) r_max2 = CGAL::max(r_max2, CGAL::squared_distance(o, p));
+        bool r_max_ok = true, r_min_ok = true;
+        for (int i = 0; i < b.cyl_count; ++i) {
+            const FT stored_max = b.cyl[i].r_max, stored_min = b.cyl[i].r_min;
+            r_max_ok = r_max_ok && stored_max >= 0 && stored_max * stored_max >= r_max2;
+            if (b.cyl[i].r_min > 0 && stored_min * stored_min > r_min2) r_min_ok = false;
+        }
+        if (!r_max_ok) ++report.r_max_violations;
+        if (on_axis) {
+            ++report.axis_cells;
+            const bool full = b.cyl[0].r_min == 0 && b.cyl[0].theta_min == 0 && b.cyl[0].theta_max >= kTwoPi;
+            if (!full) ++report.axis_violations;
+            bad = bad || !full || !r_max_ok;
+        } else {
+            if (!r_min_ok) ++report.r_min_violations;
+            const double exact_r_min = std::sqrt(CGAL::to_double(r_min2));
+            if (exact_r_min > 0) {
+                const double slack = (exact_r_min - b.cyl[0].r_min) / exact_r_min;
+                slack_sum += slack;
+                ++slack_count;
+                if (slack > report.worst_r_min_slack) {
+                    report.worst_r_min_slack = slack;
+                    report.worst_r_min_cell = cell;
+                }
+            }
+            bool theta_ok = true;
+            for (const P2& p : c2) {
+                const ArcVerdict v = corner_in_boxes(b, p);
+                if (v == ArcVerdict::kOutside) theta_ok = false;
+                if (v == ArcVerdict::kUndecided) ++report.theta_undecided;
+            }
+            if (!theta_ok) ++report.theta_violations;
+            bad = bad || !theta_ok || !r_min_ok || !r_max_ok;
+        }
+        if (bad) {
+            ++report.violations;
+            if (report.violating_cells.size() < config.max_listed) report.violating_cells.push_back(cell);
+        }
+    }
+    report.mean_r_min_slack = slack_count ? slack_sum / static_cast<double>(slack_count) : 0;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.seconds_per_cell = report.cells_checked ? report.seconds / static_cast<double>(report.cells_checked) : 0;
+    return report;
+}
+
+}  // namespace cylacc

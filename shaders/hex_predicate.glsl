@@ -1,0 +1,118 @@
+// Point in hexahedron, float: the GLSL transcription of format/hex_predicate.h, step for step
+// (quick reject, relative coordinates, damped Newton from the centre with the nodal residual,
+// Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³, backtracking by
+// halving). Tolerances come from
+// cyl_math.glsl, the single definition the C++ side also compiles. Keep the two in lockstep:
+// the stored bounds (format/error_model.h) are only valid for exactly this arithmetic.
+#ifndef CYLACC_HEX_PREDICATE_GLSL
+#define CYLACC_HEX_PREDICATE_GLSL
+
+#include "cyl_math.glsl"
+
+struct HexLocation {
+    bool inside;
+    bool converged;  // decided: Newton converged, or rejected by the box (iterations = 0)
+    int iterations;
+    vec3 uvw;
+};
+
+const float kHexRejectMarginF = 6.0f * kHexTauF + 2.0f * kHexConvergeF;
+
+float hex_max_abs(vec3 a) { return max(abs(a.x), max(abs(a.y), abs(a.z))); }
+
+HexLocation locate_in_hex(vec3 c[8], vec3 p) {
+    HexLocation loc = HexLocation(false, false, 0, vec3(0.0f));
+
+    // 1. Quick reject against the grown corner box.
+    vec3 lo = c[0];
+    vec3 hi = c[0];
+    for (int i = 1; i < 8; ++i) {
+        lo = min(lo, c[i]);
+        hi = max(hi, c[i]);
+    }
+    vec3 extent = hi - lo;
+    float size = max(extent.x, max(extent.y, extent.z));
+    float margin = kHexRejectMarginF * size;
+    if (!(all(greaterThanEqual(p, lo - vec3(margin))) && all(lessThanEqual(p, hi + vec3(margin))))) {
+        loc.converged = true;
+        return loc;
+    }
+
+    // 2. Relative coordinates.
+    vec3 q[8];
+    for (int i = 0; i < 8; ++i) q[i] = c[i] - c[0];
+    vec3 d = p - c[0];
+    float threshold = kHexConvergeF * size;
+
+    // 3. Damped Newton from the centre.
+    vec3 uvw = vec3(0.5f);
+    vec3 base_uvw = uvw;
+    vec3 step = vec3(0.0f);
+    float base_norm = -1.0f;  // squared residual at base_uvw; negative before the first step
+    int halvings = 0;
+    for (int it = 0; it <= kHexMaxIterationsF; ++it) {
+        float u = uvw.x;
+        float v = uvw.y;
+        float w = uvw.z;
+        float iu = 1.0f - u;
+        float iv = 1.0f - v;
+        float iw = 1.0f - w;
+        float n[8] = float[8](iu * iv * iw, u * iv * iw, u * v * iw, iu * v * iw,
+                              iu * iv * w, u * iv * w, u * v * w, iu * v * w);
+        vec3 x = vec3(0.0f);
+        for (int i = 0; i < 8; ++i) x += n[i] * q[i];
+        vec3 res = d - x;
+        if (hex_max_abs(res) <= threshold) {
+            loc.converged = true;
+            loc.iterations = it;
+            loc.uvw = uvw;
+            loc.inside = all(greaterThanEqual(uvw, vec3(-kHexTauF))) && all(lessThanEqual(uvw, vec3(1.0f + kHexTauF)));
+            return loc;
+        }
+        if (it == kHexMaxIterationsF) break;
+        loc.iterations = it + 1;
+
+        // Backtracking: a step that did not reduce the residual is halved instead of taken.
+        float norm = dot(res, res);
+        if (base_norm >= 0.0f && !(norm < base_norm) && halvings < kHexMaxHalvingsF) {
+            ++halvings;
+            step = 0.5f * step;
+            uvw = clamp(base_uvw + step, vec3(-kHexClampMarginF), vec3(1.0f + kHexClampMarginF));
+            continue;
+        }
+        halvings = 0;
+        base_norm = norm;
+        base_uvw = uvw;
+
+        vec3 ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
+        vec3 jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
+        vec3 jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+        vec3 c_vw = cross(jv, jw);
+        float det = dot(ju, c_vw);
+        float inv = 1.0f / det;
+        step = vec3(dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv);
+        float len = hex_max_abs(step);
+        if (!(len <= 1e30f)) {  // singular Jacobian or a non-finite value
+            loc.uvw = uvw;
+            return loc;
+        }
+        if (len > kHexStepCapF) step = (kHexStepCapF / len) * step;
+        uvw = clamp(uvw + step, vec3(-kHexClampMarginF), vec3(1.0f + kHexClampMarginF));
+    }
+    // 4. No convergence: reported, never silent.
+    loc.uvw = uvw;
+    return loc;
+}
+
+float interpolate_trilinear(float values[8], vec3 uvw) {
+    float u = uvw.x;
+    float v = uvw.y;
+    float w = uvw.z;
+    float iu = 1.0f - u;
+    float iv = 1.0f - v;
+    float iw = 1.0f - w;
+    return iu * iv * iw * values[0] + u * iv * iw * values[1] + u * v * iw * values[2] + iu * v * iw * values[3] +
+           iu * iv * w * values[4] + u * iv * w * values[5] + u * v * w * values[6] + iu * v * w * values[7];
+}
+
+#endif  // CYLACC_HEX_PREDICATE_GLSL
