@@ -1,0 +1,19 @@
+# libFuzzer targets (CYLACC_FUZZ=ON; clang only). cylacc_format itself is instrumented for
+# coverage and sanitizers so that the fuzzer sees inside the reader and the validator.
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCYLACC_FUZZ=ON -DCYLACC_BUILD_TESTS=OFF
+#   ninja -C build-fuzz archive_fuzz archive_fuzz_seeds
+#   build-fuzz/format/fuzz/archive_fuzz_seeds corpus && build-fuzz/format/fuzz/archive_fuzz corpus -max_total_time=120
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "CYLACC_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
+endif()
+set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+target_compile_options(cylacc_format PRIVATE ${fuzz_flags})
+
+add_executable(archive_fuzz archive_fuzz.cpp)
+target_compile_options(archive_fuzz PRIVATE ${fuzz_flags})
+target_link_options(archive_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(archive_fuzz PRIVATE cylacc_format cylacc_warnings)
+
+add_executable(archive_fuzz_seeds archive_fuzz_seeds.cpp)
+target_link_options(archive_fuzz_seeds PRIVATE -fsanitize=address,undefined)
+target_link_libraries(archive_fuzz_seeds PRIVATE cylacc_format cylacc_warnings)

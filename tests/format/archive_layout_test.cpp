@@ -1,0 +1,150 @@
+// Pins format/archive_layout.h, format/section_kinds.* and the codes of format/archive_validate.*
+// to the tables of schemas/ARCHIVE.md, which the test reads and parses: the spec is the source,
+// and a layout, kind or code that drifts from it fails here with the row that differs.
+#include <catch2/catch.hpp>
+
+#include <cstddef>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "format/archive_layout.h"
+#include "format/archive_validate.h"
+#include "format/cell_bounds.h"
+#include "format/section_kinds.h"
+
+using namespace cylacc;
+
+namespace {
+
+using Row = std::vector<std::string>;
+
+std::string trim(std::string s) {
+    const auto a = s.find_first_not_of(" \t`");
+    const auto b = s.find_last_not_of(" \t`");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// The rows of the table that follows `<!-- layout: NAME -->`, header and separator skipped.
+std::vector<Row> spec_table(const std::string& name) {
+    std::ifstream in(std::string(CYLACC_SOURCE_DIR) + "/schemas/ARCHIVE.md");
+    REQUIRE(in);
+    std::string line;
+    while (std::getline(in, line) && line != "<!-- layout: " + name + " -->") {}
+    std::vector<Row> rows;
+    int seen = 0;
+    while (std::getline(in, line) && !line.empty() && line[0] == '|') {
+        if (seen++ < 2) continue;
+        Row row;
+        std::stringstream cells(line.substr(1));
+        std::string cell;
+        while (std::getline(cells, cell, '|')) row.push_back(trim(cell));
+        rows.push_back(row);
+    }
+    INFO("table " << name);
+    REQUIRE(!rows.empty());
+    return rows;
+}
+
+struct Field {
+    std::size_t offset, size;
+};
+
+void check_layout(const std::string& table, const std::map<std::string, Field>& cxx, std::size_t total) {
+    const auto rows = spec_table(table);
+    std::size_t end = 0;
+    for (const Row& row : rows) {
+        INFO(table << " row " << row.at(2));
+        REQUIRE(cxx.count(row.at(2)) == 1);
+        CHECK(std::stoul(row.at(0)) == cxx.at(row.at(2)).offset);
+        CHECK(std::stoul(row.at(1)) == cxx.at(row.at(2)).size);
+        CHECK(std::stoul(row.at(0)) == end);  // the spec itself has no gaps
+        end = std::stoul(row.at(0)) + std::stoul(row.at(1));
+    }
+    CHECK(rows.size() == cxx.size());
+    CHECK(end == total);
+}
+
+#define FIELD(T, m) {#m, Field{offsetof(T, m), sizeof(T::m)}}
+
+}  // namespace
+
+TEST_CASE("header layout matches the spec table") {
+    using H = archive::ArchiveHeader;
+    check_layout("ArchiveHeader",
+                 {FIELD(H, magic), FIELD(H, major), FIELD(H, minor), FIELD(H, section_entry_size),
+                  FIELD(H, required_features), FIELD(H, optional_features), FIELD(H, file_size),
+                  FIELD(H, section_table_offset), FIELD(H, section_count), FIELD(H, reserved0),
+                  FIELD(H, axis_origin), FIELD(H, axis_e1), FIELD(H, axis_e2), FIELD(H, axis_e3),
+                  FIELD(H, table_checksum), FIELD(H, reserved1), FIELD(H, header_checksum)},
+                 sizeof(H));
+}
+
+TEST_CASE("section entry layout matches the spec table") {
+    using E = archive::SectionEntry;
+    check_layout("SectionEntry",
+                 {FIELD(E, kind), FIELD(E, flags), FIELD(E, codec), FIELD(E, element_type), FIELD(E, stride),
+                  FIELD(E, frame_id), FIELD(E, field_id), FIELD(E, reserved0), FIELD(E, count), FIELD(E, offset),
+                  FIELD(E, stored_size), FIELD(E, uncompressed_size), FIELD(E, checksum), FIELD(E, reserved1)},
+                 sizeof(E));
+}
+
+TEST_CASE("cell AABB record matches the spec table") {
+    check_layout("CellAabb", {FIELD(AabbF, lo), FIELD(AabbF, hi)}, sizeof(AabbF));
+}
+
+TEST_CASE("element types match the spec table") {
+    const auto rows = spec_table("ElementType");
+    CHECK(rows.size() == 8);
+    for (const Row& row : rows) {
+        const auto value = static_cast<std::uint8_t>(std::stoul(row.at(0)));
+        INFO("element type " << row.at(1));
+        CHECK(archive::element_type_name(value) == row.at(1));
+        CHECK(archive::element_type_size(value) == std::stoul(row.at(2)));
+    }
+}
+
+TEST_CASE("section kind registry matches the spec table") {
+    const auto rows = spec_table("SectionKinds");
+    const auto kinds = section_kinds();
+    REQUIRE(rows.size() == kinds.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const Row& row = rows[i];
+        const SectionKindInfo& k = kinds[i];
+        INFO("kind " << row.at(1));
+        CHECK(std::stoul(row.at(0), nullptr, 16) == static_cast<std::uint32_t>(k.kind));
+        CHECK(row.at(1) == k.name);
+        CHECK(row.at(2) == archive::element_type_name(static_cast<std::uint8_t>(k.element_type)));
+        CHECK(std::stoul(row.at(3)) == k.stride);
+        const char* storage = k.storage == SectionStorage::kGpu ? "gpu" : k.storage == SectionStorage::kCold ? "cold" : "any";
+        CHECK(row.at(4) == storage);
+        CHECK(row.at(5) == (k.per_field_frame ? "yes" : "no"));
+        CHECK(row.at(6) == (k.required ? "yes" : "no"));
+        const bool names_header = std::string(k.layout).find(".h") != std::string::npos;
+        CHECK((!names_header || row.at(7).find(std::string(k.layout)) != std::string::npos));
+    }
+}
+
+TEST_CASE("validation codes match the spec table") {
+    const auto rows = spec_table("ValidationCodes");
+    const auto codes = archive_finding_codes();
+    REQUIRE(rows.size() == codes.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        INFO("code " << rows[i].at(0));
+        CHECK(rows[i].at(0) == codes[i].code);
+        CHECK(rows[i].at(1) == severity_name(codes[i].severity));
+        CHECK(rows[i].at(2) == codes[i].pass);
+        CHECK(rows[i].at(3) == codes[i].summary);
+    }
+}
+
+TEST_CASE("magic and version constants match the spec") {
+    const auto rows = spec_table("ArchiveHeader");
+    CHECK(rows.at(0).at(4).rfind("89 43 59 4C 0D 0A 1A 0A", 0) == 0);
+    const std::array<std::uint8_t, 8> expected = {0x89, 0x43, 0x59, 0x4C, 0x0D, 0x0A, 0x1A, 0x0A};
+    CHECK(archive::kMagic == expected);
+    CHECK(rows.at(1).at(4) == "major version, " + std::to_string(archive::kMajorVersion));
+    CHECK(rows.at(2).at(4) == "minor version, " + std::to_string(archive::kMinorVersion));
+}
