@@ -1,0 +1,399 @@
+#include "preprocess/oracles/agreement.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <thread>
+#include <type_traits>
+
+#include "format/error.h"
+#include "format/hex.h"
+#include "format/hex_predicate.h"
+
+namespace cylacc {
+
+const char* sample_kind_name(SampleKind kind) {
+    switch (kind) {
+        case SampleKind::uniform: return "uniform";
+        case SampleKind::view_ray: return "view-ray";
+        case SampleKind::near_axis: return "near-axis";
+        case SampleKind::near_seam: return "near-seam";
+        case SampleKind::near_boundary: return "near-boundary";
+        case SampleKind::near_face: return "near-face";
+    }
+    return "?";
+}
+
+const char* outcome_name(Outcome outcome) {
+    switch (outcome) {
+        case Outcome::both_none: return "both-none";
+        case Outcome::same_cell: return "same-cell";
+        case Outcome::other_containing: return "other-containing";
+        case Outcome::face_tie: return "face-tie";
+        case Outcome::missed: return "missed";
+        case Outcome::wrong_cell: return "wrong-cell";
+        case Outcome::spurious: return "spurious";
+    }
+    return "?";
+}
+
+std::uint64_t LocatorReport::count(Outcome o) const {
+    std::uint64_t n = 0;
+    for (const auto& per_kind : outcomes) n += per_kind[static_cast<std::size_t>(o)];
+    return n;
+}
+std::uint64_t LocatorReport::cell_mismatches() const {
+    return count(Outcome::missed) + count(Outcome::wrong_cell) + count(Outcome::spurious);
+}
+std::uint64_t LocatorReport::surface_mismatch_total() const {
+    std::uint64_t n = 0;
+    for (std::uint64_t m : surface_mismatches) n += m;
+    return n;
+}
+
+namespace {
+
+// SplitMix64 (Steele, Lea, Flood 2014): fixed across standard libraries, unlike std's distributions.
+struct Random {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    double uniform() { return double(next() >> 11) * 0x1p-53; }  // [0, 1)
+    double uniform(double a, double b) { return a + (b - a) * uniform(); }
+    std::size_t index(std::size_t n) { return static_cast<std::size_t>(uniform() * double(n)) % n; }
+    double sign() { return (next() & 1) ? 1.0 : -1.0; }
+};
+
+Vec3d to_double(Vec3f p) { return {p.x, p.y, p.z}; }
+Vec3f to_float(Vec3d p) { return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)}; }
+
+Vec3d bilinear(const std::array<Vec3d, 4>& c, double s, double t) {
+    return (1 - s) * (1 - t) * c[0] + s * (1 - t) * c[1] + s * t * c[2] + (1 - s) * t * c[3];
+}
+
+// Normal of the bilinear patch at (s,t), right-handed in corner order (outward for a boundary
+// quad), and the patch's size there.
+Vec3d patch_normal(const std::array<Vec3d, 4>& c, double s, double t, double& size) {
+    const Vec3d ds = (1 - t) * (c[1] - c[0]) + t * (c[2] - c[3]);
+    const Vec3d dt = (1 - s) * (c[3] - c[0]) + s * (c[2] - c[1]);
+    const Vec3d n = cross(ds, dt);
+    const double len = length(n);
+    size = std::max(length(ds), length(dt));
+    if (!(len > 0)) return {0, 0, 0};
+    return (1.0 / len) * n;
+}
+
+struct Extent {
+    Vec3d lo, hi;
+    double r_max = 0;
+};
+
+Extent extent_of(const CellMeshView& mesh) {
+    Extent e;
+    e.lo = e.hi = to_double(mesh.positions[mesh.hexes[0][0]]);
+    for (const Hex& h : mesh.hexes)
+        for (std::uint32_t v : h) {
+            const Vec3d p = to_double(mesh.positions[v]);
+            for (int k = 0; k < 3; ++k) {
+                e.lo[k] = std::min(e.lo[k], p[k]);
+                e.hi[k] = std::max(e.hi[k], p[k]);
+            }
+            e.r_max = std::max(e.r_max, std::hypot(p.x, p.y));
+        }
+    return e;
+}
+
+std::array<Vec3d, 8> corners_of(const CellMeshView& mesh, std::uint32_t cell) {
+    std::array<Vec3d, 8> c;
+    for (std::size_t k = 0; k < 8; ++k) c[k] = to_double(mesh.positions[mesh.hexes[cell][k]]);
+    return c;
+}
+
+}  // namespace
+
+std::vector<SamplePoint> draw_agreement_points(const CellMeshView& mesh, const BoundarySurface& surface,
+                                               const AgreementConfig& config) {
+    if (mesh.hexes.empty()) throw InputError("cell mesh", "no cells to draw agreement points for");
+    Random rng{config.seed};
+    const Extent ext = extent_of(mesh);
+    const Vec3d size = ext.hi - ext.lo;
+    const Vec3d grow = 0.05 * size;
+    const Vec3d lo = ext.lo - grow, hi = ext.hi + grow;
+    const Vec3d centre = 0.5 * (ext.lo + ext.hi);
+    const double radius = 0.5 * length(size);
+
+    // Camera basis: `back` from the centre toward the camera, `right` horizontal, `up` the rest.
+    const double az = config.view_azimuth_deg * std::numbers::pi / 180, el = config.view_elevation_deg * std::numbers::pi / 180;
+    const Vec3d back{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+    Vec3d right = cross(Vec3d{0, 0, 1}, back);
+    right = (1.0 / length(right)) * right;
+    const Vec3d up = cross(back, right);
+    const Vec3d camera = centre + (3 * radius) * back;
+
+    double share_sum = 0;
+    for (double s : config.shares) share_sum += std::max(0.0, s);
+    std::vector<SamplePoint> out;
+    out.reserve(config.points);
+    std::size_t assigned = 0;
+    for (std::size_t k = 0; k < kSampleKindCount; ++k) {
+        const std::size_t count = k + 1 == kSampleKindCount
+                                  ? config.points - assigned
+                                  : static_cast<std::size_t>(double(config.points) * std::max(0.0, config.shares[k]) / share_sum);
+        assigned += count;
+        const auto kind = static_cast<SampleKind>(k);
+        for (std::size_t i = 0; i < count; ++i) {
+            Vec3d p{};
+            switch (kind) {
+                case SampleKind::uniform:
+                    p = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z)};
+                    break;
+                case SampleKind::view_ray: {
+                    // A pixel of the view, the ray clipped to the grown box, a point along it.
+                    for (int attempt = 0; attempt < 64; ++attempt) {
+                        const Vec3d target = centre + (radius * rng.uniform(-1, 1)) * right + (radius * rng.uniform(-1, 1)) * up;
+                        const Vec3d dir = target - camera;
+                        double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+                        for (int a = 0; a < 3; ++a) {
+                            const double ta = (lo[a] - camera[a]) / dir[a], tb = (hi[a] - camera[a]) / dir[a];
+                            t0 = std::max(t0, std::min(ta, tb));
+                            t1 = std::min(t1, std::max(ta, tb));
+                        }
+                        p = camera + rng.uniform(t0, t1) * dir;
+                        if (t0 < t1) break;
+                        p = centre;
+                    }
+                    break;
+                }
+                case SampleKind::near_axis: {
+                    const double u = rng.uniform();
+                    const double r = u < 0.05 ? 0.0 : config.axis_width * ext.r_max * u * u;
+                    const double theta = rng.uniform(0, 2 * std::numbers::pi);
+                    p = {r * std::cos(theta), r * std::sin(theta), rng.uniform(lo.z, hi.z)};
+                    if (r == 0) p.x = p.y = 0;
+                    break;
+                }
+                case SampleKind::near_seam: {
+                    const double u = rng.uniform();
+                    double y = rng.sign() * config.seam_width * ext.r_max * u * u * u;
+                    if (u < 0.1) y = 0;
+                    else if (u < 0.2) y = rng.sign() * double(std::numeric_limits<float>::min()) * rng.uniform(1, 1e6);
+                    p = {rng.uniform(0, 1.05 * ext.r_max), y, rng.uniform(lo.z, hi.z)};
+                    break;
+                }
+                case SampleKind::near_boundary: {
+                    if (surface.quads.empty()) {
+                        p = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z)};
+                        break;
+                    }
+                    const BoundaryQuad& q = surface.quads[rng.index(surface.quads.size())];
+                    std::array<Vec3d, 4> c;
+                    for (std::size_t j = 0; j < 4; ++j) c[j] = to_double(surface.positions[q.corners[j]]);
+                    const double s = rng.uniform(), t = rng.uniform();
+                    double quad_size = 0;
+                    const Vec3d n = patch_normal(c, s, t, quad_size);
+                    const double decades = std::log10(config.boundary_max_offset / config.boundary_min_offset);
+                    const double offset = config.boundary_min_offset * std::pow(10.0, rng.uniform() * decades) * quad_size;
+                    p = bilinear(c, s, t) + (rng.sign() * offset) * n;
+                    break;
+                }
+                case SampleKind::near_face: {
+                    const auto cell = static_cast<std::uint32_t>(rng.index(mesh.hexes.size()));
+                    const std::array<Vec3d, 8> corners = corners_of(mesh, cell);
+                    const double u = rng.uniform();
+                    if (u < 0.1) {
+                        p = corners[rng.index(8)];  // exactly on a corner
+                        break;
+                    }
+                    const auto& face = kHexFaces[rng.index(6)];
+                    std::array<Vec3d, 4> c;
+                    for (std::size_t j = 0; j < 4; ++j) c[j] = corners[static_cast<std::size_t>(face[j])];
+                    const double s = rng.uniform(), t = rng.uniform();
+                    double face_size = 0;
+                    const Vec3d n = patch_normal(c, s, t, face_size);
+                    const double offset = u < 0.3 ? 0.0 : std::pow(10.0, rng.uniform(-9, -3)) * face_size;
+                    p = bilinear(c, s, t) + (rng.sign() * offset) * n;
+                    break;
+                }
+            }
+            out.push_back({to_float(p), kind});
+        }
+    }
+    return out;
+}
+
+AgreementReport run_agreement(const CellOracle& cells, const SurfaceOracle& surface, std::span<const SamplePoint> points,
+                              std::span<const NamedLocator> locators, const AgreementConfig& config) {
+    using Clock = std::chrono::steady_clock;
+    const auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+    const auto rate = [](std::size_t n, double s) { return s > 0 ? double(n) / s : 0.0; };
+    const CellMeshView& mesh = cells.mesh();
+    const std::size_t n = points.size();
+    AgreementReport report;
+    report.points = n;
+    report.band = surface.band();
+    report.oracle_threads = config.oracle_threads != 0 ? config.oracle_threads
+                                                       : std::max(1u, std::thread::hardware_concurrency());
+    std::vector<Vec3f> p(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        p[i] = points[i].p;
+        ++report.points_per_kind[static_cast<std::size_t>(points[i].kind)];
+    }
+
+    // The oracles, timed: first containing cell on all threads and on one, every containing
+    // cell (for the comparisons), the surface verdicts.
+    std::vector<std::uint32_t> first(n);
+    auto t0 = Clock::now();
+    report.cell_oracle = cells.query_batch(p, first, report.oracle_threads);
+    report.cell_oracle_seconds = seconds_since(t0);
+    report.cell_oracle_qps = rate(n, report.cell_oracle_seconds);
+    t0 = Clock::now();
+    cells.query_batch(p, first, 1);
+    report.cell_oracle_seconds_single = seconds_since(t0);
+    report.cell_oracle_qps_single = rate(n, report.cell_oracle_seconds_single);
+    std::vector<std::uint32_t> offsets, containing;
+    // first() stops looking once it has the lowest cell, so only this pass sees shared points.
+    report.cell_oracle.shared = cells.query_batch_all(p, offsets, containing, report.oracle_threads).shared;
+    std::vector<SurfaceQuery> verdicts(n);
+    t0 = Clock::now();
+    report.surface_oracle = surface.classify_batch(p, verdicts, report.oracle_threads);
+    report.surface_oracle_seconds = seconds_since(t0);
+
+    const auto cells_of = [&](std::size_t i) {
+        return std::span<const std::uint32_t>(containing.data() + offsets[i], offsets[i + 1] - offsets[i]);
+    };
+    const auto judged = [&](std::size_t i) {
+        return verdicts[i].verdict == SurfaceVerdict::inside || verdicts[i].verdict == SurfaceVerdict::outside;
+    };
+    const auto make_mismatch = [&](std::size_t i, std::optional<std::uint32_t> located, Outcome o, bool surf) {
+        const auto list = cells_of(i);
+        return Mismatch{i, points[i].kind, p[i], located, {list.begin(), list.end()}, o, surf, verdicts[i].verdict};
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!judged(i)) continue;
+        if ((verdicts[i].verdict == SurfaceVerdict::inside) != (offsets[i + 1] > offsets[i])) {
+            ++report.oracle_disagreements;
+            if (report.oracle_listed.size() < config.max_listed)
+                report.oracle_listed.push_back(make_mismatch(i, std::nullopt, Outcome::both_none, true));
+        }
+    }
+
+    // Parametric distance of p from the cell's [0,1]³, signed (> 0 inside, < 0 outside), from the
+    // predicate's converged (u,v,w); −∞ if its box test rejected p, NaN if Newton gave up. For a
+    // cell the oracle holds p in, the double predicate gives it; for a cell the locator answered
+    // and the double predicate rejects (its box test is 6τ wide, far tighter than a tie), the
+    // float predicate, the one the structures run.
+    const auto margin_of = [](const auto& loc) {
+        using T = std::decay_t<decltype(loc.uvw.x)>;
+        if (!loc.converged) return std::numeric_limits<double>::quiet_NaN();
+        if (loc.iterations == 0 && !loc.inside) return -std::numeric_limits<double>::infinity();
+        double m = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 3; ++k) m = std::min({m, double(loc.uvw[k]), double(T(1) - loc.uvw[k])});
+        return m;
+    };
+    const auto margin = [&](std::uint32_t cell, Vec3f q) {
+        return margin_of(locate_in_hex(corners_of(mesh, cell), to_double(q)));
+    };
+    const auto margin_float = [&](std::uint32_t cell, Vec3f q) {
+        std::array<Vec3f, 8> c;
+        for (std::size_t k = 0; k < 8; ++k) c[k] = mesh.positions[mesh.hexes[cell][k]];
+        return margin_of(locate_in_hex(c, q));
+    };
+
+    for (const NamedLocator& locator : locators) {
+        LocatorReport lr;
+        lr.name = locator.name;
+        std::vector<std::optional<std::uint32_t>> answers(n);
+        t0 = Clock::now();
+        for (std::size_t i = 0; i < n; ++i) answers[i] = locator.locate(p[i]);
+        lr.seconds = seconds_since(t0);
+        lr.queries_per_second = rate(n, lr.seconds);
+
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto list = cells_of(i);
+            const std::optional<std::uint32_t> a = answers[i];
+            Outcome o;
+            if (!a) {
+                if (list.empty()) {
+                    o = Outcome::both_none;
+                } else {
+                    bool all_near_face = true;
+                    for (std::uint32_t c : list) all_near_face = all_near_face && margin(c, p[i]) < config.face_slack;
+                    o = all_near_face ? Outcome::face_tie : Outcome::missed;
+                }
+            } else if (!list.empty() && *a == list.front()) {
+                o = Outcome::same_cell;
+            } else if (std::binary_search(list.begin(), list.end(), *a)) {
+                o = Outcome::other_containing;
+            } else if (*a >= mesh.hexes.size()) {
+                o = list.empty() ? Outcome::spurious : Outcome::wrong_cell;
+            } else {
+                o = margin_float(*a, p[i]) >= -config.face_slack ? Outcome::face_tie
+                                                           : (list.empty() ? Outcome::spurious : Outcome::wrong_cell);
+            }
+            const auto kind = static_cast<std::size_t>(points[i].kind);
+            ++lr.outcomes[kind][static_cast<std::size_t>(o)];
+            if (is_mismatch(o) && lr.listed.size() < config.max_listed) lr.listed.push_back(make_mismatch(i, a, o, false));
+            if (judged(i)) {
+                ++lr.surface_judged[kind];
+                if ((verdicts[i].verdict == SurfaceVerdict::inside) != a.has_value()) {
+                    ++lr.surface_mismatches[kind];
+                    if (lr.listed.size() < config.max_listed) lr.listed.push_back(make_mismatch(i, a, o, true));
+                }
+            }
+        }
+        report.locators.push_back(std::move(lr));
+    }
+    return report;
+}
+
+std::string format_agreement_report(const AgreementReport& r) {
+    std::ostringstream os;
+    os.precision(4);
+    os << r.points << " points:";
+    for (std::size_t k = 0; k < kSampleKindCount; ++k)
+        os << ' ' << sample_kind_name(static_cast<SampleKind>(k)) << ' ' << r.points_per_kind[k];
+    os << "\ncell oracle: " << r.cell_oracle.found << " in a cell, " << r.cell_oracle.shared << " in several, "
+       << r.cell_oracle.not_converged << " predicate calls not converged, "
+       << double(r.cell_oracle.cells_tested) / double(std::max<std::uint64_t>(1, r.cell_oracle.queries))
+       << " cells tested per query; " << r.cell_oracle_qps << " queries/s on " << r.oracle_threads << " threads, "
+       << r.cell_oracle_qps_single << " on one\n";
+    const SurfaceOracleCounters& s = r.surface_oracle;
+    os << "surface oracle: " << s.inside << " inside, " << s.outside << " outside, " << s.in_band << " in the band, "
+       << s.undetermined << " undetermined; " << s.degenerate_rays << " of " << s.rays << " rays abstained ("
+       << s.degenerate_hits << " edge/vertex hits), " << s.split_votes << " split votes; "
+       << (r.surface_oracle_seconds > 0 ? double(r.points) / r.surface_oracle_seconds : 0.0) << " queries/s\n";
+    os << "band: deviation max " << r.band.max_deviation << " mean " << r.band.mean_deviation << ", reach "
+       << r.band.reach << ", floor " << r.band.floor << ", max " << r.band.max_band << '\n';
+    os << "oracles disagree on " << r.oracle_disagreements << " judged points\n";
+    const auto print = [&](const Mismatch& m) {
+        os << "    #" << m.index << ' ' << sample_kind_name(m.kind) << " (" << m.p.x << ", " << m.p.y << ", " << m.p.z
+           << ") " << (m.surface ? "surface " : "") << outcome_name(m.outcome) << ": located ";
+        if (m.located) os << *m.located;
+        else os << "none";
+        os << ", oracle cells [";
+        for (std::size_t j = 0; j < m.oracle_cells.size(); ++j) os << (j ? " " : "") << m.oracle_cells[j];
+        os << "]\n";
+    };
+    for (const Mismatch& m : r.oracle_listed) print(m);
+    for (const LocatorReport& lr : r.locators) {
+        os << lr.name << ": " << lr.queries_per_second << " queries/s (one thread), " << lr.cell_mismatches()
+           << " cell mismatches, " << lr.surface_mismatch_total() << " surface mismatches\n";
+        for (std::size_t k = 0; k < kSampleKindCount; ++k) {
+            os << "  " << sample_kind_name(static_cast<SampleKind>(k)) << ':';
+            for (std::size_t o = 0; o < kOutcomeCount; ++o)
+                if (lr.outcomes[k][o]) os << ' ' << outcome_name(static_cast<Outcome>(o)) << ' ' << lr.outcomes[k][o];
+            os << "; surface judged " << lr.surface_judged[k] << ", mismatched " << lr.surface_mismatches[k] << '\n';
+        }
+        for (const Mismatch& m : lr.listed) print(m);
+    }
+    return os.str();
+}
+
+}  // namespace cylacc

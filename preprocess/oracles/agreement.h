@@ -1,0 +1,135 @@
+#pragma once
+// Agreement runs: the same points through every locator and both oracles, with every
+// disagreement listed and counted, and each locator timed on those points.
+//
+// Points (draw_agreement_points) come in kinds that aim where point location goes wrong:
+// uniform in the (slightly grown) bounding box; along the rays of a default view (camera
+// outside the part looking at its centre, azimuth 30°, elevation 20°), the samples a renderer
+// takes; near the axis (r → 0, some exactly on it); near the seam θ ≈ 0 (y → 0⁺ and 0⁻ with
+// x > 0, some exactly y = 0); near the boundary (off a boundary quad along its normal, both
+// sides, at distances spread over six decades of the quad's size); and near interior cell faces
+// (on a face, off it by ~1e-9 to 1e-3 of its size, or on a corner).
+//
+// A locator agrees with the cell oracle on a point when
+//   - both say none, or its cell is the oracle's first (same_cell), or among the oracle's
+//     containing cells (other_containing: a point on a shared face), or
+//   - the disagreement is within the float predicate's tolerance (face_tie): its cell holds p
+//     within `face_slack` in parameter space by the float predicate (what the structures run),
+//     though not by the double one; or it found nothing while the oracle's cells hold p only
+//     within `face_slack` of their faces. The structures test cells with the float predicate
+//     (τ = 2^-14), the oracle with the double one (τ = 2^-30), so near a face the two may
+//     legitimately differ.
+// Anything else is a mismatch: missed (none, the oracle has a cell), wrong_cell (a cell that
+// does not contain p), spurious (a cell where the oracle has none). And against the surface
+// oracle, on points it judges (outside the band, votes decided): found ⟺ inside.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "format/cell_mesh.h"
+#include "format/hex_predicate.h"
+#include "format/vec3.h"
+#include "preprocess/oracles/boundary_surface.h"
+#include "preprocess/oracles/cell_oracle.h"
+#include "preprocess/oracles/surface_oracle.h"
+
+namespace cylacc {
+
+enum class SampleKind : std::uint8_t { uniform, view_ray, near_axis, near_seam, near_boundary, near_face };
+inline constexpr std::size_t kSampleKindCount = 6;
+const char* sample_kind_name(SampleKind kind);
+
+enum class Outcome : std::uint8_t { both_none, same_cell, other_containing, face_tie, missed, wrong_cell, spurious };
+inline constexpr std::size_t kOutcomeCount = 7;
+const char* outcome_name(Outcome outcome);
+inline bool is_mismatch(Outcome o) { return o == Outcome::missed || o == Outcome::wrong_cell || o == Outcome::spurious; }
+
+struct AgreementConfig {
+    std::size_t points = 20000;
+    std::uint64_t seed = 0x5eed;
+    // Shares of the points per SampleKind, in enum order (normalised).
+    std::array<double, kSampleKindCount> shares = {0.25, 0.2, 0.1, 0.1, 0.2, 0.15};
+    double view_azimuth_deg = 30;      // camera direction, from the +x axis of the axis frame
+    double view_elevation_deg = 20;    // above the plane normal to the axis
+    double axis_width = 0.02;          // near-axis points: r ≤ axis_width · r_max (r_max over the vertices)
+    double seam_width = 0.01;          // near-seam points: |y| ≤ seam_width · r_max, x > 0
+    double boundary_min_offset = 1e-7; // near-boundary offsets: log-uniform in [min, max] × the quad's size
+    double boundary_max_offset = 1e-1;
+    double face_slack = 2 * double(HexPredicateTraits<float>::kTau);  // parametric tolerance of a face_tie: twice the float τ
+    std::size_t max_listed = 50;       // mismatches listed per locator (all are counted)
+    unsigned oracle_threads = 0;       // threads of the oracles' batch queries; 0 = all
+};
+
+struct SamplePoint {
+    Vec3f p;
+    SampleKind kind = SampleKind::uniform;
+};
+
+// Deterministic for a given mesh, surface and config. Throws InputError("cell mesh", ...) for a
+// mesh without cells.
+std::vector<SamplePoint> draw_agreement_points(const CellMeshView& mesh, const BoundarySurface& surface,
+                                               const AgreementConfig& config = {});
+
+// A structure's CPU locate, in the axis frame: the cell it answers, or none. Called from one
+// thread, in point order.
+using Locate = std::function<std::optional<std::uint32_t>(Vec3f p_local)>;
+struct NamedLocator {
+    std::string name;
+    Locate locate;
+};
+
+struct Mismatch {
+    std::size_t index = 0;  // into the points
+    SampleKind kind = SampleKind::uniform;
+    Vec3f p;
+    std::optional<std::uint32_t> located;    // the locator's answer
+    std::vector<std::uint32_t> oracle_cells; // the cell oracle's containing cells
+    Outcome outcome = Outcome::both_none;    // a mismatch outcome, or the cell outcome of a surface mismatch
+    bool surface = false;                    // the surface oracle disagrees (else the cell oracle does)
+    SurfaceVerdict surface_verdict = SurfaceVerdict::undetermined;
+};
+
+struct LocatorReport {
+    std::string name;
+    std::array<std::array<std::uint64_t, kOutcomeCount>, kSampleKindCount> outcomes{};  // [kind][outcome]
+    std::array<std::uint64_t, kSampleKindCount> surface_judged{};
+    std::array<std::uint64_t, kSampleKindCount> surface_mismatches{};
+    std::vector<Mismatch> listed;  // the first max_listed mismatches of either sort
+    double seconds = 0;            // wall time of the locate calls alone, one thread
+    double queries_per_second = 0;
+
+    std::uint64_t count(Outcome o) const;
+    std::uint64_t cell_mismatches() const;
+    std::uint64_t surface_mismatch_total() const;
+    std::uint64_t mismatches() const { return cell_mismatches() + surface_mismatch_total(); }
+};
+
+struct AgreementReport {
+    std::size_t points = 0;
+    std::array<std::size_t, kSampleKindCount> points_per_kind{};
+    unsigned oracle_threads = 1;
+    CellOracleCounters cell_oracle;
+    double cell_oracle_seconds = 0;          // query_batch on oracle_threads threads
+    double cell_oracle_qps = 0;
+    double cell_oracle_seconds_single = 0;   // query_batch on one thread, comparable with the locators
+    double cell_oracle_qps_single = 0;
+    SurfaceOracleCounters surface_oracle;
+    double surface_oracle_seconds = 0;
+    SurfaceBand band;
+    // Oracle against oracle on judged points: surface inside ⟺ some cell contains p.
+    std::uint64_t oracle_disagreements = 0;
+    std::vector<Mismatch> oracle_listed;
+    std::vector<LocatorReport> locators;
+};
+
+AgreementReport run_agreement(const CellOracle& cells, const SurfaceOracle& surface, std::span<const SamplePoint> points,
+                              std::span<const NamedLocator> locators, const AgreementConfig& config = {});
+
+// Human-readable summary: counts per kind and outcome, timings, the listed mismatches.
+std::string format_agreement_report(const AgreementReport& report);
+
+}  // namespace cylacc

@@ -1,0 +1,39 @@
+#include "preprocess/oracles/brute_force_locator.h"
+
+#include <string>
+
+#include "format/error.h"
+#include "format/hex_predicate.h"
+
+namespace cylacc {
+
+BruteForceLocator::BruteForceLocator(const CellMeshView& mesh) {
+    corners_.reserve(mesh.hexes.size());
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
+        std::array<Vec3d, 8> corners;
+        for (std::size_t k = 0; k < 8; ++k) {
+            const std::uint32_t v = mesh.hexes[c][k];
+            if (v >= mesh.positions.size())
+                throw InputError("cell mesh", "cell " + std::to_string(c) + " refers to vertex " + std::to_string(v) +
+                                                  " of " + std::to_string(mesh.positions.size()));
+            const Vec3f p = mesh.positions[v];
+            corners[k] = {p.x, p.y, p.z};
+        }
+        corners_.push_back(corners);
+    }
+}
+
+std::vector<std::uint32_t> BruteForceLocator::containing(Vec3d p) const {
+    std::vector<std::uint32_t> out;
+    for (std::size_t c = 0; c < corners_.size(); ++c)
+        if (locate_in_hex(corners_[c], p).inside) out.push_back(static_cast<std::uint32_t>(c));
+    return out;
+}
+
+std::optional<std::uint32_t> BruteForceLocator::first(Vec3d p) const {
+    for (std::size_t c = 0; c < corners_.size(); ++c)
+        if (locate_in_hex(corners_[c], p).inside) return static_cast<std::uint32_t>(c);
+    return std::nullopt;
+}
+
+}  // namespace cylacc

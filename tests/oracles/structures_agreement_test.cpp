@@ -1,0 +1,71 @@
+// The four acceleration structures (format/locate.h over preprocess/structures) against both
+// oracles on the small pump parts, on the same points, each timed: the agreement run the
+// oracles exist for.
+#include <catch2/catch.hpp>
+
+#include <iostream>
+
+#include "format/locate.h"
+#include "oracle_test_meshes.h"
+#include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/oracles/agreement.h"
+#include "preprocess/oracles/boundary_surface.h"
+#include "preprocess/oracles/brute_force_locator.h"
+#include "preprocess/oracles/cell_oracle.h"
+#include "preprocess/oracles/surface_oracle.h"
+#include "preprocess/structures/cartesian_bvh_builder.h"
+#include "preprocess/structures/cartesian_grid_builder.h"
+#include "preprocess/structures/cylindrical_bvh_builder.h"
+#include "preprocess/structures/cylindrical_grid_builder.h"
+
+using namespace cylacc;
+using namespace cylacc::oracle_test;
+
+namespace {
+
+template <class View>
+Locate structure_locator(View view, CellMeshView mesh) {
+    return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
+        LocateCounters counters;
+        const std::uint32_t c = locate(view, mesh, p, counters);
+        if (c == kNoCell) return std::nullopt;
+        return c;
+    };
+}
+
+}  // namespace
+
+TEST_CASE("agreement run with the four structures on small pump parts reports zero mismatches") {
+    for (const PumpCase& pc : kPumpCases) {
+        const CellMesh& mesh = pump_mesh(pc.part, pc.scale);
+        const CellMeshView view = mesh.view();
+        const std::vector<CellBounds<float>> bounds = compute_stored_bounds(view);
+        const TwoLevelGrid cart_grid = build_cartesian_grid(bounds);
+        const TwoLevelGrid cyl_grid = build_cylindrical_grid(bounds);
+        const Bvh cart_bvh = build_cartesian_bvh(bounds);
+        const Bvh cyl_bvh = build_cylindrical_bvh(bounds);
+        const BoundarySurface surface = extract_boundary_surface(view);
+        const CellOracle cells(view);
+        const SurfaceOracle rays(view, surface);
+        const BruteForceLocator brute(view);
+        const std::vector<NamedLocator> locators = {
+            {"brute force (double)", [&](Vec3f p) { return brute(p); }},
+            {"cartesian grid", structure_locator(cart_grid.view(), view)},
+            {"cylindrical grid", structure_locator(cyl_grid.view(), view)},
+            {"cartesian bvh", structure_locator(cart_bvh.view(), view)},
+            {"cylindrical bvh", structure_locator(cyl_bvh.view(), view)},
+        };
+        AgreementConfig config;
+        config.points = 4000;
+        const auto points = draw_agreement_points(view, surface, config);
+        const AgreementReport r = run_agreement(cells, rays, points, locators, config);
+        std::cout << "== " << pump_part_name(pc.part) << " scale " << pc.scale << ", " << mesh.hexes.size() << " cells\n"
+                  << format_agreement_report(r);
+        INFO(pump_part_name(pc.part));
+        CHECK(r.oracle_disagreements == 0);
+        for (const LocatorReport& lr : r.locators) {
+            INFO(lr.name);
+            CHECK(lr.mismatches() == 0);
+        }
+    }
+}
