@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <string>
+#include <string_view>
 
 namespace cylacc {
 
@@ -21,9 +23,14 @@ public:
 
     // The file's bytes, its real size as fstat reported it when opened; page-aligned.
     std::span<const std::byte> bytes() const { return {data_, size_}; }
+    // The same bytes as characters, for the text formats the importers parse in place.
+    std::string_view text() const { return {reinterpret_cast<const char*>(data_), size_}; }
+    std::size_t size() const { return size_; }
+    const std::string& subject() const { return subject_; }  // the path, for error messages
 
 private:
     void release() noexcept;
+    std::string subject_;
     const std::byte* data_ = nullptr;
     std::size_t size_ = 0;
 };

@@ -14,7 +14,7 @@ packages=(
   catch2
   mesa-vulkan-drivers libvulkan-dev glslc glslang-tools spirv-tools vulkan-tools vulkan-validationlayers
   python3 python3-venv python3-pip
-  clang time valgrind
+  clang libclang-rt-14-dev time valgrind
 )
 
 missing=()
@@ -31,6 +31,17 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 else
   echo "setup: Debian packages already installed"
+fi
+
+# The Kaitai Struct compiler (npm; JavaScript API only) turns schemas/cylacc.ksy into the
+# third-party parser the tests check the archive against.
+tools="$here/schemas/tools"
+if [[ ! -f "$tools/node_modules/.cylacc-lock" ]] || ! cmp -s "$tools/package-lock.json" "$tools/node_modules/.cylacc-lock"; then
+  echo "setup: installing the Kaitai Struct compiler into schemas/tools/node_modules"
+  npm ci --prefix "$tools" --no-audit --no-fund --loglevel=error >/dev/null
+  cp "$tools/package-lock.json" "$tools/node_modules/.cylacc-lock"
+else
+  echo "setup: Kaitai Struct compiler up to date"
 fi
 
 if [[ "${1:-}" != "--no-venv" ]]; then

@@ -3,7 +3,8 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# cylacc_test_suite(AREA DEPS...): tests/AREA/*_test.cpp -> AREA_tests.
+# cylacc_test_suite(AREA DEPS...): tests/AREA/*_test.cpp -> AREA_tests. Only the suites that
+# run the built tools as a user would (cli) depend on them, so the others build without them.
 function(cylacc_test_suite area)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(NOT sources)
@@ -14,18 +15,45 @@ function(cylacc_test_suite area)
   target_link_libraries(${target} PRIVATE ${ARGN} Catch2::Catch2WithMain cylacc_warnings)
   target_compile_definitions(${target} PRIVATE
     CYLACC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    CYLACC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${area}/data"
-    CYLACC_BAKE_EXE="$<TARGET_FILE:cylacc-bake>"
-    CYLACC_VALIDATE_EXE="$<TARGET_FILE:cylacc-validate>"
-    CYLACC_RENDER_EXE="$<TARGET_FILE:cylacc-render>")
-  add_dependencies(${target} cylacc-bake cylacc-validate cylacc-render)
+    CYLACC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${area}/data")
+  if(area STREQUAL "cli")
+    target_compile_definitions(${target} PRIVATE
+      CYLACC_BAKE_EXE="$<TARGET_FILE:cylacc-bake>"
+      CYLACC_VALIDATE_EXE="$<TARGET_FILE:cylacc-validate>"
+      CYLACC_RENDER_EXE="$<TARGET_FILE:cylacc-render>")
+    add_dependencies(${target} cylacc-bake cylacc-validate cylacc-render)
+  endif()
   catch_discover_tests(${target} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600)
 endfunction()
+
+# The stiff and extreme geometry corpus of tests/bounds, reused by the structures tests.
+add_library(cylacc_test_corpus STATIC bounds/corpus.cpp)
+target_link_libraries(cylacc_test_corpus PUBLIC cylacc_bounds PRIVATE cylacc_warnings)
 
 cylacc_test_suite(format     cylacc_format)
 cylacc_test_suite(mesh       cylacc_mesh)
 cylacc_test_suite(synthetic  cylacc_synthetic cylacc_bounds)
-cylacc_test_suite(bounds     cylacc_bounds cylacc_synthetic cylacc_exact)
-cylacc_test_suite(structures cylacc_structures cylacc_synthetic)
+cylacc_test_suite(bounds     cylacc_bounds cylacc_synthetic cylacc_exact cylacc_test_corpus)
+cylacc_test_suite(structures cylacc_structures cylacc_synthetic cylacc_test_corpus)
 cylacc_test_suite(oracles    cylacc_oracles cylacc_structures cylacc_synthetic)
 cylacc_test_suite(cli        cylacc_cli)
+cylacc_test_suite(runtime    cylacc_runtime)
+cylacc_test_suite(render     cylacc_runtime)
+
+# The third-party view of the archive: the parser the Kaitai Struct compiler generates from
+# schemas/cylacc.ksy reads archives written by format/ and must see what the C++ reader sees.
+# Needs node with schemas/tools/node_modules (scripts/setup.sh) and the project's virtualenv.
+add_executable(archive_dump format/archive_dump.cpp)
+target_link_libraries(archive_dump PRIVATE cylacc_format ZLIB::ZLIB cylacc_warnings)
+find_program(CYLACC_NODE node)
+set(cylacc_venv_python ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+if(CYLACC_NODE AND EXISTS ${cylacc_venv_python}
+   AND EXISTS ${PROJECT_SOURCE_DIR}/schemas/tools/node_modules/kaitai-struct-compiler)
+  add_test(NAME "format: ksy parses real archives as the C++ reader does"
+    COMMAND ${cylacc_venv_python} ${CMAKE_CURRENT_SOURCE_DIR}/format/ksy_parse_test.py
+      --node ${CYLACC_NODE} --source-dir ${PROJECT_SOURCE_DIR}
+      --dump-exe $<TARGET_FILE:archive_dump> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/ksy_parse)
+  set_tests_properties("format: ksy parses real archives as the C++ reader does" PROPERTIES TIMEOUT 120)
+else()
+  message(STATUS "ksy parse test skipped: needs node, schemas/tools/node_modules and ${cylacc_venv_python}")
+endif()

@@ -8,7 +8,7 @@
 #include <pugixml.hpp>
 
 #include "format/error.h"
-#include "preprocess/mesh/mapped_file.h"
+#include "format/mapped_file.h"
 #include "preprocess/mesh/mesh_file.h"
 
 namespace cylacc {
@@ -79,7 +79,7 @@ HexMesh read_pvd(const std::filesystem::path& path, const ReadOptions& options) 
     {
         const MappedFile map(path);
         pugi::xml_document doc;
-        const pugi::xml_parse_result r = doc.load_buffer(map.data(), map.size());
+        const pugi::xml_parse_result r = doc.load_buffer(map.text().data(), map.size());
         if (!r)
             throw InputError(subject, std::string("malformed XML at byte ") + std::to_string(r.offset) + ": " +
                                           r.description());

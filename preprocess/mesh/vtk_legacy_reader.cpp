@@ -9,7 +9,7 @@
 
 #include "format/error.h"
 #include "preprocess/mesh/cell_assembly.h"
-#include "preprocess/mesh/mapped_file.h"
+#include "format/mapped_file.h"
 #include "preprocess/mesh/vtk_scalar.h"
 
 namespace cylacc {
@@ -44,7 +44,7 @@ struct LegacyType {
 class LegacyFile final : public MeshFile {
 public:
     LegacyFile(const std::filesystem::path& path, const ReadOptions& options)
-        : map_(path), subject_(map_.subject()), options_(options), text_(map_.view()) {
+        : map_(path), subject_(map_.subject()), options_(options), text_(map_.text()) {
         parse();
     }
 

@@ -8,7 +8,7 @@
 
 #include "format/error.h"
 #include "preprocess/mesh/cell_assembly.h"
-#include "preprocess/mesh/mapped_file.h"
+#include "format/mapped_file.h"
 #include "preprocess/mesh/vtk_xml_data_array.h"
 
 namespace cylacc {
@@ -87,7 +87,7 @@ private:
     };
 
     void parse_xml() {
-        const std::string_view text = map_.view();
+        const std::string_view text = map_.text();
         const std::size_t tag = text.find("<AppendedData");
         pugi::xml_parse_result r;
         if (tag == std::string_view::npos) {

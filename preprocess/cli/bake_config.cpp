@@ -1,0 +1,194 @@
+#include "preprocess/cli/bake_config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "format/error.h"
+
+namespace cylacc {
+namespace {
+
+std::vector<std::string> split_list(const std::string& text) {
+    std::vector<std::string> items;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) items.push_back(item);
+    if (!text.empty() && text.back() == ',') items.emplace_back();
+    return items;
+}
+
+bool parse_index(const std::string& text, std::size_t& value) {
+    if (text.empty() || text.size() > 9 || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return false;
+    value = std::stoul(text);
+    return true;
+}
+
+}  // namespace
+
+const char* structure_name(StructureKind kind) {
+    switch (kind) {
+        case StructureKind::cart_grid: return "cart-grid";
+        case StructureKind::cyl_grid: return "cyl-grid";
+        case StructureKind::cart_bvh: return "cart-bvh";
+        case StructureKind::cyl_bvh: return "cyl-bvh";
+    }
+    return "?";
+}
+
+std::optional<StructureKind> parse_structure_name(std::string_view name) {
+    for (StructureKind k : kAllStructures)
+        if (name == structure_name(k)) return k;
+    return std::nullopt;
+}
+
+std::vector<StructureKind> parse_structure_list(const std::string& text, const std::string& option) {
+    if (text == "all") return {std::begin(kAllStructures), std::end(kAllStructures)};
+    std::vector<StructureKind> kinds;
+    for (const std::string& item : split_list(text)) {
+        const auto kind = parse_structure_name(item);
+        if (!kind)
+            throw InputError(option, "unknown structure '" + item + "'; expected cart-grid, cyl-grid, cart-bvh, cyl-bvh or all");
+        if (std::find(kinds.begin(), kinds.end(), *kind) == kinds.end()) kinds.push_back(*kind);
+    }
+    if (kinds.empty()) throw InputError(option, "names no structure");
+    return kinds;
+}
+
+std::optional<std::vector<std::string>> parse_field_list(const std::string& text, const std::string& option) {
+    if (text == "all") return std::nullopt;
+    std::vector<std::string> names;
+    for (const std::string& item : split_list(text)) {
+        if (item.empty()) throw InputError(option, "has an empty field name in '" + text + "'");
+        if (std::find(names.begin(), names.end(), item) == names.end()) names.push_back(item);
+    }
+    return names;
+}
+
+std::optional<std::vector<std::size_t>> parse_frame_list(const std::string& text, const std::string& option) {
+    if (text == "all") return std::nullopt;
+    std::set<std::size_t> frames;
+    for (const std::string& item : split_list(text)) {
+        const std::size_t dash = item.find('-');
+        std::size_t first = 0, last = 0;
+        const bool ok = dash == std::string::npos
+                            ? parse_index(item, first) && ((last = first), true)
+                            : parse_index(item.substr(0, dash), first) && parse_index(item.substr(dash + 1), last);
+        if (!ok || last < first)
+            throw InputError(option, "expected frame numbers like 0,5,10-19 or all, got '" + item + "'");
+        if (last - first > 1'000'000) throw InputError(option, "the range '" + item + "' is absurdly long");
+        for (std::size_t f = first; f <= last; ++f) frames.insert(f);
+    }
+    if (frames.empty()) throw InputError(option, "names no frame");
+    return std::vector<std::size_t>(frames.begin(), frames.end());
+}
+
+void check_bake_config(const BakeConfig& c, const std::string& subject) {
+    // λ1 and λ2 set cells per primitive; beyond these the grids would need more memory than any
+    // machine has, below them a grid has a single cell.
+    if (!std::isfinite(c.lambda1) || c.lambda1 <= 0 || c.lambda1 > 64)
+        throw InputError(subject, "lambda1 must be in (0, 64], got " + std::to_string(c.lambda1));
+    if (!std::isfinite(c.lambda2) || c.lambda2 <= 0 || c.lambda2 > 1024)
+        throw InputError(subject, "lambda2 must be in (0, 1024], got " + std::to_string(c.lambda2));
+    if (c.leaf_size < 1 || c.leaf_size > 64)
+        throw InputError(subject, "leaf size must be in [1, 64], got " + std::to_string(c.leaf_size));
+    if (c.structures.empty()) throw InputError(subject, "no structure selected");
+}
+
+void apply_scene_json(const nlohmann::json& scene, const std::string& subject, BakeConfig& c) {
+    if (!scene.is_object()) throw InputError(subject, "a scene file must hold a JSON object");
+    static const std::set<std::string> kKeys = {"input",   "structures", "fields",   "frames", "lambda1",
+                                                "lambda2", "leaf_size",  "axis",     "boundary", "views", "$schema"};
+    for (const auto& [key, value] : scene.items())
+        if (!kKeys.count(key)) throw InputError(subject, "unknown key '" + key + "'");
+    const auto list_text = [&](const char* key) {
+        const nlohmann::json& v = scene.at(key);
+        if (v.is_string()) return v.get<std::string>();
+        if (!v.is_array()) throw InputError(subject, std::string("'") + key + "' must be a list or \"all\"");
+        std::string text;
+        for (const auto& item : v) {
+            if (!text.empty()) text += ',';
+            if (item.is_string()) text += item.get<std::string>();
+            else if (item.is_number_unsigned()) text += std::to_string(item.get<std::size_t>());
+            else throw InputError(subject, std::string("'") + key + "' holds " + item.dump() + ", not a name or frame number");
+        }
+        return text;
+    };
+    const auto number = [&](const char* key) {
+        if (!scene.at(key).is_number()) throw InputError(subject, std::string("'") + key + "' must be a number");
+        return scene.at(key).get<double>();
+    };
+    const std::string where = subject + ": key";
+    if (scene.contains("input")) {
+        if (!scene["input"].is_string()) throw InputError(subject, "'input' must be a string");
+        c.input = scene["input"].get<std::string>();
+    }
+    if (scene.contains("structures")) c.structures = parse_structure_list(list_text("structures"), where + " 'structures'");
+    if (scene.contains("fields")) c.fields = parse_field_list(list_text("fields"), where + " 'fields'");
+    if (scene.contains("frames")) c.frames = parse_frame_list(list_text("frames"), where + " 'frames'");
+    if (scene.contains("lambda1")) c.lambda1 = number("lambda1");
+    if (scene.contains("lambda2")) c.lambda2 = number("lambda2");
+    if (scene.contains("leaf_size")) {
+        if (!scene["leaf_size"].is_number_unsigned()) throw InputError(subject, "'leaf_size' must be a positive integer");
+        c.leaf_size = static_cast<unsigned>(std::min<std::uint64_t>(scene["leaf_size"].get<std::uint64_t>(), 1u << 20));
+    }
+    if (scene.contains("axis")) {
+        const nlohmann::json& a = scene["axis"];
+        const auto vec = [&](const char* key) {
+            if (!a.is_object() || !a.contains(key) || !a[key].is_array() || a[key].size() != 3 ||
+                !std::all_of(a[key].begin(), a[key].end(), [](const nlohmann::json& x) { return x.is_number(); }))
+                throw InputError(subject, std::string("'axis' needs '") + key + "': [x, y, z]");
+            return Vec3d{a[key][0].get<double>(), a[key][1].get<double>(), a[key][2].get<double>()};
+        };
+        for (const auto& [key, value] : a.items())
+            if (key != "origin" && key != "direction") throw InputError(subject, "unknown key 'axis." + key + "'");
+        if (!make_axis_frame(vec("origin"), vec("direction"), c.axis))
+            throw InputError(subject, "'axis' needs a finite origin and a non-zero finite direction");
+    }
+    if (scene.contains("boundary")) {
+        if (!scene["boundary"].is_boolean()) throw InputError(subject, "'boundary' must be true or false");
+        c.boundary = scene["boundary"].get<bool>();
+    }
+    if (scene.contains("views")) {
+        if (!scene["views"].is_array()) throw InputError(subject, "'views' must be a list of view objects");
+        c.views = scene["views"];
+    }
+    check_bake_config(c, subject);
+}
+
+void apply_scene_file(const std::string& path, BakeConfig& config) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "cannot open the scene file");
+    nlohmann::json scene;
+    try {
+        scene = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(path, std::string("not valid JSON: ") + e.what());
+    }
+    apply_scene_json(scene, path, config);
+}
+
+nlohmann::json to_json(const BakeConfig& c) {
+    nlohmann::json structures = nlohmann::json::array();
+    for (StructureKind k : c.structures) structures.push_back(structure_name(k));
+    nlohmann::json j = {
+        {"structures", structures},
+        {"lambda1", c.lambda1},
+        {"lambda2", c.lambda2},
+        {"leaf_size", c.leaf_size},
+        {"axis", {{"origin", {c.axis.origin.x, c.axis.origin.y, c.axis.origin.z}},
+                  {"direction", {c.axis.e3.x, c.axis.e3.y, c.axis.e3.z}}}},
+        {"boundary", c.boundary},
+        {"views", c.views},
+    };
+    j["fields"] = c.fields ? nlohmann::json(*c.fields) : nlohmann::json("all");
+    j["frames"] = c.frames ? nlohmann::json(*c.frames) : nlohmann::json("all");
+    if (c.input) j["input"] = *c.input;
+    return j;
+}
+
+}  // namespace cylacc

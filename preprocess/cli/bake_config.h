@@ -1,0 +1,53 @@
+#pragma once
+// Everything a bake needs to know besides the mesh: which structures, fields and frames go into
+// the archive, the structure parameters, the axis, and the views a scene wants rendered. It comes
+// from the command line, from a scene file (schemas/scene.schema.json), or both — options given
+// on the command line override the scene file.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "format/axis_frame.h"
+
+namespace cylacc {
+
+enum class StructureKind { cart_grid, cyl_grid, cart_bvh, cyl_bvh };
+inline constexpr StructureKind kAllStructures[] = {StructureKind::cart_grid, StructureKind::cyl_grid,
+                                                   StructureKind::cart_bvh, StructureKind::cyl_bvh};
+const char* structure_name(StructureKind kind);  // "cart-grid", ...
+std::optional<StructureKind> parse_structure_name(std::string_view name);
+
+struct BakeConfig {
+    std::optional<std::string> input;              // a scene file may name its mesh
+    std::vector<StructureKind> structures{std::begin(kAllStructures), std::end(kAllStructures)};
+    std::optional<std::vector<std::string>> fields;    // unset: every field of the mesh
+    std::optional<std::vector<std::size_t>> frames;    // unset: every frame
+    double lambda1 = 1.0 / 16;   // top-level grid density, paper eq. (1)/(2) (Kalojanov et al. 2011)
+    double lambda2 = 4;          // second-level density, paper section 7.1
+    unsigned leaf_size = 1;      // cells per BVH leaf; the paper uses one
+    AxisFrame axis;              // default: world z through the origin
+    bool boundary = false;       // store the boundary surface as a cold section
+    nlohmann::json views = nlohmann::json::array();  // render views, kept for cylacc-render
+};
+
+// "cart-grid,cyl-bvh" or "all". Throws InputError(option, ...) naming the bad item.
+std::vector<StructureKind> parse_structure_list(const std::string& text, const std::string& option);
+// "pressure,velocity" or "all" (nullopt).
+std::optional<std::vector<std::string>> parse_field_list(const std::string& text, const std::string& option);
+// "0,5,10-19" or "all" (nullopt); ranges inclusive, duplicates removed, sorted.
+std::optional<std::vector<std::size_t>> parse_frame_list(const std::string& text, const std::string& option);
+
+// Reads a scene file into `config`. Unknown keys, wrong types and out-of-range values are
+// InputErrors naming the file and the key.
+void apply_scene_file(const std::string& path, BakeConfig& config);
+void apply_scene_json(const nlohmann::json& scene, const std::string& subject, BakeConfig& config);
+
+// Range checks shared by the scene file and the command line.
+void check_bake_config(const BakeConfig& config, const std::string& subject);
+
+nlohmann::json to_json(const BakeConfig& config);
+
+}  // namespace cylacc

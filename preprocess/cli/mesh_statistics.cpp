@@ -1,0 +1,121 @@
+#include "preprocess/cli/mesh_statistics.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <sstream>
+
+#include "preprocess/bounds/cell_bounds_builder.h"
+
+namespace cylacc {
+
+std::string vtk_cell_type_name(int type) {
+    switch (type) {
+        case kVtkVertex: return "VTK_VERTEX";
+        case kVtkLine: return "VTK_LINE";
+        case kVtkTriangle: return "VTK_TRIANGLE";
+        case kVtkQuad: return "VTK_QUAD";
+        case kVtkTetra: return "VTK_TETRA";
+        case kVtkVoxel: return "VTK_VOXEL";
+        case kVtkHexahedron: return "VTK_HEXAHEDRON";
+        case kVtkWedge: return "VTK_WEDGE";
+        case kVtkPyramid: return "VTK_PYRAMID";
+        default: return "VTK type " + std::to_string(type);
+    }
+}
+
+MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& frame) {
+    const auto start = std::chrono::steady_clock::now();
+    MeshStatistics s;
+    s.name = mesh.name;
+    s.vertices = mesh.vertices.size();
+    s.hexahedra = mesh.hexes.size();
+    s.input_cell_types = mesh.input_cell_types;
+    s.skipped_cells = mesh.skipped_cells;
+    for (const Field& f : mesh.fields) s.fields.push_back({f.name, f.frame_count});
+
+    std::vector<bool> used(mesh.vertices.size(), false);
+    for (const Hex& h : mesh.hexes)
+        for (std::uint32_t v : h) used[v] = true;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    s.world_bounds = {{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        if (!used[i]) {
+            ++s.unused_vertices;
+            continue;
+        }
+        for (int a = 0; a < 3; ++a) {
+            s.world_bounds.lo[a] = std::min(s.world_bounds.lo[a], mesh.vertices[i][a]);
+            s.world_bounds.hi[a] = std::max(s.world_bounds.hi[a], mesh.vertices[i][a]);
+        }
+    }
+
+    const CellMesh cells = make_cell_mesh(mesh, frame);
+    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(cells.view());
+    s.cylindrical_extent = {kInf, -kInf, kInf, -kInf, kInf, -kInf};
+    for (const CellBounds<float>& b : bounds) {
+        s.axis_cells += (b.flags & kCellOnAxis) != 0;
+        s.seam_cells += (b.flags & kCellCrossesSeam) != 0;
+        s.inverted_cells += (b.flags & kCellInverted) != 0;
+        s.degenerate_cells += (b.flags & kCellDegenerate) != 0;
+        for (std::uint8_t k = 0; k < b.cyl_count; ++k) {
+            CylBoxD& e = s.cylindrical_extent;
+            const CylBoxF& c = b.cyl[k];
+            e.r_min = std::min(e.r_min, double(c.r_min));
+            e.r_max = std::max(e.r_max, double(c.r_max));
+            e.theta_min = std::min(e.theta_min, double(c.theta_min));
+            e.theta_max = std::max(e.theta_max, double(c.theta_max));
+            e.h_min = std::min(e.h_min, double(c.h_min));
+            e.h_max = std::max(e.h_max, double(c.h_max));
+        }
+    }
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return s;
+}
+
+nlohmann::json to_json(const MeshStatistics& s) {
+    nlohmann::json types = nlohmann::json::object();
+    for (const auto& [type, count] : s.input_cell_types) types[vtk_cell_type_name(type)] = count;
+    nlohmann::json fields = nlohmann::json::array();
+    for (const auto& f : s.fields) fields.push_back({{"name", f.name}, {"frames", f.frames}});
+    const auto vec = [](const Vec3d& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    const CylBoxD& c = s.cylindrical_extent;
+    return {
+        {"name", s.name},
+        {"vertices", s.vertices},
+        {"unused_vertices", s.unused_vertices},
+        {"hexahedra", s.hexahedra},
+        {"bounding_box", {{"min", vec(s.world_bounds.lo)}, {"max", vec(s.world_bounds.hi)}}},
+        {"cylindrical_extent",
+         {{"r", {c.r_min, c.r_max}}, {"theta", {c.theta_min, c.theta_max}}, {"h", {c.h_min, c.h_max}}}},
+        {"input_cell_types", types},
+        {"skipped_cells", s.skipped_cells},
+        {"inverted_cells", s.inverted_cells},
+        {"degenerate_cells", s.degenerate_cells},
+        {"axis_cells", s.axis_cells},
+        {"seam_cells", s.seam_cells},
+        {"fields", fields},
+        {"seconds", s.seconds},
+    };
+}
+
+std::string to_text(const MeshStatistics& s) {
+    std::ostringstream out;
+    const CylBoxD& c = s.cylindrical_extent;
+    out << s.name << ": " << s.hexahedra << " hexahedra, " << s.vertices << " vertices";
+    if (s.unused_vertices) out << " (" << s.unused_vertices << " unused)";
+    out << "\n  bounding box   [" << s.world_bounds.lo.x << ", " << s.world_bounds.hi.x << "] x [" << s.world_bounds.lo.y
+        << ", " << s.world_bounds.hi.y << "] x [" << s.world_bounds.lo.z << ", " << s.world_bounds.hi.z << "]\n"
+        << "  cylindrical    r [" << c.r_min << ", " << c.r_max << "], theta [" << c.theta_min << ", " << c.theta_max
+        << "], h [" << c.h_min << ", " << c.h_max << "]\n  cell types    ";
+    for (const auto& [type, count] : s.input_cell_types) out << ' ' << vtk_cell_type_name(type) << ' ' << count;
+    if (s.skipped_cells) out << " (" << s.skipped_cells << " skipped)";
+    out << "\n  axis cells     " << s.axis_cells << "\n  seam cells     " << s.seam_cells << "\n  inverted       "
+        << s.inverted_cells << "\n  degenerate     " << s.degenerate_cells << "\n  fields        ";
+    if (s.fields.empty()) out << " none";
+    for (const auto& f : s.fields) out << ' ' << f.name << " (" << f.frames << " frames)";
+    out << "\n";
+    return out.str();
+}
+
+}  // namespace cylacc

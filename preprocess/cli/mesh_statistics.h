@@ -1,0 +1,47 @@
+#pragma once
+// What `cylacc-bake INPUT --dry-run` reports about a mesh before anything is built: sizes,
+// extent, the cell types the file held, and the cells that make cylindrical bounds hard
+// (on the axis, across the θ seam, inverted or degenerate).
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "format/axis_frame.h"
+#include "format/cell_bounds.h"
+#include "preprocess/mesh/hex_mesh.h"
+
+namespace cylacc {
+
+struct MeshStatistics {
+    std::string name;
+    std::size_t vertices = 0;
+    std::size_t unused_vertices = 0;  // referenced by no cell; the bake drops them
+    std::size_t hexahedra = 0;
+    AabbD world_bounds;               // world coordinates
+    CylBoxD cylindrical_extent;       // over all cells, in the axis frame
+    std::map<int, std::size_t> input_cell_types;
+    std::size_t skipped_cells = 0;
+    std::size_t inverted_cells = 0;
+    std::size_t degenerate_cells = 0;
+    std::size_t axis_cells = 0;       // kCellOnAxis
+    std::size_t seam_cells = 0;       // kCellCrossesSeam
+    struct FieldInfo {
+        std::string name;
+        std::size_t frames = 0;
+    };
+    std::vector<FieldInfo> fields;
+    double seconds = 0;               // time to compute these statistics (bounds included)
+};
+
+MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& frame);
+
+nlohmann::json to_json(const MeshStatistics& stats);
+std::string to_text(const MeshStatistics& stats);
+
+// "VTK_HEXAHEDRON" for 12, "VTK type 42" for ids without a name.
+std::string vtk_cell_type_name(int type);
+
+}  // namespace cylacc

@@ -1,0 +1,125 @@
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "tests/cli/run_tool.h"
+
+using cylacc::test::run_tool;
+using cylacc::test::shell_quote;
+using cylacc::test::TempDir;
+
+namespace {
+const std::string kBake = CYLACC_BAKE_EXE;
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// One unit cube as a VTK legacy ASCII file; `x0` lets a test put a NaN into the first point.
+std::string one_cube_vtk(const std::string& x0 = "0") {
+    return "# vtk DataFile Version 4.2\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n" + x0 +
+           " 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
+}
+}  // namespace
+
+TEST_CASE("cylacc-bake --help teaches the input forms and exits 0") {
+    const auto run = run_tool(kBake, "--help");
+    CHECK(run.exit_code == 0);
+    CHECK(run.out.find("synthetic:PART[:SCALE]") != std::string::npos);
+    CHECK(run.out.find("--dry-run") != std::string::npos);
+    CHECK(run.out.find("Examples:") != std::string::npos);
+}
+
+TEST_CASE("cylacc-bake --version prints the version") {
+    const auto run = run_tool(kBake, "--version");
+    CHECK(run.exit_code == 0);
+    CHECK(run.out.rfind("cylacc-bake ", 0) == 0);
+}
+
+TEST_CASE("cylacc-bake usage errors exit 2 with a hint") {
+    const auto none = run_tool(kBake, "");
+    CHECK(none.exit_code == 2);
+    CHECK(none.err.find("Try 'cylacc-bake --help'") != std::string::npos);
+    const auto unknown = run_tool(kBake, "synthetic:rotor:0.001 --dry-rum");
+    CHECK(unknown.exit_code == 2);
+    CHECK(unknown.err.find("did you mean --dry-run?") != std::string::npos);
+    const auto nothing = run_tool(kBake, "synthetic:rotor:0.001");
+    CHECK(nothing.exit_code == 2);
+}
+
+TEST_CASE("cylacc-bake rejects impossible synthetic inputs naming them") {
+    const auto part = run_tool(kBake, "synthetic:impeller --dry-run");
+    CHECK(part.exit_code == 1);
+    CHECK(part.err.find("synthetic:impeller: unknown synthetic part 'impeller'") != std::string::npos);
+    for (const char* scale : {"0", "-1", "nan", "1e9", "abc"}) {
+        const auto run = run_tool(kBake, std::string("synthetic:rotor:") + scale + " --dry-run");
+        INFO(scale << ": " << run.err);
+        CHECK(run.exit_code == 1);
+        CHECK(run.err.find(std::string("synthetic:rotor:") + scale + ": ") != std::string::npos);
+    }
+    const auto axis = run_tool(kBake, "synthetic:rotor:0.001 --dry-run --axis 0,0,0,0,0,0");
+    CHECK(axis.exit_code == 1);
+    CHECK(axis.err.find("--axis") != std::string::npos);
+}
+
+TEST_CASE("cylacc-bake --dry-run --json reports the mesh and writes nothing") {
+    TempDir dir;
+    write_text(dir / "cube.vtk", one_cube_vtk());
+    const auto run = run_tool(kBake, shell_quote(dir / "cube.vtk") + " --dry-run --json");
+    REQUIRE(run.exit_code == 0);
+    const auto j = nlohmann::json::parse(run.out);
+    CHECK(j["hexahedra"] == 1);
+    CHECK(j["vertices"] == 8);
+    CHECK(j["input_cell_types"]["VTK_HEXAHEDRON"] == 1);
+    CHECK(j["bounding_box"]["max"][0] == 1.0);
+    // The unit cube has a corner on the axis (x = y = 0): it touches the axis.
+    CHECK(j["axis_cells"] == 1);
+    CHECK(j["seam_cells"] == 0);
+    CHECK(j["inverted_cells"] == 0);
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path)) ++files;
+    CHECK(files == 1);
+}
+
+TEST_CASE("cylacc-bake reports the synthetic pump's hard cells") {
+    const auto run = run_tool(kBake, "synthetic:inlet:0.002 --dry-run --json");
+    REQUIRE(run.exit_code == 0);
+    const auto j = nlohmann::json::parse(run.out);
+    CHECK(j["name"] == "inlet");
+    CHECK(j["axis_cells"].get<int>() > 0);
+    CHECK(j["seam_cells"].get<int>() > 0);
+    CHECK(j["fields"].size() == 2);
+}
+
+TEST_CASE("cylacc-bake refuses a NaN coordinate with one clear error and writes nothing") {
+    TempDir dir;
+    write_text(dir / "nan.vtk", one_cube_vtk("nan"));
+    const auto out = dir / "nan.vtu";
+    const auto run = run_tool(kBake, shell_quote(dir / "nan.vtk") + " --export-mesh " + shell_quote(out));
+    CHECK(run.exit_code == 1);
+    CHECK(run.err.find((dir / "nan.vtk").string()) != std::string::npos);
+    CHECK(run.err.find("non-finite") != std::string::npos);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("cylacc-bake names a missing input file") {
+    const auto run = run_tool(kBake, "/nonexistent/pump.vtu --dry-run");
+    CHECK(run.exit_code == 1);
+    CHECK(run.err.find("/nonexistent/pump.vtu") != std::string::npos);
+}
+
+TEST_CASE("cylacc-bake --export-mesh writes a VTU that reads back with the same counts") {
+    TempDir dir;
+    const auto out = dir / "rotor.vtu";
+    const auto run = run_tool(kBake, "synthetic:rotor:0.001 --export-mesh " + shell_quote(out));
+    REQUIRE(run.exit_code == 0);
+    REQUIRE(std::filesystem::exists(out));
+    const auto synthetic = nlohmann::json::parse(run_tool(kBake, "synthetic:rotor:0.001 --dry-run --json").out);
+    const auto exported = nlohmann::json::parse(run_tool(kBake, shell_quote(out) + " --dry-run --json").out);
+    CHECK(exported["hexahedra"] == synthetic["hexahedra"]);
+    CHECK(exported["vertices"] == synthetic["vertices"]);
+    CHECK(exported["axis_cells"] == synthetic["axis_cells"]);
+    CHECK(exported["seam_cells"] == synthetic["seam_cells"]);
+}
