@@ -1,0 +1,201 @@
+#pragma once
+// CPU point location through each acceleration structure: the reference the shaders are
+// checked against, header-only so that the runtime's CPU renderer needs no preprocess code.
+// Every function takes a point in the axis frame, converts it the way the shader does
+// (float32, to_cylindrical for the cylindrical structures) and tests cells with the float32
+// predicate, so CPU and GPU test the same cells in the same order.
+//
+// Work is counted as the paper counts it (section 7): cells tested per sample for the grids,
+// internal and leaf nodes visited (and cells tested) for the BVHs. A node is visited when the
+// point lies in its box: that is when the shader reads its children, or its cells.
+//
+// Hostile input (a corrupt or malicious archive) never hangs or reads out of bounds: every
+// index is range-checked, the BVH stack is fixed-size, and the traversal loop is bounded by
+// the node count. Such a query reports "no cell" and counts invalid_references.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "format/bvh_layout.h"
+#include "format/cell_mesh.h"
+#include "format/cylindrical.h"
+#include "format/grid_layout.h"
+#include "format/hex_predicate.h"
+#include "format/vec3.h"
+
+namespace cylacc {
+
+inline constexpr std::uint32_t kNoCell = 0xffffffffu;
+
+struct LocateCounters {
+    std::uint64_t queries = 0;
+    std::uint64_t found = 0;
+    std::uint64_t cells_tested = 0;
+    std::uint64_t internal_nodes_visited = 0;
+    std::uint64_t leaf_nodes_visited = 0;
+    std::uint64_t not_converged = 0;       // predicate gave up: counted as "not inside"
+    std::uint64_t invalid_references = 0;  // hostile input: index out of range, stack or loop bound hit
+
+    LocateCounters& operator+=(const LocateCounters& o) {
+        queries += o.queries;
+        found += o.found;
+        cells_tested += o.cells_tested;
+        internal_nodes_visited += o.internal_nodes_visited;
+        leaf_nodes_visited += o.leaf_nodes_visited;
+        not_converged += o.not_converged;
+        invalid_references += o.invalid_references;
+        return *this;
+    }
+    friend bool operator==(const LocateCounters&, const LocateCounters&) = default;
+};
+
+// A point's coordinates in a structure's space: the axis-frame position, or (r, θ, h).
+inline Vec3f structure_coordinates(StructureSpace space, Vec3f p) {
+    if (space == StructureSpace::kCylindrical) {
+        const Cyl<float> c = to_cylindrical(p);
+        return {c.r, c.theta, c.h};
+    }
+    return p;
+}
+inline Vec3f structure_coordinates(std::uint32_t space, Vec3f p) {
+    return structure_coordinates(static_cast<StructureSpace>(space), p);
+}
+
+// One predicate call on mesh cell `cell`, counted.
+inline bool locate_test_cell(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c) {
+    if (cell >= mesh.hexes.size()) {
+        ++c.invalid_references;
+        return false;
+    }
+    const Hex& hex = mesh.hexes[cell];
+    std::array<Vec3f, 8> corners;
+    for (int k = 0; k < 8; ++k) {
+        const std::uint32_t v = hex[static_cast<std::size_t>(k)];
+        if (v >= mesh.positions.size()) {
+            ++c.invalid_references;
+            return false;
+        }
+        corners[static_cast<std::size_t>(k)] = mesh.positions[v];
+    }
+    ++c.cells_tested;
+    const HexLocation<float> loc = locate_in_hex(corners, p);
+    if (!loc.converged) ++c.not_converged;
+    return loc.inside;
+}
+
+// The reference answer: the lowest-numbered cell containing p, testing every cell.
+inline std::uint32_t locate_brute_force(const CellMeshView& mesh, Vec3f p, LocateCounters& c) {
+    ++c.queries;
+    for (std::size_t i = 0; i < mesh.hexes.size(); ++i) {
+        if (locate_test_cell(mesh, static_cast<std::uint32_t>(i), p, c)) {
+            ++c.found;
+            return static_cast<std::uint32_t>(i);
+        }
+    }
+    return kNoCell;
+}
+
+// Grid: the one leaf holding p, its cells in ascending order, so the answer is the
+// lowest-numbered containing cell, as brute force gives.
+inline std::uint32_t locate(const GridView& grid, const CellMeshView& mesh, Vec3f p, LocateCounters& c) {
+    ++c.queries;
+    const std::uint32_t leaf = grid_find_leaf(grid, structure_coordinates(grid.header.space, p));
+    if (leaf == kNoGridLeaf) return kNoCell;
+    const GridLeaf range = grid.leaves[leaf];
+    if (range.start > range.end || range.end > grid.refs.size()) {
+        ++c.invalid_references;
+        return kNoCell;
+    }
+    for (std::uint32_t i = range.start; i < range.end; ++i) {
+        if (locate_test_cell(mesh, grid.refs[i], p, c)) {
+            ++c.found;
+            return grid.refs[i];
+        }
+    }
+    return kNoCell;
+}
+
+// BVH: depth-first, left child first, stopping at the first cell that contains p. The
+// answer is a containing cell; where cells overlap by the predicate's tolerance (points on a
+// shared face) it need not be the lowest-numbered one.
+inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f p, LocateCounters& c) {
+    ++c.queries;
+    const Vec3f q = structure_coordinates(bvh.header.space, p);
+    const std::size_t count = bvh.nodes.size();
+    if (count == 0 || !bvh_node_contains(bvh.nodes[0], q)) return kNoCell;
+    std::uint32_t stack[kBvhMaxDepth];
+    std::uint32_t depth = 0;
+    std::uint32_t node = 0;
+    // Each step enters one node; a valid tree enters each node at most once.
+    for (std::size_t step = 0; step < count; ++step) {
+        const BvhNode& n = bvh.nodes[node];
+        std::uint32_t next = kNoCell;
+        if (n.is_leaf()) {
+            ++c.leaf_nodes_visited;
+            if (n.index > bvh.refs.size() || n.count > bvh.refs.size() - n.index) {
+                ++c.invalid_references;
+                return kNoCell;
+            }
+            for (std::uint32_t i = n.index; i < n.index + n.count; ++i) {
+                if (locate_test_cell(mesh, bvh.refs[i], p, c)) {
+                    ++c.found;
+                    return bvh.refs[i];
+                }
+            }
+        } else {
+            ++c.internal_nodes_visited;
+            const std::uint32_t left = node + 1, right = n.index;
+            // Children after their parent: what depth-first order gives, and what rules out cycles.
+            if (left >= count || right <= node || right >= count) {
+                ++c.invalid_references;
+                return kNoCell;
+            }
+            const bool in_left = bvh_node_contains(bvh.nodes[left], q);
+            const bool in_right = bvh_node_contains(bvh.nodes[right], q);
+            if (in_left && in_right) {
+                if (depth == kBvhMaxDepth) {
+                    ++c.invalid_references;
+                    return kNoCell;
+                }
+                stack[depth++] = right;
+                next = left;
+            } else if (in_left) {
+                next = left;
+            } else if (in_right) {
+                next = right;
+            }
+        }
+        if (next == kNoCell) {
+            if (depth == 0) return kNoCell;
+            next = stack[--depth];
+        }
+        node = next;
+    }
+    ++c.invalid_references;
+    return kNoCell;
+}
+
+// Locates points[i] into out[i] on `threads` threads (0: all hardware threads), adding the
+// work to `counters`. View is a GridView or a BvhView.
+template <class View>
+void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Vec3f> points,
+                  std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0) {
+    const std::size_t n = std::min(points.size(), out.size());
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 256)));
+    std::vector<LocateCounters> partial(threads);
+    auto work = [&](unsigned t) {
+        const std::size_t b = n * t / threads, e = n * (t + 1) / threads;
+        for (std::size_t i = b; i < e; ++i) out[i] = locate(view, mesh, points[i], partial[t]);
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (const LocateCounters& p : partial) counters += p;
+}
+
+}  // namespace cylacc

@@ -1,0 +1,38 @@
+#pragma once
+// The engine both grid builders share (Kalojanov et al. 2011, "Two-level grids for ray tracing
+// on GPUs"): the top grid's resolution from the whole mesh, each non-empty top cell's own
+// resolution from the cells it references, references placed by counting-sort passes (count,
+// prefix sum, fill) so that nothing is allocated per grid cell. The Cartesian and cylindrical
+// grids differ only in their coordinates and in the cell volume of the resolution formula.
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "format/cell_bounds.h"
+#include "format/grid_layout.h"
+#include "format/vec3.h"
+#include "preprocess/structures/two_level_grid.h"
+
+namespace cylacc {
+
+struct TwoLevelGridParams {
+    double lambda1 = 1.0 / 16.0;
+    double lambda2 = 4.0;
+    std::uint64_t max_top_cells = 1u << 24;
+    std::uint64_t max_leaf_cells_per_top_cell = 1u << 18;
+    unsigned threads = 0;
+};
+
+// The resolution of a grid over the box [lo, lo + extent] holding n primitives, density λ:
+// the paper's eq. (1) for Cartesian space, R_a = ⌈d_a·∛(λN/V)⌉ with V = dx·dy·dz, and eq. (2)
+// for cylindrical space, where the θ resolution uses the arc length dθ·(2r+dr)/2 and
+// V = dθ·(2r+dr)/2·dr·dh, r = lo.r. Each R_a is at least 1; if the product would exceed
+// max_cells, the density is lowered until it does not. Zero extents count as tiny, not zero.
+std::array<std::uint32_t, 3> grid_resolution(StructureSpace space, Vec3d lo, Vec3d extent,
+                                             double lambda, double n, std::uint64_t max_cells);
+
+// Throws InputError("grid", ...) if the references would not fit 32-bit indices.
+TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, StructureSpace space,
+                                  const TwoLevelGridParams& params);
+
+}  // namespace cylacc
