@@ -15,16 +15,16 @@
 namespace cylacc {
 namespace {
 
-std::string os_problem(const char* call) { return std::string(call) + " failed: " + std::strerror(errno); }
+std::string os_problem(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
 
 }  // namespace
 
 MappedFile::MappedFile(const std::filesystem::path& path) : subject_(path.string()) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw InputError(path.string(), os_problem("open"));
+    if (fd < 0) throw InputError(path.string(), os_problem("cannot open"));
     struct stat info {};
     if (::fstat(fd, &info) != 0) {
-        const std::string problem = os_problem("fstat");
+        const std::string problem = os_problem("cannot stat");
         ::close(fd);
         throw InputError(path.string(), problem);
     }
@@ -36,7 +36,7 @@ MappedFile::MappedFile(const std::filesystem::path& path) : subject_(path.string
     if (size_ > 0) {
         void* address = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
         if (address == MAP_FAILED) {
-            const std::string problem = os_problem("mmap");
+            const std::string problem = os_problem("cannot map");
             ::close(fd);
             throw InputError(path.string(), problem);
         }

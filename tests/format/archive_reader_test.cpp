@@ -41,7 +41,7 @@ TEST_CASE("open does not read section payloads, verify_section does") {
 }
 
 TEST_CASE("open names the path and the problem") {
-    CHECK_THROWS_WITH(Archive::open("/nonexistent/x.cylacc"), Catch::StartsWith("/nonexistent/x.cylacc: open failed"));
+    CHECK_THROWS_WITH(Archive::open("/nonexistent/x.cylacc"), Catch::StartsWith("/nonexistent/x.cylacc: cannot open"));
     const auto dir = std::filesystem::temp_directory_path();
     CHECK_THROWS_WITH(Archive::open(dir), Catch::Contains("not a regular file"));
 }
