@@ -4,5 +4,5 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE cylacc_structures cylacc_synthetic cylacc_oracles cylacc_warnings)
+  target_link_libraries(${name} PRIVATE cylacc_structures cylacc_synthetic cylacc_oracles cylacc_exact cylacc_mesh cylacc_runtime cylacc_warnings)
 endforeach()

@@ -1,0 +1,245 @@
+// The geometry layer at full scale: time to compute the stored cylindrical bounds of every
+// cell, the CGAL exact cross-check of those bounds (violations, worst r_min slack, time), and
+// the Newton inversion's iteration histogram and non-convergence count over the predicate
+// calls a real point-location workload makes (every candidate cell of the cylindrical grid
+// leaf that holds a sample point), in float (the GPU's arithmetic) and double (the CPU path).
+//
+//   geometry_bench [--scale S] [--parts diffuser,inlet,rotor] [--points N] [--exact-cells N]
+//                  [--threads N]
+//
+// --exact-cells 0 (the default) checks every cell; the check runs over all threads, each on
+// its own slice of the cells.
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "format/hex_predicate.h"
+#include "format/locate.h"
+#include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/exact/exact_bounds_check.h"
+#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/synthetic/synthetic_pump.h"
+
+namespace {
+
+using namespace cylacc;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string cpu_model() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+    return "unknown";
+}
+
+struct Options {
+    double scale = 1.0;
+    std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
+    std::size_t points = 1'000'000;
+    std::size_t exact_cells = 0;
+    unsigned threads = 0;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const auto next = [&]() -> std::string {
+            if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--scale") o.scale = std::stod(next());
+        else if (a == "--points") o.points = std::stoull(next());
+        else if (a == "--exact-cells") o.exact_cells = std::stoull(next());
+        else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(next()));
+        else if (a == "--parts") {
+            o.parts.clear();
+            std::string list = next(), item;
+            for (std::size_t pos = 0; pos <= list.size(); ++pos) {
+                if (pos == list.size() || list[pos] == ',') {
+                    const auto part = parse_pump_part(item);
+                    if (!part) throw std::runtime_error("unknown part " + item);
+                    o.parts.push_back(*part);
+                    item.clear();
+                } else {
+                    item += list[pos];
+                }
+            }
+        } else {
+            throw std::runtime_error("usage: geometry_bench [--scale S] [--parts LIST] [--points N] [--exact-cells N] [--threads N]");
+        }
+    }
+    return o;
+}
+
+// The exact check over `threads` slices of the cells, merged.
+ExactCheckReport exact_check_parallel(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds,
+                                      std::size_t max_cells, unsigned threads) {
+    const std::size_t n = mesh.hexes.size();
+    std::vector<ExactCheckReport> parts(threads);
+    std::vector<std::thread> workers;
+    for (unsigned t = 0; t < threads; ++t)
+        workers.emplace_back([&, t] {
+            const std::size_t lo = n * t / threads, hi = n * (t + 1) / threads;
+            CellMeshView slice = mesh;
+            slice.hexes = mesh.hexes.subspan(lo, hi - lo);
+            ExactCheckConfig config;
+            config.max_cells = max_cells ? std::max<std::size_t>(1, max_cells / threads) : 0;
+            parts[t] = check_bounds_exact(slice, bounds.subspan(lo, hi - lo), config);
+            parts[t].worst_r_min_cell += lo;
+        });
+    for (auto& w : workers) w.join();
+    ExactCheckReport total;
+    double slack_sum = 0;
+    for (const ExactCheckReport& p : parts) {
+        total.cells_checked += p.cells_checked;
+        total.violations += p.violations;
+        total.r_min_violations += p.r_min_violations;
+        total.theta_violations += p.theta_violations;
+        total.axis_violations += p.axis_violations;
+        total.theta_undecided += p.theta_undecided;
+        total.axis_cells += p.axis_cells;
+        total.inverted_cells += p.inverted_cells;
+        slack_sum += p.mean_r_min_slack * double(p.cells_checked);
+        if (p.worst_r_min_slack >= total.worst_r_min_slack) {
+            total.worst_r_min_slack = p.worst_r_min_slack;
+            total.worst_r_min_cell = p.worst_r_min_cell;
+        }
+        total.seconds = std::max(total.seconds, p.seconds);
+    }
+    total.mean_r_min_slack = total.cells_checked ? slack_sum / double(total.cells_checked) : 0;
+    return total;
+}
+
+constexpr int kHistogramBins = 34;  // iterations 0..32, and one bin for "more"
+
+template <class T>
+struct NewtonStats {
+    std::array<std::uint64_t, kHistogramBins> accepted{};  // iterations of calls that accepted the point
+    std::array<std::uint64_t, kHistogramBins> all{};
+    std::uint64_t calls = 0, not_converged = 0, inside = 0, quick_rejects = 0;
+};
+
+template <class T>
+void newton_workload(const CellMeshView& mesh, const GridView& grid, std::span<const Vec3f> points,
+                     NewtonStats<T>& stats) {
+    for (const Vec3f& p : points) {
+        const std::uint32_t leaf = grid_find_leaf(grid, structure_coordinates(grid.header.space, p));
+        if (leaf == kNoGridLeaf) continue;
+        for (std::uint32_t r = grid.leaves[leaf].start; r < grid.leaves[leaf].end; ++r) {
+            const Hex& hex = mesh.hexes[grid.refs[r]];
+            std::array<Vec3<T>, 8> corners;
+            for (int k = 0; k < 8; ++k) {
+                const Vec3f& v = mesh.positions[hex[k]];
+                corners[k] = {T(v.x), T(v.y), T(v.z)};
+            }
+            const HexLocation<T> loc = locate_in_hex(corners, Vec3<T>{T(p.x), T(p.y), T(p.z)});
+            const int bin = std::min(loc.iterations, kHistogramBins - 1);
+            ++stats.calls;
+            ++stats.all[bin];
+            if (loc.converged && loc.iterations == 0 && !loc.inside) ++stats.quick_rejects;
+            if (!loc.converged) ++stats.not_converged;
+            if (loc.inside) ++stats.inside, ++stats.accepted[bin];
+        }
+    }
+}
+
+template <class T>
+void print_newton(const char* precision, const NewtonStats<T>& s) {
+    std::printf("    Newton (%s): %llu predicate calls, %llu accepted, %llu quick rejects, %llu not converged (%.3f%%)\n",
+                precision, static_cast<unsigned long long>(s.calls), static_cast<unsigned long long>(s.inside),
+                static_cast<unsigned long long>(s.quick_rejects), static_cast<unsigned long long>(s.not_converged),
+                s.calls ? 100.0 * double(s.not_converged) / double(s.calls) : 0.0);
+    std::printf("      iterations  accepted-calls  all-calls\n");
+    for (int b = 0; b < kHistogramBins; ++b)
+        if (s.all[b] || s.accepted[b])
+            std::printf("      %3d%s %14llu %10llu\n", b, b == kHistogramBins - 1 ? "+" : " ",
+                        static_cast<unsigned long long>(s.accepted[b]), static_cast<unsigned long long>(s.all[b]));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+    const Options o = parse(argc, argv);
+    const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+    std::printf("machine: %s, %u hardware threads; scale %g, %zu sample points, threads %u\n", cpu_model().c_str(),
+                std::thread::hardware_concurrency(), o.scale, o.points, threads);
+    for (PumpPart part : o.parts) {
+        PumpConfig config;
+        config.scale = o.scale;
+        config.fields = false;
+        const HexMesh mesh = make_pump_part(part, config);
+        auto t = Clock::now();
+        const CellMesh cells = make_cell_mesh(mesh, AxisFrame{});
+        const std::vector<CellBounds<float>> bounds = compute_stored_bounds(cells.view(), threads);
+        const double bounds_seconds = seconds_since(t);
+        std::printf("\n%s: %zu cells; stored bounds in %.2f s (%.0f cells/s)\n", std::string(pump_part_name(part)).c_str(),
+                    cells.hexes.size(), bounds_seconds, double(cells.hexes.size()) / bounds_seconds);
+
+        t = Clock::now();
+        const ExactCheckReport exact = exact_check_parallel(cells.view(), bounds, o.exact_cells, threads);
+        std::printf("    CGAL exact check: %zu cells in %.1f s wall (%.1f us per cell per thread), %zu violations "
+                    "(r_min %zu, theta %zu, axis %zu), %zu theta undecided, %zu axis cells, %zu inverted\n",
+                    exact.cells_checked, seconds_since(t), 1e6 * exact.seconds * threads / double(exact.cells_checked),
+                    exact.violations, exact.r_min_violations, exact.theta_violations, exact.axis_violations,
+                    exact.theta_undecided, exact.axis_cells, exact.inverted_cells);
+        std::printf("    r_min slack (exact - stored) / exact: worst %.3g (cell %zu), mean %.3g\n", exact.worst_r_min_slack,
+                    exact.worst_r_min_cell, exact.mean_r_min_slack);
+
+        // Sample points: half inside random cells (random parametric coordinates mapped through
+        // the trilinear map), half uniform in the part's box, so both accepting and rejecting
+        // calls are counted.
+        const TwoLevelGrid grid = build_cylindrical_grid(bounds);
+        std::mt19937_64 rng(12345);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        AabbD box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+        for (const Vec3f& p : cells.positions)
+            for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], double(p[a])), box.hi[a] = std::max(box.hi[a], double(p[a]));
+        std::vector<Vec3f> points(o.points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            if (i % 2 == 0) {
+                const std::size_t c = std::min(cells.hexes.size() - 1, std::size_t(unit(rng) * double(cells.hexes.size())));
+                const auto corners = cell_corners(cells.view(), c);
+                const double u = unit(rng), v = unit(rng), w = unit(rng);
+                Vec3d p{};
+                for (int k = 0; k < 8; ++k) {
+                    const double wk = (kHexCornerUvw[k][0] ? u : 1 - u) * (kHexCornerUvw[k][1] ? v : 1 - v) *
+                                      (kHexCornerUvw[k][2] ? w : 1 - w);
+                    p += wk * corners[k];
+                }
+                points[i] = {float(p.x), float(p.y), float(p.z)};
+            } else {
+                points[i] = {float(box.lo.x + unit(rng) * (box.hi.x - box.lo.x)),
+                             float(box.lo.y + unit(rng) * (box.hi.y - box.lo.y)),
+                             float(box.lo.z + unit(rng) * (box.hi.z - box.lo.z))};
+            }
+        }
+        NewtonStats<float> float_stats;
+        NewtonStats<double> double_stats;
+        t = Clock::now();
+        newton_workload(cells.view(), grid.view(), points, float_stats);
+        const double float_seconds = seconds_since(t);
+        t = Clock::now();
+        newton_workload(cells.view(), grid.view(), points, double_stats);
+        const double double_seconds = seconds_since(t);
+        std::printf("    predicate workload: candidates of the cylindrical grid leaf of %zu points; float %.2f s, double %.2f s (one thread)\n",
+                    points.size(), float_seconds, double_seconds);
+        print_newton("float", float_stats);
+        print_newton("double", double_stats);
+    }
+    return 0;
+} catch (const std::exception& e) {
+    std::fprintf(stderr, "geometry_bench: %s\n", e.what());
+    return 1;
+}
