@@ -1,0 +1,133 @@
+// The parameters of one ray-casting dispatch (shaders/raycast.comp), one definition for C++ and
+// GLSL (format/gpu_shared.h gives the rules). The host writes one RenderParams into a small
+// device buffer; the push constant is only its address (RaycastPush), since the block is larger
+// than the 128 bytes of push constants Vulkan guarantees.
+//
+// RenderParams (416 B, 26 rows)
+//   row 0   eye_step        eye.xyz (f32)            step (f32): sampling distance
+//   row 1   forward_sor     forward.xyz              step / reference step
+//   row 2   right_term      right_extent.xyz         termination alpha (≤ 2; > 1: never)
+//   row 3   up_invw         up_extent.xyz            1 / width
+//   row 4   box_lo          part box minimum.xyz     1 / height
+//   row 5   box_hi          part box maximum.xyz     reserved, zero
+//   row 6   tf              lo, 1 / (hi − lo)        reserved, zero (×2)
+//   row 7   image (u32)     width, height, max samples per ray, point count (locate mode)
+//   row 8   grid_lo         GridHeader lo.xyz        reserved, zero
+//   row 9   grid_hi         GridHeader hi.xyz        reserved, zero
+//   row 10  grid_scale      GridHeader scale.xyz     reserved, zero
+//   row 11  grid_res (u32)  GridHeader res.xyz       structure space (StructureSpace)
+//   rows 12-13  positions   SectionBinding, Vec3f (12 B) per vertex, axis frame
+//   rows 14-15  hexes       SectionBinding, 8 × u32 (32 B) per cell, VTK order
+//   rows 16-17  field       SectionBinding, f32 per vertex: the frame being rendered
+//   rows 18-19  nodes       grids: GridTopCell (16 B); BVHs: BvhNode (32 B)
+//   rows 20-21  leaves      grids: GridLeaf (8 B); BVHs: unused, empty
+//   rows 22-23  refs        SectionBinding, u32 mesh cell indices
+//   row 24  tables (u64)    x: address of kTfTableSize vec4 (TfTable.rgba); y: address of the
+//                           input points (locate mode: vec4 per point, xyz used), else 0
+//   row 25  outputs (u64)   x: address of width × height vec4 RGBA (premultiplied);
+//                           y: address of width × height RaycastCounters, 0 with counters off
+//
+// Everything the shader indexes with data read from a section (cell indices, vertex indices,
+// node and leaf indices, reference ranges) is checked against the binding's element count, not
+// against counts the structure's header claims, so a hostile section can at worst give a wrong
+// image, never an out-of-bounds read (format/locate.h does the same on the CPU).
+#ifndef CYLACC_FORMAT_RENDER_PARAMS_H
+#define CYLACC_FORMAT_RENDER_PARAMS_H
+
+#include "format/gpu_shared.h"
+
+CYLACC_GPU_NAMESPACE_BEGIN
+
+// Specialization constants of raycast.comp (0 and 1 are the workgroup size).
+CYLACC_GPU_CONST(uint, kRaycastStructureId, 2u);      // kStructure*
+CYLACC_GPU_CONST(uint, kRaycastInterpolationId, 3u);  // kInterpolation*
+CYLACC_GPU_CONST(uint, kRaycastCountersId, 4u);       // 0: no counters, 1: write RaycastCounters
+CYLACC_GPU_CONST(uint, kRaycastModeId, 5u);           // kMode*
+
+CYLACC_GPU_CONST(uint, kStructureCartesianGrid, 0u);
+CYLACC_GPU_CONST(uint, kStructureCylindricalGrid, 1u);
+CYLACC_GPU_CONST(uint, kStructureCartesianBvh, 2u);
+CYLACC_GPU_CONST(uint, kStructureCylindricalBvh, 3u);
+
+CYLACC_GPU_CONST(uint, kInterpolationTrilinear, 0u);      // with the predicate's (u, v, w)
+CYLACC_GPU_CONST(uint, kInterpolationInverseDistance, 1u);  // the paper's weighting
+
+// kModeRender: one ray per pixel. kModeLocate: invocation i (pixel index of a width × height
+// dispatch, i < point count) locates input point i alone, as one sample of the render would,
+// and writes (u, v, w, value) to the RGBA output and (cell, cells tested, internal nodes, leaf
+// nodes) to the counters' first row; it lets tests compare the traversal at given points.
+CYLACC_GPU_CONST(uint, kModeRender, 0u);
+CYLACC_GPU_CONST(uint, kModeLocate, 1u);
+
+// RaycastCounters.status bits.
+CYLACC_GPU_CONST(uint, kRayHitBox, 1u);      // the ray met the part's box
+CYLACC_GPU_CONST(uint, kRayTerminated, 2u);  // stopped early, pixel saturated
+CYLACC_GPU_CONST(uint, kRayTruncated, 4u);   // stopped by the sample cap before leaving the box
+// The march loop ended with none of its exit conditions met: the driver cut it. lavapipe (Mesa
+// 22.3 gallivm) ends every loop of an invocation once all loops together have run 65535
+// iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter shared by the 8 lanes of a SIMD group), so
+// a ray with many samples through a deep traversal stops early; the renderer counts such rays.
+CYLACC_GPU_CONST(uint, kRayCutShort, 8u);
+
+CYLACC_GPU_CONST(uint, kRaycastNoCell, 0xffffffffu);
+
+CYLACC_GPU_STRUCT(RenderParams) {
+    vec4 eye_step;
+    vec4 forward_sor;
+    vec4 right_term;
+    vec4 up_invw;
+    vec4 box_lo;
+    vec4 box_hi;
+    vec4 tf;
+    uvec4 image;
+    vec4 grid_lo;
+    vec4 grid_hi;
+    vec4 grid_scale;
+    uvec4 grid_res;
+    SectionBinding positions;
+    SectionBinding hexes;
+    SectionBinding field;
+    SectionBinding nodes;
+    SectionBinding leaves;
+    SectionBinding refs;
+    u64vec2 tables;
+    u64vec2 outputs;
+}
+CYLACC_GPU_STRUCT_END(RenderParams);
+
+// Per pixel, with counters on (saturating at 2^32 − 1).
+//   row 0  work   samples taken, cells tested, internal nodes visited, leaf nodes visited
+//   row 1  misc   samples found in a cell, invalid references (hostile data: an index out of
+//                 range, the BVH stack or loop bound hit), predicate non-convergences, status
+CYLACC_GPU_STRUCT(RaycastCounters) {
+    uvec4 work;
+    uvec4 misc;
+}
+CYLACC_GPU_STRUCT_END(RaycastCounters);
+
+CYLACC_GPU_STRUCT(RaycastPush) {
+    u64vec2 params;  // x: device address of the RenderParams; y: reserved, zero
+}
+CYLACC_GPU_STRUCT_END(RaycastPush);
+
+CYLACC_GPU_NAMESPACE_END
+
+#ifdef __cplusplus
+static_assert(sizeof(cylacc::gpu::RenderParams) == 416);
+static_assert(offsetof(cylacc::gpu::RenderParams, image) == 7 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, grid_lo) == 8 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, grid_res) == 11 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, positions) == 12 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, hexes) == 14 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, field) == 16 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, nodes) == 18 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, leaves) == 20 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, refs) == 22 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, tables) == 24 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, outputs) == 25 * 16);
+static_assert(sizeof(cylacc::gpu::RaycastCounters) == 32);
+static_assert(offsetof(cylacc::gpu::RaycastCounters, misc) == 16);
+static_assert(sizeof(cylacc::gpu::RaycastPush) == 16);
+#endif
+
+#endif  // CYLACC_FORMAT_RENDER_PARAMS_H

@@ -1,0 +1,179 @@
+#version 460
+// The paper's ray caster (its sections 3 and 7.3) over one part, one ray per pixel: samples
+// evenly spaced inside the part's box (runtime/ray_sampling.h), each located through the
+// acceleration structure the specialization constant kStructure names (raycast_grid.glsl,
+// raycast_bvh.glsl: the order and the counting of format/locate.h), interpolated (trilinear in
+// the predicate's (u, v, w), or inverse distance), mapped by the transfer-function table,
+// corrected for the step and composited front to back until the pixel saturates.
+//
+// Every loop is bounded whatever the data: samples by the per-ray cap and the 2^24 sample
+// index, a leaf's cells by the reference count, BVH traversal by the node count with a fixed
+// stack, Newton by its iteration count. format/render_params.h describes the inputs and outputs.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+
+#include "shaders/device_address.glsl"
+#include "format/render_params.h"
+
+layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z = 1) in;
+layout(constant_id = 2) const uint kStructure = 0u;      // kStructure*
+layout(constant_id = 3) const uint kInterpolation = 0u;  // kInterpolation*
+layout(constant_id = 4) const uint kCounters = 1u;       // write RaycastCounters
+layout(constant_id = 5) const uint kMode = 0u;           // kModeRender or kModeLocate
+
+layout(push_constant) uniform Push {
+    RaycastPush push;
+};
+
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer RenderParamsRef {
+    RenderParams params;
+};
+layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer Vec4OutRef {
+    vec4 v[];
+};
+layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer CountersOutRef {
+    RaycastCounters v[];
+};
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vec4InRef {
+    vec4 v[];
+};
+
+// Work of the current ray (or point), the counters of format/locate.h.
+struct RaycastWork {
+    uint cells_tested;
+    uint internal_nodes;
+    uint leaf_nodes;
+    uint not_converged;
+    uint invalid_references;
+};
+
+RenderParams P;
+RaycastWork W;
+
+#include "shaders/raycast_mesh.glsl"
+#include "shaders/raycast_grid.glsl"
+#include "shaders/raycast_bvh.glsl"
+#include "shaders/raycast_sampling.glsl"
+
+const bool kIsGrid = kStructure == kStructureCartesianGrid || kStructure == kStructureCylindricalGrid;
+const bool kIsCylindrical = kStructure == kStructureCylindricalGrid || kStructure == kStructureCylindricalBvh;
+
+// structure_coordinates of format/locate.h.
+vec3 structure_coordinates(vec3 p) {
+    if (kIsCylindrical) {
+        return vec3(cyl_radius(p.x, p.y), cyl_atan2(p.y, p.x), p.z);
+    }
+    return p;
+}
+
+uint locate_cell(vec3 p) {
+    vec3 q = structure_coordinates(p);
+    return kIsGrid ? grid_locate(p, q) : bvh_locate(p, q);
+}
+
+// The field at p, if some cell contains it.
+bool sample_value(vec3 p, out float value) {
+    value = 0.0f;
+    if (locate_cell(p) == kRaycastNoCell) return false;
+    float values[8];
+    if (!mesh_cell_values(values)) return false;
+    if (kInterpolation == kInterpolationInverseDistance) {
+        value = mesh_interpolate_inverse_distance(values, p);
+    } else {
+        value = interpolate_trilinear(values, g_cell_uvw);
+    }
+    return true;
+}
+
+uint saturating_add(uint a, uint b) { return a + b < a ? 0xffffffffu : a + b; }
+
+void locate_point(uint index) {
+    vec3 p = Vec4InRef(P.tables.y).v[index].xyz;
+    float value = 0.0f;
+    uint cell = locate_cell(p);
+    if (cell != kRaycastNoCell) {
+        float values[8];
+        if (mesh_cell_values(values)) {
+            value = kInterpolation == kInterpolationInverseDistance ? mesh_interpolate_inverse_distance(values, p)
+                                                                    : interpolate_trilinear(values, g_cell_uvw);
+        }
+    }
+    Vec4OutRef(P.outputs.x).v[index] = vec4(cell == kRaycastNoCell ? vec3(0.0f) : g_cell_uvw, value);
+    if (kCounters != 0u) {
+        CountersOutRef(P.outputs.y).v[index] = RaycastCounters(
+            uvec4(cell, W.cells_tested, W.internal_nodes, W.leaf_nodes),
+            uvec4(cell == kRaycastNoCell ? 0u : 1u, W.invalid_references, W.not_converged, 0u));
+    }
+}
+
+void main() {
+    // Through a named reference: glslang 11.12/11.13 crash in their `precise` propagation on
+    // a member access of a reference constructed in the same expression.
+    RenderParamsRef params_ref = RenderParamsRef(push.params.x);
+    P = params_ref.params;
+    W = RaycastWork(0u, 0u, 0u, 0u, 0u);
+    // gl_GlobalInvocationID includes the tile's base workgroup (vkCmdDispatchBase), so it is the
+    // pixel itself; edge tiles overhang the image.
+    uvec2 pixel = gl_GlobalInvocationID.xy;
+    uint width = P.image.x;
+    if (pixel.x >= width || pixel.y >= P.image.y) return;
+    uint index = pixel.y * width + pixel.x;
+    if (kMode == kModeLocate) {
+        if (index < P.image.w) locate_point(index);
+        return;
+    }
+
+    // 1. The ray and its interval inside the part's box.
+    RaySetup ray = generate_ray(pixel.x, pixel.y);
+    vec4 acc = vec4(0.0f);
+    uint samples = 0u;
+    uint found = 0u;
+    uint status = 0u;
+    float t0;
+    float t1;
+    if (intersect_ray_box(ray.origin, ray.direction, P.box_lo.xyz, P.box_hi.xyz, t0, t1)) {
+        status |= kRayHitBox;
+        float step = P.eye_step.w;
+        float step_over_reference = P.forward_sor.w;
+        float termination = P.right_term.w;
+        uint max_samples = P.image.z;
+        TfTableRef table = TfTableRef(P.tables.x);
+        // 2. March: sample k sits at (k + ½)·step, from the first at or after t0 to t1.
+        uint first = first_sample_index(t0, step);
+        bool ended = false;  // an exit condition was met (kRayCutShort explains why it may not be)
+        for (uint i = 0u; i <= max_samples; ++i) {
+            uint k = first + i;
+            float t = sample_t(k, step);
+            if (k >= kMaxSampleIndexGpu || !(t < t1)) {
+                ended = true;
+                break;
+            }
+            if (i == max_samples) {
+                status |= kRayTruncated;
+                ended = true;
+                break;
+            }
+            ++samples;
+            // 3. Locate, interpolate, classify, composite.
+            float value;
+            if (!sample_value(sample_point(ray, t), value)) continue;
+            ++found;
+            vec4 c = tf_lookup(table, value);
+            composite(acc, c, correct_opacity(c.w, step_over_reference));
+            // 4. Early termination once the pixel is saturated.
+            if (acc.w >= termination) {
+                status |= kRayTerminated;
+                ended = true;
+                break;
+            }
+        }
+        if (!ended) status |= kRayCutShort;
+    }
+    Vec4OutRef(P.outputs.x).v[index] = acc;
+    if (kCounters != 0u) {
+        CountersOutRef(P.outputs.y).v[index] =
+            RaycastCounters(uvec4(samples, W.cells_tested, W.internal_nodes, W.leaf_nodes),
+                            uvec4(found, W.invalid_references, W.not_converged, status));
+    }
+}

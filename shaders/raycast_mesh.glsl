@@ -1,0 +1,94 @@
+// The mesh as raycast.comp reads it: positions, hexahedra and the field frame, through the
+// sections of RenderParams (format/render_params.h), and the one counted cell test of
+// format/locate.h (locate_test_cell). Every index read from a section is checked against the
+// element count of the section it indexes before it is used.
+//
+// Needs, before the include: the extensions of device_address.glsl, `RenderParams P` (the
+// dispatch's parameters) and `RaycastWork W` (the current sample's counters, raycast_work.glsl).
+#ifndef CYLACC_SHADERS_RAYCAST_MESH_GLSL
+#define CYLACC_SHADERS_RAYCAST_MESH_GLSL
+
+#include "shaders/hex_predicate.glsl"
+
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshPositionRef {
+    float x, y, z;
+};
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshHexRef {
+    uint v[8];
+};
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshF32Ref {
+    float v;
+};
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshU32Ref {
+    uint v;
+};
+
+// Whether `i` indexes a section; element counts may exceed 32 bits, indices never do.
+bool section_has(SectionBinding b, uint i) { return uint64_t(i) < section_element_count(b); }
+
+uint section_u32(SectionBinding b, uint i) { return MeshU32Ref(section_element_address(b, i)).v; }
+
+// The cell last tested by mesh_test_cell: its vertices and corners, which interpolation reads
+// once the containing cell is found (the last cell tested is the one found).
+uint g_cell_vertices[8];
+vec3 g_cell_corners[8];
+vec3 g_cell_uvw;
+
+// One predicate call on mesh cell `cell`, counted as locate_test_cell counts it.
+bool mesh_test_cell(uint cell, vec3 p) {
+    if (!section_has(P.hexes, cell)) {
+        ++W.invalid_references;
+        return false;
+    }
+    MeshHexRef hex = MeshHexRef(section_element_address(P.hexes, cell));
+    for (int k = 0; k < 8; ++k) {
+        uint v = hex.v[k];
+        if (!section_has(P.positions, v)) {
+            ++W.invalid_references;
+            return false;
+        }
+        MeshPositionRef c = MeshPositionRef(section_element_address(P.positions, v));
+        g_cell_vertices[k] = v;
+        g_cell_corners[k] = vec3(c.x, c.y, c.z);
+    }
+    ++W.cells_tested;
+    HexLocation loc = locate_in_hex(g_cell_corners, p);
+    if (!loc.converged) {
+        ++W.not_converged;
+    }
+    g_cell_uvw = loc.uvw;
+    return loc.inside;
+}
+
+// Corner values of the last tested cell; false when the field is shorter than a vertex index
+// (a field section that does not belong to this mesh).
+bool mesh_cell_values(out float values[8]) {
+    for (int k = 0; k < 8; ++k) {
+        uint v = g_cell_vertices[k];
+        if (!section_has(P.field, v)) {
+            ++W.invalid_references;
+            return false;
+        }
+        values[k] = MeshF32Ref(section_element_address(P.field, v)).v;
+    }
+    return true;
+}
+
+// interpolate_inverse_distance of format/hex_predicate.h: a point on a corner takes its value.
+float mesh_interpolate_inverse_distance(float values[8], vec3 p) {
+    precise float weight_sum = 0.0f;
+    precise float sum = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+        precise vec3 e = g_cell_corners[i] - p;
+        precise float dist = sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
+        if (dist == 0.0f) {
+            return values[i];
+        }
+        precise float wgt = 1.0f / dist;
+        weight_sum += wgt;
+        sum += wgt * values[i];
+    }
+    return sum / weight_sum;
+}
+
+#endif  // CYLACC_SHADERS_RAYCAST_MESH_GLSL

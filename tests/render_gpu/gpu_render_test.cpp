@@ -1,0 +1,275 @@
+// Pins runtime/gpu_renderer.* and shaders/raycast.comp: every structure renders the same image,
+// the image is the CPU float renderer's, and the per-pixel work counters are the CPU's exactly.
+#include <iostream>
+
+#include "gpu_scenes.h"
+
+using namespace cylacc;
+
+namespace {
+
+constexpr std::uint32_t kSide = 40;
+
+// A quarter of the default sample density: lavapipe stops an invocation's loops after 65535
+// iterations in all (gpu::kRayCutShort), which the finest rays through the Cartesian BVH reach;
+// the exact comparisons need complete rays, and assert they got them.
+GpuRenderConfig gpu_config(const AabbD& bounds, std::uint32_t side = kSide) {
+    GpuRenderConfig c;
+    c.width = side;
+    c.height = side;
+    c.step = 4.0 * default_step_for(bounds);
+    return c;
+}
+
+CpuRenderConfig cpu_float_config(const GpuRenderConfig& g) {
+    CpuRenderConfig c;
+    c.width = g.width;
+    c.height = g.height;
+    c.step = g.step;
+    c.reference_step = g.reference_step;
+    c.termination_alpha = g.termination_alpha;
+    c.max_samples_per_ray = g.max_samples_per_ray;
+    c.threads = 2;
+    c.precision = RenderPrecision::kFloat;
+    return c;
+}
+
+// Per-pixel counters of the GPU against the CPU float render; returns pixels that differ.
+std::size_t counter_mismatches(const Image& gpu, const Image& cpu) {
+    std::size_t bad = 0;
+    for (const char* name : {kChannelSamplesTaken, kChannelCellsTested, kChannelInternalNodes, kChannelLeafNodes}) {
+        const ImageChannel* g = gpu.channel(name);
+        const ImageChannel* c = cpu.channel(name);
+        REQUIRE(g != nullptr);
+        REQUIRE(c != nullptr);
+        for (std::size_t i = 0; i < gpu.pixel_count(); ++i) bad += g->uints[i] != c->uints[i] ? 1 : 0;
+    }
+    return bad;
+}
+
+}  // namespace
+
+// Tolerance between structures: they take the same samples; where two cells share a face the
+// grids answer with the lowest-numbered containing cell and the BVHs with the first found, and
+// trilinear interpolation from either side agrees up to float rounding of the (u, v, w) (1e-5 of
+// the field range), which the compositing carries into the colour.
+TEST_CASE("gpu render: every structure renders the same image from each test view") {
+    const test::PartScene& s = test::rotor_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    std::vector<GpuScene> scenes;
+    for (GpuStructure st : test::kAllStructures) scenes.push_back(s.upload(context, st));
+    for (const test::TestView& view : test::test_views(s.bounds)) {
+        INFO(view.name);
+        const GpuRenderResult base = renderer.render(scenes[0], view.camera, s.tf, gpu_config(s.bounds));
+        const test::ImageDiff self = test::compare(base.image, base.image);
+        if (view.expect_empty) {
+            CHECK(self.mean_alpha == 0.0);
+            CHECK(base.stats.frame.samples == 0);
+        } else {
+            CHECK(self.mean_alpha > 0.01);
+            CHECK(base.stats.frame.samples_found > 0);
+        }
+        for (std::size_t i = 1; i < scenes.size(); ++i) {
+            const GpuRenderResult other = renderer.render(scenes[i], view.camera, s.tf, gpu_config(s.bounds));
+            const test::ImageDiff d = test::compare(base.image, other.image);
+            std::cout << view.name << ": " << gpu_structure_name(test::kAllStructures[i]) << " vs cartesian-grid rmse "
+                      << d.rmse << " max " << d.max_abs << " (mean alpha " << self.mean_alpha << ", samples found "
+                      << other.stats.frame.samples_found << " vs " << base.stats.frame.samples_found << ")\n";
+            INFO(gpu_structure_name(test::kAllStructures[i]));
+            CHECK(d.rmse <= 1e-5);
+            CHECK(d.max_abs <= 1e-4);
+            CHECK(other.stats.frame.samples == base.stats.frame.samples);
+            CHECK(other.stats.frame.samples_found == base.stats.frame.samples_found);
+            CHECK(other.stats.invalid_references == 0);
+            CHECK(other.stats.rays_cut_short == 0);
+        }
+    }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+// Tolerance against the CPU: the same floats except the opacity correction, where GLSL's pow
+// is allowed a few ulp more than std::pow; an ulp of α' moves a composited component by about
+// 1e-7, and a ray ending one sample earlier or later (termination at 0.99) by at most 1 − 0.99.
+TEST_CASE("gpu render: the image matches the CPU float renderer through the same structure") {
+    const test::PartScene& s = test::rotor_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    const std::vector<test::TestView> views = test::test_views(s.bounds);
+    for (GpuStructure st : test::kAllStructures) {
+        const GpuScene scene = s.upload(context, st);
+        for (const test::TestView& view : {views[0], views[3]}) {
+            const GpuRenderResult g = renderer.render(scene, view.camera, s.tf, gpu_config(s.bounds));
+            RenderStats cpu_stats;
+            const Image c = render_cpu(view.camera, s.bounds, s.tf, s.sampler(st), cpu_float_config(gpu_config(s.bounds)), &cpu_stats);
+            const test::ImageDiff d = test::compare(c, g.image);
+            std::cout << gpu_structure_name(st) << ", " << view.name << ": GPU vs CPU float rmse " << d.rmse << " max "
+                      << d.max_abs << ", mean alpha " << d.mean_alpha << "\n";
+            INFO(gpu_structure_name(st) << ", " << view.name);
+            CHECK(d.mean_alpha > 0.01);
+            CHECK(d.rmse <= 1e-4);
+            CHECK(d.max_abs <= 1e-2);
+            CHECK(g.stats.frame.rays_hit == cpu_stats.rays_hit);
+        }
+    }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+TEST_CASE("gpu render: inverse distance weighting matches the CPU float renderer") {
+    const test::PartScene& s = test::inlet_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    const Camera camera = default_camera_for(s.bounds);
+    for (GpuStructure st : {GpuStructure::kCylindricalGrid, GpuStructure::kCylindricalBvh}) {
+        const GpuScene scene = s.upload(context, st);
+        GpuRenderConfig config = gpu_config(s.bounds);
+        config.interpolation = Interpolation::kInverseDistance;
+        const GpuRenderResult idw = renderer.render(scene, camera, s.tf, config);
+        const GpuRenderResult tri = renderer.render(scene, camera, s.tf, gpu_config(s.bounds));
+        const Image c = render_cpu(camera, s.bounds, s.tf, s.sampler(st, Interpolation::kInverseDistance),
+                                   cpu_float_config(config));
+        const test::ImageDiff d = test::compare(c, idw.image);
+        const test::ImageDiff vs_tri = test::compare(tri.image, idw.image);
+        std::cout << gpu_structure_name(st) << " IDW: GPU vs CPU rmse " << d.rmse << " max " << d.max_abs
+                  << "; IDW vs trilinear rmse " << vs_tri.rmse << "\n";
+        INFO(gpu_structure_name(st));
+        CHECK(d.rmse <= 1e-4);
+        CHECK(d.max_abs <= 1e-2);
+        CHECK(vs_tri.rmse > 10 * d.rmse);  // the option really changes the interpolation
+    }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+// Without early termination the samples a ray takes depend on geometry alone, so every
+// pixel's samples, cells tested and nodes visited must equal the CPU float path's.
+TEST_CASE("gpu render: per-pixel counters equal the CPU float path's exactly") {
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    for (const test::PartScene* s : {&test::rotor_scene(), &test::inlet_scene()}) {
+        const std::vector<test::TestView> views = test::test_views(s->bounds);
+        for (GpuStructure st : test::kAllStructures) {
+            const GpuScene scene = s->upload(context, st);
+            for (const test::TestView& view : {views[0], views[4]}) {
+                GpuRenderConfig config = gpu_config(s->bounds, 32);
+                config.termination_alpha = 2.0;
+                const GpuRenderResult g = renderer.render(scene, view.camera, s->tf, config);
+                RenderStats c_stats;
+                const Image c = render_cpu(view.camera, s->bounds, s->tf, s->sampler(st), cpu_float_config(config), &c_stats);
+                INFO(s->name << ", " << gpu_structure_name(st) << ", " << view.name);
+                CHECK(g.stats.frame.samples > 1000);
+                REQUIRE(g.stats.rays_cut_short == 0);
+                CHECK(counter_mismatches(g.image, c) == 0);
+                CHECK(g.stats.frame.samples == c_stats.samples);
+                CHECK(g.stats.frame.cells_tested == c_stats.cells_tested);
+                CHECK(g.stats.frame.internal_nodes_visited == c_stats.internal_nodes_visited);
+                CHECK(g.stats.frame.leaf_nodes_visited == c_stats.leaf_nodes_visited);
+                CHECK(g.stats.frame.samples_found == c_stats.samples_found);
+                if (st == GpuStructure::kCartesianBvh || st == GpuStructure::kCylindricalBvh) {
+                    CHECK(g.stats.frame.internal_nodes_visited > 0);
+                    CHECK(g.stats.frame.cells_tested == g.stats.frame.leaf_nodes_visited);  // one cell per leaf
+                }
+            }
+        }
+    }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+// With early termination the last sample of a ray depends on the accumulated opacity, where
+// GLSL's pow may differ from std::pow by an ulp; measured: no pixel differs on these views.
+TEST_CASE("gpu render: with early termination the counters still equal the CPU's") {
+    const test::PartScene& s = test::rotor_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    TransferFunction dense = s.tf;
+    for (TfOpacityPoint& p : dense.opacity) p.a = std::min(1.0, 8.0 * p.a);  // rays saturate inside the part
+    for (GpuStructure st : {GpuStructure::kCylindricalGrid, GpuStructure::kCylindricalBvh}) {
+        const GpuScene scene = s.upload(context, st);
+        const Camera camera = default_camera_for(s.bounds);
+        const GpuRenderResult g = renderer.render(scene, camera, dense, gpu_config(s.bounds, 32));
+        RenderStats c_stats;
+        const Image c = render_cpu(camera, s.bounds, dense, s.sampler(st), cpu_float_config(gpu_config(s.bounds, 32)), &c_stats);
+        std::cout << gpu_structure_name(st) << " with termination: " << g.stats.frame.rays_terminated << " of "
+                  << g.stats.frame.rays_hit << " rays terminated, " << counter_mismatches(g.image, c)
+                  << " counter mismatches\n";
+        INFO(gpu_structure_name(st));
+        CHECK(g.stats.frame.rays_terminated > 50);
+        CHECK(g.stats.frame.rays_terminated == c_stats.rays_terminated);
+        CHECK(counter_mismatches(g.image, c) == 0);
+    }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+TEST_CASE("gpu render: the result reports device, timings, load path and totals") {
+    const test::PartScene& s = test::inlet_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    const GpuScene scene = s.upload(context, GpuStructure::kCylindricalBvh);
+    const GpuRenderResult r = renderer.render(scene, default_camera_for(s.bounds), s.tf, gpu_config(s.bounds, 24));
+    std::cout << "device " << r.device << "\nload " << r.load << "\n";
+    CHECK(r.device == context.info().summary());
+    REQUIRE(r.gpu_seconds.has_value());
+    CHECK(*r.gpu_seconds > 0);
+    CHECK(*r.gpu_seconds <= r.wall_seconds);
+    CHECK(scene.loads().size() == 6);
+    // std::vector storage is not page-aligned, so with kAuto lavapipe stages and says why.
+    for (const SectionLoad& l : scene.loads()) CHECK((l.stats.path == UploadPath::kImported || !l.stats.why_staged.empty()));
+    CHECK(r.stats.frame.rays == 24u * 24u);
+    std::uint64_t samples = 0;
+    for (std::uint32_t v : r.image.channel(kChannelSamplesTaken)->uints) samples += v;
+    CHECK(samples == r.stats.frame.samples);
+    CHECK(r.stats.frame.rays_hit > 0);
+    CHECK(r.stats.frame.samples_found <= r.stats.frame.samples);
+    CHECK(r.stats.frame.cells_tested >= r.stats.frame.samples_found);
+
+    GpuRenderConfig off = gpu_config(s.bounds, 24);
+    off.counters = false;
+    const GpuRenderResult quiet = renderer.render(scene, default_camera_for(s.bounds), s.tf, off);
+    CHECK(quiet.image.channels().empty());
+    CHECK(test::compare(r.image, quiet.image).max_abs == 0.0);
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+TEST_CASE("gpu render: unusable configurations are input errors naming the option") {
+    const test::PartScene& s = test::inlet_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    const GpuScene scene = s.upload(context, GpuStructure::kCartesianGrid);
+    const Camera camera = default_camera_for(s.bounds);
+    GpuRenderConfig zero = gpu_config(s.bounds);
+    zero.width = 0;
+    CHECK_THROWS_WITH(renderer.render(scene, camera, s.tf, zero), Catch::Contains("--size"));
+    GpuRenderConfig nan_step = gpu_config(s.bounds);
+    nan_step.step = std::nan("");
+    CHECK_THROWS_WITH(renderer.render(scene, camera, s.tf, nan_step), Catch::Contains("--step"));
+    CHECK_THROWS_WITH(renderer.render(scene, camera, builtin_transfer_function("viridis"), gpu_config(s.bounds)),
+                      Catch::Contains("--tf"));
+    const std::vector<float> short_field(s.field.begin(), s.field.end() - 1);
+    CHECK_THROWS_WITH(GpuScene::upload(context, s.mesh.view(), short_field, s.cartesian_grid.view(), {}),
+                      Catch::Contains("field"));
+}
+
+// The fine default step through the Cartesian BVH of the rotor, seen from inside: on lavapipe
+// some rays exceed the driver's loop budget. Whatever the driver, a ray is either complete
+// (its samples equal the CPU's) or reported cut short, never silently short.
+TEST_CASE("gpu render: rays the driver cuts short are reported, never silent") {
+    const test::PartScene& s = test::rotor_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    const GpuScene scene = s.upload(context, GpuStructure::kCartesianBvh);
+    const Camera camera = test::test_views(s.bounds)[3].camera;
+    GpuRenderConfig config = gpu_config(s.bounds, 24);
+    config.step = default_step_for(s.bounds);
+    config.termination_alpha = 2.0;
+    const GpuRenderResult g = renderer.render(scene, camera, s.tf, config);
+    RenderStats c_stats;
+    render_cpu(camera, s.bounds, s.tf, s.sampler(GpuStructure::kCartesianBvh), cpu_float_config(config), &c_stats);
+    std::cout << "cartesian-bvh from inside at the default step: " << g.stats.rays_cut_short << " of "
+              << g.stats.frame.rays_hit << " rays cut short by the driver; samples " << g.stats.frame.samples
+              << " of " << c_stats.samples << "\n";
+    if (g.stats.rays_cut_short == 0) {
+        CHECK(g.stats.frame.samples == c_stats.samples);
+    } else {
+        CHECK(g.stats.frame.samples < c_stats.samples);
+    }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}

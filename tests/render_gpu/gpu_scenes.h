@@ -1,0 +1,197 @@
+#pragma once
+// Shared by the GPU renderer tests: small pump parts with a field frame and all four structures,
+// the test views, the CPU reference sample function (format/locate.h + interpolation), and image
+// comparisons.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "format/hex_predicate.h"
+#include "format/locate.h"
+#include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/structures/cartesian_bvh_builder.h"
+#include "preprocess/structures/cartesian_grid_builder.h"
+#include "preprocess/structures/cylindrical_bvh_builder.h"
+#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/synthetic/synthetic_pump.h"
+#include "runtime/camera.h"
+#include "runtime/cpu_renderer.h"
+#include "runtime/gpu_renderer.h"
+#include "runtime/transfer_function.h"
+#include "runtime/vulkan_context.h"
+
+namespace cylacc::test {
+
+inline VulkanContext::Config validated() {
+    VulkanContext::Config c;
+    c.validation = true;
+    // A hang in a test is a failure within a minute, not a stalled suite.
+    c.wait_timeout_ns = 120'000'000'000ull;
+    return c;
+}
+
+#define CYLACC_REQUIRE_VALIDATION_SILENT(context)             \
+    do {                                                      \
+        INFO((context).validation_report());                  \
+        REQUIRE((context).validation_message_count() == 0);   \
+    } while (false)
+
+inline constexpr std::array<GpuStructure, 4> kAllStructures = {
+    GpuStructure::kCartesianGrid, GpuStructure::kCylindricalGrid, GpuStructure::kCartesianBvh,
+    GpuStructure::kCylindricalBvh};
+
+// A part, its first pressure frame and the four structures over its stored bounds.
+struct PartScene {
+    std::string name;
+    CellMesh mesh;
+    std::vector<float> field;
+    TwoLevelGrid cartesian_grid, cylindrical_grid;
+    Bvh cartesian_bvh, cylindrical_bvh;
+    AabbD bounds;
+    TransferFunction tf;
+
+    // The CPU point location of one structure, as the shader does it.
+    std::uint32_t locate(GpuStructure s, Vec3f p, LocateCounters& c) const {
+        switch (s) {
+            case GpuStructure::kCartesianGrid: return cylacc::locate(cartesian_grid.view(), mesh.view(), p, c);
+            case GpuStructure::kCylindricalGrid: return cylacc::locate(cylindrical_grid.view(), mesh.view(), p, c);
+            case GpuStructure::kCartesianBvh: return cylacc::locate(cartesian_bvh.view(), mesh.view(), p, c);
+            case GpuStructure::kCylindricalBvh: return cylacc::locate(cylindrical_bvh.view(), mesh.view(), p, c);
+        }
+        return kNoCell;
+    }
+
+    std::array<Vec3f, 8> corners(std::uint32_t cell) const {
+        std::array<Vec3f, 8> c;
+        for (std::size_t k = 0; k < 8; ++k) c[k] = mesh.positions[mesh.hexes[cell][k]];
+        return c;
+    }
+    std::array<float, 8> values(std::uint32_t cell) const {
+        std::array<float, 8> v;
+        for (std::size_t k = 0; k < 8; ++k) v[k] = field[mesh.hexes[cell][k]];
+        return v;
+    }
+
+    GpuScene upload(VulkanContext& context, GpuStructure s, const GpuScene::Config& config = {}) const {
+        GpuScene::Config c = config;
+        c.part_bounds = bounds;
+        switch (s) {
+            case GpuStructure::kCartesianGrid: return GpuScene::upload(context, mesh.view(), field, cartesian_grid.view(), c);
+            case GpuStructure::kCylindricalGrid: return GpuScene::upload(context, mesh.view(), field, cylindrical_grid.view(), c);
+            case GpuStructure::kCartesianBvh: return GpuScene::upload(context, mesh.view(), field, cartesian_bvh.view(), c);
+            case GpuStructure::kCylindricalBvh: return GpuScene::upload(context, mesh.view(), field, cylindrical_bvh.view(), c);
+        }
+        throw std::logic_error("structure");
+    }
+
+    // The CPU reference sample function: locate through `s` in float, then interpolate in the
+    // containing cell with the float predicate's (u, v, w) (or inverse distance).
+    SampleFunction sampler(GpuStructure s, Interpolation interpolation = Interpolation::kTrilinear) const {
+        return [this, s, interpolation](const Vec3d& pd, SampleCounters& counters) -> std::optional<double> {
+            const Vec3f p{static_cast<float>(pd.x), static_cast<float>(pd.y), static_cast<float>(pd.z)};
+            LocateCounters c;
+            const std::uint32_t cell = locate(s, p, c);
+            counters.cells_tested += c.cells_tested;
+            counters.internal_nodes_visited += c.internal_nodes_visited;
+            counters.leaf_nodes_visited += c.leaf_nodes_visited;
+            if (cell == kNoCell) return std::nullopt;
+            const std::array<Vec3f, 8> k = corners(cell);
+            if (interpolation == Interpolation::kInverseDistance)
+                return interpolate_inverse_distance(k, values(cell), p);
+            return interpolate_trilinear(values(cell), locate_in_hex(k, p).uvw);
+        };
+    }
+};
+
+inline std::unique_ptr<PartScene> make_part_scene(PumpPart part, double scale) {
+    auto s = std::make_unique<PartScene>();
+    s->name = std::string(pump_part_name(part));
+    const HexMesh hm = make_pump_part(part, {.scale = scale, .frame_count = 1, .threads = 2});
+    s->mesh = make_cell_mesh(hm, AxisFrame{});
+    s->field = hm.find_field("pressure")->frame(0, hm.vertices.size());
+    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(s->mesh.view(), 2);
+    s->cartesian_grid = build_cartesian_grid(bounds, {.threads = 2});
+    s->cylindrical_grid = build_cylindrical_grid(bounds, {.threads = 2});
+    s->cartesian_bvh = build_cartesian_bvh(bounds, {.threads = 2});
+    s->cylindrical_bvh = build_cylindrical_bvh(bounds, {.threads = 2});
+    Vec3f lo = s->mesh.positions[0], hi = lo;
+    for (const Vec3f& p : s->mesh.positions)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], p[k]);
+            hi[k] = std::max(hi[k], p[k]);
+        }
+    s->bounds = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
+    const auto [fmin, fmax] = std::minmax_element(s->field.begin(), s->field.end());
+    s->tf = builtin_transfer_function("viridis");
+    s->tf.set_range(*fmin, *fmax);
+    return s;
+}
+
+// Built once per test binary: the rotor (seam column, blades) and the inlet (through the axis).
+inline const PartScene& rotor_scene() {
+    static const std::unique_ptr<PartScene> s = make_part_scene(PumpPart::rotor, 0.001);
+    return *s;
+}
+inline const PartScene& inlet_scene() {
+    static const std::unique_ptr<PartScene> s = make_part_scene(PumpPart::inlet, 0.002);
+    return *s;
+}
+
+struct TestView {
+    std::string name;
+    Camera camera;
+    bool expect_empty = false;
+};
+
+// The views every structure must agree on.
+inline std::vector<TestView> test_views(const AabbD& b) {
+    const Vec3d c = 0.5 * (b.lo + b.hi);
+    const Vec3d axis_point{0, 0, c.z};
+    const double d = framing_distance(b, kDefaultVerticalFovDeg, 1.0);
+    const double radius = std::max({std::fabs(b.lo.x), std::fabs(b.hi.x), std::fabs(b.lo.y), std::fabs(b.hi.y)});
+    std::vector<TestView> v;
+    v.push_back({"default view", default_camera_for(b)});
+    v.push_back({"view along the axis", camera_orbit(axis_point, 0.0, 90.0, d)});
+    v.push_back({"view through the axis", camera_orbit(axis_point, 45.0, 0.0, d)});
+    // Inside the part's box at 3/4 of the outer radius, looking across the axis.
+    const Vec3d inside{0.75 * radius * std::cos(0.4), 0.75 * radius * std::sin(0.4), c.z};
+    v.push_back({"camera inside the volume", camera_look_at(inside, {-inside.x, -inside.y, c.z}, {0, 0, 1}, 70.0)});
+    // In the plane θ = 0 (y = 0, x > 0), looking along it towards the axis: the middle column of
+    // rays grazes the seam the cylindrical structures split cells at.
+    v.push_back({"grazing view along the seam plane", camera_look_at({radius + d, 0.0, c.z}, {0.0, 0.0, c.z}, {0, 0, 1})});
+    v.push_back({"empty view", camera_look_at(c + Vec3d{0, 0, d}, c + Vec3d{0, 0, 2 * d}, {1, 0, 0}), true});
+    return v;
+}
+
+struct ImageDiff {
+    double rmse = 0;    // over all RGBA components
+    double max_abs = 0;
+    double mean_alpha = 0;  // of the first image: how much there was to compare
+};
+
+inline ImageDiff compare(const Image& a, const Image& b) {
+    REQUIRE(a.width() == b.width());
+    REQUIRE(a.height() == b.height());
+    ImageDiff d;
+    double sum = 0, alpha = 0;
+    for (std::size_t i = 0; i < a.pixel_count(); ++i) {
+        for (int k = 0; k < 4; ++k) {
+            const double e = static_cast<double>(a.rgba_pixels()[i][k]) - b.rgba_pixels()[i][k];
+            sum += e * e;
+            d.max_abs = std::max(d.max_abs, std::fabs(e));
+        }
+        alpha += a.rgba_pixels()[i][3];
+    }
+    d.rmse = std::sqrt(sum / (4.0 * static_cast<double>(a.pixel_count())));
+    d.mean_alpha = alpha / static_cast<double>(a.pixel_count());
+    return d;
+}
+
+}  // namespace cylacc::test
