@@ -24,6 +24,9 @@ add_library(cylacc_warnings INTERFACE)
 target_compile_options(cylacc_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Woverloaded-virtual -Wimplicit-fallthrough
+  # GCC 12 reports impossible overlaps in inlined std::string concatenation ("x" + std::string),
+  # GCC bug 105329; the warning finds nothing real in cylacc's code and is off until GCC 13.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
   $<$<BOOL:${CYLACC_WERROR}>:-Werror>)
 if(CYLACC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

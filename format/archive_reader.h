@@ -50,6 +50,9 @@ public:
                               const ArchiveLimits& limits = {});
 
     const std::string& subject() const { return subject_; }
+    // The whole file as mapped (or as given): the readable range around every section, which a
+    // zero-copy device import may round out to.
+    std::span<const std::byte> bytes() const { return bytes_; }
     const archive::ArchiveHeader& header() const { return layout_.header; }
     AxisFrame frame() const;
     std::span<const archive::SectionEntry> sections() const { return layout_.entries; }

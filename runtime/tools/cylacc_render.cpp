@@ -1,7 +1,14 @@
 // cylacc-render: memory-maps a .cylacc archive and ray-casts it.
+#include <cstdlib>
+#include <iostream>
+
+#include "format/atomic_file.h"
 #include "format/command_line.h"
 #include "format/error.h"
 #include "format/exit_status.h"
+#include "format/scene_archive.h"
+#include "runtime/image_writers.h"
+#include "runtime/render_job.h"
 
 namespace cylacc {
 namespace {
@@ -9,15 +16,128 @@ namespace {
 const ToolSpec kRender{
     .name = "cylacc-render",
     .summary = "ray-cast a .cylacc archive on a Vulkan device (or the CPU) into EXR and PNG",
-    .usage = "ARCHIVE [options]",
-    .description = "Memory-maps the archive and renders one field of one frame.",
-    .options = {},
+    .usage = "ARCHIVE -o OUT.exr [options]",
+    .description =
+        "Memory-maps the archive, checks it, and renders one field of one frame as a volume: samples\n"
+        "evenly spaced along each ray inside the part's bounds, each located in its hexahedron through\n"
+        "the chosen acceleration structure, interpolated, mapped through the transfer function and\n"
+        "composited front to back. Without options it gives the default view of the part.\n"
+        "\n"
+        "The GPU path runs on any Vulkan device (Mesa's lavapipe on machines without a GPU). The CPU\n"
+        "path (--device cpu) is the double-precision reference the GPU is checked against.\n"
+        "Camera coordinates are in the archive's axis frame (the world frame unless baked with --axis).\n"
+        "\n"
+        "Examples:\n"
+        "  cylacc-render rotor.cylacc -o rotor.exr --png rotor.png --stats\n"
+        "  cylacc-render rotor.cylacc -o top.exr --camera azimuth=0:elevation=89 --tf coolwarm\n"
+        "  cylacc-render rotor.cylacc -o ref.exr --device cpu --structure cyl-grid --json ref.json",
+    .options =
+        {
+            {"-o", "OUT.exr", "The OpenEXR image to write: linear RGBA, plus per-pixel work counters."},
+            {"--png", "OUT.png", "Also write an 8-bit sRGB preview over black."},
+            {"--structure", "NAME", "cart-grid, cyl-grid, cart-bvh or cyl-bvh.", "the best stored (cyl-bvh first)"},
+            {"--field", "NAME", "The field to render.", "the archive's first"},
+            {"--frame", "K", "The frame (time step) to render.", "the field's first stored frame"},
+            {"--size", "WxH", "Image size in pixels.", "512x512"},
+            {"--step", "D", "Sampling distance along rays, in the mesh's units.", "part diagonal / 512"},
+            {"--camera", "SPEC",
+             "eye=x,y,z[:target=x,y,z][:up=x,y,z][:fov=deg] or azimuth=deg:elevation=deg[:distance=d]",
+             "azimuth=30:elevation=25, framing the part"},
+            {"--tf", "NAME|FILE", "Transfer function: viridis, inferno, coolwarm, grayscale, or a JSON file.", "viridis"},
+            {"--range", "LO,HI", "Field values mapped to the ends of the transfer function.", "the frame's min and max"},
+            {"--device", "gpu|cpu", "Vulkan device or the CPU reference renderer.", "gpu"},
+            {"--gpu", "NAME", "Use the Vulkan device whose name contains NAME.", "the best device"},
+            {"--interpolation", "trilinear|idw", "Trilinear, or the paper's inverse distance weighting.", "trilinear"},
+            {"--no-early-termination", "", "March every ray to the end (counters then depend only on the view)."},
+            {"--no-counters", "", "Leave the per-pixel counter channels out of the EXR."},
+            {"--validation", "", "Run with the Khronos validation layer and report its messages."},
+            {"--threads", "N", "Threads of the CPU renderer.", "all"},
+            {"--stats", "", "Print the device, load path, timings and the paper's counters."},
+            {"--json", "FILE", "Write the same as JSON (schemas/render-report.schema.json)."},
+        },
     .min_positionals = 1,
     .max_positionals = 1,
 };
 
+std::pair<std::uint32_t, std::uint32_t> parse_size(const std::string& text) {
+    const std::size_t x = text.find('x');
+    char* end = nullptr;
+    const auto side = [&](const std::string& s) {
+        const long v = std::strtol(s.c_str(), &end, 10);
+        if (s.empty() || end != s.c_str() + s.size() || v < 1 || v > 16384)
+            throw InputError("--size", "expected WxH with sides in [1, 16384], got '" + text + "'");
+        return static_cast<std::uint32_t>(v);
+    };
+    if (x == std::string::npos) throw InputError("--size", "expected WxH, got '" + text + "'");
+    return {side(text.substr(0, x)), side(text.substr(x + 1))};
+}
+
+std::pair<double, double> parse_range(const std::string& text) {
+    const std::size_t comma = text.find(',');
+    char* end = nullptr;
+    const auto number = [&](const std::string& s) {
+        const double v = std::strtod(s.c_str(), &end);
+        if (s.empty() || end != s.c_str() + s.size()) throw InputError("--range", "expected LO,HI, got '" + text + "'");
+        return v;
+    };
+    if (comma == std::string::npos) throw InputError("--range", "expected LO,HI, got '" + text + "'");
+    return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
+}
+
+RenderRequest make_request(const ParsedArgs& args) {
+    RenderRequest r;
+    if (const auto s = args.optional_value("--structure")) {
+        r.structure = parse_structure_name(*s);
+        if (!r.structure) throw InputError("--structure", "unknown structure '" + *s + "'; expected cart-grid, cyl-grid, cart-bvh or cyl-bvh");
+    }
+    r.field = args.optional_value("--field");
+    if (args.has("--frame")) {
+        const long long k = args.integer("--frame", 0);
+        if (k < 0 || k > 0xffffffffLL) throw InputError("--frame", "expected a frame number >= 0");
+        r.frame = static_cast<std::uint32_t>(k);
+    }
+    if (args.has("--size")) std::tie(r.width, r.height) = parse_size(args.value("--size"));
+    r.step = args.number("--step", 0);
+    if (args.has("--step") && !(r.step > 0)) throw InputError("--step", "the sampling distance must be positive, got " + args.value("--step"));
+    if (args.has("--camera")) r.camera = parse_camera_option(args.value("--camera"));
+    r.tf = args.value("--tf", "viridis");
+    if (args.has("--range")) r.range = parse_range(args.value("--range"));
+    const std::string device = args.value("--device", "gpu");
+    if (device == "cpu") r.device = RenderDevice::cpu;
+    else if (device != "gpu") throw InputError("--device", "expected gpu or cpu, got '" + device + "'");
+    const std::string interpolation = args.value("--interpolation", "trilinear");
+    if (interpolation == "idw") r.interpolation = Interpolation::kInverseDistance;
+    else if (interpolation != "trilinear") throw InputError("--interpolation", "expected trilinear or idw, got '" + interpolation + "'");
+    if (args.has("--no-early-termination")) r.termination_alpha = 2.0;
+    r.counters = !args.has("--no-counters");
+    r.validation = args.has("--validation");
+    r.gpu_name = args.value("--gpu");
+    const long long threads = args.integer("--threads", 0);
+    if (threads < 0 || threads > 1024) throw InputError("--threads", "expected 0..1024");
+    r.threads = static_cast<unsigned>(threads);
+    return r;
+}
+
 int render(const ParsedArgs& args) {
-    throw InputError(args.positionals()[0], "this build of cylacc-render cannot read archives yet");
+    if (!args.has("-o")) throw UsageError("missing -o OUT.exr");
+    const RenderRequest request = make_request(args);
+    const SceneArchive archive = SceneArchive::open(args.positionals()[0]);
+    const RenderOutcome outcome = render_archive(archive, request);
+    write_exr(outcome.image, args.value("-o"));
+    if (args.has("--png")) write_png(outcome.image, args.value("--png"));
+    if (args.has("--json")) {
+        const std::string text = to_json(outcome).dump(2) + "\n";
+        AtomicFile file(args.value("--json"));
+        file.write(text.data(), text.size());
+        file.commit();
+    }
+    if (args.has("--stats")) std::cout << to_text(outcome);
+    if (outcome.validation_messages) {
+        std::cerr << "cylacc-render: error: the validation layer reported " << outcome.validation_messages
+                  << " messages\n";
+        return kExitFailure;
+    }
+    return kExitOk;
 }
 
 }  // namespace

@@ -1,0 +1,135 @@
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "tests/cli/run_tool.h"
+
+using cylacc::test::run_tool;
+using cylacc::test::shell_quote;
+using cylacc::test::slurp;
+using cylacc::test::TempDir;
+
+namespace {
+const std::string kBake = CYLACC_BAKE_EXE;
+const std::string kRender = CYLACC_RENDER_EXE;
+
+// One small rotor archive with every structure and two frames, baked once for the file.
+const std::filesystem::path& small_archive() {
+    static TempDir dir;
+    static const std::filesystem::path path = [] {
+        const auto p = dir / "rotor.cylacc";
+        const auto run = run_tool(kBake, "synthetic:rotor:0.002 --frames 0,5 --quiet -o " + shell_quote(p));
+        INFO(run.err);
+        REQUIRE(run.exit_code == 0);
+        return p;
+    }();
+    return path;
+}
+
+nlohmann::json render_json(const TempDir& dir, const std::string& options) {
+    const auto json = dir / "report.json";
+    const auto run = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "out.exr") +
+                                           " --json " + shell_quote(json) + " " + options);
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    return nlohmann::json::parse(slurp(json));
+}
+}  // namespace
+
+TEST_CASE("cylacc-render writes EXR, PNG and a JSON report on lavapipe with the validation layer silent") {
+    TempDir dir;
+    const auto run = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "a.exr") + " --png " +
+                                           shell_quote(dir / "a.png") + " --json " + shell_quote(dir / "a.json") +
+                                           " --size 48x32 --validation --stats");
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    CHECK(run.out.find("cells tested") != std::string::npos);
+    const std::string exr = slurp(dir / "a.exr");
+    REQUIRE(exr.size() > 4);
+    CHECK(static_cast<unsigned char>(exr[0]) == 0x76);  // OpenEXR magic 76 2f 31 01
+    CHECK(static_cast<unsigned char>(exr[1]) == 0x2f);
+    CHECK(slurp(dir / "a.png").substr(1, 3) == "PNG");
+    const auto j = nlohmann::json::parse(slurp(dir / "a.json"));
+    CHECK(j["structure"] == "cyl-bvh");
+    CHECK(j["size"] == nlohmann::json::array({48, 32}));
+    CHECK(j["validation_messages"] == 0);
+    CHECK(j["counters"]["samples"].get<std::uint64_t>() > 0);
+    CHECK(j["device"].get<std::string>().find("llvmpipe") != std::string::npos);
+    CHECK(j["load"].get<std::string>().find("imported") != std::string::npos);
+}
+
+TEST_CASE("cylacc-render GPU and CPU reference agree on the work of the same view") {
+    TempDir dir;
+    for (const char* structure : {"cart-grid", "cyl-grid", "cart-bvh", "cyl-bvh"}) {
+        INFO(structure);
+        const std::string options = std::string("--size 24x24 --no-early-termination --structure ") + structure;
+        const auto gpu = render_json(dir, options);
+        const auto cpu = render_json(dir, options + " --device cpu");
+        CHECK(gpu["structure"] == structure);
+        CHECK(cpu["device"].get<std::string>().rfind("cpu", 0) == 0);
+        CHECK(gpu["counters"]["rays_hit"] == cpu["counters"]["rays_hit"]);
+        // Sample positions are float on the GPU and double on the CPU: the counts may differ by
+        // the odd sample at a ray's exit, never more than one per ray.
+        const double g = gpu["counters"]["samples"].get<double>(), c = cpu["counters"]["samples"].get<double>();
+        CHECK(std::abs(g - c) <= cpu["counters"]["rays_hit"].get<double>());
+        const double gf = gpu["counters"]["samples_found"].get<double>(), cf = cpu["counters"]["samples_found"].get<double>();
+        CHECK(std::abs(gf - cf) <= 0.01 * cf + 2);
+    }
+}
+
+TEST_CASE("cylacc-render names what the archive lacks") {
+    TempDir dir;
+    const std::string base = shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") + " --size 8x8 ";
+    const auto field = run_tool(kRender, base + "--field temperature");
+    CHECK(field.exit_code == 1);
+    CHECK(field.err.find("no field 'temperature'; it has pressure, velocity") != std::string::npos);
+    const auto frame = run_tool(kRender, base + "--frame 3");
+    CHECK(frame.exit_code == 1);
+    CHECK(frame.err.find("stored frames: 0,5") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+
+    const auto only = dir / "bvh.cylacc";
+    REQUIRE(run_tool(kBake, "synthetic:rotor:0.002 --structures cyl-bvh --fields pressure --frames 0 --quiet -o " +
+                                shell_quote(only)).exit_code == 0);
+    const auto missing = run_tool(kRender, shell_quote(only) + " -o " + shell_quote(dir / "x.exr") + " --structure cart-grid");
+    CHECK(missing.exit_code == 1);
+    CHECK(missing.err.find("holds no cart-grid; it holds cyl-bvh") != std::string::npos);
+}
+
+TEST_CASE("cylacc-render rejects impossible options before rendering") {
+    TempDir dir;
+    const std::string base = shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") + " ";
+    for (const char* bad : {"--step 0", "--step -1", "--step nan", "--size 0x10", "--size 100000x10", "--size 10",
+                            "--range 5,1", "--device fpga", "--structure octree", "--interpolation cubic",
+                            "--camera azimuth=abc", "--tf nosuchmap"}) {
+        const auto run = run_tool(kRender, base + bad);
+        INFO(bad << ": " << run.err);
+        CHECK(run.exit_code == 1);
+        CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+        CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+    }
+    CHECK(run_tool(kRender, shell_quote(small_archive())).exit_code == 2);  // no -o
+    const auto garbage = dir / "garbage.cylacc";
+    std::ofstream(garbage) << "not an archive";
+    const auto run = run_tool(kRender, shell_quote(garbage) + " -o " + shell_quote(dir / "x.exr"));
+    CHECK(run.exit_code == 1);
+    CHECK(run.err.find(garbage.string()) != std::string::npos);
+}
+
+TEST_CASE("cylacc-render handles the hard views") {
+    TempDir dir;
+    for (const char* camera : {"azimuth=0:elevation=90", "azimuth=0:elevation=-90",  // along the axis
+                               "eye=0.3,0,0:target=-0.3,0,0",                       // through the axis
+                               "eye=0.12,0.01,0.1:target=-0.1,0,0.1",               // inside the volume
+                               "eye=0.5,0,0.1:target=0,0,0.1",                      // grazing the seam plane
+                               "eye=5,5,5:target=10,10,10"}) {                      // looking away
+        INFO(camera);
+        const auto j = render_json(dir, std::string("--size 16x16 --camera ") + camera);
+        CHECK(j["counters"]["rays"] == 256);
+        CHECK(j["counters"]["rays_cut_short"] == 0);
+    }
+    const auto away = render_json(dir, "--size 16x16 --camera eye=5,5,5:target=10,10,10");
+    CHECK(away["counters"]["samples"] == 0);
+}
