@@ -12,5 +12,8 @@ cylacc_library(cylacc_exact      exact      DEPS cylacc_bounds CGAL::CGAL)
 cylacc_library(cylacc_oracles    oracles    DEPS cylacc_bounds embree OpenMeshCore)
 cylacc_library(cylacc_cli        cli        DEPS cylacc_mesh cylacc_synthetic cylacc_bounds cylacc_structures)
 
-cylacc_tool(cylacc-bake     tools/cylacc_bake.cpp     cylacc_cli)
-cylacc_tool(cylacc-validate tools/cylacc_validate.cpp cylacc_cli cylacc_exact cylacc_oracles)
+cylacc_library(cylacc_bake       bake       DEPS cylacc_cli cylacc_oracles)
+cylacc_library(cylacc_validate_passes validate DEPS cylacc_bake cylacc_exact cylacc_oracles)
+
+cylacc_tool(cylacc-bake     tools/cylacc_bake.cpp     cylacc_bake)
+cylacc_tool(cylacc-validate tools/cylacc_validate.cpp cylacc_validate_passes)

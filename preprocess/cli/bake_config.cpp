@@ -30,22 +30,6 @@ bool parse_index(const std::string& text, std::size_t& value) {
 
 }  // namespace
 
-const char* structure_name(StructureKind kind) {
-    switch (kind) {
-        case StructureKind::cart_grid: return "cart-grid";
-        case StructureKind::cyl_grid: return "cyl-grid";
-        case StructureKind::cart_bvh: return "cart-bvh";
-        case StructureKind::cyl_bvh: return "cyl-bvh";
-    }
-    return "?";
-}
-
-std::optional<StructureKind> parse_structure_name(std::string_view name) {
-    for (StructureKind k : kAllStructures)
-        if (name == structure_name(k)) return k;
-    return std::nullopt;
-}
-
 std::vector<StructureKind> parse_structure_list(const std::string& text, const std::string& option) {
     if (text == "all") return {std::begin(kAllStructures), std::end(kAllStructures)};
     std::vector<StructureKind> kinds;

@@ -11,14 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "format/axis_frame.h"
+#include "format/structure_kind.h"  // StructureKind, structure_name, parse_structure_name
 
 namespace cylacc {
 
-enum class StructureKind { cart_grid, cyl_grid, cart_bvh, cyl_bvh };
-inline constexpr StructureKind kAllStructures[] = {StructureKind::cart_grid, StructureKind::cyl_grid,
-                                                   StructureKind::cart_bvh, StructureKind::cyl_bvh};
-const char* structure_name(StructureKind kind);  // "cart-grid", ...
-std::optional<StructureKind> parse_structure_name(std::string_view name);
 
 struct BakeConfig {
     std::optional<std::string> input;              // a scene file may name its mesh

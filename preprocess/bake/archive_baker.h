@@ -1,0 +1,79 @@
+#pragma once
+// The bake: a hexahedral mesh and a BakeConfig in, a .cylacc archive holding only what the
+// config asks for out. Steps, each timed:
+//   1. drop the vertices no cell uses (and their field values), remapping the connectivity;
+//   2. positions in the axis frame, float32 (make_cell_mesh);
+//   3. stored cell bounds (compute_stored_bounds);
+//   4. the requested structures, and no others;
+//   5. the requested (field, frame) pairs, one field_values section each, GPU-bindable;
+//   6. the boundary surface, when asked (stored cold, or exported for other tools);
+//   7. the sections, written atomically: a temporary beside the target renamed into place, so a
+//      failed bake leaves an existing archive untouched.
+// Which sections are written is documented in schemas/ARCHIVE.md ("Which sections a bake
+// writes"): cell_aabbs only with a Cartesian structure, cell_cyl_boxes only with a cylindrical
+// one.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "format/archive_layout.h"
+#include "preprocess/cli/bake_config.h"
+#include "preprocess/mesh/hex_mesh.h"
+#include "preprocess/structures/structure_stats.h"
+
+namespace cylacc {
+
+struct BakeOptions {
+    std::string input_text;            // the INPUT as given, for the bake metadata
+    std::optional<std::filesystem::path> input_path;  // a file input: its size and time go in the metadata
+    unsigned threads = 0;              // bounds and structure builders; 0 = all hardware threads
+    bool progress = true;              // a progress line per step, on a terminal only
+    std::optional<std::filesystem::path> export_boundary;  // also write the boundary as .ply / .obj
+};
+
+struct BakedSection {
+    std::size_t index = 0;
+    std::uint32_t kind = 0;
+    std::string name;                  // "positions", "field_values pressure frame 3", ...
+    archive::Codec codec = archive::Codec::kNone;
+    std::uint64_t stored_size = 0;
+    std::uint64_t uncompressed_size = 0;
+};
+
+struct BakeReport {
+    std::filesystem::path output;
+    std::string mesh_name;
+    std::size_t cells = 0, vertices = 0;
+    std::size_t dropped_vertices = 0;  // used by no cell
+    std::vector<BakedSection> sections;
+    std::vector<StructureStats> stats;  // one per structure built, in kAllStructures order
+    std::uint64_t file_size = 0;
+    // Wall seconds of each step: "mesh", "bounds", "cart-grid", ..., "fields", "boundary", "write".
+    std::vector<std::pair<std::string, double>> seconds;
+    double total_seconds = 0;
+
+    // Stored bytes of the sections of one structure (its header, nodes and references).
+    std::uint64_t structure_bytes(StructureKind kind) const;
+    nlohmann::json to_json() const;
+    // The sections one per line with sizes, the size per structure and the total.
+    std::string to_text() const;
+};
+
+// Bakes `mesh` into `output`. Throws InputError for unknown field names or frames (listing the
+// ones the mesh has), for an unusable mesh, or for an I/O error; `output` is then unchanged.
+BakeReport bake_archive(const HexMesh& mesh, const BakeConfig& config, const BakeOptions& options,
+                        const std::filesystem::path& output);
+
+// The (field index, frames) pairs `config` selects from `mesh`; throws InputError listing what
+// the mesh has when a name or frame is not there.
+struct FieldSelection {
+    std::size_t field = 0;             // index into mesh.fields
+    std::vector<std::size_t> frames;
+};
+std::vector<FieldSelection> select_fields(const HexMesh& mesh, const BakeConfig& config);
+
+}  // namespace cylacc

@@ -1,0 +1,105 @@
+// Pins format/content_layout.h, format/boundary_layout.h and the content codes of
+// format/scene_archive.cpp to the tables of schemas/ARCHIVE.md, read and parsed here.
+#include <catch2/catch.hpp>
+
+#include <cstddef>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "format/boundary_layout.h"
+#include "format/content_layout.h"
+#include "format/scene_archive.h"
+
+using namespace cylacc;
+
+namespace {
+
+using Row = std::vector<std::string>;
+
+std::string trim(std::string s) {
+    const auto a = s.find_first_not_of(" \t`");
+    const auto b = s.find_last_not_of(" \t`");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+std::vector<Row> spec_table(const std::string& name) {
+    std::ifstream in(std::string(CYLACC_SOURCE_DIR) + "/schemas/ARCHIVE.md");
+    REQUIRE(in);
+    std::string line;
+    while (std::getline(in, line) && line != "<!-- layout: " + name + " -->") {}
+    std::vector<Row> rows;
+    int seen = 0;
+    while (std::getline(in, line) && !line.empty() && line[0] == '|') {
+        if (seen++ < 2) continue;
+        Row row;
+        std::stringstream cells(line.substr(1));
+        std::string cell;
+        while (std::getline(cells, cell, '|')) row.push_back(trim(cell));
+        rows.push_back(row);
+    }
+    INFO("table " << name);
+    REQUIRE(!rows.empty());
+    return rows;
+}
+
+struct Field {
+    std::size_t offset, size;
+};
+
+void check_layout(const std::string& table, const std::map<std::string, Field>& cxx, std::size_t total) {
+    const auto rows = spec_table(table);
+    std::size_t end = 0;
+    for (const Row& row : rows) {
+        INFO(table << " row " << row.at(2));
+        REQUIRE(cxx.count(row.at(2)) == 1);
+        CHECK(std::stoul(row.at(0)) == cxx.at(row.at(2)).offset);
+        CHECK(std::stoul(row.at(1)) == cxx.at(row.at(2)).size);
+        CHECK(std::stoul(row.at(0)) == end);
+        end = std::stoul(row.at(0)) + std::stoul(row.at(1));
+    }
+    CHECK(rows.size() == cxx.size());
+    CHECK(end == total);
+}
+
+}  // namespace
+
+TEST_CASE("cylindrical box record matches the spec table") {
+    using R = CellCylBoxRecord;
+    const std::size_t box = offsetof(R, box);
+    check_layout("CellCylBox",
+                 {{"r_min", {box + offsetof(CylBoxF, r_min), 4}},
+                  {"r_max", {box + offsetof(CylBoxF, r_max), 4}},
+                  {"theta_min", {box + offsetof(CylBoxF, theta_min), 4}},
+                  {"theta_max", {box + offsetof(CylBoxF, theta_max), 4}},
+                  {"h_min", {box + offsetof(CylBoxF, h_min), 4}},
+                  {"h_max", {box + offsetof(CylBoxF, h_max), 4}},
+                  {"cell", {offsetof(R, cell), sizeof(R::cell)}},
+                  {"flags", {offsetof(R, flags), sizeof(R::flags)}}},
+                 sizeof(R));
+}
+
+TEST_CASE("boundary surface header matches the spec table") {
+    using H = BoundarySurfaceHeader;
+    check_layout("BoundarySurfaceHeader",
+                 {{"vertex_count", {offsetof(H, vertex_count), 4}},
+                  {"triangle_count", {offsetof(H, triangle_count), 4}},
+                  {"quad_count", {offsetof(H, quad_count), 4}},
+                  {"reserved", {offsetof(H, reserved), 4}}},
+                 sizeof(H));
+}
+
+TEST_CASE("content codes match the spec table") {
+    const auto rows = spec_table("ContentCodes");
+    const auto codes = content_finding_codes();
+    REQUIRE(rows.size() == codes.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        INFO("code " << rows[i].at(0));
+        CHECK(rows[i].at(0) == codes[i].code);
+        CHECK(rows[i].at(1) == severity_name(codes[i].severity));
+        CHECK(rows[i].at(2) == codes[i].pass);
+        CHECK(rows[i].at(3) == codes[i].summary);
+    }
+}

@@ -1,0 +1,103 @@
+// The exact and oracle passes on a small baked archive, and their codes against the spec.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "preprocess/validate/archive_validator.h"
+#include "preprocess/validate/validate_codes.h"
+#include "tests/bake/bake_test_support.h"
+
+using namespace cylacc;
+using namespace cylacc::test;
+
+namespace {
+
+std::vector<std::vector<std::string>> spec_rows(const std::string& name) {
+    std::ifstream in(std::string(CYLACC_SOURCE_DIR) + "/schemas/ARCHIVE.md");
+    std::string line;
+    while (std::getline(in, line) && line != "<!-- layout: " + name + " -->") {}
+    std::vector<std::vector<std::string>> rows;
+    int seen = 0;
+    while (std::getline(in, line) && !line.empty() && line[0] == '|') {
+        if (seen++ < 2) continue;
+        std::vector<std::string> row;
+        std::stringstream cells(line.substr(1));
+        std::string cell;
+        while (std::getline(cells, cell, '|')) {
+            const auto a = cell.find_first_not_of(" `"), b = cell.find_last_not_of(" `");
+            row.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace
+
+TEST_CASE("exact and oracle codes match the spec table") {
+    const auto rows = spec_rows("ExactOracleCodes");
+    const auto codes = exact_oracle_finding_codes();
+    REQUIRE(rows.size() == codes.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        INFO("code " << rows[i].at(0));
+        CHECK(rows[i].at(0) == codes[i].code);
+        CHECK(rows[i].at(1) == severity_name(codes[i].severity));
+        CHECK(rows[i].at(2) == codes[i].pass);
+        CHECK(rows[i].at(3) == codes[i].summary);
+    }
+}
+
+TEST_CASE("the exact pass finds no violation in a baked archive and reports its sample") {
+    ValidateConfig config;
+    config.exact = true;
+    const ValidateResult all = validate_scene_archive(baked("full"), config);
+    INFO(all.to_text());
+    CHECK(all.ok());
+    CHECK(all.report.passes().back() == "exact");
+    CHECK(all.details["exact"]["violations"] == 0);
+    CHECK(all.details["exact"]["cells_checked"] == all.details["exact"]["cells"]);
+    CHECK_FALSE(all.report.has("X002"));
+    config.exact_max_cells = 100;
+    const ValidateResult sample = validate_scene_archive(baked("full"), config);
+    CHECK(sample.report.has("X002"));
+    CHECK(sample.details["exact"]["cells_checked"] == 100);
+}
+
+TEST_CASE("the oracle pass agrees with every stored structure and times them") {
+    ValidateConfig config;
+    config.oracle_points = 2000;
+    const ValidateResult r = validate_scene_archive(baked("full"), config);
+    INFO(r.to_text());
+    CHECK(r.ok());
+    REQUIRE(r.details["oracle"]["structures"].size() == 4);
+    for (const auto& s : r.details["oracle"]["structures"]) {
+        INFO(s["structure"]);
+        CHECK(s["cell_mismatches"] == 0);
+        CHECK(s["surface_mismatches"] == 0);
+        CHECK(s["queries_per_second"].get<double>() > 0);
+    }
+    config.structure = StructureKind::cyl_bvh;
+    const ValidateResult one = validate_scene_archive(baked("full"), config);
+    CHECK(one.details["oracle"]["structures"].size() == 1);
+}
+
+TEST_CASE("the oracle pass refuses a structure the archive lacks: O006") {
+    BakeConfig bake;
+    bake.structures = {StructureKind::cart_grid};
+    bake.frames = std::vector<std::size_t>{0};
+    ValidateConfig config;
+    config.oracle_points = 100;
+    config.structure = StructureKind::cyl_bvh;
+    const ValidateResult r = validate_scene_archive(baked("cart-grid-only", bake), config);
+    CHECK(r.report.has("O006"));
+    CHECK_FALSE(r.ok());
+}
+
+TEST_CASE("the container-only run reads the header and table and nothing else") {
+    ValidateConfig config;
+    config.container_only = true;
+    const ValidateResult r = validate_scene_archive(baked("full"), config);
+    CHECK(r.ok());
+    CHECK(r.report.passes() == std::vector<std::string>{"container"});
+}
