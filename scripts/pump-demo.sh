@@ -1,18 +1,36 @@
 #!/usr/bin/env bash
 # The main job on the built-in synthetic centrifugal pump, from a fresh checkout: installs and
-# builds (scripts/build.sh), then for each part (diffuser, inlet, rotor) generates the mesh,
-# reports its statistics and exports it for ParaView. Results go to out/pump/.
-#   scripts/pump-demo.sh [SCALE]     SCALE = fraction of the paper's cell counts (default 0.05;
-#                                    1 is the full 6.4 million hexahedra)
+# builds (scripts/build.sh), then for each part (diffuser, inlet, rotor):
+#   1. bake    synthetic:PART:SCALE -> out/pump/PART.cylacc   (all four structures, 2 frames)
+#   2. validate the archive from the bytes up, with the exact CGAL check and the Embree oracles
+#   3. render  it on the Vulkan device (lavapipe without a GPU) with each structure -> EXR + PNG
+# and writes out/pump/REPORT.md: sizes, validation, and per structure the paper's counters and
+# frame times, with the cylindrical/Cartesian ratios.
+#   scripts/pump-demo.sh [SCALE [SIZE]]   SCALE: fraction of the paper's cell counts (default 0.05;
+#                                         1 = the full 6.4 million hexahedra); SIZE: image side (256)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 scale=${1:-0.05}
+size=${2:-256}
 bash scripts/build.sh >/dev/null
+bin=build
 out=out/pump
 mkdir -p "$out"
+oracle_points=20000
+
 for part in diffuser inlet rotor; do
   echo "== $part (scale $scale)"
-  build/preprocess/cylacc-bake "synthetic:$part:$scale" --dry-run --export-mesh "$out/$part.vtu" | tee "$out/$part.stats.txt"
+  "$bin/preprocess/cylacc-bake" "synthetic:$part:$scale" --frames 0,40 -o "$out/$part.cylacc"
+  "$bin/preprocess/cylacc-validate" "$out/$part.cylacc" --exact --oracle "$oracle_points" --json "$out/$part.validate.json" \
+    > "$out/$part.validate.txt" || { cat "$out/$part.validate.txt"; exit 1; }
+  tail -n 3 "$out/$part.validate.txt"
+  for structure in cart-grid cyl-grid cart-bvh cyl-bvh; do
+    "$bin/runtime/cylacc-render" "$out/$part.cylacc" --structure "$structure" --size "${size}x${size}" \
+      -o "$out/$part.$structure.exr" --png "$out/$part.$structure.png" --json "$out/$part.$structure.json"
+  done
+  echo "   rendered $out/$part.{cart-grid,cyl-grid,cart-bvh,cyl-bvh}.png"
 done
-echo "wrote $out/{diffuser,inlet,rotor}.vtu and .stats.txt"
+
+.venv/bin/python scripts/pump_report.py "$out" "$scale" "$size" > "$out/REPORT.md"
+cat "$out/REPORT.md"

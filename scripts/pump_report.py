@@ -1,0 +1,43 @@
+"""Summarises scripts/pump-demo.sh's outputs as markdown: archive sizes, validation results and,
+per part and structure, the paper's counters and frame times with cylindrical/Cartesian ratios."""
+import json
+import os
+import sys
+
+out, scale, size = sys.argv[1], sys.argv[2], sys.argv[3]
+parts = ["diffuser", "inlet", "rotor"]
+structures = ["cart-grid", "cyl-grid", "cart-bvh", "cyl-bvh"]
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+first = load(os.path.join(out, f"{parts[0]}.cyl-bvh.json"))
+print(f"# cylacc on the synthetic pump (scale {scale}, {size}x{size})\n")
+print(f"Device: {first['device']}\n")
+print("| part | archive MiB | validation | errors | warnings |")
+print("|---|---|---|---|---|")
+for part in parts:
+    report = load(os.path.join(out, f"{part}.validate.json"))
+    size_mib = os.path.getsize(os.path.join(out, f"{part}.cylacc")) / 2**20
+    errors = sum(1 for f in report.get("findings", []) if f.get("severity") == "error")
+    warnings = sum(1 for f in report.get("findings", []) if f.get("severity") == "warning")
+    print(f"| {part} | {size_mib:.1f} | {'valid' if report.get('ok') else 'INVALID'} | {errors} | {warnings} |")
+
+print("\nPer located sample: cells tested (grids), internal and leaf nodes visited (BVHs); GPU time from"
+      " timestamp queries. Ratio = cylindrical / Cartesian.\n")
+print("| part | structure | samples | located | cells tested / sample | internal / sample | leaf / sample | GPU s | ratio GPU s |")
+print("|---|---|---|---|---|---|---|---|---|")
+for part in parts:
+    rows = {s: load(os.path.join(out, f"{part}.{s}.json")) for s in structures}
+    for s in structures:
+        c = rows[s]["counters"]
+        found = max(c["samples_found"], 1)
+        gpu = rows[s]["gpu_seconds"]
+        base = rows["cart-" + s.split("-")[1]]["gpu_seconds"]
+        ratio = f"{gpu / base:.2f}" if s.startswith("cyl") and gpu and base else ""
+        print(f"| {part} | {s} | {c['samples']} | {c['samples_found']} | {c['cells_tested'] / found:.2f} | "
+              f"{c['internal_nodes_visited'] / found:.2f} | {c['leaf_nodes_visited'] / found:.2f} | "
+              f"{gpu if gpu is None else round(gpu, 3)} | {ratio} |")
