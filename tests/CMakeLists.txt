@@ -55,7 +55,8 @@ if(CYLACC_NODE AND EXISTS ${cylacc_venv_python}
   add_test(NAME "format: ksy parses real archives as the C++ reader does"
     COMMAND ${cylacc_venv_python} ${CMAKE_CURRENT_SOURCE_DIR}/format/ksy_parse_test.py
       --node ${CYLACC_NODE} --source-dir ${PROJECT_SOURCE_DIR}
-      --dump-exe $<TARGET_FILE:archive_dump> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/ksy_parse)
+      --dump-exe $<TARGET_FILE:archive_dump> --bake-exe $<TARGET_FILE:cylacc-bake>
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/ksy_parse)
   set_tests_properties("format: ksy parses real archives as the C++ reader does" PROPERTIES TIMEOUT 120)
 else()
   message(STATUS "ksy parse test skipped: needs node, schemas/tools/node_modules and ${cylacc_venv_python}")

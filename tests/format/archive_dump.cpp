@@ -73,9 +73,11 @@ void write_with_dump(const ArchiveWriter& writer, const std::filesystem::path& p
 
 }  // namespace
 
+// archive_dump DIR [ARCHIVE...]: writes the sample archives into DIR, and a JSON dump beside
+// each of them and of every further ARCHIVE given (real baked archives, dumped in place).
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: archive_dump DIR\n");
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: archive_dump DIR [ARCHIVE...]\n");
         return 2;
     }
     try {
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
         spec.field_id = 9;
         odd.add_raw(spec, std::as_bytes(std::span(future)));
         write_with_dump(odd, dir / "unknown_optional.cylacc");
+        for (int i = 2; i < argc; ++i) std::ofstream(std::string(argv[i]) + ".json") << dump(argv[i]).dump(1) << "\n";
     } catch (const std::exception& e) {
         std::fprintf(stderr, "archive_dump: %s\n", e.what());
         return 1;

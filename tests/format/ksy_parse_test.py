@@ -5,7 +5,10 @@ schemas/cylacc.ksy and checks, for every header and table field:
 and that every section body the .ksy locates has the bytes the C++ reader maps (crc32), and
 that the C++ validation report conforms to schemas/validate-report.schema.json.
 
-usage: ksy_parse_test.py --node NODE --source-dir DIR --dump-exe EXE --work-dir DIR
+Besides archive_dump's samples, it bakes real archives of the synthetic pump with cylacc-bake
+(every section kind a bake writes, cold and GPU sections, the boundary surface).
+
+usage: ksy_parse_test.py --node NODE --source-dir DIR --dump-exe EXE --bake-exe EXE --work-dir DIR
 """
 import argparse
 import importlib.util
@@ -69,6 +72,7 @@ def main():
     ap.add_argument("--node", required=True)
     ap.add_argument("--source-dir", required=True, type=pathlib.Path)
     ap.add_argument("--dump-exe", required=True)
+    ap.add_argument("--bake-exe", required=True)
     ap.add_argument("--work-dir", required=True, type=pathlib.Path)
     args = ap.parse_args()
     src = args.source_dir
@@ -77,7 +81,13 @@ def main():
 
     subprocess.run([args.node, str(src / "schemas/tools/compile_ksy.mjs"), str(src / "schemas/cylacc.ksy"),
                     str(gen), "python", "--debug"], check=True)
-    subprocess.run([args.dump_exe, str(archives)], check=True)
+    archives.mkdir(parents=True, exist_ok=True)
+    baked = [(archives / "baked_rotor.cylacc", ["synthetic:rotor:0.002", "--frames", "0,1"]),
+             (archives / "baked_inlet.cylacc", ["synthetic:inlet:0.002", "--boundary", "--structures", "cyl-bvh,cart-grid",
+                                                 "--fields", "pressure", "--frames", "0"])]
+    for path, options in baked:
+        subprocess.run([args.bake_exe, *options, "--quiet", "-o", str(path)], check=True)
+    subprocess.run([args.dump_exe, str(archives), *[str(p) for p, _ in baked]], check=True)
     spec = importlib.util.spec_from_file_location("cylacc_ksy", gen / "cylacc.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
@@ -89,7 +99,7 @@ def main():
     jsonschema.Draft202012Validator.check_schema(schema)
 
     files = sorted(archives.glob("*.cylacc"))
-    check(len(files) == 3, "archive_dump wrote %d archives, expected 3" % len(files))
+    check(len(files) == 3 + len(baked), "found %d archives, expected %d" % (len(files), 3 + len(baked)))
     entries_seen = 0
     for path in files:
         data = path.read_bytes()
