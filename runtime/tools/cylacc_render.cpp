@@ -1,14 +1,19 @@
 // cylacc-render: memory-maps a .cylacc archive and ray-casts it.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "format/atomic_file.h"
 #include "format/command_line.h"
 #include "format/error.h"
 #include "format/exit_status.h"
+#include "format/progress.h"
 #include "format/scene_archive.h"
 #include "runtime/image_writers.h"
 #include "runtime/render_job.h"
+#include "runtime/render_sweep.h"
 
 namespace cylacc {
 namespace {
@@ -16,7 +21,7 @@ namespace {
 const ToolSpec kRender{
     .name = "cylacc-render",
     .summary = "ray-cast a .cylacc archive on a Vulkan device (or the CPU) into EXR and PNG",
-    .usage = "ARCHIVE -o OUT.exr [options]",
+    .usage = "ARCHIVE -o OUT.exr [options]  |  ARCHIVE --sweep [options]",
     .description =
         "Memory-maps the archive, checks it, and renders one field of one frame as a volume: samples\n"
         "evenly spaced along each ray inside the part's bounds, each located in its hexahedron through\n"
@@ -27,10 +32,18 @@ const ToolSpec kRender{
         "path (--device cpu) is the double-precision reference the GPU is checked against.\n"
         "Camera coordinates are in the archive's axis frame (the world frame unless baked with --axis).\n"
         "\n"
+        "--sweep renders the view over several sampling distances, structures and interpolations,\n"
+        "times each render (after one untimed warm-up per structure and interpolation) and compares it\n"
+        "with a reference: the double-precision CPU renderer at a much finer step, the same image for\n"
+        "every structure. Every render uses one opacity normalisation length, so only the sampling\n"
+        "changes. It prints a table and writes sweep.csv, sweep.json (schemas/sweep-report.schema.json)\n"
+        "and sweep.svg (RMSE against time, log-log, with the Pareto front marked) into --out-dir.\n"
+        "\n"
         "Examples:\n"
         "  cylacc-render rotor.cylacc -o rotor.exr --png rotor.png --stats\n"
         "  cylacc-render rotor.cylacc -o top.exr --camera azimuth=0:elevation=89 --tf coolwarm\n"
-        "  cylacc-render rotor.cylacc -o ref.exr --device cpu --structure cyl-grid --json ref.json",
+        "  cylacc-render rotor.cylacc -o ref.exr --device cpu --structure cyl-grid --json ref.json\n"
+        "  cylacc-render rotor.cylacc --sweep --size 128x128 --structures cyl-bvh,cart-grid --out-dir sweep",
     .options =
         {
             {"-o", "OUT.exr", "The OpenEXR image to write: linear RGBA, plus per-pixel work counters."},
@@ -53,7 +66,15 @@ const ToolSpec kRender{
             {"--validation", "", "Run with the Khronos validation layer and report its messages."},
             {"--threads", "N", "Threads of the CPU renderer.", "all"},
             {"--stats", "", "Print the device, load path, timings and the paper's counters."},
-            {"--json", "FILE", "Write the same as JSON (schemas/render-report.schema.json)."},
+            {"--json", "FILE",
+             "Write the same as JSON (schemas/render-report.schema.json); with --sweep, the sweep report.",
+             "with --sweep, OUT-DIR/sweep.json"},
+            {"--sweep", "", "Measure error against run time over sampling distances instead of writing one image."},
+            {"--steps", "LIST", "Sweep: comma-separated sampling distances.", "the default step x 4,2,1,0.5"},
+            {"--structures", "LIST", "Sweep: comma-separated structures, or all.", "all stored"},
+            {"--interpolations", "LIST", "Sweep: comma-separated trilinear, idw.", "trilinear"},
+            {"--reference-step", "D", "Sweep: the reference render's sampling distance.", "finest swept step / 4"},
+            {"--out-dir", "DIR", "Sweep: where sweep.csv, sweep.json and sweep.svg go.", "the current directory"},
         },
     .min_positionals = 1,
     .max_positionals = 1,
@@ -118,7 +139,89 @@ RenderRequest make_request(const ParsedArgs& args) {
     return r;
 }
 
+// A comma-separated list of non-empty items; `option` names it in the error.
+std::vector<std::string> parse_list(const ParsedArgs& args, std::string_view option) {
+    const std::string text = args.value(option);
+    std::vector<std::string> items;
+    std::size_t begin = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', begin);
+        items.push_back(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+        if (items.back().empty())
+            throw InputError(std::string(option), "expected a comma-separated list without empty items, got '" + text + "'");
+        if (comma == std::string::npos) break;
+        begin = comma + 1;
+    }
+    std::vector<std::string> sorted = items;
+    std::sort(sorted.begin(), sorted.end());
+    if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+        throw InputError(std::string(option), "'" + *twice + "' is listed twice");
+    return items;
+}
+
+double parse_distance(const std::string& text, const std::string& option) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || !(v > 0))
+        throw InputError(option, "expected a positive sampling distance, got '" + text + "'");
+    return v;
+}
+
+SweepConfig make_sweep_config(const ParsedArgs& args) {
+    for (const char* option : {"-o", "--png", "--step", "--structure", "--interpolation", "--validation"})
+        if (args.has(option))
+            throw UsageError(std::string(option) + " does not go with --sweep (it sweeps --steps, --structures "
+                                                   "and --interpolations and writes into --out-dir)");
+    SweepConfig config;
+    config.view = make_request(args);
+    if (args.has("--steps"))
+        for (const std::string& s : parse_list(args, "--steps")) config.steps.push_back(parse_distance(s, "--steps"));
+    if (args.has("--structures") && args.value("--structures") != "all")
+        for (const std::string& s : parse_list(args, "--structures")) {
+            const std::optional<StructureKind> k = parse_structure_name(s);
+            if (!k) throw InputError("--structures", "unknown structure '" + s + "'; expected cart-grid, cyl-grid, cart-bvh or cyl-bvh");
+            config.structures.push_back(*k);
+        }
+    if (args.has("--interpolations"))
+        for (const std::string& s : parse_list(args, "--interpolations")) {
+            if (s == "trilinear") config.interpolations.push_back(Interpolation::kTrilinear);
+            else if (s == "idw") config.interpolations.push_back(Interpolation::kInverseDistance);
+            else throw InputError("--interpolations", "expected trilinear or idw, got '" + s + "'");
+        }
+    if (args.has("--reference-step")) config.reference_step = parse_distance(args.value("--reference-step"), "--reference-step");
+    return config;
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+    AtomicFile file(path);
+    file.write(text.data(), text.size());
+    file.commit();
+}
+
+int sweep(const ParsedArgs& args) {
+    SweepConfig config = make_sweep_config(args);
+    const SceneArchive archive = SceneArchive::open(args.positionals()[0]);
+    Progress progress("sweep");
+    config.progress = [&](double fraction) { progress.update(fraction); };
+    const SweepReport report = run_sweep(archive, config);
+    progress.finish();
+
+    const std::filesystem::path dir = args.value("--out-dir", ".");
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    if (error) throw InputError(dir.string(), "cannot create the output directory: " + error.message());
+    write_text_file(dir / "sweep.csv", to_csv(report));
+    write_text_file(args.has("--json") ? std::filesystem::path(args.value("--json")) : dir / "sweep.json",
+                    to_json(report).dump(2) + "\n");
+    write_text_file(dir / "sweep.svg", to_svg(report));
+    std::cout << to_text(report);
+    return kExitOk;
+}
+
 int render(const ParsedArgs& args) {
+    if (args.has("--sweep")) return sweep(args);
+    for (const char* option : {"--steps", "--structures", "--interpolations", "--reference-step", "--out-dir"})
+        if (args.has(option)) throw UsageError(std::string(option) + " needs --sweep");
     if (!args.has("-o")) throw UsageError("missing -o OUT.exr");
     const RenderRequest request = make_request(args);
     const SceneArchive archive = SceneArchive::open(args.positionals()[0]);

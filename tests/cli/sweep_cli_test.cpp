@@ -1,0 +1,250 @@
+// cylacc-render --sweep as a user runs it: the table, CSV, JSON (checked against its schema with
+// the project's Python jsonschema) and SVG (parsed as XML) it writes, what they say about error
+// and time, and clean failures on bad options.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "tests/cli/run_tool.h"
+
+using cylacc::test::run_tool;
+using cylacc::test::shell_quote;
+using cylacc::test::slurp;
+using cylacc::test::TempDir;
+
+namespace {
+const std::string kBake = CYLACC_BAKE_EXE;
+const std::string kRender = CYLACC_RENDER_EXE;
+const std::filesystem::path kVenvPython = std::filesystem::path(CYLACC_SOURCE_DIR) / ".venv/bin/python";
+
+// A small rotor with two of the four structures, baked once for the file.
+const std::filesystem::path& small_archive() {
+    static TempDir dir;
+    static const std::filesystem::path path = [] {
+        const auto p = dir / "rotor.cylacc";
+        const auto run = run_tool(kBake, "synthetic:rotor:0.002 --frames 0 --structures cyl-bvh,cart-grid --quiet -o " +
+                                             shell_quote(p));
+        INFO(run.err);
+        REQUIRE(run.exit_code == 0);
+        return p;
+    }();
+    return path;
+}
+
+// The rotor at this scale is about 0.54 across, so its default step (a 512th) is about 0.001:
+// these three go from four times coarser to the default.
+const char* const kSteps = "0.004,0.002,0.001";
+
+struct Sweep {
+    TempDir dir;
+    cylacc::test::ToolRun run;
+    nlohmann::json report;
+};
+
+// One GPU sweep over both structures, run once for the file.
+const Sweep& small_sweep() {
+    static Sweep sweep;
+    static const bool done = [] {
+        sweep.run = run_tool(kRender, shell_quote(small_archive()) + " --sweep --size 24x24 --steps " + kSteps +
+                                          " --out-dir " + shell_quote(sweep.dir / "out"));
+        INFO(sweep.run.err);
+        REQUIRE(sweep.run.exit_code == 0);
+        sweep.report = nlohmann::json::parse(slurp(sweep.dir / "out/sweep.json"));
+        return true;
+    }();
+    (void)done;
+    return sweep;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> out;
+    std::stringstream s(text);
+    for (std::string item; std::getline(s, item, separator);) out.push_back(item);
+    return out;
+}
+
+double row_time(const nlohmann::json& report, const nlohmann::json& row) {
+    return row[report["time"].get<std::string>()].get<double>();
+}
+}  // namespace
+
+TEST_CASE("cylacc-render --sweep writes a table, CSV, JSON and SVG that list the same renders") {
+    const Sweep& s = small_sweep();
+    const nlohmann::json& rows = s.report["rows"];
+    REQUIRE(rows.size() == 6);  // two structures × three steps × trilinear
+    CHECK(s.report["size"] == nlohmann::json::array({24, 24}));
+    CHECK(s.report["device"].get<std::string>().find("llvmpipe") != std::string::npos);
+    CHECK(s.report["reference"]["device"].get<std::string>().rfind("cpu", 0) == 0);
+    CHECK(s.report["reference"]["step"].get<double>() == Approx(0.001 / 4));  // finest / 4 by default
+    CHECK(s.report["time"] == "gpu_seconds");
+    CHECK(s.run.out.find("reference    step 0.00025") != std::string::npos);
+
+    const std::vector<std::string> lines = split(slurp(s.dir / "out/sweep.csv"), '\n');
+    REQUIRE(lines.size() == rows.size() + 1);
+    const std::vector<std::string> header = split(lines[0], ',');
+    CHECK(header.front() == "structure");
+    CHECK(header.back() == "pareto");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const std::vector<std::string> cells = split(lines[i + 1], ',');
+        REQUIRE(cells.size() == header.size());
+        for (std::size_t c = 0; c < header.size(); ++c) {
+            INFO(lines[i + 1] << " column " << header[c]);
+            const nlohmann::json& v = rows[i][header[c]];
+            if (v.is_string()) CHECK(cells[c] == v.get<std::string>());
+            else if (v.is_boolean()) CHECK(cells[c] == (v.get<bool>() ? "true" : "false"));
+            else if (v.is_null()) CHECK(cells[c].empty());
+            else CHECK(std::stod(cells[c]) == Approx(v.get<double>()).epsilon(1e-6));
+        }
+        // Every row is one line of the table, its structure first.
+        CHECK(s.run.out.find(rows[i]["structure"].get<std::string>()) != std::string::npos);
+    }
+    std::set<std::string> structures;
+    for (const auto& r : rows) {
+        structures.insert(r["structure"].get<std::string>());
+        CHECK(r["gpu_seconds"].get<double>() > 0);
+        CHECK(r["max_error"].get<double>() >= r["rmse"].get<double>());
+        CHECK(r["psnr"].get<double>() == Approx(-20 * std::log10(r["rmse"].get<double>())));
+        CHECK(r["samples"].get<std::uint64_t>() > 0);
+    }
+    CHECK(structures == std::set<std::string>{"cyl-bvh", "cart-grid"});
+}
+
+TEST_CASE("cylacc-render --sweep JSON conforms to schemas/sweep-report.schema.json") {
+    if (!std::filesystem::exists(kVenvPython)) {
+        WARN("no " << kVenvPython << ": the schema check needs the project's virtualenv");
+        return;
+    }
+    const Sweep& s = small_sweep();
+    const std::string script = "import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
+                               "jsonschema.Draft202012Validator.check_schema(s); "
+                               "jsonschema.validate(json.load(open(sys.argv[2])), s, cls=jsonschema.Draft202012Validator)";
+    const auto schema = std::filesystem::path(CYLACC_SOURCE_DIR) / "schemas/sweep-report.schema.json";
+    const auto check = [&](const std::filesystem::path& report) {
+        return run_tool(kVenvPython.string(), "-c " + shell_quote(script) + " " + shell_quote(schema) + " " + shell_quote(report));
+    };
+    const auto good = check(s.dir / "out/sweep.json");
+    INFO(good.err);
+    CHECK(good.exit_code == 0);
+    // The schema is not vacuous: a row without its error is rejected.
+    nlohmann::json bad = s.report;
+    bad["rows"][0].erase("rmse");
+    TempDir dir;
+    std::ofstream(dir / "bad.json") << bad.dump();
+    CHECK(check(dir / "bad.json").exit_code != 0);
+}
+
+TEST_CASE("cylacc-render --sweep error falls as the step shrinks, alike for every structure") {
+    const nlohmann::json& rows = small_sweep().report["rows"];
+    std::map<std::string, std::vector<std::pair<double, double>>> curves;  // structure: (step, rmse)
+    for (const auto& r : rows) curves[r["structure"]].push_back({r["step"].get<double>(), r["rmse"].get<double>()});
+    for (auto& [structure, points] : curves) {
+        INFO(structure);
+        REQUIRE(points.size() == 3);
+        std::sort(points.begin(), points.end(), std::greater<>());  // coarse to fine
+        for (std::size_t i = 1; i < points.size(); ++i) CHECK(points[i].second < points[i - 1].second);
+    }
+    // Point location is exact whatever the structure, so at one step the images, and hence their
+    // errors against the one reference, are all but equal.
+    for (std::size_t i = 0; i < 3; ++i)
+        CHECK(curves["cart-grid"][i].second == Approx(curves["cyl-bvh"][i].second).epsilon(0.01));
+}
+
+TEST_CASE("cylacc-render --sweep marks exactly the non-dominated renders as the Pareto front") {
+    const nlohmann::json& report = small_sweep().report;
+    const nlohmann::json& rows = report["rows"];
+    std::size_t on_front = 0;
+    for (const auto& r : rows) {
+        const double t = row_time(report, r), e = r["rmse"].get<double>();
+        bool dominated = false;
+        for (const auto& o : rows) {
+            const double ot = row_time(report, o), oe = o["rmse"].get<double>();
+            dominated = dominated || (ot <= t && oe <= e && (ot < t || oe < e));
+        }
+        CHECK(r["pareto"].get<bool>() == !dominated);
+        on_front += !dominated;
+    }
+    CHECK(on_front >= 1);
+    // The fastest render is always on it (times in seconds from timestamps do not tie).
+    const auto fastest = std::min_element(rows.begin(), rows.end(), [&](const auto& a, const auto& b) {
+        return row_time(report, a) < row_time(report, b);
+    });
+    CHECK((*fastest)["pareto"].get<bool>());
+}
+
+TEST_CASE("cylacc-render --sweep SVG is well-formed XML with one curve per structure and labelled points") {
+    const Sweep& s = small_sweep();
+    const std::string python = std::filesystem::exists(kVenvPython) ? kVenvPython.string() : "python3";
+    const std::string script =
+        "import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); n = \"{http://www.w3.org/2000/svg}\"; "
+        "assert r.tag == n + \"svg\", r.tag; "
+        "print(len(r.findall(\".//\" + n + \"polyline\")), "
+        "sum(1 for t in r.iter(n + \"text\") if (t.text or \"\").startswith(\"step \")))";
+    const auto run = run_tool(python, "-c " + shell_quote(script) + " " + shell_quote(s.dir / "out/sweep.svg"));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    // Two curves and the front's line; one step label per render.
+    CHECK(run.out == "3 6\n");
+}
+
+TEST_CASE("cylacc-render --sweep on the CPU defaults to four steps around the default, timed by wall clock") {
+    TempDir dir;
+    const auto run = run_tool(kRender, shell_quote(small_archive()) + " --sweep --device cpu --size 8x8 --structures cyl-bvh"
+                                        " --json " + shell_quote(dir / "report.json") + " --out-dir " + shell_quote(dir / "out"));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    CHECK(std::filesystem::exists(dir / "out/sweep.csv"));
+    CHECK(std::filesystem::exists(dir / "out/sweep.svg"));
+    CHECK(!std::filesystem::exists(dir / "out/sweep.json"));  // --json sends it elsewhere
+    const auto j = nlohmann::json::parse(slurp(dir / "report.json"));
+    CHECK(j["time"] == "wall_seconds");
+    const double base = j["opacity_step"].get<double>();  // the default step, a 512th of the diagonal
+    const nlohmann::json& rows = j["rows"];
+    REQUIRE(rows.size() == 4);
+    const double factors[] = {4, 2, 1, 0.5};
+    for (std::size_t i = 0; i < 4; ++i) {
+        CHECK(rows[i]["step"].get<double>() == Approx(factors[i] * base));
+        CHECK(rows[i]["gpu_seconds"].is_null());
+    }
+    CHECK(j["reference"]["step"].get<double>() == Approx(0.5 * base / 4));
+}
+
+TEST_CASE("cylacc-render --sweep rejects bad options with one line, exit 1, and writes nothing") {
+    TempDir dir;
+    const std::string archive = shell_quote(small_archive());
+    const std::pair<const char*, const char*> cases[] = {
+        {"--steps ''", "--steps"},
+        {"--steps 0.002,,0.001", "--steps"},
+        {"--steps 0.002,-0.001", "--steps"},
+        {"--steps 0.002,0", "--steps"},
+        {"--steps 0.002,fine", "--steps"},
+        {"--steps 0.002,0.002", "--steps"},
+        {"--structures ''", "--structures"},
+        {"--structures cyl-grid", "holds no cyl-grid"},
+        {"--structures cyl-bvh,cyl-tree", "--structures"},
+        {"--interpolations cubic", "--interpolations"},
+        {"--reference-step 0", "--reference-step"},
+        {"--steps 0.004,0.002 --reference-step 0.003", "--reference-step"},
+    };
+    int n = 0;
+    for (const auto& [options, mention] : cases) {
+        INFO(options);
+        const auto out = dir / ("out" + std::to_string(n++));
+        const auto run = run_tool(kRender, archive + " --sweep --size 8x8 " + options + " --out-dir " + shell_quote(out));
+        CHECK(run.exit_code == 1);
+        CHECK(run.err.find(mention) != std::string::npos);
+        CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+        CHECK(run.out.empty());
+        CHECK(!std::filesystem::exists(out));
+    }
+    // Sweep options without --sweep, and single-render options with it, are usage errors.
+    CHECK(run_tool(kRender, archive + " -o " + shell_quote(dir / "a.exr") + " --steps 0.001").exit_code == 2);
+    CHECK(run_tool(kRender, archive + " --sweep -o " + shell_quote(dir / "a.exr")).exit_code == 2);
+    CHECK(run_tool(kRender, archive + " --sweep --step 0.001").exit_code == 2);
+    CHECK(!std::filesystem::exists(dir / "a.exr"));
+}
