@@ -1,8 +1,18 @@
 #!/usr/bin/env bash
 # The whole test suite from a fresh checkout: installs what is missing, builds (scripts/build.sh)
-# and runs every ctest case.   scripts/test.sh [extra ctest arguments]
+# and runs every ctest case; then rebuilds the suites that feed hostile archives to the reader and
+# the validator (format, bake, validate) with AddressSanitizer and UndefinedBehaviorSanitizer in
+# build-asan/ and runs them again there.
+#   scripts/test.sh [extra ctest arguments]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
+
+echo "== the hostile-input suites again under ASan and UBSan"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCYLACC_SANITIZE=ON -DCYLACC_WERROR=ON \
+  -DCYLACC_BUILD_BENCH=OFF >/dev/null
+cmake --build build-asan -j "$(nproc)" --target format_tests bake_tests validate_tests
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -R '^(format|bake|validate):' -E 'ksy' "$@"
