@@ -22,9 +22,9 @@ oracle_points=20000
 for part in diffuser inlet rotor; do
   echo "== $part (scale $scale)"
   "$bin/preprocess/cylacc-bake" "synthetic:$part:$scale" --frames 0,40 -o "$out/$part.cylacc"
-  "$bin/preprocess/cylacc-validate" "$out/$part.cylacc" --exact --oracle "$oracle_points" --json "$out/$part.validate.json" \
-    > "$out/$part.validate.txt" || { cat "$out/$part.validate.txt"; exit 1; }
-  tail -n 3 "$out/$part.validate.txt"
+  "$bin/preprocess/cylacc-validate" "$out/$part.cylacc" --exact --oracle "$oracle_points" --json \
+    > "$out/$part.validate.json" || { cat "$out/$part.validate.json"; exit 1; }
+  echo "   valid: $out/$part.validate.json"
   for structure in cart-grid cyl-grid cart-bvh cyl-bvh; do
     "$bin/runtime/cylacc-render" "$out/$part.cylacc" --structure "$structure" --size "${size}x${size}" \
       -o "$out/$part.$structure.exr" --png "$out/$part.$structure.png" --json "$out/$part.$structure.json"

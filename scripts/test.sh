@@ -2,7 +2,8 @@
 # The whole test suite from a fresh checkout: installs what is missing, builds (scripts/build.sh)
 # and runs every ctest case; then rebuilds the suites that feed hostile archives to the reader and
 # the validator (format, bake, validate) with AddressSanitizer and UndefinedBehaviorSanitizer in
-# build-asan/ and runs them again there.
+# build-asan/ and runs them again there. (Warnings are not errors there: with sanitizer
+# instrumentation GCC 12 reports false "maybe uninitialized" in CGAL and OpenMesh headers.)
 #   scripts/test.sh [extra ctest arguments]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -11,7 +12,7 @@ bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
 
 echo "== the hostile-input suites again under ASan and UBSan"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCYLACC_SANITIZE=ON -DCYLACC_WERROR=ON \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCYLACC_SANITIZE=ON \
   -DCYLACC_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j "$(nproc)" --target format_tests bake_tests validate_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

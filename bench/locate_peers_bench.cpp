@@ -1,0 +1,218 @@
+// CPU point location: cylacc's four structures beside Embree's point query over the cells
+// (preprocess/oracles/cell_oracle.h) on the same view-ray samples, one thread and all threads,
+// with build time and memory per cell; and the inputs VTK's locators need to answer the same
+// queries (bench/peers/vtk_locators.py reads them). Throughput ratios are against the best
+// peer measured here and, once the VTK results exist, by bench/run_benchmarks.sh.
+//
+//   locate_peers_bench [--scale S] [--parts diffuser,inlet,rotor] [--points N] [--threads N]
+//                      [--repeats 3] [--work-dir DIR] [--json FILE]
+//
+// Points: the samples of the part's 768×768 default view at the paper's sampling distance
+// (bench/bench_support.h), every K-th pixel with K the largest that still gives N samples.
+// Written to DIR/PART/: mesh.vtu (the stored float32 positions, exact as Float64, in the axis
+// frame, which is the world frame for the pump), points.f32 (N×3 little-endian float32),
+// cylacc.u32 (the two-level Cartesian grid's answer per point: the lowest-numbered containing
+// cell, 0xffffffff for none), and meta.json.
+//
+// The Embree peer tests each candidate with the double-precision predicate and finds the
+// lowest-numbered containing cell (it is the validator's oracle, written for exactness, not
+// speed); cylacc's structures use the float predicate the shaders use and stop at the first
+// containing cell. Memory of the Embree scene is the rise in resident memory over its build.
+#include <embree3/rtcore.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/bench_support.h"
+#include "preprocess/mesh/vtu_writer.h"
+#include "preprocess/oracles/cell_oracle.h"
+
+namespace {
+
+using namespace cylacc;
+using namespace cylacc::bench;
+
+struct Options {
+    double scale = 1.0;
+    std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
+    std::uint64_t points = 200000;
+    unsigned threads = 0;  // 0: all hardware threads
+    unsigned repeats = 3;  // each timing is the best of this many runs: the machine is shared
+    std::string work_dir = "bench-work";
+    std::string json_path;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--scale") o.scale = std::stod(value());
+        else if (a == "--parts") o.parts = parse_parts(value());
+        else if (a == "--points") o.points = std::stoull(value());
+        else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(value()));
+        else if (a == "--repeats") o.repeats = std::max(1u, static_cast<unsigned>(std::stoul(value())));
+        else if (a == "--work-dir") o.work_dir = value();
+        else if (a == "--json") o.json_path = value();
+        else throw std::runtime_error("unknown option " + a + " (see the comment at the top of locate_peers_bench.cpp)");
+    }
+    if (!(o.scale > 0.0) || o.points == 0) throw std::runtime_error("scale and points must be positive");
+    return o;
+}
+
+template <class T>
+void write_raw(const std::filesystem::path& path, const std::vector<T>& v) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+struct Timing {
+    double seconds = 0.0;
+    std::uint64_t queries = 0, found = 0;
+    double qps() const { return ratio(double(queries), seconds); }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+    const Options opt = parse(argc, argv);
+    const MachineInfo machine = machine_info();
+    const unsigned all = opt.threads ? opt.threads : std::max(1u, machine.hardware_threads);
+    std::vector<unsigned> thread_counts{1};
+    if (all > 1) thread_counts.push_back(all);
+    std::printf("machine: %s\n", machine.line().c_str());
+    std::printf("input: synthetic pump, scale %g; %llu+ samples of the 768x768 default view at the paper's step; "
+                "threads 1 and %u, best of %u runs; Embree %d.%d.%d point query\n\n",
+                opt.scale, static_cast<unsigned long long>(opt.points), all, opt.repeats, RTC_VERSION_MAJOR, RTC_VERSION_MINOR,
+                RTC_VERSION_PATCH);
+    nlohmann::json report = {{"bench", "locate_peers"}, {"machine", machine.to_json()}, {"scale", opt.scale},
+                             {"threads", thread_counts}, {"repeats", opt.repeats}};
+    std::string command;
+    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+    report["command"] = command;
+
+    for (PumpPart part_id : opt.parts) {
+        const PreparedPart part = prepare_part(part_id, opt.scale, all);
+        const CellMeshView mv = part.mesh.view();
+        const double cells = double(part.mesh.hexes.size());
+        ViewConfig view{.step = paper_step(part_id)};
+        view.stride = stride_for(part.box, view, opt.points);
+        const ViewSamples samples = make_view_samples(part.box, view);
+        const std::vector<Vec3f>& pts = samples.points;
+        std::printf("== %s: %zu cells; %zu samples (stride %u, step %g)\n", part.name.c_str(), part.mesh.hexes.size(),
+                    pts.size(), view.stride, view.step);
+
+        const std::filesystem::path dir = std::filesystem::path(opt.work_dir) / part.name;
+        std::filesystem::create_directories(dir);
+        auto t = Clock::now();
+        write_vtu(stored_mesh_as_hex_mesh(part), dir / "mesh.vtu");
+        const double vtu_seconds = seconds_since(t);
+        write_raw(dir / "points.f32", pts);
+
+        nlohmann::json pj = {{"part", part.name}, {"cells", part.mesh.hexes.size()},
+                             {"vertices", part.mesh.positions.size()}, {"view", {{"step", view.step},
+                             {"stride", view.stride}, {"samples", pts.size()}}}, {"vtu_seconds", vtu_seconds}};
+        std::printf("%-18s %9s %10s %9s %12s %12s %8s %9s\n", "locator", "build s", "bytes/cell", "found",
+                    "q/s 1 thread", "q/s threads", "scaling", "agree");
+
+        std::vector<std::uint32_t> reference(pts.size());
+        double best_peer_qps[2] = {0.0, 0.0};
+        for (int i = 0; i < 4; ++i) {
+            const Structure s = build_structure(i, part, {.threads = all});
+            std::vector<std::uint32_t> out(pts.size());
+            nlohmann::json sj = {{"name", s.name}, {"build_seconds", s.stats.build_seconds},
+                                 {"bytes", s.bytes()}, {"bytes_per_cell", double(s.bytes()) / cells},
+                                 {"build_peak_mib", s.build_peak_mib}};
+            std::vector<Timing> timings;
+            for (unsigned th : thread_counts) {
+                LocateCounters c;
+                double best = 0.0;
+                for (unsigned r = 0; r < opt.repeats; ++r) {
+                    c = {};
+                    t = Clock::now();
+                    s.locate(mv, pts, out, c, th);
+                    const double sec = seconds_since(t);
+                    best = r == 0 ? sec : std::min(best, sec);
+                }
+                timings.push_back({best, c.queries, c.found});
+                sj["runs"].push_back({{"threads", th}, {"seconds", timings.back().seconds},
+                                      {"queries_per_second", timings.back().qps()}, {"found", c.found},
+                                      {"cells_tested", c.cells_tested}});
+            }
+            std::uint64_t agree = 0;
+            if (i == 0) reference = out;
+            for (std::size_t k = 0; k < pts.size(); ++k) agree += out[k] == reference[k] ? 1 : 0;
+            sj["agreement_with_cartesian_grid"] = ratio(double(agree), double(pts.size()));
+            std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", s.name.c_str(), s.stats.build_seconds,
+                        double(s.bytes()) / cells, static_cast<unsigned long long>(timings[0].found), timings[0].qps(),
+                        timings.back().qps(), ratio(timings.back().qps(), timings[0].qps()),
+                        ratio(double(agree), double(pts.size())));
+            pj["cylacc"].push_back(sj);
+        }
+        write_raw(dir / "cylacc.u32", reference);
+
+        {
+            const double rss0 = resident_mib();
+            t = Clock::now();
+            const CellOracle oracle(mv, {.threads = all});
+            const double build_s = seconds_since(t);
+            const double mib = resident_mib() - rss0;
+            std::vector<std::uint32_t> out(pts.size());
+            nlohmann::json ej = {{"name", "embree_point_query"}, {"build_seconds", build_s},
+                                 {"resident_rise_mib", mib}, {"bytes_per_cell", mib * 1048576.0 / cells},
+                                 {"predicate", "double"}};
+            std::vector<Timing> timings;
+            for (unsigned th : thread_counts) {
+                CellOracleCounters c;
+                double best = 0.0;
+                for (unsigned r = 0; r < opt.repeats; ++r) {
+                    t = Clock::now();
+                    c = oracle.query_batch(pts, out, th);
+                    const double sec = seconds_since(t);
+                    best = r == 0 ? sec : std::min(best, sec);
+                }
+                timings.push_back({best, c.queries, c.found});
+                ej["runs"].push_back({{"threads", th}, {"seconds", timings.back().seconds},
+                                      {"queries_per_second", timings.back().qps()}, {"found", c.found},
+                                      {"cells_tested", c.cells_tested}});
+            }
+            std::uint64_t agree = 0;
+            for (std::size_t k = 0; k < pts.size(); ++k) agree += out[k] == reference[k] ? 1 : 0;
+            ej["agreement_with_cartesian_grid"] = ratio(double(agree), double(pts.size()));
+            best_peer_qps[0] = timings[0].qps();
+            best_peer_qps[1] = timings.back().qps();
+            std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", "embree (double)", build_s,
+                        mib * 1048576.0 / cells, static_cast<unsigned long long>(timings[0].found), timings[0].qps(),
+                        timings.back().qps(), ratio(timings.back().qps(), timings[0].qps()),
+                        ratio(double(agree), double(pts.size())));
+            pj["peers"].push_back(ej);
+        }
+        std::printf("cylacc / Embree throughput (1 thread, %u threads):", all);
+        for (const auto& sj : pj["cylacc"])
+            std::printf("  %s %.2f %.2f", sj["name"].get<std::string>().c_str(),
+                        ratio(sj["runs"].front()["queries_per_second"].get<double>(), best_peer_qps[0]),
+                        ratio(sj["runs"].back()["queries_per_second"].get<double>(), best_peer_qps[1]));
+        std::printf("\n\n");
+
+        nlohmann::json meta = {{"part", part.name}, {"cells", part.mesh.hexes.size()}, {"points", pts.size()},
+                               {"mesh", "mesh.vtu"}, {"points_file", "points.f32"}, {"cylacc_answers", "cylacc.u32"},
+                               {"no_cell", kNoCell}, {"frame", "axis frame = world (pump axis z through the origin)"}};
+        std::ofstream(dir / "meta.json") << meta.dump(1) << '\n';
+        report["parts"].push_back(pj);
+        std::fflush(stdout);
+    }
+    if (!opt.json_path.empty()) std::ofstream(opt.json_path) << report.dump(1) << '\n';
+    return 0;
+} catch (const std::exception& e) {
+    std::fprintf(stderr, "locate_peers_bench: %s\n", e.what());
+    return 1;
+}
