@@ -3,7 +3,7 @@
 // device buffer; the push constant is only its address (RaycastPush), since the block is larger
 // than the 128 bytes of push constants Vulkan guarantees.
 //
-// RenderParams (416 B, 26 rows)
+// RenderParams (432 B, 27 rows)
 //   row 0   eye_step        eye.xyz (f32)            step (f32): sampling distance
 //   row 1   forward_sor     forward.xyz              step / reference step
 //   row 2   right_term      right_extent.xyz         termination alpha (≤ 2; > 1: never)
@@ -25,7 +25,22 @@
 //   row 24  tables (u64)    x: address of kTfTableSize vec4 (TfTable.rgba); y: address of the
 //                           input points (locate mode: vec4 per point, xyz used), else 0
 //   row 25  outputs (u64)   x: address of width × height vec4 RGBA (premultiplied);
-//                           y: address of width × height RaycastCounters, 0 with counters off
+//                           y: address of width × height RaycastCounters (render mode: always,
+//                           they are the ray's state between passes; locate mode: the counters)
+//   row 26  march (u32)     samples per pass, loop iterations per pass, reserved (×2)
+//
+// Resumable marching. lavapipe (Mesa 22.3 gallivm) ends every loop of an invocation once all its
+// loops together have run 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter shared by
+// the 8 lanes of a SIMD group), which a ray of hundreds of samples through a deep BVH exceeds.
+// So a render is a sequence of passes over the same outputs: the host zeroes them, and each pass
+// advances every unfinished ray by at most `samples per pass` samples, fewer once the loop
+// iterations it counted (samples, BVH steps, cells of a leaf, Newton steps) reach `loop
+// iterations per pass`; the budget is checked before each sample, so a pass always takes at least
+// one and overruns by at most one sample's work. Between passes the RGBA output holds the colour
+// accumulated so far and RaycastCounters the counters so far; the next sample index is the first
+// one plus the samples taken, since every sample counts. A finished ray gets kRayDone and the host
+// dispatches again until every ray has it. The samples, their order and the compositing are those
+// of one uninterrupted march, so the result is too.
 //
 // Everything the shader indexes with data read from a section (cell indices, vertex indices,
 // node and leaf indices, reference ranges) is checked against the binding's element count, not
@@ -41,7 +56,9 @@ CYLACC_GPU_NAMESPACE_BEGIN
 // Specialization constants of raycast.comp (0 and 1 are the workgroup size).
 CYLACC_GPU_CONST(uint, kRaycastStructureId, 2u);      // kStructure*
 CYLACC_GPU_CONST(uint, kRaycastInterpolationId, 3u);  // kInterpolation*
-CYLACC_GPU_CONST(uint, kRaycastCountersId, 4u);       // 0: no counters, 1: write RaycastCounters
+// 0: no counters, 1: write RaycastCounters. Render mode writes them whatever the value (they are
+// the rays' state between passes), so the renderer always sets 1.
+CYLACC_GPU_CONST(uint, kRaycastCountersId, 4u);
 CYLACC_GPU_CONST(uint, kRaycastModeId, 5u);           // kMode*
 
 CYLACC_GPU_CONST(uint, kStructureCartesianGrid, 0u);
@@ -63,11 +80,19 @@ CYLACC_GPU_CONST(uint, kModeLocate, 1u);
 CYLACC_GPU_CONST(uint, kRayHitBox, 1u);      // the ray met the part's box
 CYLACC_GPU_CONST(uint, kRayTerminated, 2u);  // stopped early, pixel saturated
 CYLACC_GPU_CONST(uint, kRayTruncated, 4u);   // stopped by the sample cap before leaving the box
-// The march loop ended with none of its exit conditions met: the driver cut it. lavapipe (Mesa
-// 22.3 gallivm) ends every loop of an invocation once all loops together have run 65535
-// iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter shared by the 8 lanes of a SIMD group), so
-// a ray with many samples through a deep traversal stops early; the renderer counts such rays.
+// A pass's march loop ended with none of its exit conditions met and its budget not used up: the
+// driver cut it (lavapipe's loop limit, above). Resumable marching keeps every pass far below
+// that limit, so this is a safety net: the ray is finished as it stands, and counted.
 CYLACC_GPU_CONST(uint, kRayCutShort, 8u);
+// The ray needs no further pass (set on every ray that left the box, terminated, was truncated
+// or was cut short).
+CYLACC_GPU_CONST(uint, kRayDone, 16u);
+
+// Default budgets of one pass. Per lane at most kDefaultLoopIterationsPerPass plus one sample's
+// work (a few hundred iterations for a valid structure); even if the 8 lanes of a SIMD group
+// diverged completely and the driver's shared counter summed them, 8 × (4096 + 4000) < 65535.
+CYLACC_GPU_CONST(uint, kDefaultSamplesPerPass, 1024u);
+CYLACC_GPU_CONST(uint, kDefaultLoopIterationsPerPass, 4096u);
 
 CYLACC_GPU_CONST(uint, kRaycastNoCell, 0xffffffffu);
 
@@ -92,6 +117,7 @@ CYLACC_GPU_STRUCT(RenderParams) {
     SectionBinding refs;
     u64vec2 tables;
     u64vec2 outputs;
+    uvec4 march;
 }
 CYLACC_GPU_STRUCT_END(RenderParams);
 
@@ -99,6 +125,7 @@ CYLACC_GPU_STRUCT_END(RenderParams);
 //   row 0  work   samples taken, cells tested, internal nodes visited, leaf nodes visited
 //   row 1  misc   samples found in a cell, invalid references (hostile data: an index out of
 //                 range, the BVH stack or loop bound hit), predicate non-convergences, status
+//                 (kRay* bits)
 CYLACC_GPU_STRUCT(RaycastCounters) {
     uvec4 work;
     uvec4 misc;
@@ -113,7 +140,7 @@ CYLACC_GPU_STRUCT_END(RaycastPush);
 CYLACC_GPU_NAMESPACE_END
 
 #ifdef __cplusplus
-static_assert(sizeof(cylacc::gpu::RenderParams) == 416);
+static_assert(sizeof(cylacc::gpu::RenderParams) == 432);
 static_assert(offsetof(cylacc::gpu::RenderParams, image) == 7 * 16);
 static_assert(offsetof(cylacc::gpu::RenderParams, grid_lo) == 8 * 16);
 static_assert(offsetof(cylacc::gpu::RenderParams, grid_res) == 11 * 16);
@@ -125,6 +152,7 @@ static_assert(offsetof(cylacc::gpu::RenderParams, leaves) == 20 * 16);
 static_assert(offsetof(cylacc::gpu::RenderParams, refs) == 22 * 16);
 static_assert(offsetof(cylacc::gpu::RenderParams, tables) == 24 * 16);
 static_assert(offsetof(cylacc::gpu::RenderParams, outputs) == 25 * 16);
+static_assert(offsetof(cylacc::gpu::RenderParams, march) == 26 * 16);
 static_assert(sizeof(cylacc::gpu::RaycastCounters) == 32);
 static_assert(offsetof(cylacc::gpu::RaycastCounters, misc) == 16);
 static_assert(sizeof(cylacc::gpu::RaycastPush) == 16);

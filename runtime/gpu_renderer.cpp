@@ -62,6 +62,8 @@ void check_config(const GpuRenderConfig& c, const TransferFunction& tf) {
         throw InputError("--termination-alpha", "the termination threshold must be positive");
     if (c.max_samples_per_ray == 0 || c.max_samples_per_ray > kMaxSampleIndex)
         throw InputError("--max-samples", "samples per ray must be in [1, 2^24]");
+    if (c.samples_per_pass == 0 || c.loop_iterations_per_pass == 0 || c.max_passes == 0)
+        throw InputError("render", "samples per pass, loop iterations per pass and the pass limit must be positive");
     if (!tf.has_range) throw InputError("--tf", "the transfer function has no value range (set_range)");
     if (tf.color.empty() || tf.opacity.empty())
         throw InputError("--tf", "the transfer function needs colour and opacity points");
@@ -207,9 +209,9 @@ GpuRenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera,
     const TfTable table = sample_table(tf);
     DeviceBuffer tf_buffer = DeviceBuffer::output(context_, "tf table", sizeof(table.rgba));
     std::memcpy(tf_buffer.host_bytes_mutable().data(), table.rgba.data(), sizeof(table.rgba));
+    // Zero-initialised: the state of every ray before the first pass.
     DeviceBuffer rgba = DeviceBuffer::output(context_, "rgba", pixels * 16);
-    DeviceBuffer counters;
-    if (config.counters) counters = DeviceBuffer::output(context_, "counters", pixels * sizeof(gpu::RaycastCounters));
+    DeviceBuffer counters = DeviceBuffer::output(context_, "counters", pixels * sizeof(gpu::RaycastCounters));
 
     gpu::RenderParams p{};
     p.eye_step = row(rays.eye, static_cast<float>(step));
@@ -222,17 +224,38 @@ GpuRenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera,
     p.image = {w, h, config.max_samples_per_ray, 0};
     scene.fill(p);
     p.tables = {tf_buffer.address(), 0};
-    p.outputs = {rgba.address(), config.counters ? counters.address() : 0};
+    p.outputs = {rgba.address(), counters.address()};
+    p.march = {config.samples_per_pass, config.loop_iterations_per_pass, 0, 0};
     DeviceBuffer params = DeviceBuffer::output(context_, "render params", sizeof(p));
     std::memcpy(params.host_bytes_mutable().data(), &p, sizeof(p));
 
-    // 2. Dispatch, tile by tile; the kernel waits, so the outputs are visible afterwards.
+    // 2. Dispatch, tile by tile, pass after pass until every ray is done; the kernel waits, so
+    // each pass's writes are visible to the host and to the next pass.
     const gpu::RaycastPush push{{params.address(), 0}};
-    ComputeKernel& k = kernel(scene.structure(), config.interpolation, config.counters, gpu::kModeRender);
-    const DispatchStats dispatch = k.dispatch_image(w, h, push, config.dispatch);
+    // The counters carry each ray's state, so one kernel serves counters on and off.
+    ComputeKernel& k = kernel(scene.structure(), config.interpolation, true, gpu::kModeRender);
+    GpuRenderResult result;
+    std::vector<gpu::RaycastCounters> c(pixels);
+    for (;;) {
+        if (result.passes == config.max_passes) {
+            const auto unfinished = std::count_if(c.begin(), c.end(), [](const gpu::RaycastCounters& r) {
+                return (r.misc[3] & gpu::kRayDone) == 0;
+            });
+            throw InputError("render", std::to_string(unfinished) + " rays still unfinished after " +
+                                           std::to_string(config.max_passes) + " passes of at most " +
+                                           std::to_string(config.samples_per_pass) + " samples and " +
+                                           std::to_string(config.loop_iterations_per_pass) +
+                                           " loop iterations; raise the pass budgets or the pass limit");
+        }
+        const DispatchStats dispatch = k.dispatch_image(w, h, push, config.dispatch);
+        ++result.passes;
+        if (dispatch.gpu_seconds) result.gpu_seconds = result.gpu_seconds.value_or(0.0) + *dispatch.gpu_seconds;
+        std::memcpy(c.data(), counters.host_bytes().data(), pixels * sizeof(gpu::RaycastCounters));
+        if (std::all_of(c.begin(), c.end(), [](const gpu::RaycastCounters& r) { return (r.misc[3] & gpu::kRayDone) != 0; }))
+            break;
+    }
 
     // 3. Read back.
-    GpuRenderResult result;
     result.image = Image(w, h);
     {
         std::vector<std::array<float, 4>> px(pixels);
@@ -243,8 +266,6 @@ GpuRenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera,
     RenderStats& f = result.stats.frame;
     f.rays = pixels;
     if (config.counters) {
-        std::vector<gpu::RaycastCounters> c(pixels);
-        std::memcpy(c.data(), counters.host_bytes().data(), pixels * sizeof(gpu::RaycastCounters));
         ImageChannel& samples = result.image.add_channel(kChannelSamplesTaken, ChannelType::kUint);
         ImageChannel& cells = result.image.add_channel(kChannelCellsTested, ChannelType::kUint);
         ImageChannel& internal = result.image.add_channel(kChannelInternalNodes, ChannelType::kUint);
@@ -265,12 +286,12 @@ GpuRenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera,
             f.rays_hit += (r.misc[3] & gpu::kRayHitBox) ? 1 : 0;
             f.rays_terminated += (r.misc[3] & gpu::kRayTerminated) ? 1 : 0;
             f.rays_truncated += (r.misc[3] & gpu::kRayTruncated) ? 1 : 0;
-            result.stats.rays_cut_short += (r.misc[3] & gpu::kRayCutShort) ? 1 : 0;
         }
     }
+    // The safety net is reported with counters off too: the status travels in the state anyway.
+    for (const gpu::RaycastCounters& r : c) result.stats.rays_cut_short += (r.misc[3] & gpu::kRayCutShort) ? 1 : 0;
     f.step = step;
     f.reference_step = reference;
-    result.gpu_seconds = dispatch.gpu_seconds;
     result.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
     f.seconds = result.wall_seconds;
     result.device = context_.info().summary();

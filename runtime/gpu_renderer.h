@@ -101,6 +101,15 @@ struct GpuRenderConfig {
     std::uint32_t max_samples_per_ray = kDefaultMaxSamplesPerRay;
     Interpolation interpolation = Interpolation::kTrilinear;
     bool counters = true;  // per-pixel counter channels and frame totals (kChannel* names)
+    // Resumable marching (format/render_params.h): each pass advances every unfinished ray by
+    // at most this many samples, fewer once it has run this many loop iterations, so no
+    // invocation nears lavapipe's loop limit; passes repeat until every ray is done.
+    std::uint32_t samples_per_pass = gpu::kDefaultSamplesPerPass;
+    std::uint32_t loop_iterations_per_pass = gpu::kDefaultLoopIterationsPerPass;
+    // Each pass takes at least one sample of every unfinished ray, so max_samples_per_ray + 1
+    // passes always suffice; a valid render at the defaults needs tens. More passes than this
+    // is an error (a driver not keeping the state, or budgets far too small for the scene).
+    std::uint32_t max_passes = 4096;
     // lavapipe runs a 64×64 tile of a few hundred samples per pixel in well under a second.
     ComputeKernel::DispatchConfig dispatch{.tile_width = 64, .tile_height = 64, .tiles_per_submit = 4,
                                            .timestamps = true};
@@ -111,14 +120,16 @@ struct GpuRenderStats {
     std::uint64_t not_converged = 0;      // predicate gave up on a sample's cell
     std::uint64_t invalid_references = 0; // hostile data: index out of range, stack or loop bound
     // Rays the driver stopped before any exit condition (gpu::kRayCutShort: lavapipe's limit of
-    // 65535 loop iterations per invocation); their pixels and counters are incomplete.
+    // 65535 loop iterations per invocation); their pixels and counters are incomplete. Passes
+    // keep each invocation far below the limit, so this stays 0 short of hostile data.
     std::uint64_t rays_cut_short = 0;
 };
 
 struct GpuRenderResult {
     Image image;  // RGBA, plus kChannelSamplesTaken ... kChannelLeafNodes with counters on
     GpuRenderStats stats;
-    std::optional<double> gpu_seconds;  // timestamps, all tiles
+    std::optional<double> gpu_seconds;  // timestamps, all tiles of all passes
+    std::uint32_t passes = 0;           // dispatches of the whole image until every ray was done
     double wall_seconds = 0;            // parameter upload, dispatch and read-back
     std::string device;                 // DeviceInfo::summary()
     std::string load;                   // GpuScene::load_summary()
@@ -141,7 +152,8 @@ public:
     GpuRenderer& operator=(const GpuRenderer&) = delete;
     ~GpuRenderer();
 
-    // Throws InputError naming the option ("--size", "--step", "--tf", ...) as render_cpu does.
+    // Throws InputError naming the option ("--size", "--step", "--tf", ...) as render_cpu does,
+    // and InputError("render", ...) when rays are still unfinished after config.max_passes.
     GpuRenderResult render(const GpuScene& scene, const Camera& camera, const TransferFunction& tf,
                            const GpuRenderConfig& config);
 

@@ -203,6 +203,7 @@ RenderOutcome render_archive(const SceneArchive& archive, const RenderRequest& r
     out.load = result.load;
     out.load_seconds = result.load_seconds;
     out.gpu_seconds = result.gpu_seconds;
+    out.gpu_passes = result.passes;
     out.wall_seconds = result.wall_seconds;
     out.not_converged = result.stats.not_converged;
     out.rays_cut_short = result.stats.rays_cut_short;
@@ -242,6 +243,7 @@ nlohmann::json to_json(const RenderOutcome& o) {
         {"validation_messages", o.validation_messages},
     };
     j["gpu_seconds"] = o.gpu_seconds ? nlohmann::json(*o.gpu_seconds) : nlohmann::json(nullptr);
+    if (o.gpu_passes) j["gpu_passes"] = o.gpu_passes;
     return j;
 }
 
@@ -255,6 +257,7 @@ std::string to_text(const RenderOutcome& o) {
         << o.image.width() << "x" << o.image.height() << ", step " << s.step << "\n"
         << "time         wall " << o.wall_seconds << " s";
     if (o.gpu_seconds) out << ", gpu " << *o.gpu_seconds << " s (timestamps)";
+    if (o.gpu_passes) out << ", " << o.gpu_passes << " passes";
     out << "\nsamples      " << s.samples << " (" << s.samples_found << " in a cell) on " << s.rays_hit << " of "
         << s.rays << " rays; " << s.rays_terminated << " rays saturated\n"
         << "cells tested " << s.cells_tested << " (" << double(s.cells_tested) / found << " per located sample)\n";

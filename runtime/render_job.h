@@ -55,6 +55,7 @@ struct RenderOutcome {
     std::string load;          // per-section load path (imported / staged), GPU only
     double load_seconds = 0;
     std::optional<double> gpu_seconds;
+    std::uint32_t gpu_passes = 0;  // resumable-marching passes (GpuRenderResult::passes); 0 on the CPU
     double wall_seconds = 0;   // the render alone, without loading
     std::uint64_t not_converged = 0;
     std::uint64_t rays_cut_short = 0;

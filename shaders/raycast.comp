@@ -8,7 +8,10 @@
 //
 // Every loop is bounded whatever the data: samples by the per-ray cap and the 2^24 sample
 // index, a leaf's cells by the reference count, BVH traversal by the node count with a fixed
-// stack, Newton by its iteration count. format/render_params.h describes the inputs and outputs.
+// stack, Newton by its iteration count; and a render is resumable (format/render_params.h): a
+// pass stops a ray once it has used the pass's budget of samples or of loop iterations, counted in
+// W.loop_iterations, and the next pass resumes it at the same sample. format/render_params.h
+// describes the inputs and outputs.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -19,7 +22,7 @@
 layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z = 1) in;
 layout(constant_id = 2) const uint kStructure = 0u;      // kStructure*
 layout(constant_id = 3) const uint kInterpolation = 0u;  // kInterpolation*
-layout(constant_id = 4) const uint kCounters = 1u;       // write RaycastCounters
+layout(constant_id = 4) const uint kCounters = 1u;       // locate mode: write RaycastCounters
 layout(constant_id = 5) const uint kMode = 0u;           // kModeRender or kModeLocate
 
 layout(push_constant) uniform Push {
@@ -38,6 +41,13 @@ layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer C
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vec4InRef {
     vec4 v[];
 };
+// Render mode: the outputs are also the rays' state between passes (format/render_params.h).
+layout(buffer_reference, std430, buffer_reference_align = 16) buffer Vec4StateRef {
+    vec4 v[];
+};
+layout(buffer_reference, std430, buffer_reference_align = 16) buffer CountersStateRef {
+    RaycastCounters v[];
+};
 
 // Work of the current ray (or point), the counters of format/locate.h.
 struct RaycastWork {
@@ -46,6 +56,9 @@ struct RaycastWork {
     uint leaf_nodes;
     uint not_converged;
     uint invalid_references;
+    // Loop iterations of this invocation (samples, BVH steps, cells of a leaf, Newton steps),
+    // against the pass's budget; not carried between passes.
+    uint loop_iterations;
 };
 
 RenderParams P;
@@ -112,7 +125,7 @@ void main() {
     // a member access of a reference constructed in the same expression.
     RenderParamsRef params_ref = RenderParamsRef(push.params.x);
     P = params_ref.params;
-    W = RaycastWork(0u, 0u, 0u, 0u, 0u);
+    W = RaycastWork(0u, 0u, 0u, 0u, 0u, 0u);
     // gl_GlobalInvocationID includes the tile's base workgroup (vkCmdDispatchBase), so it is the
     // pixel itself; edge tiles overhang the image.
     uvec2 pixel = gl_GlobalInvocationID.xy;
@@ -124,36 +137,55 @@ void main() {
         return;
     }
 
-    // 1. The ray and its interval inside the part's box.
+    // 0. The ray's state after the passes before this one (zero before the first).
+    Vec4StateRef rgba_ref = Vec4StateRef(P.outputs.x);
+    CountersStateRef counters_ref = CountersStateRef(P.outputs.y);
+    RaycastCounters state = counters_ref.v[index];
+    uint status = state.misc.w;
+    if ((status & kRayDone) != 0u) return;
+    vec4 acc = rgba_ref.v[index];
+    uint samples = state.work.x;
+    uint found = state.misc.x;
+    W = RaycastWork(state.work.y, state.work.z, state.work.w, state.misc.z, state.misc.y, 0u);
+
+    // 1. The ray and its interval inside the part's box, recomputed each pass (the same floats).
     RaySetup ray = generate_ray(pixel.x, pixel.y);
-    vec4 acc = vec4(0.0f);
-    uint samples = 0u;
-    uint found = 0u;
-    uint status = 0u;
     float t0;
     float t1;
-    if (intersect_ray_box(ray.origin, ray.direction, P.box_lo.xyz, P.box_hi.xyz, t0, t1)) {
+    if (!intersect_ray_box(ray.origin, ray.direction, P.box_lo.xyz, P.box_hi.xyz, t0, t1)) {
+        status |= kRayDone;
+    } else {
         status |= kRayHitBox;
         float step = P.eye_step.w;
         float step_over_reference = P.forward_sor.w;
         float termination = P.right_term.w;
         uint max_samples = P.image.z;
+        uint samples_per_pass = max(P.march.x, 1u);
+        uint iterations_per_pass = P.march.y;
         TfTableRef table = TfTableRef(P.tables.x);
-        // 2. March: sample k sits at (k + ½)·step, from the first at or after t0 to t1.
+        // 2. March: sample k sits at (k + ½)·step, from the first at or after t0 to t1. Every
+        // sample taken counts, so this pass resumes at first + samples.
         uint first = first_sample_index(t0, step);
-        bool ended = false;  // an exit condition was met (kRayCutShort explains why it may not be)
-        for (uint i = 0u; i <= max_samples; ++i) {
+        bool ended = false;   // an exit condition was met
+        bool paused = false;  // this pass's budget is used up; the next pass goes on
+        for (uint n = 0u; n <= samples_per_pass; ++n) {
+            uint i = samples;
             uint k = first + i;
             float t = sample_t(k, step);
             if (k >= kMaxSampleIndexGpu || !(t < t1)) {
                 ended = true;
                 break;
             }
-            if (i == max_samples) {
+            if (i >= max_samples) {
                 status |= kRayTruncated;
                 ended = true;
                 break;
             }
+            if (n > 0u && (n >= samples_per_pass || W.loop_iterations >= iterations_per_pass)) {
+                paused = true;
+                break;
+            }
+            ++W.loop_iterations;
             ++samples;
             // 3. Locate, interpolate, classify, composite.
             float value;
@@ -168,12 +200,11 @@ void main() {
                 break;
             }
         }
-        if (!ended) status |= kRayCutShort;
+        // Neither: the driver cut the loop (kRayCutShort); the ray is finished as it stands.
+        if (!ended && !paused) status |= kRayCutShort;
+        if (!paused) status |= kRayDone;
     }
-    Vec4OutRef(P.outputs.x).v[index] = acc;
-    if (kCounters != 0u) {
-        CountersOutRef(P.outputs.y).v[index] =
-            RaycastCounters(uvec4(samples, W.cells_tested, W.internal_nodes, W.leaf_nodes),
-                            uvec4(found, W.invalid_references, W.not_converged, status));
-    }
+    rgba_ref.v[index] = acc;
+    counters_ref.v[index] = RaycastCounters(uvec4(samples, W.cells_tested, W.internal_nodes, W.leaf_nodes),
+                                            uvec4(found, W.invalid_references, W.not_converged, status));
 }

@@ -33,6 +33,7 @@ uint bvh_locate(vec3 p, vec3 q) {
     uint node = 0u;
     // Each step enters one node; a valid tree enters each node at most once.
     for (uint step = 0u; step < count; ++step) {
+        ++W.loop_iterations;
         BvhNodeRef n = bvh_node(node);
         uint index = floatBitsToUint(n.lo_index.w);
         uint n_count = floatBitsToUint(n.hi_count.w);
@@ -44,6 +45,7 @@ uint bvh_locate(vec3 p, vec3 q) {
                 return kRaycastNoCell;
             }
             for (uint i = index; i < index + n_count; ++i) {
+                ++W.loop_iterations;
                 uint cell = section_u32(P.refs, i);
                 if (mesh_test_cell(cell, p)) return cell;
             }

@@ -60,6 +60,7 @@ uint grid_locate(vec3 p, vec3 q) {
     }
     // Bounded by the reference count, checked above.
     for (uint i = range.x; i < range.y; ++i) {
+        ++W.loop_iterations;
         uint cell = section_u32(P.refs, i);
         if (mesh_test_cell(cell, p)) return cell;
     }

@@ -4,7 +4,7 @@
 // element count of the section it indexes before it is used.
 //
 // Needs, before the include: the extensions of device_address.glsl, `RenderParams P` (the
-// dispatch's parameters) and `RaycastWork W` (the current sample's counters, raycast_work.glsl).
+// dispatch's parameters) and `RaycastWork W` (the current ray's counters and loop iterations).
 #ifndef CYLACC_SHADERS_RAYCAST_MESH_GLSL
 #define CYLACC_SHADERS_RAYCAST_MESH_GLSL
 
@@ -53,6 +53,7 @@ bool mesh_test_cell(uint cell, vec3 p) {
     }
     ++W.cells_tested;
     HexLocation loc = locate_in_hex(g_cell_corners, p);
+    W.loop_iterations += uint(loc.iterations) + 1u;  // Newton steps, and the final residual check
     if (!loc.converged) {
         ++W.not_converged;
     }

@@ -10,14 +10,13 @@ namespace {
 
 constexpr std::uint32_t kSide = 40;
 
-// A quarter of the default sample density: lavapipe stops an invocation's loops after 65535
-// iterations in all (gpu::kRayCutShort), which the finest rays through the Cartesian BVH reach;
-// the exact comparisons need complete rays, and assert they got them.
+// The default sample density: resumable marching completes every ray whatever lavapipe's loop
+// limit, and the exact comparisons assert they were complete (rays_cut_short == 0).
 GpuRenderConfig gpu_config(const AabbD& bounds, std::uint32_t side = kSide) {
     GpuRenderConfig c;
     c.width = side;
     c.height = side;
-    c.step = 4.0 * default_step_for(bounds);
+    c.step = default_step_for(bounds);
     return c;
 }
 
@@ -248,28 +247,97 @@ TEST_CASE("gpu render: unusable configurations are input errors naming the optio
                       Catch::Contains("field"));
 }
 
-// The fine default step through the Cartesian BVH of the rotor, seen from inside: on lavapipe
-// some rays exceed the driver's loop budget. Whatever the driver, a ray is either complete
-// (its samples equal the CPU's) or reported cut short, never silently short.
-TEST_CASE("gpu render: rays the driver cuts short are reported, never silent") {
+// The fine default step through the Cartesian BVH of the rotor, seen from inside: in one
+// uninterrupted march some rays exceed lavapipe's loop limit (21 of 555 were cut short before
+// marching was resumable). Over passes every ray completes, and its counters are the CPU's.
+TEST_CASE("gpu render: rays past the driver's loop limit finish over several passes") {
     const test::PartScene& s = test::rotor_scene();
     VulkanContext context(test::validated());
     GpuRenderer renderer(context);
     const GpuScene scene = s.upload(context, GpuStructure::kCartesianBvh);
     const Camera camera = test::test_views(s.bounds)[3].camera;
     GpuRenderConfig config = gpu_config(s.bounds, 24);
-    config.step = default_step_for(s.bounds);
     config.termination_alpha = 2.0;
     const GpuRenderResult g = renderer.render(scene, camera, s.tf, config);
     RenderStats c_stats;
-    render_cpu(camera, s.bounds, s.tf, s.sampler(GpuStructure::kCartesianBvh), cpu_float_config(config), &c_stats);
-    std::cout << "cartesian-bvh from inside at the default step: " << g.stats.rays_cut_short << " of "
-              << g.stats.frame.rays_hit << " rays cut short by the driver; samples " << g.stats.frame.samples
-              << " of " << c_stats.samples << "\n";
-    if (g.stats.rays_cut_short == 0) {
-        CHECK(g.stats.frame.samples == c_stats.samples);
+    const Image c = render_cpu(camera, s.bounds, s.tf, s.sampler(GpuStructure::kCartesianBvh), cpu_float_config(config), &c_stats);
+    std::cout << "cartesian-bvh from inside at the default step: " << g.passes << " passes, "
+              << g.stats.rays_cut_short << " of " << g.stats.frame.rays_hit << " rays cut short; samples "
+              << g.stats.frame.samples << " of " << c_stats.samples << "\n";
+    CHECK(g.passes > 1);
+    REQUIRE(g.stats.rays_cut_short == 0);
+    CHECK(counter_mismatches(g.image, c) == 0);
+    CHECK(g.stats.frame.samples == c_stats.samples);
+    CHECK(g.stats.frame.cells_tested == c_stats.cells_tested);
+    CHECK(g.stats.frame.internal_nodes_visited == c_stats.internal_nodes_visited);
+    CHECK(g.stats.frame.samples_found == c_stats.samples_found);
+    CHECK(g.stats.frame.rays_hit == c_stats.rays_hit);
+    const test::ImageDiff d = test::compare(c, g.image);
+    CHECK(d.rmse <= 1e-4);
+    CHECK(d.max_abs <= 1e-2);
+
+    // The same rays in one pass, budgets unlimited: whatever the driver, a ray is either complete
+    // or reported cut short, never silently short (the safety net).
+    GpuRenderConfig one_pass = config;
+    one_pass.samples_per_pass = kMaxSampleIndex;
+    one_pass.loop_iterations_per_pass = 0xffffffffu;
+    const GpuRenderResult u = renderer.render(scene, camera, s.tf, one_pass);
+    std::cout << "  in one pass: " << u.stats.rays_cut_short << " rays cut short by the driver; samples "
+              << u.stats.frame.samples << "\n";
+    CHECK(u.passes == 1);
+    if (u.stats.rays_cut_short == 0) {
+        CHECK(u.stats.frame.samples == c_stats.samples);
     } else {
-        CHECK(g.stats.frame.samples < c_stats.samples);
+        CHECK(u.stats.frame.samples < c_stats.samples);
     }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+// Resuming is exact: one sample per pass (hundreds of passes) gives the bits of a render whose
+// passes are limited by the iteration budget alone, with early termination on, so the resumed
+// accumulator decides when to stop.
+TEST_CASE("gpu render: the pass budgets change the number of passes, never the result") {
+    const test::PartScene& s = test::inlet_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    TransferFunction dense = s.tf;
+    for (TfOpacityPoint& p : dense.opacity) p.a = std::min(1.0, 8.0 * p.a);
+    const Camera camera = default_camera_for(s.bounds);
+    for (GpuStructure st : {GpuStructure::kCylindricalGrid, GpuStructure::kCylindricalBvh}) {
+        INFO(gpu_structure_name(st));
+        const GpuScene scene = s.upload(context, st);
+        GpuRenderConfig wide = gpu_config(s.bounds, 16);
+        wide.samples_per_pass = 1u << 20;
+        const GpuRenderResult a = renderer.render(scene, camera, dense, wide);
+        GpuRenderConfig narrow = wide;
+        narrow.samples_per_pass = 1;
+        const GpuRenderResult b = renderer.render(scene, camera, dense, narrow);
+        std::cout << gpu_structure_name(st) << ": " << a.passes << " passes at the iteration budget, " << b.passes
+                  << " at one sample per pass\n";
+        CHECK(b.passes > 10 * a.passes);
+        CHECK(b.stats.frame.rays_terminated > 0);
+        CHECK(test::compare(a.image, b.image).max_abs == 0.0);
+        CHECK(counter_mismatches(a.image, b.image) == 0);
+        CHECK(a.stats.frame.rays_terminated == b.stats.frame.rays_terminated);
+        CHECK(a.stats.frame.samples_found == b.stats.frame.samples_found);
+        CHECK(a.stats.not_converged == b.stats.not_converged);
+        CHECK(b.stats.rays_cut_short == 0);
+        if (a.gpu_seconds && b.gpu_seconds) CHECK(*b.gpu_seconds > *a.gpu_seconds);  // summed over passes
+    }
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+TEST_CASE("gpu render: rays unfinished after the pass limit are an error") {
+    const test::PartScene& s = test::inlet_scene();
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    const GpuScene scene = s.upload(context, GpuStructure::kCylindricalGrid);
+    GpuRenderConfig config = gpu_config(s.bounds, 8);
+    config.samples_per_pass = 1;
+    config.max_passes = 3;
+    CHECK_THROWS_WITH(renderer.render(scene, default_camera_for(s.bounds), s.tf, config),
+                      Catch::Contains("unfinished after 3 passes"));
+    config.samples_per_pass = 0;
+    CHECK_THROWS_WITH(renderer.render(scene, default_camera_for(s.bounds), s.tf, config), Catch::Contains("per pass"));
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
