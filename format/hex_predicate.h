@@ -18,6 +18,13 @@
 //      reduce ‖d − X‖₂, it is halved from the previous iterate instead (at most kMaxHalvings
 //      times in a row; each halving counts as an iteration). Strongly curved cells (the
 //      C-shaped corpus cells) need this; plain Newton cycles there.
+//      Polishing: once the residual passes, the Newton step there is computed; if it would move
+//      the iterate by more than kPolishStep = τ/4, it is taken (one iteration) and the verdict
+//      is that iterate's if its residual still passes, else the previous one's. The residual
+//      test bounds the error of u only by ε·S/t (t the cell's thickness in u): ≈ 2.5e-4 in the
+//      boundary-layer cells of the inlet (S/t ≈ 90–150), four times τ, so points inside by 2τ
+//      were rejected; the polished iterate is within the float floor (≈ 1e-6 there) instead.
+//      The verdict is always taken at an iterate whose residual passed, so error_model.h holds.
 //   4. A singular or non-finite step, or kMaxIterations steps without convergence, returns
 //      converged = false: "not inside", and the caller can count it.
 //
@@ -28,8 +35,9 @@
 // than it needs to be.
 //   float:  the residual floor is ≈ 12·2^-24 ≈ 7e-7 of S, so ε = 2^-19 ≈ 1.9e-6 (2.7× above).
 //           A converged u is then off by ≤ ε·S/|∂X/∂u| plus the rounding of the solve, ≈ 1e-5
-//           for cells of aspect ratio up to ~5; τ = 2^-14 ≈ 6.1e-5 leaves a factor 6 and
-//           costs bounds of ≈ 2e-4 of the cell size.
+//           for cells of aspect ratio up to ~5 (beyond, the polishing step takes over);
+//           τ = 2^-14 ≈ 6.1e-5 leaves a factor 6 and costs bounds of ≈ 2e-4 of the cell size.
+//           The rounding floor itself grows as 12u·S/t: ≲ 1e-4 at aspect 150.
 //   double: the same reasoning at 2^-53: ε = 2^-40 ≈ 9e-13, τ = 2^-30 ≈ 9.3e-10.
 // 24 (float) and 32 (double) iterations: from the centre, Newton on valid cells converges in
 // 2–5 (tests/bounds prints the histogram); the rest is room for curved cells and halvings.
@@ -53,6 +61,7 @@ struct HexPredicateTraits<float> {
     static constexpr float kStepCap = glsl::kHexStepCapF;
     static constexpr float kClampMargin = glsl::kHexClampMarginF;
     static constexpr float kRejectMargin = 6 * kTau + 2 * kConverge;
+    static constexpr float kPolishStep = kTau / 4;
     static constexpr float kUnitRoundoff = 5.9604644775390625e-8f;  // 2^-24
 };
 
@@ -65,6 +74,7 @@ struct HexPredicateTraits<double> {
     static constexpr double kStepCap = glsl::kHexStepCapF;
     static constexpr double kClampMargin = glsl::kHexClampMarginF;
     static constexpr double kRejectMargin = 6 * kTau + 2 * kConverge;
+    static constexpr double kPolishStep = kTau / 4;
     static constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
 };
 
@@ -105,6 +115,23 @@ Vec3<T> clamp_uvw(Vec3<T> a) {
     return {clamp_unit(a.x), clamp_unit(a.y), clamp_unit(a.z)};
 }
 
+// The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
+template <class T>
+Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
+    const T u = uvw.x, v = uvw.y, w = uvw.z;
+    const T iu = T(1) - u, iv = T(1) - v, iw = T(1) - w;
+    const Vec3<T> ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) +
+                       (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
+    const Vec3<T> jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) +
+                       (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
+    const Vec3<T> jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) +
+                       (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+    const Vec3<T> c_vw = cross(jv, jw);
+    const T det = dot(ju, c_vw);
+    const T inv = T(1) / det;
+    return {dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv};
+}
+
 }  // namespace hex_detail
 
 template <class T>
@@ -138,25 +165,40 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p) {
 
     // 3. Damped Newton from the centre.
     Vec3<T> uvw{T(0.5), T(0.5), T(0.5)};
-    Vec3<T> base_uvw = uvw, step{};
+    Vec3<T> base_uvw = uvw, step{}, converged_uvw{};
     T base_norm = T(-1);  // squared residual at base_uvw; negative before the first step
     int halvings = 0;
+    bool polished = false;
+    const auto decide = [&](Vec3<T> at, int it) {
+        out.converged = true;
+        out.iterations = it;
+        out.uvw = at;
+        const T lo_t = -Traits::kTau, hi_t = T(1) + Traits::kTau;
+        out.inside = at.x >= lo_t && at.x <= hi_t && at.y >= lo_t && at.y <= hi_t && at.z >= lo_t && at.z <= hi_t;
+        return out;
+    };
     for (int it = 0; it <= Traits::kMaxIterations; ++it) {
         const std::array<T, 8> n = hex_detail::trilinear_weights(uvw);
         Vec3<T> x{};
         for (int i = 0; i < 8; ++i) x += n[i] * q[i];
         const Vec3<T> res = d - x;
-        if (hex_detail::max_abs(res) <= threshold) {
-            out.converged = true;
-            out.iterations = it;
-            out.uvw = uvw;
-            const T lo_t = -Traits::kTau, hi_t = T(1) + Traits::kTau;
-            out.inside = uvw.x >= lo_t && uvw.x <= hi_t && uvw.y >= lo_t && uvw.y <= hi_t &&
-                         uvw.z >= lo_t && uvw.z <= hi_t;
-            return out;
-        }
+        const bool small = hex_detail::max_abs(res) <= threshold;
+        // After the polishing step: its iterate if its residual still passes, else the one before.
+        if (polished || (small && it == Traits::kMaxIterations)) return decide(small ? uvw : converged_uvw, it);
         if (it == Traits::kMaxIterations) break;
         out.iterations = it + 1;
+
+        // Converged by the residual. In a thin cell that still leaves u off by up to ε·S/t (t the
+        // thickness), beyond τ once S/t > τ/ε = 32; one more Newton step removes it (quadratic
+        // convergence) when it would move the iterate by more than kPolishStep.
+        if (small) {
+            const Vec3<T> polish = hex_detail::newton_step(q, uvw, res);
+            if (!(hex_detail::max_abs(polish) > Traits::kPolishStep)) return decide(uvw, it);
+            polished = true;
+            converged_uvw = uvw;
+            uvw = hex_detail::clamp_uvw(uvw + polish);
+            continue;
+        }
 
         // Backtracking: a step that did not reduce the residual is halved (up to
         // kMaxHalvings times in a row) instead of taken.
@@ -171,18 +213,7 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p) {
         base_norm = norm;
         base_uvw = uvw;
 
-        const T u = uvw.x, v = uvw.y, w = uvw.z;
-        const T iu = T(1) - u, iv = T(1) - v, iw = T(1) - w;
-        const Vec3<T> ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) +
-                           (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
-        const Vec3<T> jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) +
-                           (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
-        const Vec3<T> jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) +
-                           (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
-        const Vec3<T> c_vw = cross(jv, jw);
-        const T det = dot(ju, c_vw);
-        const T inv = T(1) / det;
-        step = {dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv};
+        step = hex_detail::newton_step(q, uvw, res);
         const T len = hex_detail::max_abs(step);
         if (!(len <= T(1e30))) {  // singular Jacobian or a non-finite value
             out.uvw = uvw;

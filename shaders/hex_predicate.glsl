@@ -1,7 +1,8 @@
 // Point in hexahedron, float: the GLSL transcription of format/hex_predicate.h, step for step
 // (quick reject, relative coordinates, damped Newton from the centre with the nodal residual,
 // Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³, backtracking by
-// halving). Tolerances come from
+// halving, one polishing step after convergence when it would move the iterate by more than
+// kHexPolishStepF). Tolerances come from
 // cyl_math.glsl, the single definition the C++ side also compiles. Keep the two in lockstep:
 // the stored bounds (format/error_model.h) are only valid for exactly this arithmetic.
 #ifndef CYLACC_HEX_PREDICATE_GLSL
@@ -17,8 +18,31 @@ struct HexLocation {
 };
 
 const float kHexRejectMarginF = 6.0f * kHexTauF + 2.0f * kHexConvergeF;
+const float kHexPolishStepF = 0.25f * kHexTauF;
 
 float hex_max_abs(vec3 a) { return max(abs(a.x), max(abs(a.y), abs(a.z))); }
+
+// The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
+vec3 hex_newton_step(vec3 q[8], vec3 uvw, vec3 res) {
+    float u = uvw.x;
+    float v = uvw.y;
+    float w = uvw.z;
+    float iu = 1.0f - u;
+    float iv = 1.0f - v;
+    float iw = 1.0f - w;
+    vec3 ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
+    vec3 jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
+    vec3 jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+    vec3 c_vw = cross(jv, jw);
+    float det = dot(ju, c_vw);
+    float inv = 1.0f / det;
+    return vec3(dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv);
+}
+
+HexLocation hex_decide(vec3 at, int it) {
+    bool inside = all(greaterThanEqual(at, vec3(-kHexTauF))) && all(lessThanEqual(at, vec3(1.0f + kHexTauF)));
+    return HexLocation(inside, true, it, at);
+}
 
 HexLocation locate_in_hex(vec3 c[8], vec3 p) {
     HexLocation loc = HexLocation(false, false, 0, vec3(0.0f));
@@ -48,8 +72,10 @@ HexLocation locate_in_hex(vec3 c[8], vec3 p) {
     vec3 uvw = vec3(0.5f);
     vec3 base_uvw = uvw;
     vec3 step = vec3(0.0f);
+    vec3 converged_uvw = vec3(0.0f);
     float base_norm = -1.0f;  // squared residual at base_uvw; negative before the first step
     int halvings = 0;
+    bool polished = false;
     for (int it = 0; it <= kHexMaxIterationsF; ++it) {
         float u = uvw.x;
         float v = uvw.y;
@@ -62,15 +88,21 @@ HexLocation locate_in_hex(vec3 c[8], vec3 p) {
         vec3 x = vec3(0.0f);
         for (int i = 0; i < 8; ++i) x += n[i] * q[i];
         vec3 res = d - x;
-        if (hex_max_abs(res) <= threshold) {
-            loc.converged = true;
-            loc.iterations = it;
-            loc.uvw = uvw;
-            loc.inside = all(greaterThanEqual(uvw, vec3(-kHexTauF))) && all(lessThanEqual(uvw, vec3(1.0f + kHexTauF)));
-            return loc;
-        }
+        bool small = hex_max_abs(res) <= threshold;
+        // After the polishing step: its iterate if its residual still passes, else the one before.
+        if (polished || (small && it == kHexMaxIterationsF)) return hex_decide(small ? uvw : converged_uvw, it);
         if (it == kHexMaxIterationsF) break;
         loc.iterations = it + 1;
+
+        // Converged by the residual; in a thin cell one more step removes the error ε·S/t of u.
+        if (small) {
+            vec3 polish = hex_newton_step(q, uvw, res);
+            if (!(hex_max_abs(polish) > kHexPolishStepF)) return hex_decide(uvw, it);
+            polished = true;
+            converged_uvw = uvw;
+            uvw = clamp(uvw + polish, vec3(-kHexClampMarginF), vec3(1.0f + kHexClampMarginF));
+            continue;
+        }
 
         // Backtracking: a step that did not reduce the residual is halved instead of taken.
         float norm = dot(res, res);
@@ -84,13 +116,7 @@ HexLocation locate_in_hex(vec3 c[8], vec3 p) {
         base_norm = norm;
         base_uvw = uvw;
 
-        vec3 ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
-        vec3 jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
-        vec3 jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
-        vec3 c_vw = cross(jv, jw);
-        float det = dot(ju, c_vw);
-        float inv = 1.0f / det;
-        step = vec3(dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv);
+        step = hex_newton_step(q, uvw, res);
         float len = hex_max_abs(step);
         if (!(len <= 1e30f)) {  // singular Jacobian or a non-finite value
             loc.uvw = uvw;

@@ -134,3 +134,79 @@ TEST_CASE("interpolation: trilinear reproduces trilinear functions and IDW hits 
 }
 
 }  // namespace cylacc
+
+namespace cylacc {
+namespace {
+
+// A boundary-layer cell of the full-scale inlet (synthetic:inlet:1, cell 535560, corners as the
+// archive stores them): 3.2e-3 along the wall, 2.3e-5 thick in u. The residual test alone
+// leaves u off by up to ε·S/t ≈ 2.7e-4 there, four times τ. Found by cylacc-validate --oracle
+// 1000000 (seed 24301), which reported the point below as missed by every structure.
+std::array<Vec3f, 8> inlet_wall_cell() {
+    return {Vec3f{0x1.604a34p-5f, 0x1.e0eef8p-5f, 0x1.0cd662p-2f}, Vec3f{0x1.6063b4p-5f, 0x1.e1160ap-5f, 0x1.0cd662p-2f},
+            Vec3f{0x1.4d4294p-5f, 0x1.ed0ab2p-5f, 0x1.0cd662p-2f}, Vec3f{0x1.4d2accp-5f, 0x1.ece16p-5f, 0x1.0cd662p-2f},
+            Vec3f{0x1.60b166p-5f, 0x1.e2e844p-5f, 0x1.10255ep-2f}, Vec3f{0x1.60cad2p-5f, 0x1.e30f8p-5f, 0x1.10255ep-2f},
+            Vec3f{0x1.4d9608p-5f, 0x1.eefa64p-5f, 0x1.10255ep-2f}, Vec3f{0x1.4d7e58p-5f, 0x1.eed0eap-5f, 0x1.10255ep-2f}};
+}
+
+std::array<Vec3d, 8> to_double(const std::array<Vec3f, 8>& c) {
+    std::array<Vec3d, 8> out;
+    for (int i = 0; i < 8; ++i) out[i] = {c[i].x, c[i].y, c[i].z};
+    return out;
+}
+
+// The parameters of p in the cell by the double predicate, checked independently: they must
+// map back to p by the trilinear map to within 1e-14 (4e-10 of the cell's thickness).
+Vec3d reference_uvw(const std::array<Vec3d, 8>& cd, Vec3f p) {
+    const Vec3d pd{p.x, p.y, p.z};
+    const HexLocation<double> ref = locate_in_hex(cd, pd);
+    REQUIRE(ref.converged);
+    const Vec3d back = test::trilinear(cd, ref.uvw) - pd;
+    REQUIRE(std::max({std::abs(back.x), std::abs(back.y), std::abs(back.z)}) < 1e-14);
+    return ref.uvw;
+}
+
+double margin(Vec3d uvw) { return std::min({uvw.x, uvw.y, uvw.z, 1 - uvw.x, 1 - uvw.y, 1 - uvw.z}); }
+
+}  // namespace
+
+TEST_CASE("predicate: a point inside a thin inlet wall cell by twice tau is accepted in float") {
+    const auto cf = inlet_wall_cell();
+    const auto cd = to_double(cf);
+    const Vec3f p{0x1.4fd89ep-5f, 0x1.ebf5cap-5f, 0x1.0da8ep-2f};
+    const Vec3d ref = reference_uvw(cd, p);
+    const double tau = HexPredicateTraits<float>::kTau;
+    REQUIRE(margin(ref) > 2 * tau);  // u ≈ 0.99987: inside the u = 1 face by 1.3e-4
+    const HexLocation<float> loc = locate_in_hex(cf, p);
+    CHECK(loc.converged);
+    CHECK(loc.inside);
+    CHECK(std::abs(double(loc.uvw.x) - ref.x) < 1e-5);
+    CHECK(std::abs(double(loc.uvw.y) - ref.y) < 1e-5);
+    CHECK(std::abs(double(loc.uvw.z) - ref.z) < 1e-5);
+}
+
+TEST_CASE("predicate: the float verdict in a thin inlet wall cell matches double beyond twice tau") {
+    const auto cf = inlet_wall_cell();
+    const auto cd = to_double(cf);
+    const double tau = HexPredicateTraits<float>::kTau;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> unit(0.02, 0.98), depth(2.5, 6);
+    std::size_t checked = 0;
+    for (int n = 0; n < 800; ++n) {
+        // Just inside or just outside a u face, the thin direction, then rounded to float.
+        Vec3d uvw{0, unit(rng), unit(rng)};
+        const double off = depth(rng) * tau * (n % 4 < 2 ? 1 : -1);
+        uvw.x = n % 2 ? 1 - off : off;
+        const Vec3d pd = test::trilinear(cd, uvw);
+        const Vec3f p = test::to_float(pd);
+        const Vec3d ref = reference_uvw(cd, p);
+        if (std::abs(margin(ref)) <= 2 * tau) continue;  // rounding p to float moved it into the tie band
+        const HexLocation<float> loc = locate_in_hex(cf, p);
+        CHECK(loc.converged);
+        CHECK(loc.inside == (margin(ref) > 0));
+        ++checked;
+    }
+    CHECK(checked > 400);
+}
+
+}  // namespace cylacc

@@ -322,7 +322,8 @@ TEST_CASE("gpu render: the pass budgets change the number of passes, never the r
         CHECK(a.stats.frame.samples_found == b.stats.frame.samples_found);
         CHECK(a.stats.not_converged == b.stats.not_converged);
         CHECK(b.stats.rays_cut_short == 0);
-        if (a.gpu_seconds && b.gpu_seconds) CHECK(*b.gpu_seconds > *a.gpu_seconds);  // summed over passes
+        // GPU time is summed over passes, but a timing is no test on a shared machine: only its presence is.
+        CHECK(b.gpu_seconds.has_value());
     }
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
