@@ -288,18 +288,6 @@ struct ViewSamples {
 
 namespace detail {
 
-inline AabbF outward_float_box(const AabbD& b) {
-    AabbF f;
-    for (int k = 0; k < 3; ++k) {
-        float lo = static_cast<float>(b.lo[k]), hi = static_cast<float>(b.hi[k]);
-        if (static_cast<double>(lo) > b.lo[k]) lo = std::nextafter(lo, -std::numeric_limits<float>::infinity());
-        if (static_cast<double>(hi) < b.hi[k]) hi = std::nextafter(hi, std::numeric_limits<float>::infinity());
-        f.lo[k] = lo;
-        f.hi[k] = hi;
-    }
-    return f;
-}
-
 // Visits the samples of pixel (x, y): emit(p) per sample; returns false where the ray misses.
 template <class Emit>
 bool march_pixel(const RayGenerator<float>& gen, const AabbF& box, float step, std::uint32_t x, std::uint32_t y,
@@ -328,7 +316,7 @@ bool march_pixel(const RayGenerator<float>& gen, const AabbF& box, float step, s
 inline void count_frame(const AabbD& box, const ViewConfig& view, ViewSamples& out) {
     const Camera cam = default_camera_for(box, double(view.width) / double(view.height));
     const RayGenerator<float> gen = make_ray_generator<float>(cam, view.width, view.height);
-    const AabbF fbox = detail::outward_float_box(box);
+    const AabbF fbox = outward_float_box(box);
     const float step = static_cast<float>(view.step);
     out.frame_samples = out.frame_rays_hit = out.truncated_rays = 0;
     for (std::uint32_t y = 0; y < view.height; ++y)
@@ -348,7 +336,7 @@ inline ViewSamples make_view_samples(const AabbD& box, const ViewConfig& view) {
     s.view = view;
     const Camera cam = default_camera_for(box, double(view.width) / double(view.height));
     const RayGenerator<float> gen = make_ray_generator<float>(cam, view.width, view.height);
-    const AabbF fbox = detail::outward_float_box(box);
+    const AabbF fbox = outward_float_box(box);
     const float step = static_cast<float>(view.step);
     const std::uint32_t k = view.stride;
     for (std::uint32_t y = k / 2; y < view.height; y += k)
@@ -370,7 +358,7 @@ inline std::uint32_t stride_for(const AabbD& box, ViewConfig view, std::uint64_t
     auto subset = [&](std::uint32_t k) {
         const Camera cam = default_camera_for(box, double(view.width) / double(view.height));
         const RayGenerator<float> gen = make_ray_generator<float>(cam, view.width, view.height);
-        const AabbF fbox = detail::outward_float_box(box);
+        const AabbF fbox = outward_float_box(box);
         std::uint64_t n = 0;
         for (std::uint32_t y = k / 2; y < view.height; y += k)
             for (std::uint32_t x = k / 2; x < view.width; x += k) {

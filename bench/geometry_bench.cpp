@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_support.h"
 #include "format/hex_predicate.h"
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
@@ -31,18 +32,8 @@
 namespace {
 
 using namespace cylacc;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-std::string cpu_model() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown";
-}
-
+using bench::Clock;
+using bench::seconds_since;
 struct Options {
     double scale = 1.0;
     std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
@@ -63,20 +54,8 @@ Options parse(int argc, char** argv) {
         else if (a == "--points") o.points = std::stoull(next());
         else if (a == "--exact-cells") o.exact_cells = std::stoull(next());
         else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(next()));
-        else if (a == "--parts") {
-            o.parts.clear();
-            std::string list = next(), item;
-            for (std::size_t pos = 0; pos <= list.size(); ++pos) {
-                if (pos == list.size() || list[pos] == ',') {
-                    const auto part = parse_pump_part(item);
-                    if (!part) throw std::runtime_error("unknown part " + item);
-                    o.parts.push_back(*part);
-                    item.clear();
-                } else {
-                    item += list[pos];
-                }
-            }
-        } else {
+        else if (a == "--parts") o.parts = bench::parse_parts(next());
+        else {
             throw std::runtime_error("usage: geometry_bench [--scale S] [--parts LIST] [--points N] [--exact-cells N] [--threads N]");
         }
     }
@@ -173,8 +152,8 @@ void print_newton(const char* precision, const NewtonStats<T>& s) {
 int main(int argc, char** argv) try {
     const Options o = parse(argc, argv);
     const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-    std::printf("machine: %s, %u hardware threads; scale %g, %zu sample points, threads %u\n", cpu_model().c_str(),
-                std::thread::hardware_concurrency(), o.scale, o.points, threads);
+    std::printf("machine: %s\nscale %g, %zu sample points, threads %u\n", bench::machine_info().line().c_str(), o.scale,
+                o.points, threads);
     for (PumpPart part : o.parts) {
         PumpConfig config;
         config.scale = o.scale;

@@ -27,20 +27,6 @@ struct Frame {
     RayMarchParams<T> params;
 };
 
-// Rounds a double box outward to float, so the float slab test never clips a sample the double
-// box contains.
-AabbF outward_float_box(const AabbD& b) {
-    AabbF f;
-    for (int k = 0; k < 3; ++k) {
-        float lo = static_cast<float>(b.lo[k]), hi = static_cast<float>(b.hi[k]);
-        if (static_cast<double>(lo) > b.lo[k]) lo = std::nextafter(lo, -std::numeric_limits<float>::infinity());
-        if (static_cast<double>(hi) < b.hi[k]) hi = std::nextafter(hi, std::numeric_limits<float>::infinity());
-        f.lo[k] = lo;
-        f.hi[k] = hi;
-    }
-    return f;
-}
-
 std::uint32_t saturate32(std::uint64_t v) {
     return static_cast<std::uint32_t>(std::min<std::uint64_t>(v, std::numeric_limits<std::uint32_t>::max()));
 }

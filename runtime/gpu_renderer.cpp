@@ -29,20 +29,6 @@ std::span<const std::byte> bytes_of(std::span<const T> v) {
     return std::as_bytes(v);
 }
 
-// As the CPU renderer's float mode: rounded outward, so the float slab test never clips a
-// sample the double box contains.
-AabbF outward_float_box(const AabbD& b) {
-    AabbF f;
-    for (int k = 0; k < 3; ++k) {
-        float lo = static_cast<float>(b.lo[k]), hi = static_cast<float>(b.hi[k]);
-        if (static_cast<double>(lo) > b.lo[k]) lo = std::nextafter(lo, -std::numeric_limits<float>::infinity());
-        if (static_cast<double>(hi) < b.hi[k]) hi = std::nextafter(hi, std::numeric_limits<float>::infinity());
-        f.lo[k] = lo;
-        f.hi[k] = hi;
-    }
-    return f;
-}
-
 gpu::vec4 row(Vec3f v, float w) { return {v.x, v.y, v.z, w}; }
 
 std::uint32_t kernel_key(GpuStructure s, Interpolation i, bool counters, std::uint32_t mode) {

@@ -57,6 +57,20 @@ struct RayInterval {
 // the slab they are unconstrained by it, outside it they miss. The box is closed: a ray grazing
 // a face hits with t0 == t1. The entry is clamped to the eye (t ≥ 0); returns false on a miss or
 // when the box lies behind the eye.
+// The part's double box rounded outward to float: the box the float path (the shader, the CPU
+// renderer's float mode) clips rays to, so that it never clips a sample the double box contains.
+inline AabbF outward_float_box(const AabbD& b) {
+    AabbF f;
+    for (int k = 0; k < 3; ++k) {
+        float lo = static_cast<float>(b.lo[k]), hi = static_cast<float>(b.hi[k]);
+        if (static_cast<double>(lo) > b.lo[k]) lo = std::nextafter(lo, -std::numeric_limits<float>::infinity());
+        if (static_cast<double>(hi) < b.hi[k]) hi = std::nextafter(hi, std::numeric_limits<float>::infinity());
+        f.lo[k] = lo;
+        f.hi[k] = hi;
+    }
+    return f;
+}
+
 template <class T>
 bool intersect_ray_aabb(const Vec3<T>& origin, const Vec3<T>& direction, const Aabb<T>& box,
                         RayInterval<T>& out) {
