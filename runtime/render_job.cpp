@@ -225,6 +225,7 @@ nlohmann::json to_json(const RenderOutcome& o) {
         {"camera", {{"eye", vec(o.camera.eye)}, {"forward", vec(o.camera.forward)}, {"up", vec(o.camera.up)},
                     {"vertical_fov_deg", o.camera.vertical_fov_deg}}},
         {"device", o.device},
+        {"archive_open_seconds", o.archive_open_seconds},
         {"load", o.load},
         {"load_seconds", o.load_seconds},
         {"wall_seconds", o.wall_seconds},
@@ -252,6 +253,7 @@ std::string to_text(const RenderOutcome& o) {
     std::ostringstream out;
     const double found = s.samples_found ? double(s.samples_found) : 1.0;
     out << "device       " << o.device << "\n";
+    if (o.archive_open_seconds > 0) out << "archive      opened and checked in " << o.archive_open_seconds << " s\n";
     if (!o.load.empty()) out << "load         " << o.load << " (" << o.load_seconds * 1e3 << " ms)\n";
     out << "render       " << structure_name(o.structure) << ", field " << o.field << " frame " << o.frame << ", "
         << o.image.width() << "x" << o.image.height() << ", step " << s.step << "\n"

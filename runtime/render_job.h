@@ -52,6 +52,7 @@ struct RenderOutcome {
     Camera camera;
     AabbD part_bounds;
     std::string device;        // Vulkan device and driver, or "cpu (double precision), N threads"
+    double archive_open_seconds = 0;  // map, container pass, checksums, content checks (set by the caller)
     std::string load;          // per-section load path (imported / staged), GPU only
     double load_seconds = 0;
     std::optional<double> gpu_seconds;

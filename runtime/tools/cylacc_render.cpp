@@ -1,6 +1,7 @@
 // cylacc-render: memory-maps a .cylacc archive and ray-casts it.
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -224,8 +225,13 @@ int render(const ParsedArgs& args) {
         if (args.has(option)) throw UsageError(std::string(option) + " needs --sweep");
     if (!args.has("-o")) throw UsageError("missing -o OUT.exr");
     const RenderRequest request = make_request(args);
+    // Mapping is free; the time is the container pass, every section's checksum and the content
+    // checks, which read the whole file once.
+    const auto open_start = std::chrono::steady_clock::now();
     const SceneArchive archive = SceneArchive::open(args.positionals()[0]);
-    const RenderOutcome outcome = render_archive(archive, request);
+    const double open_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - open_start).count();
+    RenderOutcome outcome = render_archive(archive, request);
+    outcome.archive_open_seconds = open_seconds;
     write_exr(outcome.image, args.value("-o"));
     if (args.has("--png")) write_png(outcome.image, args.value("--png"));
     if (args.has("--json")) {

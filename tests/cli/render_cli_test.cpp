@@ -133,3 +133,28 @@ TEST_CASE("cylacc-render handles the hard views") {
     const auto away = render_json(dir, "--size 16x16 --camera eye=5,5,5:target=10,10,10");
     CHECK(away["counters"]["samples"] == 0);
 }
+
+TEST_CASE("cylacc-render --json conforms to schemas/render-report.schema.json, on the GPU and the CPU") {
+    const auto python = std::filesystem::path(CYLACC_SOURCE_DIR) / ".venv/bin/python";
+    REQUIRE(std::filesystem::exists(python));  // made by scripts/setup.sh
+    const auto schema = std::filesystem::path(CYLACC_SOURCE_DIR) / "schemas/render-report.schema.json";
+    const std::string script = "import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
+                               "jsonschema.Draft202012Validator.check_schema(s); "
+                               "jsonschema.validate(json.load(open(sys.argv[2])), s, cls=jsonschema.Draft202012Validator)";
+    TempDir dir;
+    for (const char* device : {"gpu", "cpu"}) {
+        INFO(device);
+        const auto report = dir / (std::string(device) + ".json");
+        REQUIRE(run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") + " --size 8x8 --device " +
+                                      device + " --json " + shell_quote(report)).exit_code == 0);
+        const auto check = run_tool(python.string(), "-c " + shell_quote(script) + " " + shell_quote(schema) + " " + shell_quote(report));
+        INFO(check.err);
+        CHECK(check.exit_code == 0);
+    }
+    // Not vacuous: a report without its counters is rejected.
+    auto broken = nlohmann::json::parse(slurp(dir / "gpu.json"));
+    broken.erase("counters");
+    std::ofstream(dir / "broken.json") << broken.dump();
+    CHECK(run_tool(python.string(), "-c " + shell_quote(script) + " " + shell_quote(schema) + " " + shell_quote(dir / "broken.json"))
+              .exit_code != 0);
+}

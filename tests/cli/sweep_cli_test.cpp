@@ -116,10 +116,8 @@ TEST_CASE("cylacc-render --sweep writes a table, CSV, JSON and SVG that list the
 }
 
 TEST_CASE("cylacc-render --sweep JSON conforms to schemas/sweep-report.schema.json") {
-    if (!std::filesystem::exists(kVenvPython)) {
-        WARN("no " << kVenvPython << ": the schema check needs the project's virtualenv");
-        return;
-    }
+    // scripts/setup.sh makes the virtualenv; without it the check cannot run, which is a failure.
+    REQUIRE(std::filesystem::exists(kVenvPython));
     const Sweep& s = small_sweep();
     const std::string script = "import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
                                "jsonschema.Draft202012Validator.check_schema(s); "
