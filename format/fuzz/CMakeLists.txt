@@ -2,7 +2,11 @@
 # coverage and sanitizers so that the fuzzer sees inside the reader and the validator.
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCYLACC_FUZZ=ON -DCYLACC_BUILD_TESTS=OFF
 #   ninja -C build-fuzz archive_fuzz archive_fuzz_seeds
-#   build-fuzz/format/fuzz/archive_fuzz_seeds corpus && build-fuzz/format/fuzz/archive_fuzz corpus -max_total_time=120
+#   build-fuzz/format/fuzz/archive_fuzz_seeds corpus
+#   build/preprocess/cylacc-bake synthetic:rotor:0.0005 --fields pressure --frames 0 -o corpus/baked_rotor.cylacc
+#   build/preprocess/cylacc-bake synthetic:inlet:0.0005 --fields velocity --frames 0 --boundary \
+#       --structures cyl-bvh,cart-grid -o corpus/baked_inlet.cylacc      (baked archives reach the content checks)
+#   build-fuzz/format/fuzz/archive_fuzz corpus -max_total_time=600 -max_len=1048576
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CYLACC_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
 endif()

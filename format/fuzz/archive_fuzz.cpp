@@ -1,5 +1,6 @@
-// libFuzzer target over the archive reader and the container validator. Each input is taken as
-// a whole .cylacc file. Beyond "no crash, no sanitizer report, no unbounded allocation" it
+// libFuzzer target over the archive reader, the container validator and the content reader
+// (SceneArchive, which the renderer trusts after it opens). Each input is taken as a whole
+// .cylacc file. Beyond "no crash, no sanitizer report, no unbounded allocation" it
 // checks one property: Archive::from_bytes accepts an input exactly when the container pass
 // finds no error, and a section the reader loads has exactly its declared size.
 //
@@ -14,6 +15,7 @@
 #include "format/archive_reader.h"
 #include "format/archive_validate.h"
 #include "format/error.h"
+#include "format/scene_archive.h"
 #include "tests/format/archive_samples.h"
 
 using namespace cylacc;
@@ -50,6 +52,16 @@ void check_one(std::span<const std::byte> bytes) {
     } catch (const InputError&) {
     }
     if (opened != container_ok) std::abort();
+    if (opened) {
+        // The content checks must refuse, never crash on, whatever the container let through.
+        SceneArchiveOptions options;
+        options.limits = limits;
+        try {
+            const SceneArchive scene = SceneArchive::from_bytes(bytes, "fuzz", options);
+            (void)scene.structures();
+        } catch (const InputError&) {
+        }
+    }
 }
 
 }  // namespace
