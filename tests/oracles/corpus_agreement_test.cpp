@@ -23,21 +23,13 @@
 #include "preprocess/structures/cartesian_grid_builder.h"
 #include "preprocess/structures/cylindrical_bvh_builder.h"
 #include "preprocess/structures/cylindrical_grid_builder.h"
+#include "oracle_test_meshes.h"
 #include "tests/bounds/corpus.h"
 
 using namespace cylacc;
+using cylacc::oracle_test::structure_locator;
 
 namespace {
-
-template <class View>
-Locate structure_locator(View view, CellMeshView mesh) {
-    return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
-        LocateCounters counters;
-        const std::uint32_t c = locate(view, mesh, p, counters);
-        if (c == kNoCell) return std::nullopt;
-        return c;
-    };
-}
 
 enum class Surface { judged, not_applicable };
 

@@ -8,6 +8,8 @@
 #include <numbers>
 
 #include "format/cell_mesh.h"
+#include "format/locate.h"
+#include "preprocess/oracles/agreement.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 
@@ -96,6 +98,17 @@ inline const CellMesh& pump_mesh(PumpPart part, double scale) {
         it = cache.emplace(key, make_cell_mesh(make_pump_part(part, config), AxisFrame{})).first;
     }
     return it->second;
+}
+
+// A structure as an agreement-run locator: format/locate.h's first containing cell, or none.
+template <class View>
+Locate structure_locator(View view, CellMeshView mesh) {
+    return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
+        LocateCounters counters;
+        const std::uint32_t c = locate(view, mesh, p, counters);
+        if (c == kNoCell) return std::nullopt;
+        return c;
+    };
 }
 
 }  // namespace cylacc::oracle_test

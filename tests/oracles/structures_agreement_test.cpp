@@ -21,19 +21,6 @@
 using namespace cylacc;
 using namespace cylacc::oracle_test;
 
-namespace {
-
-template <class View>
-Locate structure_locator(View view, CellMeshView mesh) {
-    return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
-        LocateCounters counters;
-        const std::uint32_t c = locate(view, mesh, p, counters);
-        if (c == kNoCell) return std::nullopt;
-        return c;
-    };
-}
-
-}  // namespace
 
 TEST_CASE("agreement run with the four structures on small pump parts reports zero mismatches") {
     for (const PumpCase& pc : kPumpCases) {
