@@ -14,62 +14,14 @@
 #include "format/archive_validate.h"
 #include "format/cell_bounds.h"
 #include "format/section_kinds.h"
+#include "tests/format/spec_tables.h"
 
 using namespace cylacc;
 
-namespace {
-
-using Row = std::vector<std::string>;
-
-std::string trim(std::string s) {
-    const auto a = s.find_first_not_of(" \t`");
-    const auto b = s.find_last_not_of(" \t`");
-    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-// The rows of the table that follows `<!-- layout: NAME -->`, header and separator skipped.
-std::vector<Row> spec_table(const std::string& name) {
-    std::ifstream in(std::string(CYLACC_SOURCE_DIR) + "/schemas/ARCHIVE.md");
-    REQUIRE(in);
-    std::string line;
-    while (std::getline(in, line) && line != "<!-- layout: " + name + " -->") {}
-    std::vector<Row> rows;
-    int seen = 0;
-    while (std::getline(in, line) && !line.empty() && line[0] == '|') {
-        if (seen++ < 2) continue;
-        Row row;
-        std::stringstream cells(line.substr(1));
-        std::string cell;
-        while (std::getline(cells, cell, '|')) row.push_back(trim(cell));
-        rows.push_back(row);
-    }
-    INFO("table " << name);
-    REQUIRE(!rows.empty());
-    return rows;
-}
-
-struct Field {
-    std::size_t offset, size;
-};
-
-void check_layout(const std::string& table, const std::map<std::string, Field>& cxx, std::size_t total) {
-    const auto rows = spec_table(table);
-    std::size_t end = 0;
-    for (const Row& row : rows) {
-        INFO(table << " row " << row.at(2));
-        REQUIRE(cxx.count(row.at(2)) == 1);
-        CHECK(std::stoul(row.at(0)) == cxx.at(row.at(2)).offset);
-        CHECK(std::stoul(row.at(1)) == cxx.at(row.at(2)).size);
-        CHECK(std::stoul(row.at(0)) == end);  // the spec itself has no gaps
-        end = std::stoul(row.at(0)) + std::stoul(row.at(1));
-    }
-    CHECK(rows.size() == cxx.size());
-    CHECK(end == total);
-}
-
-#define FIELD(T, m) {#m, Field{offsetof(T, m), sizeof(T::m)}}
-
-}  // namespace
+using test::check_layout;
+using test::spec_table;
+using Row = test::SpecRow;
+#define FIELD CYLACC_SPEC_FIELD
 
 TEST_CASE("header layout matches the spec table") {
     using H = archive::ArchiveHeader;

@@ -7,36 +7,14 @@
 #include "preprocess/validate/archive_validator.h"
 #include "preprocess/validate/validate_codes.h"
 #include "tests/bake/bake_test_support.h"
+#include "tests/format/spec_tables.h"
 
 using namespace cylacc;
 using namespace cylacc::test;
 
-namespace {
-
-std::vector<std::vector<std::string>> spec_rows(const std::string& name) {
-    std::ifstream in(std::string(CYLACC_SOURCE_DIR) + "/schemas/ARCHIVE.md");
-    std::string line;
-    while (std::getline(in, line) && line != "<!-- layout: " + name + " -->") {}
-    std::vector<std::vector<std::string>> rows;
-    int seen = 0;
-    while (std::getline(in, line) && !line.empty() && line[0] == '|') {
-        if (seen++ < 2) continue;
-        std::vector<std::string> row;
-        std::stringstream cells(line.substr(1));
-        std::string cell;
-        while (std::getline(cells, cell, '|')) {
-            const auto a = cell.find_first_not_of(" `"), b = cell.find_last_not_of(" `");
-            row.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-        }
-        rows.push_back(row);
-    }
-    return rows;
-}
-
-}  // namespace
 
 TEST_CASE("exact and oracle codes match the spec table") {
-    const auto rows = spec_rows("ExactOracleCodes");
+    const auto rows = spec_table("ExactOracleCodes");
     const auto codes = exact_oracle_finding_codes();
     REQUIRE(rows.size() == codes.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {

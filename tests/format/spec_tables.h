@@ -1,0 +1,68 @@
+#pragma once
+// Reading schemas/ARCHIVE.md's tables in tests, so that every layout, kind registry and finding
+// code in C++ is checked against the one written specification. A table is the markdown table
+// that follows a `<!-- layout: NAME -->` marker.
+#include <catch2/catch.hpp>
+
+#include <cstddef>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace cylacc::test {
+
+using SpecRow = std::vector<std::string>;
+
+inline std::string trim_spec_cell(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t`");
+    const auto b = s.find_last_not_of(" \t`");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// The rows of the table NAME, header and separator skipped; requires the table to exist.
+inline std::vector<SpecRow> spec_table(const std::string& name) {
+    std::ifstream in(std::string(CYLACC_SOURCE_DIR) + "/schemas/ARCHIVE.md");
+    REQUIRE(in);
+    std::string line;
+    while (std::getline(in, line) && line != "<!-- layout: " + name + " -->") {}
+    std::vector<SpecRow> rows;
+    int seen = 0;
+    while (std::getline(in, line) && !line.empty() && line[0] == '|') {
+        if (seen++ < 2) continue;
+        SpecRow row;
+        std::stringstream cells(line.substr(1));
+        std::string cell;
+        while (std::getline(cells, cell, '|')) row.push_back(trim_spec_cell(cell));
+        rows.push_back(row);
+    }
+    INFO("table " << name);
+    REQUIRE(!rows.empty());
+    return rows;
+}
+
+struct SpecField {
+    std::size_t offset, size;
+};
+
+// A struct layout table (offset | size | field | ...) against the C++ offsets and sizes: same
+// fields, same places, no gaps, and the struct's total size.
+inline void check_layout(const std::string& table, const std::map<std::string, SpecField>& cxx, std::size_t total) {
+    const auto rows = spec_table(table);
+    std::size_t end = 0;
+    for (const SpecRow& row : rows) {
+        INFO(table << " row " << row.at(2));
+        REQUIRE(cxx.count(row.at(2)) == 1);
+        CHECK(std::stoul(row.at(0)) == cxx.at(row.at(2)).offset);
+        CHECK(std::stoul(row.at(1)) == cxx.at(row.at(2)).size);
+        CHECK(std::stoul(row.at(0)) == end);  // the spec itself has no gaps
+        end = std::stoul(row.at(0)) + std::stoul(row.at(1));
+    }
+    CHECK(rows.size() == cxx.size());
+    CHECK(end == total);
+}
+
+}  // namespace cylacc::test
+
+#define CYLACC_SPEC_FIELD(T, m) {#m, ::cylacc::test::SpecField{offsetof(T, m), sizeof(T::m)}}
