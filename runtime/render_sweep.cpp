@@ -93,11 +93,17 @@ double sweep_time(const SweepReport& report, const SweepRow& row) {
 }
 
 void mark_pareto_front(SweepReport& report) {
+    // -1: a is clearly the smaller error, 0: a tie, 1: b is.
+    const auto compare_errors = [](double a, double b) {
+        if (std::abs(a - b) <= kRmseTieTolerance * std::max(a, b)) return 0;
+        return a < b ? -1 : 1;
+    };
     for (SweepRow& r : report.rows) {
-        const double t = sweep_time(report, r), e = r.error.rmse;
+        const double t = sweep_time(report, r);
         r.pareto = std::none_of(report.rows.begin(), report.rows.end(), [&](const SweepRow& o) {
-            const double ot = sweep_time(report, o), oe = o.error.rmse;
-            return ot <= t && oe <= e && (ot < t || oe < e);
+            const double ot = sweep_time(report, o);
+            const int errors = compare_errors(o.error.rmse, r.error.rmse);
+            return ot <= t && errors <= 0 && (ot < t || errors < 0);
         });
     }
 }

@@ -89,8 +89,14 @@ SweepReport run_sweep(const SceneArchive& archive, const SweepConfig& config);
 // The time a row counts for on the front: gpu_seconds when `report.uses_gpu_seconds`.
 double sweep_time(const SweepReport& report, const SweepRow& row);
 
+// RMSEs closer than this, relative to the larger, count as equal on the Pareto front. The
+// structures locate the same cells, so at one step their images differ only where a sample sits
+// on a shared face or in float32 rounding: RMSEs some 1e-11 apart, which must not let a render
+// five times slower onto the front.
+inline constexpr double kRmseTieTolerance = 1e-6;
+
 // Sets each row's pareto flag: no other row is at most as slow and at most as wrong, and
-// strictly better in one of the two.
+// strictly better in one of the two (errors compared with kRmseTieTolerance).
 void mark_pareto_front(SweepReport& report);
 
 const char* interpolation_name(Interpolation interpolation);  // "trilinear", "idw"

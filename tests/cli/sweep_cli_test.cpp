@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "runtime/render_sweep.h"
 #include "tests/cli/run_tool.h"
 
 using cylacc::test::run_tool;
@@ -162,7 +163,10 @@ TEST_CASE("cylacc-render --sweep marks exactly the non-dominated renders as the 
         bool dominated = false;
         for (const auto& o : rows) {
             const double ot = row_time(report, o), oe = o["rmse"].get<double>();
-            dominated = dominated || (ot <= t && oe <= e && (ot < t || oe < e));
+            // Errors closer than the tie tolerance are equal (runtime/render_sweep.h says why).
+            const bool tie = std::abs(oe - e) <= cylacc::kRmseTieTolerance * std::max(oe, e);
+            const bool no_worse = tie || oe < e, better = !tie && oe < e;
+            dominated = dominated || (ot <= t && no_worse && (ot < t || better));
         }
         CHECK(r["pareto"].get<bool>() == !dominated);
         on_front += !dominated;
