@@ -97,3 +97,24 @@ TEST_CASE("cylacc-validate --exact --oracle 2000 passes on the small synthetic p
         CHECK(j["details"]["oracle"]["structures"].size() == 4);
     }
 }
+
+TEST_CASE("cylacc-bake and cylacc-validate --exact --oracle on a real OpenFOAM mesh") {
+    // The solved SRFSimpleFoam mixer as OpenFOAM's foamToVTK wrote it (tests/mesh/data).
+    TempDir dir;
+    const auto mesh = std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/mesh/data/openfoam_mixer.vtu";
+    const auto archive = dir / "mixer.cylacc";
+    const auto bake = run_tool(kBake, shell_quote(mesh) + " -o " + shell_quote(archive) + " --quiet");
+    INFO(bake.err);
+    REQUIRE(bake.exit_code == 0);
+    const auto run = run_tool(kValidate, shell_quote(archive) + " --exact --oracle 5000 --json");
+    INFO(run.out << run.err);
+    CHECK(run.exit_code == 0);
+    const auto j = nlohmann::json::parse(run.out);
+    CHECK(j["ok"] == true);
+    CHECK(j["details"]["exact"]["violations"] == 0);
+    CHECK(j["details"]["oracle"]["structures"].size() == 4);
+    for (const auto& s : j["details"]["oracle"]["structures"]) {
+        CHECK(s["cell_mismatches"] == 0);
+        CHECK(s["surface_mismatches"] == 0);
+    }
+}

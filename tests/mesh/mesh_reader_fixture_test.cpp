@@ -1,6 +1,9 @@
 // Reading files written by third-party writers (VTK's and meshio's, see data/make_fixtures.py)
 // and comparing with the sidecar the script computed from the arrays it handed the writer.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -130,4 +133,77 @@ TEST_CASE("vector point arrays are skipped when magnitudes are off", "[fixture]"
     const HexMesh legacy = read_mesh(fixture("vtk_legacy_binary_v51_f64.vtk"), options);
     CHECK(legacy.find_field("velocity_magnitude") == nullptr);
     CHECK(legacy.find_field("temperature") != nullptr);
+}
+
+// A real-world file: OpenFOAM's foamToVTK output for its SRFSimpleFoam mixer tutorial, solved
+// (data/make_openfoam_mixer.sh), held to what VTK's own reader finds in it: totals over every
+// point, cell and value, and a sample of each verbatim (data/make_openfoam_mixer_sidecar.py).
+TEST_CASE("fixture openfoam_mixer.vtu (foamToVTK) reads as VTK reads it", "[fixture]") {
+    const auto path = fixture("openfoam_mixer.vtu");
+    const nlohmann::json expected = nlohmann::json::parse(test::slurp(fixture("openfoam_mixer.vtu.json")));
+    const HexMesh mesh = read_mesh(path);
+
+    REQUIRE(mesh.vertices.size() == expected["points"].get<std::size_t>());
+    REQUIRE(mesh.hexes.size() == expected["cells"].get<std::size_t>());
+    std::map<int, std::size_t> types;
+    for (const auto& [type, count] : expected["input_cell_types"].items()) types[std::stoi(type)] = count.get<std::size_t>();
+    CHECK(mesh.input_cell_types == types);
+    CHECK(mesh.skipped_cells == 0);
+
+    double sums[3] = {0, 0, 0}, squares[3] = {0, 0, 0};
+    for (const Vec3d& v : mesh.vertices) {
+        const double c[3] = {v.x, v.y, v.z};
+        for (int k = 0; k < 3; ++k) {
+            sums[k] += c[k];
+            squares[k] += c[k] * c[k];
+        }
+    }
+    for (int k = 0; k < 3; ++k) {
+        // Float32 coordinates summed in double, in another order than numpy's: equal to ~1e-12.
+        CHECK(sums[k] == Approx(expected["point_sums"][k].get<double>()).epsilon(1e-12));
+        CHECK(squares[k] == Approx(expected["point_square_sums"][k].get<double>()).epsilon(1e-12));
+    }
+    for (const auto& [index, xyz] : expected["point_samples"].items()) {
+        const Vec3d& v = mesh.vertices.at(std::stoul(index));
+        INFO("point " << index);
+        CHECK(v.x == xyz[0].get<double>());
+        CHECK(v.y == xyz[1].get<double>());
+        CHECK(v.z == xyz[2].get<double>());
+    }
+
+    std::int64_t checksum = 0;
+    for (const auto& h : mesh.hexes)
+        for (std::size_t k = 0; k < 8; ++k) checksum += static_cast<std::int64_t>(k + 1) * h[k];
+    CHECK(checksum == expected["connectivity_checksum"].get<std::int64_t>());
+    for (const auto& [index, corners] : expected["cell_samples"].items()) {
+        const auto& h = mesh.hexes.at(std::stoul(index));
+        INFO("cell " << index);
+        for (std::size_t k = 0; k < 8; ++k) CHECK(h[k] == corners[k].get<std::uint32_t>());
+    }
+
+    REQUIRE(mesh.fields.size() == expected["fields"].size());
+    for (const auto& [name, want] : expected["fields"].items()) {
+        INFO("field " << name);
+        const Field* f = mesh.find_field(name);
+        REQUIRE(f != nullptr);
+        REQUIRE(f->frame_count == 1);
+        const std::vector<float> values = f->frame(0, mesh.vertices.size());
+        double sum = 0;
+        float lo = values.front(), hi = values.front();
+        for (float v : values) {
+            sum += v;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        // A scalar array is read exactly; a magnitude is cylacc's float of what VTK's numpy
+        // computes in double from the same float32 components.
+        const double tolerance = name.ends_with("_magnitude") ? 1e-6 : 0.0;
+        CHECK(lo == Approx(want["min"].get<double>()).epsilon(tolerance).margin(tolerance));
+        CHECK(hi == Approx(want["max"].get<double>()).epsilon(tolerance).margin(tolerance));
+        CHECK(sum == Approx(want["sum"].get<double>()).epsilon(1e-9));
+        for (const auto& [index, value] : want["samples"].items()) {
+            INFO("point " << index);
+            CHECK(values.at(std::stoul(index)) == Approx(value.get<double>()).epsilon(tolerance).margin(tolerance));
+        }
+    }
 }
