@@ -14,6 +14,7 @@
 // the node count. Such a query reports "no cell" and counts invalid_references.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <thread>
@@ -180,16 +181,27 @@ inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f 
 
 // Locates points[i] into out[i] on `threads` threads (0: all hardware threads), adding the
 // work to `counters`. View is a GridView or a BvhView.
+//
+// Threads take chunks of points in turn: the work per point varies by an order of magnitude
+// (outside the mesh a query ends at the top level), so fixed shares leave threads idle. Each
+// thread counts into its own stack copy, since adjacent counters in one array share a cache
+// line that every query writes.
 template <class View>
 void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Vec3f> points,
                   std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0) {
+    constexpr std::size_t kChunk = 1024;
     const std::size_t n = std::min(points.size(), out.size());
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 256)));
+    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / kChunk)));
     std::vector<LocateCounters> partial(threads);
+    std::atomic<std::size_t> next_chunk{0};
     auto work = [&](unsigned t) {
-        const std::size_t b = n * t / threads, e = n * (t + 1) / threads;
-        for (std::size_t i = b; i < e; ++i) out[i] = locate(view, mesh, points[i], partial[t]);
+        LocateCounters local;
+        for (std::size_t b = next_chunk.fetch_add(kChunk); b < n; b = next_chunk.fetch_add(kChunk)) {
+            const std::size_t e = std::min(n, b + kChunk);
+            for (std::size_t i = b; i < e; ++i) out[i] = locate(view, mesh, points[i], local);
+        }
+        partial[t] = local;
     };
     std::vector<std::thread> pool;
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);

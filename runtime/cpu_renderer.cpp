@@ -41,7 +41,10 @@ struct Channels {
 template <class T>
 void render_rows(const Frame<T>& frame, const TransferFunction& tf, const TfTable& table,
                  const SampleFunction& sample, Image& image, const Channels& channels,
-                 std::atomic<std::uint32_t>& next_row, const std::atomic<bool>& stop, RenderStats& stats) {
+                 std::atomic<std::uint32_t>& next_row, const std::atomic<bool>& stop, RenderStats& stats_out) {
+    // Counted on this thread's stack and handed over at the end: the threads' RenderStats lie
+    // side by side, and per-ray writes to one cache line would serialise them.
+    RenderStats stats;
     const std::uint32_t width = image.width();
     for (std::uint32_t y = next_row.fetch_add(1); y < image.height() && !stop.load(std::memory_order_relaxed);
          y = next_row.fetch_add(1)) {
@@ -84,6 +87,7 @@ void render_rows(const Frame<T>& frame, const TransferFunction& tf, const TfTabl
             }
         }
     }
+    stats_out = stats;
 }
 
 void add(RenderStats& total, const RenderStats& s) {
