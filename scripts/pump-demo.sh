@@ -4,8 +4,9 @@
 #   1. bake    synthetic:PART:SCALE -> out/pump/PART.cylacc   (all four structures, 2 frames)
 #   2. validate the archive from the bytes up, with the exact CGAL check and the Embree oracles
 #   3. render  it on the Vulkan device (lavapipe without a GPU) with each structure -> EXR + PNG
+#   4. sweep   the sampling distance with every structure: error against time (cylacc-render --sweep)
 # and writes out/pump/REPORT.md: sizes, validation, and per structure the paper's counters and
-# frame times, with the cylindrical/Cartesian ratios.
+# frame times, with the cylindrical/Cartesian ratios, and the error against time of each part.
 #   scripts/pump-demo.sh [SCALE [SIZE]]   SCALE: fraction of the paper's cell counts (default 0.05;
 #                                         1 = the full 6.4 million hexahedra); SIZE: image side (256)
 set -euo pipefail
@@ -30,6 +31,12 @@ for part in diffuser inlet rotor; do
       -o "$out/$part.$structure.exr" --png "$out/$part.$structure.png" --json "$out/$part.$structure.json"
   done
   echo "   rendered $out/$part.{cart-grid,cyl-grid,cart-bvh,cyl-bvh}.png"
+  # Error against run time: the view over four sampling distances with every structure, against
+  # the double-precision CPU reference at a quarter of the finest step.
+  sweep_size=$(( size / 2 ))
+  "$bin/runtime/cylacc-render" "$out/$part.cylacc" --sweep --size "${sweep_size}x${sweep_size}" \
+    --out-dir "$out/sweep-$part" > "$out/sweep-$part.txt"
+  echo "   error against time: $out/sweep-$part/sweep.{csv,json,svg}"
 done
 
 .venv/bin/python scripts/pump_report.py "$out" "$scale" "$size" > "$out/REPORT.md"

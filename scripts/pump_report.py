@@ -1,5 +1,6 @@
 """Summarises scripts/pump-demo.sh's outputs as markdown: archive sizes, validation results and,
-per part and structure, the paper's counters and frame times with cylindrical/Cartesian ratios."""
+per part and structure, the paper's counters and frame times with cylindrical/Cartesian ratios,
+and per part the error against time of the sampling-distance sweep."""
 import json
 import os
 import sys
@@ -41,3 +42,16 @@ for part in parts:
         print(f"| {part} | {s} | {c['samples']} | {c['samples_found']} | {c['cells_tested'] / found:.2f} | "
               f"{c['internal_nodes_visited'] / found:.2f} | {c['leaf_nodes_visited'] / found:.2f} | "
               f"{gpu if gpu is None else round(gpu, 3)} | {ratio} |")
+
+print("\nError against time (`cylacc-render --sweep`): each render's linear RGBA against the double-precision"
+      " CPU reference at a quarter of the finest step; * marks the Pareto front over GPU time and RMSE."
+      " Plots: `sweep-PART/sweep.svg`.\n")
+print("| part | structure | step | GPU ms | RMSE | max error | PSNR dB | front |")
+print("|---|---|---|---|---|---|---|---|")
+for part in parts:
+    sweep = load(os.path.join(out, f"sweep-{part}", "sweep.json"))
+    for r in sweep["rows"]:
+        t = r["gpu_seconds"] if r["gpu_seconds"] is not None else r["wall_seconds"]
+        psnr = "inf" if r["psnr"] is None else f"{r['psnr']:.1f}"
+        print(f"| {part} | {r['structure']} | {r['step']:.3g} | {t * 1e3:.1f} | {r['rmse']:.2e} | "
+              f"{r['max_error']:.2e} | {psnr} | {'*' if r['pareto'] else ''} |")
