@@ -19,15 +19,11 @@
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/cell_oracle.h"
 #include "preprocess/oracles/surface_oracle.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
 #include "oracle_test_meshes.h"
 #include "tests/bounds/corpus.h"
 
 using namespace cylacc;
-using cylacc::oracle_test::structure_locator;
+using cylacc::oracle_test::FourStructures;
 
 namespace {
 
@@ -36,19 +32,11 @@ enum class Surface { judged, not_applicable };
 void check_agreement(const std::string& name, const CellMesh& mesh, Surface surface_check = Surface::not_applicable) {
     const CellMeshView view = mesh.view();
     const std::vector<CellBounds<float>> bounds = compute_stored_bounds(view);
-    const TwoLevelGrid cart_grid = build_cartesian_grid(bounds);
-    const TwoLevelGrid cyl_grid = build_cylindrical_grid(bounds);
-    const Bvh cart_bvh = build_cartesian_bvh(bounds);
-    const Bvh cyl_bvh = build_cylindrical_bvh(bounds);
+    const FourStructures structures(bounds);
     const BoundarySurface surface = extract_boundary_surface(view);
     const CellOracle cells(view);
     const SurfaceOracle rays(view, surface);
-    const std::vector<NamedLocator> locators = {
-        {"cartesian grid", structure_locator(cart_grid.view(), view)},
-        {"cylindrical grid", structure_locator(cyl_grid.view(), view)},
-        {"cartesian bvh", structure_locator(cart_bvh.view(), view)},
-        {"cylindrical bvh", structure_locator(cyl_bvh.view(), view)},
-    };
+    const std::vector<NamedLocator> locators = structures.locators(view);
     AgreementConfig config;
     config.points = 4000;
     config.max_listed = 4000;  // every mismatch, to see which cells it involves

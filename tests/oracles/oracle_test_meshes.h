@@ -6,11 +6,16 @@
 #include <cstdint>
 #include <map>
 #include <numbers>
+#include <vector>
 
 #include "format/cell_mesh.h"
 #include "format/locate.h"
 #include "preprocess/oracles/agreement.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/structures/cartesian_bvh_builder.h"
+#include "preprocess/structures/cartesian_grid_builder.h"
+#include "preprocess/structures/cylindrical_bvh_builder.h"
+#include "preprocess/structures/cylindrical_grid_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 
 namespace cylacc::oracle_test {
@@ -110,5 +115,25 @@ Locate structure_locator(View view, CellMeshView mesh) {
         return c;
     };
 }
+
+// The four structures, built with their defaults over one mesh's stored bounds, as
+// agreement-run locators named as the reports name them.
+struct FourStructures {
+    explicit FourStructures(const std::vector<CellBounds<float>>& bounds)
+        : cart_grid(build_cartesian_grid(bounds)),
+          cyl_grid(build_cylindrical_grid(bounds)),
+          cart_bvh(build_cartesian_bvh(bounds)),
+          cyl_bvh(build_cylindrical_bvh(bounds)) {}
+
+    std::vector<NamedLocator> locators(CellMeshView mesh) const {
+        return {{"cartesian grid", structure_locator(cart_grid.view(), mesh)},
+                {"cylindrical grid", structure_locator(cyl_grid.view(), mesh)},
+                {"cartesian bvh", structure_locator(cart_bvh.view(), mesh)},
+                {"cylindrical bvh", structure_locator(cyl_bvh.view(), mesh)}};
+    }
+
+    TwoLevelGrid cart_grid, cyl_grid;
+    Bvh cart_bvh, cyl_bvh;
+};
 
 }  // namespace cylacc::oracle_test

@@ -16,10 +16,6 @@
 #include "preprocess/oracles/brute_force_locator.h"
 #include "preprocess/oracles/cell_oracle.h"
 #include "preprocess/oracles/surface_oracle.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
 
 using namespace cylacc;
 using namespace cylacc::oracle_test;
@@ -30,22 +26,13 @@ namespace {
 // Both oracles and brute force against the four structures on the same points of `mesh`.
 void check_four_structures(const std::string& name, const CellMesh& mesh) {
     const CellMeshView view = mesh.view();
-    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(view);
-    const TwoLevelGrid cart_grid = build_cartesian_grid(bounds);
-    const TwoLevelGrid cyl_grid = build_cylindrical_grid(bounds);
-    const Bvh cart_bvh = build_cartesian_bvh(bounds);
-    const Bvh cyl_bvh = build_cylindrical_bvh(bounds);
+    const FourStructures structures(compute_stored_bounds(view));
     const BoundarySurface surface = extract_boundary_surface(view);
     const CellOracle cells(view);
     const SurfaceOracle rays(view, surface);
     const BruteForceLocator brute(view);
-    const std::vector<NamedLocator> locators = {
-        {"brute force (double)", [&](Vec3f p) { return brute(p); }},
-        {"cartesian grid", structure_locator(cart_grid.view(), view)},
-        {"cylindrical grid", structure_locator(cyl_grid.view(), view)},
-        {"cartesian bvh", structure_locator(cart_bvh.view(), view)},
-        {"cylindrical bvh", structure_locator(cyl_bvh.view(), view)},
-    };
+    std::vector<NamedLocator> locators = {{"brute force (double)", [&](Vec3f p) { return brute(p); }}};
+    for (NamedLocator& l : structures.locators(view)) locators.push_back(std::move(l));
     AgreementConfig config;
     config.points = 4000;
     const auto points = draw_agreement_points(view, surface, config);
