@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "format/error.h"
@@ -325,14 +327,24 @@ std::string to_text(const SweepReport& report) {
 
 std::string to_svg(const SweepReport& report) {
     LogLogPlot plot;
-    plot.title = report.archive + ": RMSE against render time (reference step " + fixed(report.reference_step) + ")";
+    plot.title = std::filesystem::path(report.archive).filename().string() + ": RMSE against render time (reference step " +
+                 fixed(report.reference_step) + ")";
     plot.x_label = report.uses_gpu_seconds ? "GPU time per frame, timestamps (s)" : "wall time per frame (s)";
     plot.y_label = "RMSE of linear premultiplied RGBA";
+    // Every structure at one step has all but the same error, so the renders of a step lie on
+    // one level: its label goes once, beside the fastest of them, instead of on top of itself.
+    std::map<std::pair<Interpolation, double>, const SweepRow*> fastest_of_step;
+    for (const SweepRow& r : report.rows) {
+        const SweepRow*& f = fastest_of_step[{r.interpolation, r.step}];
+        if (f == nullptr || sweep_time(report, r) < sweep_time(report, *f)) f = &r;
+    }
     std::vector<const SweepRow*> front;
     for (const SweepRow& r : report.rows) {
         const std::string name = std::string(structure_name(r.structure)) + " " + interpolation_name(r.interpolation);
         if (plot.curves.empty() || plot.curves.back().name != name) plot.curves.push_back({name, {}});
-        plot.curves.back().points.push_back({sweep_time(report, r), r.error.rmse, "step " + fixed(r.step, "%.3g"), r.pareto});
+        const bool labelled = fastest_of_step[{r.interpolation, r.step}] == &r;
+        plot.curves.back().points.push_back(
+            {sweep_time(report, r), r.error.rmse, labelled ? "step " + fixed(r.step, "%.3g") : "", r.pareto});
         if (r.pareto) front.push_back(&r);
     }
     std::sort(front.begin(), front.end(),

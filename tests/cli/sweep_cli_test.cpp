@@ -190,8 +190,8 @@ TEST_CASE("cylacc-render --sweep SVG is well-formed XML with one curve per struc
     const auto run = run_tool(python, "-c " + shell_quote(script) + " " + shell_quote(s.dir / "out/sweep.svg"));
     INFO(run.err);
     REQUIRE(run.exit_code == 0);
-    // Two curves and the front's line; one step label per render.
-    CHECK(run.out == "3 6\n");
+    // Two curves and the front's line; one label per step (beside its fastest render).
+    CHECK(run.out == "3 3\n");
 }
 
 TEST_CASE("cylacc-render --sweep on the CPU defaults to four steps around the default, timed by wall clock") {
