@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <span>
@@ -31,6 +32,7 @@
 
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/mesh/mesh_reader.h"
 #include "preprocess/structures/cartesian_bvh_builder.h"
 #include "preprocess/structures/cartesian_grid_builder.h"
 #include "preprocess/structures/cylindrical_bvh_builder.h"
@@ -38,6 +40,7 @@
 #include "preprocess/structures/structure_stats.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 #include "runtime/camera.h"
+#include "runtime/cpu_renderer.h"
 #include "runtime/ray_sampling.h"
 
 namespace cylacc::bench {
@@ -162,22 +165,35 @@ inline AabbD positions_box(const CellMesh& mesh) {
     return b;
 }
 
-inline PreparedPart prepare_part(PumpPart part, double scale, unsigned threads) {
+// The cells of `make_mesh()` in the world frame (the pump's: axis z through the origin), with
+// their stored bounds, each step timed.
+template <class MakeHexMesh>
+PreparedPart prepare(std::string name, MakeHexMesh make_mesh, unsigned threads) {
     PreparedPart p;
-    p.name = std::string(pump_part_name(part));
-    p.part = part;
-    p.scale = scale;
+    p.name = std::move(name);
     auto t = Clock::now();
-    {
-        const HexMesh hm = make_pump_part(part, {.scale = scale, .frame_count = 1, .threads = threads, .fields = false});
-        p.mesh = make_cell_mesh(hm, AxisFrame{});
-    }
+    p.mesh = make_cell_mesh(make_mesh(), AxisFrame{});
     p.mesh_seconds = seconds_since(t);
     t = Clock::now();
     p.bounds = compute_stored_bounds(p.mesh.view(), threads);
     p.bounds_seconds = seconds_since(t);
     p.box = positions_box(p.mesh);
     return p;
+}
+
+inline PreparedPart prepare_part(PumpPart part, double scale, unsigned threads) {
+    PreparedPart p = prepare(std::string(pump_part_name(part)), [&] {
+        return make_pump_part(part, {.scale = scale, .frame_count = 1, .threads = threads, .fields = false});
+    }, threads);
+    p.part = part;
+    p.scale = scale;
+    return p;
+}
+
+// A mesh file cylacc-bake reads (.vtk, .vtu, .pvd), prepared like a pump part and named by the
+// file's stem.
+inline PreparedPart prepare_mesh_file(const std::filesystem::path& path, unsigned threads) {
+    return prepare(path.stem().string(), [&] { return read_mesh(path, {.lazy_frames = true}); }, threads);
 }
 
 // The stored mesh as a HexMesh whose vertices are the float32 positions taken exactly as

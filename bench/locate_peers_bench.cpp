@@ -4,11 +4,14 @@
 // queries (bench/peers/vtk_locators.py reads them). Throughput ratios are against the best
 // peer measured here and, once the VTK results exist, by bench/run_benchmarks.sh.
 //
-//   locate_peers_bench [--scale S] [--parts diffuser,inlet,rotor] [--points N] [--threads N]
-//                      [--repeats 3] [--work-dir DIR] [--json FILE]
+//   locate_peers_bench [--scale S] [--parts diffuser,inlet,rotor] [--mesh FILE]... [--points N]
+//                      [--threads N] [--repeats 3] [--work-dir DIR] [--json FILE]
 //
+// --parts none leaves the pump out; each --mesh adds a mesh file cylacc-bake reads (a real-world
+// mesh: the tests' OpenFOAM mixer), in the world frame, named by its stem.
 // Points: the samples of the part's 768×768 default view at the paper's sampling distance
-// (bench/bench_support.h), every K-th pixel with K the largest that still gives N samples.
+// (bench/bench_support.h; for a mesh file, cylacc-render's default step, the diagonal / 512),
+// every K-th pixel with K the largest that still gives N samples.
 // Written to DIR/PART/: mesh.vtu (the stored float32 positions, exact as Float64, in the axis
 // frame, which is the world frame for the pump), points.f32 (N×3 little-endian float32),
 // cylacc.u32 (the two-level Cartesian grid's answer per point: the lowest-numbered containing
@@ -40,6 +43,7 @@ using namespace cylacc::bench;
 struct Options {
     double scale = 1.0;
     std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
+    std::vector<std::string> meshes;
     std::uint64_t points = 200000;
     unsigned threads = 0;  // 0: all hardware threads
     unsigned repeats = 3;  // each timing is the best of this many runs: the machine is shared
@@ -56,7 +60,10 @@ Options parse(int argc, char** argv) {
             return argv[++i];
         };
         if (a == "--scale") o.scale = std::stod(value());
-        else if (a == "--parts") o.parts = parse_parts(value());
+        else if (a == "--parts") {
+            const std::string list = value();
+            o.parts = list == "none" ? std::vector<PumpPart>{} : parse_parts(list);
+        } else if (a == "--mesh") o.meshes.push_back(value());
         else if (a == "--points") o.points = std::stoull(value());
         else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(value()));
         else if (a == "--repeats") o.repeats = std::max(1u, static_cast<unsigned>(std::stoul(value())));
@@ -90,9 +97,9 @@ int main(int argc, char** argv) try {
     std::vector<unsigned> thread_counts{1};
     if (all > 1) thread_counts.push_back(all);
     std::printf("machine: %s\n", machine.line().c_str());
-    std::printf("input: synthetic pump, scale %g; %llu+ samples of the 768x768 default view at the paper's step; "
+    std::printf("input: synthetic pump, scale %g, and %zu mesh files; %llu+ samples of the 768x768 default view at the paper's step (a mesh file's: diagonal / 512); "
                 "threads 1 and %u, best of %u runs; Embree %d.%d.%d point query\n\n",
-                opt.scale, static_cast<unsigned long long>(opt.points), all, opt.repeats, RTC_VERSION_MAJOR, RTC_VERSION_MINOR,
+                opt.scale, opt.meshes.size(), static_cast<unsigned long long>(opt.points), all, opt.repeats, RTC_VERSION_MAJOR, RTC_VERSION_MINOR,
                 RTC_VERSION_PATCH);
     nlohmann::json report = {{"bench", "locate_peers"}, {"machine", machine.to_json()}, {"scale", opt.scale},
                              {"threads", thread_counts}, {"repeats", opt.repeats}};
@@ -100,11 +107,15 @@ int main(int argc, char** argv) try {
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
     report["command"] = command;
 
-    for (PumpPart part_id : opt.parts) {
-        const PreparedPart part = prepare_part(part_id, opt.scale, all);
+    // The pump's parts, then the mesh files, one at a time.
+    const std::size_t inputs = opt.parts.size() + opt.meshes.size();
+    for (std::size_t input = 0; input < inputs; ++input) {
+        const bool pump = input < opt.parts.size();
+        const PreparedPart part = pump ? prepare_part(opt.parts[input], opt.scale, all)
+                                       : prepare_mesh_file(opt.meshes[input - opt.parts.size()], all);
         const CellMeshView mv = part.mesh.view();
         const double cells = double(part.mesh.hexes.size());
-        ViewConfig view{.step = paper_step(part_id)};
+        ViewConfig view{.step = pump ? paper_step(opt.parts[input]) : default_step_for(part.box)};
         view.stride = stride_for(part.box, view, opt.points);
         const ViewSamples samples = make_view_samples(part.box, view);
         const std::vector<Vec3f>& pts = samples.points;
@@ -118,7 +129,8 @@ int main(int argc, char** argv) try {
         const double vtu_seconds = seconds_since(t);
         write_raw(dir / "points.f32", pts);
 
-        nlohmann::json pj = {{"part", part.name}, {"cells", part.mesh.hexes.size()},
+        nlohmann::json pj = {{"part", part.name}, {"source", pump ? "synthetic pump" : opt.meshes[input - opt.parts.size()]},
+                             {"cells", part.mesh.hexes.size()},
                              {"vertices", part.mesh.positions.size()}, {"view", {{"step", view.step},
                              {"stride", view.stride}, {"samples", pts.size()}}}, {"vtu_seconds", vtu_seconds}};
         std::printf("%-18s %9s %10s %9s %12s %12s %8s %9s\n", "locator", "build s", "bytes/cell", "found",
@@ -205,7 +217,7 @@ int main(int argc, char** argv) try {
 
         nlohmann::json meta = {{"part", part.name}, {"cells", part.mesh.hexes.size()}, {"points", pts.size()},
                                {"mesh", "mesh.vtu"}, {"points_file", "points.f32"}, {"cylacc_answers", "cylacc.u32"},
-                               {"no_cell", kNoCell}, {"frame", "axis frame = world (pump axis z through the origin)"}};
+                               {"no_cell", kNoCell}, {"frame", "axis frame = world (axis z through the origin)"}};
         std::ofstream(dir / "meta.json") << meta.dump(1) << '\n';
         report["parts"].push_back(pj);
         std::fflush(stdout);

@@ -1,9 +1,13 @@
 #!/usr/bin/env python3
 """Writes bench/results/REPORT.md from the JSON the benchmark programs left in bench/results/
-(bench/run_benchmarks.sh runs them all and then this). Standard library only."""
+(bench/run_benchmarks.sh runs them all and then this), with the plots fig9.svg and fig10.svg.
+Standard library only."""
 import json
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report_figures import RENDER_NAME, cpu_frame_seconds, figure9, figure10  # noqa: E402
 
 RESULTS = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "results")
 PAPER = ("the paper cylacc implements, \"Cylindrical acceleration structures for large hexahedral volume "
@@ -33,6 +37,78 @@ def table(header, rows):
     return "\n".join(out) + "\n"
 
 
+def frame_size(frames):
+    f = next((f for fs in frames.values() for f in fs.values()), None)
+    return f"{f['size'][0]}×{f['size'][1]}" if f else "no"
+
+
+def sweep_size(sweeps):
+    sw = next(iter(sweeps.values()), None)
+    return sw["size"][0] if sw else 0
+
+
+def frame_time_ratio(part_frames, cartesian, cylindrical, paper_fps):
+    """Cylindrical / Cartesian Vulkan frame time, with the paper's (from its frames per second)."""
+    if cartesian not in part_frames or cylindrical not in part_frames:
+        return ""
+    ours = r(part_frames[cylindrical]["gpu_seconds"], part_frames[cartesian]["gpu_seconds"])
+    return f"{ours:.2f} ({r(paper_fps['cartesian'], paper_fps['cylindrical']):.2f})"
+
+
+def write_sweep(w, sw):
+    """Figure 10's frame time and error: the Vulkan sweep's rows, one line per step."""
+    ref = sw["reference"]
+    w(f"### Figure 10 (Vulkan side): frame time and error, {sw['size'][0]}×{sw['size'][1]}\n")
+    w(f"`cylacc-render --sweep` on {sw['device']}: each render timed after an untimed warm-up, its linear "
+      f"RGBA compared with the reference, {ref['device']} through {ref['structure']} at step {ref['step']:.3g} m. "
+      "Raw: `sweep/PART/sweep.{csv,json,svg,txt}`.\n")
+    by_step = {}
+    for row in sw["rows"]:
+        by_step.setdefault(row["step"], {})[RENDER_NAME[row["structure"]]] = row
+    names = [n for n in RENDER_NAME.values() if any(n in v for v in by_step.values())]
+    rows = []
+    for step in sorted(by_step):
+        e = by_step[step]
+        any_row = next(iter(e.values()))
+        rows.append([f"{step:.3g} m"] + [f"{e[n]['gpu_seconds'] * 1e3:.1f}" if n in e else "" for n in names]
+                    + [f"{r(e['cylindrical_grid']['gpu_seconds'], e['cartesian_grid']['gpu_seconds']):.2f}"
+                       if "cylindrical_grid" in e and "cartesian_grid" in e else "",
+                       f"{r(e['cylindrical_bvh']['gpu_seconds'], e['cartesian_bvh']['gpu_seconds']):.2f}"
+                       if "cylindrical_bvh" in e and "cartesian_bvh" in e else "",
+                       f"{any_row['rmse']:.3e}", f"{max(x['max_error'] for x in e.values()):.3e}",
+                       f"{any_row['psnr']:.1f}",
+                       ", ".join(n for n in names if n in e and e[n]["pareto"])])
+    w(table(["step"] + [f"{n} ms" for n in names] + ["grids cyl/cart", "BVHs cyl/cart", "RMSE", "max error",
+                                                   "PSNR dB", "on the Pareto front"], rows))
+    spread = max((abs(x["rmse"] - y["rmse"]) for v in by_step.values() for x in v.values() for y in v.values()),
+                 default=0.0)
+    w(f"RMSE and PSNR are those of every structure at that step (they differ by at most {spread:.1e}: "
+      "each structure finds the same cells), so the structure sets the time and the step sets the error.\n")
+
+
+def write_frames(w, part_frames, paper):
+    """Point 4 of the benchmark: one Vulkan frame per structure at the paper's step."""
+    any_frame = next(iter(part_frames.values()))
+    w(f"### Vulkan frames, {any_frame['size'][0]}×{any_frame['size'][1]} at the paper's step ({any_frame['step']:.3g} m)\n")
+    w(f"`cylacc-render PART.cylacc --structure S --size {any_frame['size'][0]}x{any_frame['size'][1]} --step "
+      f"{any_frame['step']:.3g}` on {any_frame['device']} (early termination on, as in the paper; raw: "
+      "`frames/PART.S.json`).\n")
+    rows = []
+    for name, f in part_frames.items():
+        c = f["counters"]
+        found = c["samples_found"]
+        rows.append([name, f"{f['gpu_seconds']:.2f}", f"{f['wall_seconds']:.2f}", g(c["samples"]), g(found),
+                     f"{r(c['cells_tested'], found):.2f}", f"{r(c['internal_nodes_visited'], found):.2f}",
+                     f"{r(c['leaf_nodes_visited'], found):.2f}", g(c["rays_terminated"])])
+    w(table(["structure", "GPU s", "wall s", "samples", "located", "cells tested / located",
+             "internal nodes / located", "leaf nodes / located", "rays ended early"], rows))
+    cells = []
+    for a, b, t in (("cartesian_grid", "cylindrical_grid", "table2"), ("cartesian_bvh", "cylindrical_bvh", "table3")):
+        if a in part_frames and b in part_frames:
+            cells.append(f"{'grids' if t == 'table2' else 'BVHs'} {frame_time_ratio(part_frames, a, b, paper[t]['fps'])}")
+    w("Cylindrical / Cartesian frame time (the paper's, from its frames per second): " + "; ".join(cells) + ".\n")
+
+
 def structures(part):
     return {s["name"]: s for s in part["structures"]}
 
@@ -41,9 +117,25 @@ def work(part):
     return {w["name"]: w for w in part["work"]}
 
 
+def vulkan_results(part_names):
+    """The Vulkan frames (frames/PART.STRUCTURE.json) and sweeps (sweep/PART/sweep.json) by part."""
+    frames, sweeps = {}, {}
+    for part in part_names:
+        for render_name, name in RENDER_NAME.items():
+            f = load(os.path.join("frames", f"{part}.{render_name}.json"))
+            if f:
+                frames.setdefault(part, {})[name] = f
+        sw = load(os.path.join("sweep", part, "sweep.json"))
+        if sw:
+            sweeps[part] = sw
+    return frames, sweeps
+
+
 def main():
     meta = load("run.json") or {}
     pt = load("paper_tables.json")
+    frames, sweeps = vulkan_results([p["part"] for p in pt["parts"]] if pt else [])
+    device = next((f["device"] for fs in frames.values() for f in fs.values()), None)
     lines = []
     w = lines.append
     w("# cylacc benchmarks: the paper's Tables 2 and 3 on the synthetic pump, and cylacc beside its peers\n")
@@ -109,13 +201,26 @@ def main():
                          f"{r(by['per_located_sample']['internal_nodes_visited'], bc['per_located_sample']['internal_nodes_visited']):.2f} ({pr(t3['internal_nodes_visited_per_frame']):.2f})",
                          f"{r(by['per_located_sample']['leaf_nodes_visited'], bc['per_located_sample']['leaf_nodes_visited']):.2f} ({pr(t3['leaf_nodes_visited_per_frame']):.2f})",
                          f"{r(gy['queries_per_second'], gc['queries_per_second']):.2f} ({pr(t2['fps']):.2f})",
-                         f"{r(by['queries_per_second'], bc['queries_per_second']):.2f} ({pr(t3['fps']):.2f})"])
+                         f"{r(by['queries_per_second'], bc['queries_per_second']):.2f} ({pr(t3['fps']):.2f})"]
+                        + [frame_time_ratio(frames.get(p["part"], {}), a, b, pp[t]["fps"])
+                           for a, b, t in (("cartesian_grid", "cylindrical_grid", "table2"),
+                                           ("cartesian_bvh", "cylindrical_bvh", "table3"))])
         w(table(["part", "grid references", "grid memory", "grid cells tested / located sample",
                  "BVH bounding-volume area", "BVH internal nodes / located sample", "BVH leaf nodes / located sample",
-                 "grid CPU queries/s", "BVH CPU queries/s"], rows))
+                 "grid CPU queries/s", "BVH CPU queries/s", "grid Vulkan frame time", "BVH Vulkan frame time"], rows))
         w(f"Each cell: ours (the paper's, from its Tables 2 and 3; for work the paper's per-frame totals, for "
-          f"speed its GPU frames per second). Source of the paper's values: {PAPER}.\n")
+          f"speed its GPU frames per second, for frame time the inverse ratio of those). Vulkan frame time: "
+          f"one {frame_size(frames)} frame per part and structure at the paper's step on {device or 'no device'} "
+          f"(section \"Vulkan frames\" of each part). Source of the paper's values: {PAPER}.\n")
         w("@@PEERS_HEADLINE@@")
+        w("## Figures\n")
+        if figure9(os.path.join(RESULTS, "fig9.svg"), parts, pt["threads"]):
+            w("![Figure 9: λ2 sweep](fig9.svg)\n")
+        if figure10(os.path.join(RESULTS, "fig10.svg"), parts, sweeps, sweep_size(sweeps)):
+            w("![Figure 10: sampling-distance sweep](fig10.svg)\n")
+        if sweeps:
+            w("Error against time per part, as `cylacc-render --sweep` plots it (Pareto front marked): "
+              + ", ".join(f"[{n}](sweep/{n}/sweep.svg)" for n in sweeps) + ".\n")
 
         for p in parts:
             s, k, pp = structures(p), work(p), p["paper"]
@@ -203,9 +308,14 @@ def main():
                                  f2(a["work"]["per_located_sample"]["cells_tested"]),
                                  f2(b["work"]["per_located_sample"]["cells_tested"]),
                                  f"{r(b['work']['per_located_sample']['cells_tested'], a['work']['per_located_sample']['cells_tested']):.2f}",
-                                 f"{a['work']['queries_per_second'] / 1e6:.3f}", f"{b['work']['queries_per_second'] / 1e6:.3f}"])
+                                 f"{a['work']['queries_per_second'] / 1e6:.3f}", f"{b['work']['queries_per_second'] / 1e6:.3f}"]
+                                + [f2(cpu_frame_seconds(sv["frame_samples"], x["work"]["queries_per_second"])) for x in (a, b)]
+                                + [f"{r(a['work']['queries_per_second'], b['work']['queries_per_second']):.2f}"])
                 w(table(["λ2", "Cartesian MiB", "cylindrical MiB", "ratio", "Cartesian build s", "cylindrical build s",
-                         "Cartesian cells tested / located", "cylindrical", "ratio", "Cartesian M q/s", "cylindrical M q/s"], rows))
+                         "Cartesian cells tested / located", "cylindrical", "ratio", "Cartesian M q/s", "cylindrical M q/s",
+                         "Cartesian CPU frame s", "cylindrical CPU frame s", "ratio"], rows))
+                w(f"CPU frame time: the full frame's {g(sv['frame_samples'])} samples at the queries/s measured on "
+                  f"{pt['threads']} threads (best of 3 runs); the paper plots GPU frames per second.\n")
             if p.get("step_sweep"):
                 sv = p["sweep_view"]
                 w(f"### Figure 10 (CPU side): sampling-distance sweep (stride {sv['stride']}), per frame\n")
@@ -222,17 +332,30 @@ def main():
                                  f"{r(pf('cylindrical_bvh', 'leaf_nodes_visited'), pf('cartesian_bvh', 'leaf_nodes_visited')):.2f}"])
                 w(table(["step", "frame samples", "Cart. grid cells tested", "cyl. grid", "ratio",
                          "Cart. BVH internal", "cyl. BVH", "ratio", "Cart. BVH leaf", "cyl. BVH", "ratio"], rows))
+            if p["part"] in sweeps:
+                write_sweep(w, sweeps[p["part"]])
+            if p["part"] in frames:
+                write_frames(w, frames[p["part"]], p["paper"])
 
     peer_headline = []
     for label, cyl_name, vtk_name in (("the tables' parts", "locate_peers_full.json", "vtk_full.json"),
-                                      ("a small part", "locate_peers_small.json", "vtk_small.json")):
+                                      ("a small part", "locate_peers_small.json", "vtk_small.json"),
+                                      ("the real-world mesh the tests use", "locate_peers_real.json", "vtk_real.json")):
         lp, vk = load(cyl_name), load(vtk_name)
         if not lp:
             continue
-        w(f"## Point location beside the peers: {label} (scale {lp['scale']})\n")
-        w(f"Same points for every locator: the view samples at the paper's step, every K-th pixel with K the "
-          f"largest that leaves the number of points shown (where that number is the tables', these are the "
-          f"tables' very samples); timings are the best of {lp.get('repeats', 1)} runs on 1 thread and on "
+        synthetic = all(p.get("source", "synthetic pump") == "synthetic pump" for p in lp["parts"])
+        w(f"## Point location beside the peers: {label}" + (f" (scale {lp['scale']})" if synthetic else "") + "\n")
+        if not synthetic:
+            w("`tests/mesh/data/openfoam_mixer.vtu`: OpenFOAM's SRFSimpleFoam mixer tutorial (a 90° sector of a "
+              "stirred mixer about the z axis, 33,600 hexahedra from blockMesh, solved for 200 iterations), as "
+              "OpenFOAM's foamToVTK wrote it (`tests/mesh/data/make_openfoam_mixer.sh`); the view samples use "
+              "cylacc-render's default step, the box diagonal / 512.\n")
+        w(f"Same points for every locator: the view samples at "
+          + ("the paper's step" if synthetic else "the default step") + ", every K-th pixel with K the "
+          f"largest that leaves the number of points shown"
+          + (" (where that number is the tables', these are the tables' very samples)" if synthetic else "")
+          + f"; timings are the best of {lp.get('repeats', 1)} runs on 1 thread and on "
           f"{lp['threads'][-1]} threads. Embree is `CellOracle` (Embree {'3'} `rtcPointQuery` over the cells' "
           "boxes, each candidate tested with the double predicate, lowest containing cell). VTK: "
           + (f"{vk['vtk_version']}, `vtkProbeFilter` with the prebuilt locator set by `SetCellLocator` (the query "
@@ -268,7 +391,9 @@ def main():
             best_name1 = max(peers, key=lambda x: x["q1"])["name"]
             best_namen = max(peers, key=lambda x: x["qn"])["name"]
             cy = {s["name"]: s for s in p["cylacc"]}
-            peer_headline.append([f"{p['part']} (scale {lp['scale']})", g(p["view"]["samples"])] + [
+            source = p.get("source", "synthetic pump")
+            label = f"{p['part']} (scale {lp['scale']})" if source == "synthetic pump" else f"{p['part']} (OpenFOAM, real)"
+            peer_headline.append([label, g(p["view"]["samples"])] + [
                 f"{r(cy[n]['runs'][0]['queries_per_second'], best1):.2f} / {r(cy[n]['runs'][-1]['queries_per_second'], bestn):.2f}"
                 for n in ("cartesian_grid", "cylindrical_grid", "cartesian_bvh", "cylindrical_bvh")] + [
                 best_name1 if best_name1 == best_namen else f"{best_name1} / {best_namen}",
@@ -311,6 +436,17 @@ def main():
         w(table(["structure", "instructions", "per query", "÷ Cartesian grid", "found", "cells tested"],
                 [[s["name"], g(s["ir"]), f"{s['ir'] / cg['samples']:.0f}", f"{r(s['ir'], base):.2f}", s.get("found", ""),
                   s.get("cells_tested", "")] for s in cg["structures"]]))
+        rd = cg.get("renderer")
+        if rd:
+            w(f"The CPU reference renderer (`cylacc-render {rd['part']}.cylacc --device cpu --threads 1 --structure S "
+              f"--size {rd['size']}x{rd['size']} --no-early-termination`, the {rd['part']} at scale {rd['scale']}; "
+              "`--toggle-collect='*render_rows*'`, so only its double-precision marching loop counts: location, "
+              "interpolation and compositing):\n")
+            base = rd["structures"][0]["ir"]
+            w(table(["structure", "instructions", "samples", "per sample", "÷ Cartesian grid", "located", "cells tested"],
+                    [[s["name"], g(s["ir"]), g(s["counters"]["samples"]), f"{r(s['ir'], s['counters']['samples']):.0f}",
+                      f"{r(s['ir'], base):.2f}", g(s["counters"]["samples_found"]), g(s["counters"]["cells_tested"])]
+                     for s in rd["structures"]]))
 
     notes_path = os.path.join(RESULTS, "notes.txt")
     notes = open(notes_path).read().splitlines() if os.path.exists(notes_path) else []

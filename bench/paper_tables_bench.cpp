@@ -17,7 +17,8 @@
 // y; by default K is the largest that still gives --min-samples samples, and frame totals are
 // per-sample means times the full frame's exact sample count. The sweeps repeat the queries many
 // times, so they use a coarser subset of their own (--sweep-min-samples at the paper's step; the
-// same pixels at every step).
+// same pixels at every step). The λ2 sweep's throughput is the best of 3 runs: the report turns
+// it into a CPU frame time.
 //
 // --callgrind-workload runs only the queries of one structure on one thread, in
 // callgrind_queries(), for `valgrind --tool=callgrind --collect-atstart=no
@@ -447,8 +448,13 @@ int main(int argc, char** argv) try {
                 double mib = 0, secs = 0, cps = 0, qps = 0;
                 nlohmann::json json;
             };
+            // Throughput is the best of a few runs: it turns into the figure's frame time, and the
+            // machine is shared.
+            constexpr int kThroughputRuns = 3;
             auto measure = [&](const Structure& s) {
-                const Work w = run_queries(s, part, sweep_samples.points, threads, false);
+                Work w = run_queries(s, part, sweep_samples.points, threads, false);
+                for (int run = 1; run < kThroughputRuns; ++run)
+                    w.seconds = std::min(w.seconds, run_queries(s, part, sweep_samples.points, threads, false).seconds);
                 Entry e{s.stats.structure_mib(), s.stats.build_seconds, w.per_located(w.counters.cells_tested), w.qps(),
                         s.stats.to_json()};
                 e.json["work"] = work_json(s, w, sweep_samples);

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the benchmark programs, runs them all and regenerates bench/results/REPORT.md.
 #
-#   bench/run_benchmarks.sh            # the full run: full-scale parts (about 12 minutes on 2 cores)
-#   QUICK=1 bench/run_benchmarks.sh    # the same pipeline at scale 0.02, for checking the driver
+#   bench/run_benchmarks.sh            # the full run: full-scale parts (20-45 minutes on 2 cores)
+#   QUICK=1 RESULTS_DIR=/tmp/quick bench/run_benchmarks.sh   # scale 0.02, small images: checks the driver
 #
 # Environment (defaults in brackets):
 #   BUILD_DIR     build folder, configured Release if new [build-bench]
@@ -11,8 +11,12 @@
 #   PYTHON        a Python with numpy and vtk [.venv/bin/python]
 #   SCALE         pump scale of the tables and the full-size peers [1, QUICK: 0.02]
 #   PEER_POINTS   points per part for the peers [as many as the tables: the same samples]
+#   REAL_POINTS   points for the peers on the real-world mesh [500000, QUICK: 20000]
 #   LAMBDA2       λ2 sweep [1,2,4,8,16; 1,2,4,8 when less than 14 GiB memory is available]
 #   STEPS         sampling-distance sweep, multiples of the paper's step [0.5,1,2,4]
+#   FRAME_SIZE    side of the Vulkan frames per part and structure [768, QUICK: 128]
+#   SWEEP_SIZE    side of the images of the Vulkan error-against-time sweep [256, QUICK: 64]
+#   VULKAN        0 leaves the Vulkan frames and the sweep out [1]
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,12 +29,19 @@ if [[ -n "${QUICK:-}" ]]; then
   MIN_SAMPLES=${MIN_SAMPLES:-100000}
   SWEEP_SAMPLES=${SWEEP_SAMPLES:-30000}
   PEER_POINTS=${PEER_POINTS:-20000}
+  REAL_POINTS=${REAL_POINTS:-20000}
+  FRAME_SIZE=${FRAME_SIZE:-128}
+  SWEEP_SIZE=${SWEEP_SIZE:-64}
 else
   SCALE=${SCALE:-1}
   MIN_SAMPLES=${MIN_SAMPLES:-1000000}
   SWEEP_SAMPLES=${SWEEP_SAMPLES:-250000}
   PEER_POINTS=${PEER_POINTS:-$MIN_SAMPLES}  # the same stride, hence the very samples of the tables
+  REAL_POINTS=${REAL_POINTS:-500000}
+  FRAME_SIZE=${FRAME_SIZE:-768}
+  SWEEP_SIZE=${SWEEP_SIZE:-256}
 fi
+VULKAN=${VULKAN:-1}
 STEPS=${STEPS:-0.5,1,2,4}
 available_kib=$(awk '/MemAvailable/ {print $2}' /proc/meminfo)
 if [[ -z "${LAMBDA2:-}" ]]; then
@@ -66,7 +77,7 @@ build() {
   if [[ ! -f "$BUILD_DIR/build.ninja" ]]; then
     cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCYLACC_BUILD_TESTS=OFF > /dev/null
   fi
-  ninja -C "$BUILD_DIR" -j2 paper_tables_bench locate_peers_bench
+  ninja -C "$BUILD_DIR" -j2 paper_tables_bench locate_peers_bench cylacc-bake cylacc-render
 }
 timed build build
 BIN=$BUILD_DIR/bench
@@ -80,18 +91,23 @@ tables() {
 timed paper_tables tables
 [[ "$LAMBDA2" == *16* ]] || note "λ2 = 16 was left out of the λ2 sweep: less than 14 GiB memory was available."
 
-# ---- Peers: the full-size parts (one at a time inside each program), then a small part.
-peers() {  # peers TAG SCALE PARTS POINTS
-  local tag=$1 scale=$2 parts=$3 points=$4
+# ---- Peers: the full-size parts (one at a time inside each program), a small part, and the
+# real-world mesh the tests use (OpenFOAM's mixer tutorial, tests/mesh/data/make_openfoam_mixer.sh).
+REAL_MESH=$ROOT/tests/mesh/data/openfoam_mixer.vtu
+peers() {  # peers TAG SCALE PARTS POINTS [VTK_PARTS MESH_FILE]
+  local tag=$1 scale=$2 parts=$3 points=$4 vtk_parts=${5:-$3}
+  local mesh_args=()
+  if [[ -n "${6:-}" ]]; then mesh_args=(--mesh "$6"); fi
   rm -rf "$WORK_DIR/$tag"
-  "$BIN/locate_peers_bench" --scale "$scale" --parts "$parts" --points "$points" --work-dir "$WORK_DIR/$tag" \
-    --json "$RESULTS_DIR/locate_peers_$tag.json" | tee "$RESULTS_DIR/locate_peers_$tag.txt"
+  "$BIN/locate_peers_bench" --scale "$scale" --parts "$parts" "${mesh_args[@]}" --points "$points" \
+    --work-dir "$WORK_DIR/$tag" --json "$RESULTS_DIR/locate_peers_$tag.json" | tee "$RESULTS_DIR/locate_peers_$tag.txt"
   "$PYTHON" -W ignore::DeprecationWarning "$ROOT/bench/peers/vtk_locators.py" --work-dir "$WORK_DIR/$tag" \
-    --parts "$parts" --threads 1,2 --repeats 3 --json "$RESULTS_DIR/vtk_$tag.json" | tee "$RESULTS_DIR/vtk_$tag.txt"
+    --parts "$vtk_parts" --threads 1,2 --repeats 3 --json "$RESULTS_DIR/vtk_$tag.json" | tee "$RESULTS_DIR/vtk_$tag.txt"
   rm -rf "$WORK_DIR/$tag"
 }
 timed peers_full peers full "$SCALE" diffuser,inlet,rotor "$PEER_POINTS"
 timed peers_small peers small "$SMALL_SCALE" rotor 20000
+timed peers_real peers real "$SCALE" none "$REAL_POINTS" openfoam_mixer "$REAL_MESH"
 
 # ---- Instruction counts of the query loop alone, per structure.
 callgrind() {
@@ -116,13 +132,67 @@ callgrind() {
     sep=", "
     rm -f "$cg"
   done
-  echo "$json]}" > "$RESULTS_DIR/callgrind.json"
+  json+="], \"renderer\": $(callgrind_renderer)}"
+  echo "$json" > "$RESULTS_DIR/callgrind.json"
   cat "$out"
+}
+# The CPU reference renderer (double precision, what the GPU is checked against), one thread, a
+# small image without early termination: only its per-row marching loop is counted.
+callgrind_renderer() {
+  local archive="$WORK_DIR/callgrind.cylacc" size=48
+  "$BUILD_DIR/preprocess/cylacc-bake" "synthetic:rotor:$SMALL_SCALE" --fields pressure --frames 0 -o "$archive" > /dev/null
+  local json="{\"part\": \"rotor\", \"scale\": $SMALL_SCALE, \"size\": $size, \"structures\": ["
+  local sep=""
+  for s in cart-grid cyl-grid cart-bvh cyl-bvh; do
+    local cg="$WORK_DIR/callgrind.render.$s.out"
+    valgrind --tool=callgrind --collect-atstart=no '--toggle-collect=*render_rows*' --callgrind-out-file="$cg" \
+      "$BUILD_DIR/runtime/cylacc-render" "$archive" --device cpu --threads 1 --structure "$s" \
+      --size "${size}x$size" --no-early-termination -o "$WORK_DIR/callgrind.exr" \
+      --json "$WORK_DIR/callgrind.render.json" > /dev/null 2>&1
+    local ir
+    ir=$(awk '/^summary:/ {print $2}' "$cg")
+    echo "cpu renderer $s: $ir instructions in render_rows" >> "$RESULTS_DIR/callgrind.txt"
+    json+="$sep{\"name\": \"$s\", \"ir\": $ir, \"counters\": $("$PYTHON" -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["counters"]))' "$WORK_DIR/callgrind.render.json")}"
+    sep=", "
+    rm -f "$cg"
+  done
+  rm -f "$archive" "$WORK_DIR/callgrind.exr" "$WORK_DIR/callgrind.render.json"
+  echo "$json]}"
 }
 if command -v valgrind > /dev/null; then
   timed callgrind callgrind
 else
   note "valgrind is not installed: no instruction counts."
+fi
+
+# ---- Frames on the Vulkan device, per part and structure, and the error-against-time sweep.
+# One part's archive at a time (the full-scale diffuser's holds 5.5 GiB of structures).
+declare -A PAPER_STEP=([diffuser]=1.12e-3 [inlet]=3.8e-4 [rotor]=1.5e-3)
+vulkan() {
+  local archives="$WORK_DIR/archives"
+  rm -rf "$RESULTS_DIR/frames" "$RESULTS_DIR/sweep"
+  mkdir -p "$archives" "$RESULTS_DIR/frames" "$RESULTS_DIR/sweep"
+  for part in diffuser inlet rotor; do
+    local archive="$archives/$part.cylacc" step=${PAPER_STEP[$part]}
+    "$BUILD_DIR/preprocess/cylacc-bake" "synthetic:$part:$SCALE" --fields pressure --frames 0 -o "$archive" \
+      > "$WORK_DIR/bake.$part.txt"
+    for s in cart-grid cyl-grid cart-bvh cyl-bvh; do
+      echo "   $part $s: ${FRAME_SIZE}x$FRAME_SIZE at step $step" >&2
+      "$BUILD_DIR/runtime/cylacc-render" "$archive" --structure "$s" --size "${FRAME_SIZE}x$FRAME_SIZE" \
+        --step "$step" -o "$WORK_DIR/frame.exr" --json "$RESULTS_DIR/frames/$part.$s.json"
+    done
+    local steps
+    steps=$(awk -v s="$step" -v m="$STEPS" 'BEGIN { n = split(m, k, ","); for (i = 1; i <= n; ++i) printf "%s%g", (i > 1 ? "," : ""), s * k[i] }')
+    mkdir -p "$RESULTS_DIR/sweep/$part"
+    "$BUILD_DIR/runtime/cylacc-render" "$archive" --sweep --size "${SWEEP_SIZE}x$SWEEP_SIZE" --steps "$steps" \
+      --out-dir "$RESULTS_DIR/sweep/$part" | tee "$RESULTS_DIR/sweep/$part/sweep.txt"
+    rm -f "$archive" "$WORK_DIR/frame.exr"
+  done
+}
+if [[ "$VULKAN" != 0 ]]; then
+  timed vulkan vulkan
+else
+  note "VULKAN=0: no Vulkan frames and no error-against-time sweep in this run."
 fi
 
 # ---- The report.
