@@ -158,7 +158,7 @@ def main():
             ["driver wall time", f"{meta.get('seconds', 0):.0f} s"],
         ]))
         w("The machine is shared: the load average above counts other users' work, so throughput figures "
-          "are noisy (the peers are timed as the best of several runs) and 2-thread scaling is below 2. "
+          "are noisy (the peers are timed as the best of several runs) and 2-thread scaling drops when other work holds a core. "
           "Counts (cells tested, nodes visited, instructions) do not depend on the load.\n")
         if meta.get("steps"):
             w(table(["step", "wall s"], [[k, f"{v:.0f}"] for k, v in meta["steps"].items()]))
