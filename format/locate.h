@@ -14,10 +14,8 @@
 // the node count. Such a query reports "no cell" and counts invalid_references.
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <span>
-#include <thread>
 #include <vector>
 
 #include "format/bvh_layout.h"
@@ -25,6 +23,7 @@
 #include "format/cylindrical.h"
 #include "format/grid_layout.h"
 #include "format/hex_predicate.h"
+#include "format/parallel.h"
 #include "format/vec3.h"
 
 namespace cylacc {
@@ -184,30 +183,21 @@ inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f 
 //
 // Threads take chunks of points in turn: the work per point varies by an order of magnitude
 // (outside the mesh a query ends at the top level), so fixed shares leave threads idle. Each
-// thread counts into its own stack copy, since adjacent counters in one array share a cache
-// line that every query writes.
+// chunk counts into a copy on its thread's stack, added to the worker's total once per chunk:
+// adjacent counters in one array share a cache line, which per-query writes would contend for.
 template <class View>
 void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Vec3f> points,
                   std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0) {
     constexpr std::size_t kChunk = 1024;
     const std::size_t n = std::min(points.size(), out.size());
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / kChunk)));
-    std::vector<LocateCounters> partial(threads);
-    std::atomic<std::size_t> next_chunk{0};
-    auto work = [&](unsigned t) {
+    const unsigned workers = resolve_thread_count(threads);
+    std::vector<LocateCounters> per_worker(workers);
+    parallel_chunks(n, workers, kChunk, [&](std::size_t begin, std::size_t end, unsigned worker) {
         LocateCounters local;
-        for (std::size_t b = next_chunk.fetch_add(kChunk); b < n; b = next_chunk.fetch_add(kChunk)) {
-            const std::size_t e = std::min(n, b + kChunk);
-            for (std::size_t i = b; i < e; ++i) out[i] = locate(view, mesh, points[i], local);
-        }
-        partial[t] = local;
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0);
-    for (std::thread& t : pool) t.join();
-    for (const LocateCounters& p : partial) counters += p;
+        for (std::size_t i = begin; i < end; ++i) out[i] = locate(view, mesh, points[i], local);
+        per_worker[worker] += local;
+    });
+    for (const LocateCounters& c : per_worker) counters += c;
 }
 
 }  // namespace cylacc

@@ -6,11 +6,11 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <thread>
 
 #include "format/error.h"
 #include "format/error_model.h"
 #include "format/hex.h"
+#include "format/parallel.h"
 #include "preprocess/bounds/projected_hull.h"
 
 namespace cylacc {
@@ -176,19 +176,10 @@ std::vector<CellBounds<float>> compute_stored_bounds(const CellMeshView& mesh, u
             out[c] = store_cell_bounds(compute_cell_bounds(corners), cell_error_scale(corners));
         }
     };
-    unsigned n = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-    n = static_cast<unsigned>(std::min<std::size_t>(n, std::max<std::size_t>(1, out.size() / 1024)));
-    if (n <= 1) {
-        work(0, out.size());
-        return out;
-    }
-    std::vector<std::thread> pool;
-    const std::size_t chunk = (out.size() + n - 1) / n;
-    for (unsigned t = 0; t < n; ++t) {
-        const std::size_t begin = std::min(out.size(), t * chunk), end = std::min(out.size(), begin + chunk);
-        pool.emplace_back(work, begin, end);
-    }
-    for (std::thread& t : pool) t.join();
+    // At least 1024 cells a thread: below that, starting threads costs more than it saves.
+    const auto workers = static_cast<unsigned>(
+        std::min<std::size_t>(resolve_thread_count(threads), std::max<std::size_t>(1, out.size() / 1024)));
+    parallel_slices(out.size(), workers, [&](std::size_t begin, std::size_t end, unsigned) { work(begin, end); });
     return out;
 }
 

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <limits>
 #include <thread>
 #include <vector>
 
 #include "format/error.h"
-#include "preprocess/structures/parallel_work.h"
+#include "format/parallel.h"
 #include "preprocess/structures/structure_boxes.h"
 
 namespace cylacc {
@@ -68,16 +69,30 @@ public:
         if (mid == b || mid == e) mid = median_split(b, e, cbox, s);
 
         if (n >= p_.parallel_subtree_min && acquire_worker()) {
+            // The left subtree on a new thread. What either side throws (an allocation failing
+            // on a huge mesh) reaches the caller after the join: a thread that ends by an
+            // exception, or one still joinable while the stack unwinds, would terminate.
             std::vector<BvhNode> left;
-            left.reserve(2 * std::size_t{mid - b});
+            std::exception_ptr left_error;
             std::thread t([&] {
-                build(b, mid, s.left_box, s.left_cbox, depth + 1, left);
+                try {
+                    left.reserve(2 * std::size_t{mid - b});
+                    build(b, mid, s.left_box, s.left_cbox, depth + 1, left);
+                } catch (...) {
+                    left_error = std::current_exception();
+                }
                 active_.fetch_sub(1);
             });
             std::vector<BvhNode> right;
-            right.reserve(2 * std::size_t{e - mid});
-            build(mid, e, s.right_box, s.right_cbox, depth + 1, right);
+            try {
+                right.reserve(2 * std::size_t{e - mid});
+                build(mid, e, s.right_box, s.right_cbox, depth + 1, right);
+            } catch (...) {
+                t.join();
+                throw;
+            }
             t.join();
+            if (left_error) std::rethrow_exception(left_error);
             splice(out, left, idx + 1);
             out[idx].index = static_cast<std::uint32_t>(out.size());
             splice(out, right, out[idx].index);
@@ -219,7 +234,7 @@ private:
 Bvh build_binned_sah_bvh(std::span<const CellBounds<float>> bounds, StructureSpace space,
                          const BinnedSahParams& params) {
     const auto start_time = Clock::now();
-    const unsigned workers = worker_count(params.threads);
+    const unsigned workers = resolve_thread_count(params.threads);
     Bvh bvh;
     bvh.source_cells = bounds.size();
     bvh.header.space = static_cast<std::uint32_t>(space);

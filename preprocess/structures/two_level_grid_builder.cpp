@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "format/error.h"
-#include "preprocess/structures/parallel_work.h"
+#include "format/parallel.h"
 #include "preprocess/structures/structure_boxes.h"
 
 namespace cylacc {
@@ -136,7 +136,7 @@ std::uint32_t checked_u32(std::uint64_t v, const char* what) {
 TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, StructureSpace space,
                                   const TwoLevelGridParams& params) {
     const auto start_time = Clock::now();
-    const unsigned workers = worker_count(params.threads);
+    const unsigned workers = resolve_thread_count(params.threads);
     const std::size_t n = bounds.size();
     TwoLevelGrid g;
     g.source_cells = n;
@@ -236,10 +236,13 @@ TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, Str
             for_each_leaf(cell_ranges(h, bounds[c], space), i, top, [&](std::uint32_t l) { on_leaf(l, c); });
         }
     };
-    parallel_dynamic(top_count, workers, 16, [&](std::size_t t, unsigned) {
-        std::uint64_t total = 0;
-        visit_top(t, [&](std::uint32_t l, std::uint32_t) { ++g.leaves[l].end; ++total; });
-        top_refs_total[t] = total;
+    // Top cells differ wildly in cost (one cell or ten thousand), so they are handed out on demand.
+    parallel_chunks(top_count, workers, 16, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t t = begin; t < end; ++t) {
+            std::uint64_t total = 0;
+            visit_top(t, [&](std::uint32_t l, std::uint32_t) { ++g.leaves[l].end; ++total; });
+            top_refs_total[t] = total;
+        }
     });
     std::uint64_t ref_count = 0;
     for (std::uint64_t t = 0; t < top_count; ++t) {
@@ -250,20 +253,23 @@ TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, Str
     h.ref_count = checked_u32(ref_count, "references");
 
     // Prefix sums inside each top cell, then pass 3: fill (leaf.end is the cursor).
-    parallel_dynamic(top_count, workers, 64, [&](std::size_t t, unsigned) {
-        const GridTopCell& top = g.top[t];
-        if (top.res[0] == 0) return;
-        const std::uint64_t k = std::uint64_t{top.res[0]} * top.res[1] * top.res[2];
-        auto cursor = static_cast<std::uint32_t>(top_refs_total[t]);
-        for (std::uint64_t l = top.leaf_offset; l < top.leaf_offset + k; ++l) {
-            const std::uint32_t c = g.leaves[l].end;
-            g.leaves[l] = {cursor, cursor};
-            cursor += c;
+    parallel_chunks(top_count, workers, 64, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t t = begin; t < end; ++t) {
+            const GridTopCell& top = g.top[t];
+            if (top.res[0] == 0) continue;
+            const std::uint64_t k = std::uint64_t{top.res[0]} * top.res[1] * top.res[2];
+            auto cursor = static_cast<std::uint32_t>(top_refs_total[t]);
+            for (std::uint64_t l = top.leaf_offset; l < top.leaf_offset + k; ++l) {
+                const std::uint32_t c = g.leaves[l].end;
+                g.leaves[l] = {cursor, cursor};
+                cursor += c;
+            }
         }
     });
     g.refs.resize(ref_count);
-    parallel_dynamic(top_count, workers, 16, [&](std::size_t t, unsigned) {
-        visit_top(t, [&](std::uint32_t l, std::uint32_t c) { g.refs[g.leaves[l].end++] = c; });
+    parallel_chunks(top_count, workers, 16, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t t = begin; t < end; ++t)
+            visit_top(t, [&](std::uint32_t l, std::uint32_t c) { g.refs[g.leaves[l].end++] = c; });
     });
 
     g.build_seconds = std::chrono::duration<double>(Clock::now() - start_time).count();

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "format/parallel.h"
 #include "preprocess/synthetic/grid_spacing.h"
-#include "preprocess/synthetic/parallel_for.h"
 #include "preprocess/synthetic/pump_dimensions.h"
 
 namespace cylacc {
@@ -105,7 +105,7 @@ PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolutio
     PartGeometry out;
     out.mesh.vertices.resize(res.vertex_count());
     out.wall.resize(res.vertex_count());
-    parallel_for(static_cast<std::size_t>(nk), threads, [&](std::size_t begin, std::size_t end, bool on_caller) {
+    parallel_slices(static_cast<std::size_t>(nk), threads, [&](std::size_t begin, std::size_t end, unsigned worker) {
         for (std::size_t kk = begin; kk < end; ++kk) {
             const int k = static_cast<int>(kk);
             const double gk = g[kk];
@@ -126,7 +126,7 @@ PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolutio
                     out.wall[v] = static_cast<float>(wall_j[idx(i, jl, pitch_cells + 1)] * wall_k);
                 }
             }
-            if (on_caller) progress.report(0.7 * fraction(k - static_cast<int>(begin) + 1, static_cast<int>(end - begin)));
+            if (worker == 0) progress.report(0.7 * fraction(k - static_cast<int>(begin) + 1, static_cast<int>(end - begin)));
         }
     });
 
@@ -137,7 +137,7 @@ PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolutio
             if (!(i >= i_lead && i < i_trail && j % pitch_cells < res.across_blade)) active.emplace_back(i, j);
     assert(active.size() * static_cast<std::size_t>(res.height) == res.cell_count());
     out.mesh.hexes.resize(res.cell_count());
-    parallel_for(static_cast<std::size_t>(res.height), threads, [&](std::size_t begin, std::size_t end, bool on_caller) {
+    parallel_slices(static_cast<std::size_t>(res.height), threads, [&](std::size_t begin, std::size_t end, unsigned worker) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t below = static_cast<std::uint32_t>(k * per_layer);
             const std::uint32_t above = static_cast<std::uint32_t>((k + 1) * per_layer);
@@ -149,7 +149,7 @@ PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolutio
                 assert(a != kHidden && b != kHidden && c != kHidden && d != kHidden);
                 *cell++ = {below + a, below + b, below + c, below + d, above + a, above + b, above + c, above + d};
             }
-            if (on_caller)
+            if (worker == 0)
                 progress.report(0.7 + 0.3 * fraction(static_cast<int>(k - begin) + 1, static_cast<int>(end - begin)));
         }
     });

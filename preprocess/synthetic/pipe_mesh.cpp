@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "format/parallel.h"
 #include "preprocess/synthetic/grid_spacing.h"
-#include "preprocess/synthetic/parallel_for.h"
 #include "preprocess/synthetic/pump_dimensions.h"
 
 namespace cylacc {
@@ -72,7 +72,7 @@ PartGeometry build_pipe(const PipeShape& shape, const PipeResolution& res, unsig
     out.mesh.vertices.resize(res.vertex_count());
     out.wall.resize(res.vertex_count());
     const double seam_offset = pump::kPi / around;  // half a wall cell
-    parallel_for(static_cast<std::size_t>(res.axial + 1), threads, [&](std::size_t begin, std::size_t end, bool on_caller) {
+    parallel_slices(static_cast<std::size_t>(res.axial + 1), threads, [&](std::size_t begin, std::size_t end, unsigned worker) {
         for (std::size_t k = begin; k < end; ++k) {
             const double t = grid_spacing::both_ends(fraction(static_cast<int>(k), res.axial), shape.axial_beta);
             const double radius = shape.radius_bottom + (shape.radius_top - shape.radius_bottom) * t;
@@ -86,7 +86,7 @@ PartGeometry build_pipe(const PipeShape& shape, const PipeResolution& res, unsig
                 out.mesh.vertices[out_v] = {centre_x + radius * (c * q.x - s * q.y), radius * (s * q.x + c * q.y), z};
                 out.wall[out_v] = static_cast<float>(wall[v]);
             }
-            if (on_caller) progress.report(0.7 * fraction(static_cast<int>(k - begin) + 1, static_cast<int>(end - begin)));
+            if (worker == 0) progress.report(0.7 * fraction(static_cast<int>(k - begin) + 1, static_cast<int>(end - begin)));
         }
     });
 
@@ -102,14 +102,14 @@ PartGeometry build_pipe(const PipeShape& shape, const PipeResolution& res, unsig
             quads.push_back({ring_node(layer - 1, p), ring_node(layer, p), ring_node(layer, p + 1), ring_node(layer - 1, p + 1)});
     assert(quads.size() == res.section_cells());
     out.mesh.hexes.resize(res.cell_count());
-    parallel_for(static_cast<std::size_t>(res.axial), threads, [&](std::size_t begin, std::size_t end, bool on_caller) {
+    parallel_slices(static_cast<std::size_t>(res.axial), threads, [&](std::size_t begin, std::size_t end, unsigned worker) {
         for (std::size_t k = begin; k < end; ++k) {
             const auto below = static_cast<std::uint32_t>(k * section), above = static_cast<std::uint32_t>((k + 1) * section);
             Hex* cell = out.mesh.hexes.data() + k * quads.size();
             for (const auto& q : quads)
                 *cell++ = {below + q[0], below + q[1], below + q[2], below + q[3],
                            above + q[0], above + q[1], above + q[2], above + q[3]};
-            if (on_caller)
+            if (worker == 0)
                 progress.report(0.7 + 0.3 * fraction(static_cast<int>(k - begin) + 1, static_cast<int>(end - begin)));
         }
     });

@@ -7,7 +7,7 @@
 #include <span>
 
 #include "format/error.h"
-#include "preprocess/synthetic/parallel_for.h"
+#include "format/parallel.h"
 #include "preprocess/synthetic/pump_dimensions.h"
 
 namespace cylacc {
@@ -80,7 +80,7 @@ Field make_field(std::shared_ptr<const VertexState> state, bool pressure) {
         assert(out.size() == s.r.size());
         const double alpha = pump_rotor_angle(frame, s.settings);
         const double tip_speed = s.settings.rpm * 2 * pump::kPi / 60 * pump::kBladeTrailRadius;
-        parallel_for(out.size(), s.threads, [&](std::size_t begin, std::size_t end, bool) {
+        parallel_slices(out.size(), s.threads, [&](std::size_t begin, std::size_t end, unsigned) {
             for (std::size_t v = begin; v < end; ++v) {
                 float p = 0, u = 0;
                 evaluate(s, v, alpha, tip_speed, p, u);
@@ -110,7 +110,7 @@ std::vector<Field> make_pump_fields(PumpPart part, const std::vector<Vec3d>& ver
     state->r.resize(n);
     state->theta.resize(n);
     state->z.resize(n);
-    parallel_for(n, threads, [&](std::size_t begin, std::size_t end, bool) {
+    parallel_slices(n, threads, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t v = begin; v < end; ++v) {
             const Vec3d p = vertices[v];
             state->r[v] = static_cast<float>(std::hypot(p.x, p.y));

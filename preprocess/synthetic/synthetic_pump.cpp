@@ -6,8 +6,8 @@
 #include <string>
 
 #include "format/error.h"
+#include "format/parallel.h"
 #include "preprocess/synthetic/blade_row_mesh.h"
-#include "preprocess/synthetic/parallel_for.h"
 #include "preprocess/synthetic/pipe_mesh.h"
 #include "preprocess/synthetic/pump_dimensions.h"
 #include "preprocess/synthetic/pump_fields.h"
