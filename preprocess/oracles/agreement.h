@@ -32,6 +32,7 @@
 
 #include "format/cell_mesh.h"
 #include "format/hex_predicate.h"
+#include "format/locate.h"
 #include "format/vec3.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/cell_oracle.h"
@@ -81,6 +82,18 @@ struct NamedLocator {
     std::string name;
     Locate locate;
 };
+
+// A stored structure (GridView or BvhView) as a locator: format/locate.h's first containing
+// cell, or none.
+template <class View>
+Locate structure_locator(View view, CellMeshView mesh) {
+    return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
+        LocateCounters counters;
+        const std::uint32_t c = locate(view, mesh, p, counters);
+        if (c == kNoCell) return std::nullopt;
+        return c;
+    };
+}
 
 struct Mismatch {
     std::size_t index = 0;  // into the points

@@ -4,7 +4,6 @@
 #include <sstream>
 #include <string>
 
-#include "format/locate.h"
 #include "preprocess/oracles/agreement.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/cell_oracle.h"
@@ -13,16 +12,6 @@
 
 namespace cylacc {
 namespace {
-
-template <class View>
-Locate structure_locator(View view, CellMeshView mesh) {
-    return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
-        LocateCounters counters;
-        const std::uint32_t c = locate(view, mesh, p, counters);
-        if (c == kNoCell) return std::nullopt;
-        return c;
-    };
-}
 
 std::string point_text(Vec3f p) {
     char text[96];

@@ -105,17 +105,6 @@ inline const CellMesh& pump_mesh(PumpPart part, double scale) {
     return it->second;
 }
 
-// A structure as an agreement-run locator: format/locate.h's first containing cell, or none.
-template <class View>
-Locate structure_locator(View view, CellMeshView mesh) {
-    return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
-        LocateCounters counters;
-        const std::uint32_t c = locate(view, mesh, p, counters);
-        if (c == kNoCell) return std::nullopt;
-        return c;
-    };
-}
-
 // The four structures, built with their defaults over one mesh's stored bounds, as
 // agreement-run locators named as the reports name them.
 struct FourStructures {
