@@ -16,10 +16,6 @@
 namespace cylacc {
 namespace {
 
-// Larger images are benchmarks, not renders this tool is for; the cap keeps a typo from
-// allocating gigabytes.
-constexpr std::uint32_t kMaxImageSide = 16384;
-
 template <class T>
 struct Frame {
     RayGenerator<T> rays;
@@ -103,25 +99,30 @@ void add(RenderStats& total, const RenderStats& s) {
 }
 
 void check_config(const AabbD& b, const TransferFunction& tf, const CpuRenderConfig& c) {
-    if (c.width == 0 || c.height == 0 || c.width > kMaxImageSide || c.height > kMaxImageSide)
-        throw InputError("--size", "width and height must be in [1, " + std::to_string(kMaxImageSide) + "], got " +
-                                       std::to_string(c.width) + "x" + std::to_string(c.height));
-    if (!(c.step >= 0.0) || !std::isfinite(c.step))
-        throw InputError("--step", "the sampling step must be positive and finite");
-    if (!(c.reference_step >= 0.0) || !std::isfinite(c.reference_step))
-        throw InputError("--reference-step", "the reference step must be positive and finite");
-    if (!(c.termination_alpha > 0.0))
-        throw InputError("--termination-alpha", "the termination threshold must be positive");
+    check_render_settings(c.width, c.height, c.step, c.reference_step, c.termination_alpha, tf);
     if (c.max_samples_per_ray == 0) throw InputError("--max-samples", "at least one sample per ray is needed");
     for (int k = 0; k < 3; ++k)
         if (!std::isfinite(b.lo[k]) || !std::isfinite(b.hi[k]) || !(b.lo[k] <= b.hi[k]))
             throw InputError("bounds", "the part's bounding box is empty or not finite");
+}
+
+}  // namespace
+
+void check_render_settings(std::uint32_t width, std::uint32_t height, double step, double reference_step,
+                           double termination_alpha, const TransferFunction& tf) {
+    if (width == 0 || height == 0 || width > kMaxImageSide || height > kMaxImageSide)
+        throw InputError("--size", "width and height must be in [1, " + std::to_string(kMaxImageSide) + "], got " +
+                                       std::to_string(width) + "x" + std::to_string(height));
+    if (!(step >= 0.0) || !std::isfinite(step))
+        throw InputError("--step", "the sampling step must be positive and finite");
+    if (!(reference_step >= 0.0) || !std::isfinite(reference_step))
+        throw InputError("--reference-step", "the reference step must be positive and finite");
+    if (!(termination_alpha > 0.0))
+        throw InputError("--termination-alpha", "the termination threshold must be positive");
     if (!tf.has_range) throw InputError("--tf", "the transfer function has no value range (set_range)");
     if (tf.color.empty() || tf.opacity.empty())
         throw InputError("--tf", "the transfer function needs colour and opacity points");
 }
-
-}  // namespace
 
 double default_step_for(const AabbD& part_bounds) {
     const double diagonal = length(part_bounds.hi - part_bounds.lo);

@@ -81,6 +81,14 @@ struct RenderStats {
 // The default step and reference step for a part: its diagonal / kDefaultSamplesPerDiagonal.
 double default_step_for(const AabbD& part_bounds);
 
+// The upper bound on image sides: 16384² RGBA float plus counters is ~6 GB, more is a typo.
+inline constexpr std::uint32_t kMaxImageSide = 16384;
+
+// The checks of a render's settings that every renderer makes: InputError naming the option
+// ("--size", "--step", "--reference-step", "--termination-alpha", "--tf").
+void check_render_settings(std::uint32_t width, std::uint32_t height, double step, double reference_step,
+                           double termination_alpha, const TransferFunction& tf);
+
 // Throws InputError naming the option ("--step", "--size", ...) for an unusable configuration,
 // and InputError("--tf", ...) for a transfer function without a range. Exceptions thrown by the
 // sample function are rethrown after all threads have stopped.

@@ -22,8 +22,6 @@ static_assert(kMaxSampleIndex == 16777216u, "shaders/raycast_sampling.glsl kMaxS
 static_assert(kTfTableSize == 256, "shaders/raycast_sampling.glsl kTfTableSizeGpu");
 static_assert(sizeof(Hex) == 32 && sizeof(GridTopCell) == 16 && sizeof(GridLeaf) == 8 && sizeof(BvhNode) == 32);
 
-constexpr std::uint32_t kMaxImageSide = 16384;  // as render_cpu
-
 template <class T>
 std::span<const std::byte> bytes_of(std::span<const T> v) {
     return std::as_bytes(v);
@@ -37,22 +35,11 @@ std::uint32_t kernel_key(GpuStructure s, Interpolation i, bool counters, std::ui
 }
 
 void check_config(const GpuRenderConfig& c, const TransferFunction& tf) {
-    if (c.width == 0 || c.height == 0 || c.width > kMaxImageSide || c.height > kMaxImageSide)
-        throw InputError("--size", "width and height must be in [1, " + std::to_string(kMaxImageSide) + "], got " +
-                                       std::to_string(c.width) + "x" + std::to_string(c.height));
-    if (!(c.step >= 0.0) || !std::isfinite(c.step))
-        throw InputError("--step", "the sampling step must be positive and finite");
-    if (!(c.reference_step >= 0.0) || !std::isfinite(c.reference_step))
-        throw InputError("--reference-step", "the reference step must be positive and finite");
-    if (!(c.termination_alpha > 0.0))
-        throw InputError("--termination-alpha", "the termination threshold must be positive");
+    check_render_settings(c.width, c.height, c.step, c.reference_step, c.termination_alpha, tf);
     if (c.max_samples_per_ray == 0 || c.max_samples_per_ray > kMaxSampleIndex)
         throw InputError("--max-samples", "samples per ray must be in [1, 2^24]");
     if (c.samples_per_pass == 0 || c.loop_iterations_per_pass == 0 || c.max_passes == 0)
         throw InputError("render", "samples per pass, loop iterations per pass and the pass limit must be positive");
-    if (!tf.has_range) throw InputError("--tf", "the transfer function has no value range (set_range)");
-    if (tf.color.empty() || tf.opacity.empty())
-        throw InputError("--tf", "the transfer function needs colour and opacity points");
 }
 
 }  // namespace

@@ -15,9 +15,6 @@
 namespace cylacc {
 namespace {
 
-// The upper bound on image sides: 16384² RGBA float plus counters is ~6 GB, more is a typo.
-constexpr std::uint32_t kMaxImageSide = 16384;
-
 const FieldNameEntry& choose_field(const SceneArchive& archive, const std::optional<std::string>& requested) {
     const auto& fields = archive.fields();
     if (fields.empty())
