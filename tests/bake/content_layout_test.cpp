@@ -16,9 +16,8 @@
 
 using namespace cylacc;
 
+using test::check_codes;
 using test::check_layout;
-using test::spec_table;
-using Row = test::SpecRow;
 
 TEST_CASE("cylindrical box record matches the spec table") {
     using R = CellCylBoxRecord;
@@ -46,14 +45,5 @@ TEST_CASE("boundary surface header matches the spec table") {
 }
 
 TEST_CASE("content codes match the spec table") {
-    const auto rows = spec_table("ContentCodes");
-    const auto codes = content_finding_codes();
-    REQUIRE(rows.size() == codes.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        INFO("code " << rows[i].at(0));
-        CHECK(rows[i].at(0) == codes[i].code);
-        CHECK(rows[i].at(1) == severity_name(codes[i].severity));
-        CHECK(rows[i].at(2) == codes[i].pass);
-        CHECK(rows[i].at(3) == codes[i].summary);
-    }
+    check_codes("ContentCodes", content_finding_codes());
 }

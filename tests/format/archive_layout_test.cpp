@@ -18,6 +18,7 @@
 
 using namespace cylacc;
 
+using test::check_codes;
 using test::check_layout;
 using test::spec_table;
 using Row = test::SpecRow;
@@ -80,16 +81,7 @@ TEST_CASE("section kind registry matches the spec table") {
 }
 
 TEST_CASE("validation codes match the spec table") {
-    const auto rows = spec_table("ValidationCodes");
-    const auto codes = archive_finding_codes();
-    REQUIRE(rows.size() == codes.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        INFO("code " << rows[i].at(0));
-        CHECK(rows[i].at(0) == codes[i].code);
-        CHECK(rows[i].at(1) == severity_name(codes[i].severity));
-        CHECK(rows[i].at(2) == codes[i].pass);
-        CHECK(rows[i].at(3) == codes[i].summary);
-    }
+    check_codes("ValidationCodes", archive_finding_codes());
 }
 
 TEST_CASE("magic and version constants match the spec") {

@@ -7,9 +7,13 @@
 #include <cstddef>
 #include <fstream>
 #include <map>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "format/archive_report.h"
+#include "format/archive_validate.h"
 
 namespace cylacc::test {
 
@@ -61,6 +65,19 @@ inline void check_layout(const std::string& table, const std::map<std::string, S
     }
     CHECK(rows.size() == cxx.size());
     CHECK(end == total);
+}
+
+// A finding-code table (code | severity | pass | summary) against the C++ registry, row by row.
+inline void check_codes(const std::string& table, std::span<const FindingCode> codes) {
+    const auto rows = spec_table(table);
+    REQUIRE(rows.size() == codes.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        INFO(table << " code " << rows[i].at(0));
+        CHECK(rows[i].at(0) == codes[i].code);
+        CHECK(rows[i].at(1) == severity_name(codes[i].severity));
+        CHECK(rows[i].at(2) == codes[i].pass);
+        CHECK(rows[i].at(3) == codes[i].summary);
+    }
 }
 
 }  // namespace cylacc::test

@@ -14,16 +14,7 @@ using namespace cylacc::test;
 
 
 TEST_CASE("exact and oracle codes match the spec table") {
-    const auto rows = spec_table("ExactOracleCodes");
-    const auto codes = exact_oracle_finding_codes();
-    REQUIRE(rows.size() == codes.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        INFO("code " << rows[i].at(0));
-        CHECK(rows[i].at(0) == codes[i].code);
-        CHECK(rows[i].at(1) == severity_name(codes[i].severity));
-        CHECK(rows[i].at(2) == codes[i].pass);
-        CHECK(rows[i].at(3) == codes[i].summary);
-    }
+    check_codes("ExactOracleCodes", exact_oracle_finding_codes());
 }
 
 TEST_CASE("the exact pass finds no violation in a baked archive and reports its sample") {
