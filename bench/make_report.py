@@ -232,6 +232,8 @@ def main():
             res = lambda x: "×".join(str(v) for v in x["top_resolution"])
             def row(label, a, b, pa, pb, fmt=g):
                 return [label, fmt(a), fmt(b), f"{r(b, a):.2f}", fmt(pa), fmt(pb), f"{r(pb, pa):.2f}"]
+            def ours(label, a, b, fmt):  # a row the paper has no value for
+                return [label, fmt(a), fmt(b), f"{r(b, a):.2f}", "", "", ""]
             f1 = lambda v: f"{v:.1f}"
             f2 = lambda v: f"{v:.2f}"
             w(table(["", "Cartesian", "cylindrical", "ratio", "paper Cartesian", "paper cylindrical", "paper ratio"], [
@@ -247,9 +249,9 @@ def main():
                     t2["references"]["cartesian"], t2["references"]["cylindrical"]),
                 row("memory MiB (paper: MB)", sc["structure_mib"], sy["structure_mib"], t2["memory_mb"]["cartesian"],
                     t2["memory_mb"]["cylindrical"], f1),
-                ["memory with mesh MiB", f1(sc["total_mib"]), f1(sy["total_mib"]), f"{r(sy['total_mib'], sc['total_mib']):.2f}", "", "", ""],
-                ["bytes per cell", f1(sc["bytes_per_cell"]), f1(sy["bytes_per_cell"]), f"{r(sy['bytes_per_cell'], sc['bytes_per_cell']):.2f}", "", "", ""],
-                ["build s", f2(sc["build_seconds"]), f2(sy["build_seconds"]), f"{r(sy['build_seconds'], sc['build_seconds']):.2f}", "", "", ""],
+                ours("memory with mesh MiB", sc["total_mib"], sy["total_mib"], f1),
+                ours("bytes per cell", sc["bytes_per_cell"], sy["bytes_per_cell"], f1),
+                ours("build s", sc["build_seconds"], sy["build_seconds"], f2),
                 ["cells tested per located sample", f2(kc["per_located_sample"]["cells_tested"]),
                  f2(ky["per_located_sample"]["cells_tested"]),
                  f"{r(ky['per_located_sample']['cells_tested'], kc['per_located_sample']['cells_tested']):.2f}", "", "", ""],
@@ -268,9 +270,9 @@ def main():
                     t3["hexahedra"]["cartesian"], t3["hexahedra"]["cylindrical"]),
                 row("memory MiB (paper: MB)", bc["structure_mib"], by["structure_mib"], t3["memory_mb"]["cartesian"],
                     t3["memory_mb"]["cylindrical"], f1),
-                ["memory with mesh MiB", f1(bc["total_mib"]), f1(by["total_mib"]), f"{r(by['total_mib'], bc['total_mib']):.2f}", "", "", ""],
-                ["bytes per cell", f1(bc["bytes_per_cell"]), f1(by["bytes_per_cell"]), f"{r(by['bytes_per_cell'], bc['bytes_per_cell']):.2f}", "", "", ""],
-                ["build s", f2(bc["build_seconds"]), f2(by["build_seconds"]), f"{r(by['build_seconds'], bc['build_seconds']):.2f}", "", "", ""],
+                ours("memory with mesh MiB", bc["total_mib"], by["total_mib"], f1),
+                ours("bytes per cell", bc["bytes_per_cell"], by["bytes_per_cell"], f1),
+                ours("build s", bc["build_seconds"], by["build_seconds"], f2),
                 ["surface area of hexahedra", f2(p["hex_surface_area"]), "", "", f2(t3["surface_area"]["hexahedra"]), "", ""],
                 row("surface area of bounding volumes", bc["bounds_surface_area"], by["bounds_surface_area"],
                     t3["surface_area"]["cartesian"], t3["surface_area"]["cylindrical"], f2),
