@@ -1,6 +1,6 @@
 #pragma once
 // Point in hexahedron: invert the trilinear map X(u,v,w) of a cell by damped Newton and accept
-// iff the iteration converged and (u,v,w) ∈ [−τ, 1+τ]³ (DESIGN.md §2). Header-only and
+// iff the iteration converged and (u,v,w) ∈ [−τ, 1+τ]³ (docs/DESIGN.md §1.2). Header-only and
 // templated so that T = float is the arithmetic of shaders/hex_predicate.glsl, line for line,
 // and T = double is the CPU reference. No recursion, no allocation, bounded loops.
 //

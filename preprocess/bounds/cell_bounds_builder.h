@@ -1,6 +1,6 @@
 #pragma once
 // Bounds of hexahedral cells in the axis frame, exact where they can be and conservative
-// always (DESIGN.md §2), and their float32 storage form (format/error_model.h).
+// always (docs/DESIGN.md §2.1), and their float32 storage form (format/error_model.h).
 #include <array>
 #include <vector>
 

@@ -1,4 +1,4 @@
-// DESIGN.md §2: on valid twisted cells near the axis, the paper's 12-edge r_min exceeds the
+// docs/DESIGN.md §2.1: on valid twisted cells near the axis, the paper's 12-edge r_min exceeds the
 // true minimum radius in some cells (a structure using it would cull samples that are
 // inside); the face-hull rule never does, nor does the θ edge walk. The true minimum is
 // estimated from above by dense sampling of the six bilinear faces (sampled points belong to

@@ -7,7 +7,7 @@
 // and the block), while the Embree cell oracle, which is exact for any set of cells, judges all.
 // An inverted cell folds its trilinear map, so "inside" has more than one preimage and the float
 // and double predicates may each find another: there the contract is only the conservative
-// bounds (DESIGN.md section 2), and a disagreement confined to inverted cells is listed, not failed.
+// bounds (docs/DESIGN.md §1.5), and a disagreement confined to inverted cells is listed, not failed.
 #include <catch2/catch.hpp>
 
 #include <functional>

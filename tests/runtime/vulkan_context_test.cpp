@@ -20,7 +20,7 @@ TEST_CASE("vulkan context: the default device is lavapipe, described, with valid
                                   std::to_string(VK_API_VERSION_MINOR(context.properties().apiVersion)) + "." +
                                   std::to_string(VK_API_VERSION_PATCH(context.properties().apiVersion)));
     // Here (and in CI) the only driver is lavapipe, a CPU device with host import and
-    // timestamps (DESIGN.md section 6).
+    // timestamps (docs/DESIGN.md §5.1).
     CHECK(info.type == "cpu");
     CHECK(info.name.find("llvmpipe") != std::string::npos);
     CHECK(context.host_import_supported());
