@@ -84,8 +84,10 @@ double default_step_for(const AabbD& part_bounds);
 // The upper bound on image sides: 16384² RGBA float plus counters is ~6 GB, more is a typo.
 inline constexpr std::uint32_t kMaxImageSide = 16384;
 
-// The checks of a render's settings that every renderer makes: InputError naming the option
-// ("--size", "--step", "--reference-step", "--termination-alpha", "--tf").
+// The checks of a render's settings that every renderer makes: InputError naming the setting by
+// its cylacc-render option ("--size", "--step", "--reference-step", "--tf"); the termination
+// threshold, which the tool sets only through --no-early-termination, is named
+// "--termination-alpha".
 void check_render_settings(std::uint32_t width, std::uint32_t height, double step, double reference_step,
                            double termination_alpha, const TransferFunction& tf);
 

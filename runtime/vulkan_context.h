@@ -69,9 +69,10 @@ public:
         // with synchronization validation, and a messenger collecting warnings and errors.
         // Throws if the layer is not installed rather than running unchecked.
         bool validation = false;
-        // Which device: an index into vkEnumeratePhysicalDevices order (`--device-index`), or
-        // else the first whose name contains `device_name` (case-insensitive), or else the best
-        // suitable one: discrete > integrated > virtual > CPU.
+        // Which device: an index into vkEnumeratePhysicalDevices order (set by tests; no tool
+        // option sets it), or else the first whose name contains `device_name` (case-insensitive;
+        // cylacc-render's --gpu NAME), or else the best suitable one: discrete > integrated >
+        // virtual > CPU.
         std::optional<std::uint32_t> device_index;
         std::string device_name;
         // Enable VK_EXT_external_memory_host when the device has it (zero-copy import).
