@@ -26,7 +26,10 @@ struct BakeConfig {
     unsigned leaf_size = 1;      // cells per BVH leaf; the paper uses one
     AxisFrame axis;              // default: world z through the origin
     bool boundary = false;       // store the boundary surface as a cold section
-    nlohmann::json views = nlohmann::json::array();  // render views, kept for cylacc-render
+    // The scene file's views, a list kept as given and recorded in the archive's metadata
+    // ("views") and bake metadata; no tool renders them yet: cylacc-render takes its view from
+    // its own options.
+    nlohmann::json views = nlohmann::json::array();
 };
 
 // "cart-grid,cyl-bvh" or "all". Throws InputError(option, ...) naming the bad item.
