@@ -1,7 +1,7 @@
 #pragma once
 // The registry of section kinds: what each kind of section holds, its element type and stride,
 // and how it may be stored. schemas/ARCHIVE.md lists the same table (section "Section kinds");
-// tests/format/section_kinds_test.cpp keeps the two equal. The container only checks shape
+// tests/format/archive_layout_test.cpp keeps the two equal. The container only checks shape
 // (element type, stride, storage); what the bytes mean is checked by the content pass.
 #include <cstdint>
 #include <optional>
