@@ -4,7 +4,9 @@
 // that follows a `<!-- layout: NAME -->` marker.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <span>
@@ -14,6 +16,7 @@
 
 #include "format/archive_report.h"
 #include "format/archive_validate.h"
+#include "format/vec3.h"
 
 namespace cylacc::test {
 
@@ -46,12 +49,35 @@ inline std::vector<SpecRow> spec_table(const std::string& name) {
     return rows;
 }
 
-struct SpecField {
-    std::size_t offset, size;
+// The spec's name of a field's type: u8 … u64, f32, f64, and T[n] for arrays and vectors.
+template <class T>
+struct SpecType;
+template <> struct SpecType<std::uint8_t> { static std::string name() { return "u8"; } };
+template <> struct SpecType<std::uint16_t> { static std::string name() { return "u16"; } };
+template <> struct SpecType<std::uint32_t> { static std::string name() { return "u32"; } };
+template <> struct SpecType<std::uint64_t> { static std::string name() { return "u64"; } };
+template <> struct SpecType<float> { static std::string name() { return "f32"; } };
+template <> struct SpecType<double> { static std::string name() { return "f64"; } };
+template <class T>
+struct SpecType<Vec3<T>> {
+    static std::string name() { return SpecType<T>::name() + "[3]"; }
+};
+template <class T, std::size_t N>
+struct SpecType<std::array<T, N>> {
+    static std::string name() { return SpecType<T>::name() + "[" + std::to_string(N) + "]"; }
+};
+template <class T, std::size_t N>
+struct SpecType<T[N]> {
+    static std::string name() { return SpecType<T>::name() + "[" + std::to_string(N) + "]"; }
 };
 
-// A struct layout table (offset | size | field | ...) against the C++ offsets and sizes: same
-// fields, same places, no gaps, and the struct's total size.
+struct SpecField {
+    std::size_t offset, size;
+    std::string type = {};  // the spec's type name; empty: not compared
+};
+
+// A struct layout table (offset | size | field | type | ...) against the C++ offsets, sizes and,
+// where given, types: same fields, same places, no gaps, and the struct's total size.
 inline void check_layout(const std::string& table, const std::map<std::string, SpecField>& cxx, std::size_t total) {
     const auto rows = spec_table(table);
     std::size_t end = 0;
@@ -60,6 +86,7 @@ inline void check_layout(const std::string& table, const std::map<std::string, S
         REQUIRE(cxx.count(row.at(2)) == 1);
         CHECK(std::stoul(row.at(0)) == cxx.at(row.at(2)).offset);
         CHECK(std::stoul(row.at(1)) == cxx.at(row.at(2)).size);
+        if (!cxx.at(row.at(2)).type.empty()) CHECK(row.at(3) == cxx.at(row.at(2)).type);
         CHECK(std::stoul(row.at(0)) == end);  // the spec itself has no gaps
         end = std::stoul(row.at(0)) + std::stoul(row.at(1));
     }
@@ -83,3 +110,6 @@ inline void check_codes(const std::string& table, std::span<const FindingCode> c
 }  // namespace cylacc::test
 
 #define CYLACC_SPEC_FIELD(T, m) {#m, ::cylacc::test::SpecField{offsetof(T, m), sizeof(T::m)}}
+// The same with the member's type, compared with the table's Type column.
+#define CYLACC_SPEC_TYPED_FIELD(T, m) \
+    {#m, ::cylacc::test::SpecField{offsetof(T, m), sizeof(T::m), ::cylacc::test::SpecType<decltype(T::m)>::name()}}
