@@ -46,7 +46,7 @@ cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic)
 # The third-party view of the archive: the parser the Kaitai Struct compiler generates from
 # schemas/cylacc.ksy reads archives written by format/ and must see what the C++ reader sees.
 # Needs node with schemas/tools/node_modules (scripts/setup.sh) and the project's virtualenv.
-add_executable(archive_dump format/archive_dump.cpp)
+add_executable(archive_dump format/archive_dump.cpp format/archive_dump_records.cpp)
 target_link_libraries(archive_dump PRIVATE cylacc_format ZLIB::ZLIB cylacc_warnings)
 find_program(CYLACC_NODE node)
 set(cylacc_venv_python ${PROJECT_SOURCE_DIR}/.venv/bin/python)

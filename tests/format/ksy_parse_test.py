@@ -2,45 +2,42 @@
 schemas/cylacc.ksy and checks, for every header and table field:
   - its position and size in the .ksy parse equal the row of schemas/ARCHIVE.md;
   - its value equals what the C++ reader reports (archive_dump's NAME.cylacc.json);
-and that every section body the .ksy locates has the bytes the C++ reader maps (crc32), and
-that the C++ validation report conforms to schemas/validate-report.schema.json.
+for every section, that the body the .ksy locates has the bytes the C++ reader maps (crc32) and
+that every record the .ksy parses from it (structures, boxes, fields, mesh, boundary surface,
+JSON texts) equals the C++ reader's (NAME.cylacc.records.json), field for field at the places
+the spec's record tables give; that the .ksy's section kinds are the spec's registry; and that
+the C++ validation report conforms to schemas/validate-report.schema.json.
 
 Besides archive_dump's samples, it bakes real archives of the synthetic pump with cylacc-bake
 (every section kind a bake writes, cold and GPU sections, the boundary surface).
 
 usage: ksy_parse_test.py --node NODE --source-dir DIR --dump-exe EXE --bake-exe EXE --work-dir DIR
 """
-import argparse
-import importlib.util
 import json
 import math
-import pathlib
-import re
 import subprocess
 import sys
 import zlib
 
 import jsonschema
-from kaitaistruct import KaitaiStream, BytesIO
 
-failures = []
+from ksy_support import Failures, bake, compile_parser, parse, spec_fields, spec_rows, test_arguments
 
+result = Failures("ksy_parse_test")
+check = result.check
 
-def check(condition, what):
-    if not condition:
-        failures.append(what)
-
-
-def spec_table(spec_text, name):
-    """{field: (offset, size)} from the table after <!-- layout: NAME -->."""
-    lines = spec_text.split("<!-- layout: %s -->" % name, 1)[1].strip().splitlines()
-    rows = {}
-    for line in lines[2:]:
-        if not line.startswith("|"):
-            break
-        cells = [c.strip().strip("`") for c in line.strip("|").split("|")]
-        rows[cells[2]] = (int(cells[0]), int(cells[1]))
-    return rows
+# The record table of each record section kind, by the .ksy's kind name; None: u32 or f32 values.
+RECORD_TABLES = {
+    "positions": "Position", "hexes": "Hex", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
+    "field_values": None,
+    "cart_grid_header": "GridHeader", "cart_grid_top_cells": "GridTopCell", "cart_grid_leaf_ranges": "GridLeaf",
+    "cart_grid_refs": None,
+    "cyl_grid_header": "GridHeader", "cyl_grid_top_cells": "GridTopCell", "cyl_grid_leaf_ranges": "GridLeaf",
+    "cyl_grid_refs": None,
+    "cart_bvh_header": "BvhHeader", "cart_bvh_nodes": "BvhNode", "cart_bvh_leaf_refs": None,
+    "cyl_bvh_header": "BvhHeader", "cyl_bvh_nodes": "BvhNode", "cyl_bvh_leaf_refs": None,
+}
+JSON_KINDS = {"metadata", "field_names", "bake_metadata"}
 
 
 def ksy_positions(obj, fields):
@@ -67,87 +64,136 @@ def same(a, b):
     return a == b
 
 
+def first_difference(a, b):
+    for k, (x, y) in enumerate(zip(a, b)):
+        if not same(x, y):
+            return "record %d: .ksy %r, C++ %r" % (k, x, y)
+    return "%d records vs %d" % (len(a), len(b))
+
+
+def check_records(what, kind, entry, content, cxx, tables):
+    """The records of one section against the C++ reader's; returns whether they were compared."""
+    if kind in JSON_KINDS:
+        check(content.text == cxx, "%s: .ksy text differs from the C++ reader's" % what)
+        return True
+    if kind == "boundary_surface":
+        h = content.header
+        ksy = {"header": [h.vertex_count, h.triangle_count, h.quad_count, h.reserved],
+               "positions": [as_value(p) for p in content.positions], "mesh_vertex": list(content.mesh_vertex),
+               "triangles": [list(t.vertices) for t in content.triangles]}
+        check(cxx is not None and all(same(ksy[k], cxx[k]) for k in ksy), "%s: boundary surface differs" % what)
+        return cxx is not None
+    if kind not in RECORD_TABLES:
+        check(isinstance(content, bytes) and cxx is None, "%s: unknown kind parsed as records" % what)
+        return False
+    table = RECORD_TABLES[kind]
+    records = content.records
+    check(len(records) == entry.count, "%s: .ksy reads %d records of %d" % (what, len(records), entry.count))
+    if table is None:
+        rows = list(records)
+    else:
+        fields = tables[table]
+        rows = [[as_value(getattr(r, f)) for f in fields] for r in records]
+        # Field places in the decoded bytes: record k's field at k · stride + its offset.
+        for k in sorted({0, len(records) - 1}) if records else []:
+            pos = ksy_positions(records[k], fields)
+            for f, (offset, size) in fields.items():
+                start = k * entry.stride + offset
+                check(pos[f] == (start, start + size), "%s record %d.%s: .ksy reads bytes %s, the spec says [%d, %d)"
+                      % (what, k, f, pos[f], start, start + size))
+    check(same(rows, cxx), "%s: %s" % (what, first_difference(rows, cxx) if isinstance(cxx, list) else "no C++ records"))
+    return True
+
+
+def check_kind_registry(module, spec_text):
+    """The .ksy's section_kind enum is the spec's registry: the same ids and names."""
+    ksy = {int(k.value): k.name for k in module.Cylacc.SectionKind}
+    spec = {int(row[0], 16): row[1] for row in spec_rows(spec_text, "SectionKinds")}
+    check(ksy == spec, ".ksy section kinds %s differ from the spec's %s" % (sorted(ksy.items()), sorted(spec.items())))
+    check(set(RECORD_TABLES) | JSON_KINDS | {"boundary_surface"} == set(spec.values()),
+          "the test's kinds differ from the spec's")
+    return set(spec.values())
+
+
+def check_fields(what, obj, rows, cxx):
+    """The seq fields of a header or entry: the spec's names, places and the C++ reader's values."""
+    pos = ksy_positions(obj, obj.SEQ_FIELDS)
+    check(set(pos) == set(rows), "%s: .ksy fields %s differ from the spec's %s" % (what, sorted(pos), sorted(rows)))
+    for field, (offset, size) in rows.items():
+        if field in pos:
+            check(pos[field] == (offset, offset + size),
+                  "%s.%s: .ksy reads bytes %s, the spec says [%d, %d)" % (what, field, pos[field], offset, offset + size))
+        value = as_value(getattr(obj, field, None))
+        check(field in cxx and same(value, cxx[field]), "%s.%s: .ksy %r, C++ %r" % (what, field, value, cxx.get(field)))
+
+
+def check_entry(what, e, entry_rows, c):
+    """One table entry and its stored bytes; returns whether the body could be read."""
+    check_fields(what, e, entry_rows, c)
+    try:
+        body = e.body
+    except Exception as error:  # a misparsed entry points anywhere
+        result.fail("%s: .ksy cannot read the body: %s" % (what, error))
+        return False
+    check(len(body) == c["stored_size"], "%s: body of %d bytes" % (what, len(body)))
+    check(zlib.crc32(body) == c["body_crc32"], "%s: body bytes differ" % what)
+    check(e.is_required == bool(c["flags"] & 1) and e.is_gpu_bindable == bool(c["flags"] & 2), "%s: flag instances" % what)
+    return True
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--node", required=True)
-    ap.add_argument("--source-dir", required=True, type=pathlib.Path)
-    ap.add_argument("--dump-exe", required=True)
-    ap.add_argument("--bake-exe", required=True)
-    ap.add_argument("--work-dir", required=True, type=pathlib.Path)
-    args = ap.parse_args()
+    args = test_arguments(__doc__)
     src = args.source_dir
-    gen = args.work_dir / "generated"
     archives = args.work_dir / "archives"
 
-    subprocess.run([args.node, str(src / "schemas/tools/compile_ksy.mjs"), str(src / "schemas/cylacc.ksy"),
-                    str(gen), "python", "--debug"], check=True)
-    archives.mkdir(parents=True, exist_ok=True)
-    baked = [(archives / "baked_rotor.cylacc", ["synthetic:rotor:0.002", "--frames", "0,1"]),
-             (archives / "baked_inlet.cylacc", ["synthetic:inlet:0.002", "--boundary", "--structures", "cyl-bvh,cart-grid",
-                                                 "--fields", "pressure", "--frames", "0"])]
-    for path, options in baked:
-        subprocess.run([args.bake_exe, *options, "--quiet", "-o", str(path)], check=True)
-    subprocess.run([args.dump_exe, str(archives), *[str(p) for p, _ in baked]], check=True)
-    spec = importlib.util.spec_from_file_location("cylacc_ksy", gen / "cylacc.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = compile_parser(args.node, src, args.work_dir / "generated", debug=True)
+    baked = [bake(args.bake_exe, archives / "baked_rotor.cylacc", ["synthetic:rotor:0.002", "--frames", "0,1"]),
+             bake(args.bake_exe, archives / "baked_inlet.cylacc",
+                  ["synthetic:inlet:0.002", "--boundary", "--structures", "cyl-bvh,cart-grid", "--fields", "pressure",
+                   "--frames", "0"])]
+    subprocess.run([args.dump_exe, str(archives), *[str(p) for p in baked]], check=True)
 
     spec_text = (src / "schemas/ARCHIVE.md").read_text()
-    header_rows = spec_table(spec_text, "ArchiveHeader")
-    entry_rows = spec_table(spec_text, "SectionEntry")
+    header_rows = spec_fields(spec_text, "ArchiveHeader")
+    entry_rows = spec_fields(spec_text, "SectionEntry")
+    tables = {t: spec_fields(spec_text, t) for t in set(RECORD_TABLES.values()) if t}
+    all_kinds = check_kind_registry(module, spec_text)
     schema = json.loads((src / "schemas/validate-report.schema.json").read_text())
     jsonschema.Draft202012Validator.check_schema(schema)
 
     files = sorted(archives.glob("*.cylacc"))
     check(len(files) == 3 + len(baked), "found %d archives, expected %d" % (len(files), 3 + len(baked)))
     entries_seen = 0
+    kinds_compared = set()
     for path in files:
-        data = path.read_bytes()
         cxx = json.loads(path.with_name(path.name + ".json").read_text())
-        parsed = module.Cylacc(KaitaiStream(BytesIO(data)))
-        parsed._read()
-        h = parsed.header
-
-        pos = ksy_positions(h, h.SEQ_FIELDS)
-        check(set(pos) == set(header_rows), "%s: .ksy header fields %s differ from the spec's %s"
-              % (path.name, sorted(pos), sorted(header_rows)))
-        for field, (offset, size) in header_rows.items():
-            if field in pos:
-                check(pos[field] == (offset, offset + size),
-                      "header.%s: .ksy reads bytes %s, the spec says [%d, %d)" % (field, pos[field], offset, offset + size))
-            value = as_value(getattr(h, field, None))
-            check(field in cxx["header"] and same(value, cxx["header"][field]),
-                  "%s header.%s: .ksy %r, C++ %r" % (path.name, field, value, cxx["header"].get(field)))
-
+        cxx_records = json.loads(path.with_name(path.name + ".records.json").read_text())
+        check(cxx_records["scene"] or path not in baked, "%s: the C++ reader cannot open the baked archive" % path.name)
+        parsed = parse(module, path.read_bytes(), debug=True)
+        check_fields(path.name + " header", parsed.header, header_rows, cxx["header"])
         table = parsed.section_table
         check(len(table) == len(cxx["sections"]), "%s: %d entries vs %d" % (path.name, len(table), len(cxx["sections"])))
         for i, (e, c) in enumerate(zip(table, cxx["sections"])):
             entries_seen += 1
-            epos = ksy_positions(e, e.SEQ_FIELDS)
-            check(set(epos) == set(entry_rows), "entry fields %s differ from the spec's %s" % (sorted(epos), sorted(entry_rows)))
+            what = "%s section %d" % (path.name, i)
             start = parsed._debug["_m_section_table"]["arr"][i]["start"]
-            check(start == 256 + i * 96, "%s entry %d starts at %d" % (path.name, i, start))
-            for field, (offset, size) in entry_rows.items():
-                if field in epos:
-                    check(epos[field] == (offset, offset + size),
-                          "entry.%s: .ksy reads bytes %s, the spec says [%d, %d)" % (field, epos[field], offset, offset + size))
-                value = as_value(getattr(e, field, None))
-                check(field in c and same(value, c[field]), "%s section %d.%s: .ksy %r, C++ %r" % (path.name, i, field, value, c.get(field)))
-            try:
-                body = e.body
-            except Exception as error:  # a misparsed entry points anywhere
-                failures.append("%s section %d: .ksy cannot read the body: %s" % (path.name, i, error))
+            check(start == 256 + i * 96, "%s: entry starts at %d" % (what, start))
+            if not check_entry(what, e, entry_rows, c):
                 continue
-            check(len(body) == c["stored_size"], "%s section %d: body of %d bytes" % (path.name, i, len(body)))
-            check(zlib.crc32(body) == c["body_crc32"], "%s section %d: body bytes differ" % (path.name, i))
-            check(e.is_required == bool(c["flags"] & 1) and e.is_gpu_bindable == bool(c["flags"] & 2),
-                  "%s section %d: flag instances" % (path.name, i))
+            kind = e.kind.name if hasattr(e.kind, "name") else None
+            try:
+                content = e.content
+            except Exception as error:
+                result.fail("%s: .ksy cannot parse the content: %s" % (what, error))
+                continue
+            if check_records("%s (%s)" % (what, kind), kind, e, content, cxx_records["sections"][i], tables):
+                kinds_compared.add(kind)
 
         report = cxx["report"]
         try:
             jsonschema.validate(report, schema, cls=jsonschema.Draft202012Validator)
         except jsonschema.ValidationError as error:
-            failures.append("%s: report does not conform to the schema: %s" % (path.name, error.message))
+            result.fail("%s: report does not conform to the schema: %s" % (path.name, error.message))
         check(report["ok"], "%s: C++ validator rejects it" % path.name)
 
     # The schema must reject what it should: a finding with a malformed code.
@@ -156,10 +202,8 @@ def main():
     check(not jsonschema.Draft202012Validator(schema).is_valid(bad), "schema accepts the code 'X1'")
 
     check(entries_seen >= 10, "only %d entries compared" % entries_seen)
-    for f in failures:
-        print("FAIL:", f)
-    print("ksy_parse_test: %d archives, %d entries, %d failures" % (len(files), entries_seen, len(failures)))
-    return 1 if failures else 0
+    check(kinds_compared == all_kinds, "records of %s never compared" % sorted(all_kinds - kinds_compared))
+    return result.finish("%d archives, %d entries, %d kinds' records" % (len(files), entries_seen, len(kinds_compared)))
 
 
 if __name__ == "__main__":
