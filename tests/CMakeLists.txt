@@ -44,20 +44,25 @@ cylacc_test_suite(render     cylacc_runtime)
 cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic)
 
 # The third-party view of the archive: the parser the Kaitai Struct compiler generates from
-# schemas/cylacc.ksy reads archives written by format/ and must see what the C++ reader sees.
+# schemas/cylacc.ksy reads archives written by format/ and must see what the C++ reader sees, and
+# a reader written from schemas/ARCHIVE.md alone must locate points as the C++ locator does.
 # Needs node with schemas/tools/node_modules (scripts/setup.sh) and the project's virtualenv.
-add_executable(archive_dump format/archive_dump.cpp format/archive_dump_records.cpp)
+add_executable(archive_dump format/archive_dump.cpp format/archive_dump_records.cpp format/archive_dump_locate.cpp)
 target_link_libraries(archive_dump PRIVATE cylacc_format ZLIB::ZLIB cylacc_warnings)
 find_program(CYLACC_NODE node)
 set(cylacc_venv_python ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 if(CYLACC_NODE AND EXISTS ${cylacc_venv_python}
    AND EXISTS ${PROJECT_SOURCE_DIR}/schemas/tools/node_modules/kaitai-struct-compiler)
-  add_test(NAME "format: ksy parses real archives as the C++ reader does"
-    COMMAND ${cylacc_venv_python} ${CMAKE_CURRENT_SOURCE_DIR}/format/ksy_parse_test.py
-      --node ${CYLACC_NODE} --source-dir ${PROJECT_SOURCE_DIR}
-      --dump-exe $<TARGET_FILE:archive_dump> --bake-exe $<TARGET_FILE:cylacc-bake>
-      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/ksy_parse)
-  set_tests_properties("format: ksy parses real archives as the C++ reader does" PROPERTIES TIMEOUT 120)
+  foreach(check IN ITEMS ksy_parse spec_reader)
+    set(name_ksy_parse "format: ksy parses real archives as the C++ reader does")
+    set(name_spec_reader "format: a reader written from the spec locates points as the C++ locator does")
+    add_test(NAME "${name_${check}}"
+      COMMAND ${cylacc_venv_python} ${CMAKE_CURRENT_SOURCE_DIR}/format/${check}_test.py
+        --node ${CYLACC_NODE} --source-dir ${PROJECT_SOURCE_DIR}
+        --dump-exe $<TARGET_FILE:archive_dump> --bake-exe $<TARGET_FILE:cylacc-bake>
+        --work-dir ${CMAKE_CURRENT_BINARY_DIR}/${check})
+    set_tests_properties("${name_${check}}" PROPERTIES TIMEOUT 120)
+  endforeach()
 else()
-  message(STATUS "ksy parse test skipped: needs node, schemas/tools/node_modules and ${cylacc_venv_python}")
+  message(STATUS "ksy parse and spec reader tests skipped: needs node, schemas/tools/node_modules and ${cylacc_venv_python}")
 endif()

@@ -2,6 +2,7 @@
 // validator make of it: the header, table and report (NAME.cylacc.json) and every record of
 // every section (NAME.cylacc.records.json). tests/format/ksy_parse_test.py parses the same
 // files with the parser generated from schemas/cylacc.ksy and compares the two.
+// archive_dump --locate: the C++ locator's answers, for tests/format/spec_reader_test.py.
 #include <zlib.h>
 
 #include <cstdio>
@@ -62,12 +63,18 @@ void write_with_dump(const ArchiveWriter& writer, const std::filesystem::path& p
 
 // archive_dump DIR [ARCHIVE...]: writes the sample archives into DIR, and the JSON dumps beside
 // each of them and of every further ARCHIVE given (real baked archives, dumped in place).
+// archive_dump --locate ARCHIVE POINTS OUT.json: locates the f32 triples of POINTS.
 int main(int argc, char** argv) {
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: archive_dump DIR [ARCHIVE...]\n");
+    const bool locate = argc == 5 && std::string(argv[1]) == "--locate";
+    if (argc < 2 || (!locate && argv[1][0] == '-')) {
+        std::fprintf(stderr, "usage: archive_dump DIR [ARCHIVE...] | archive_dump --locate ARCHIVE POINTS OUT.json\n");
         return 2;
     }
     try {
+        if (locate) {
+            std::ofstream(argv[4]) << test::locate_points(argv[2], argv[3]).dump() << "\n";
+            return 0;
+        }
         const std::filesystem::path dir = argv[1];
         std::filesystem::create_directories(dir);
         const test::SampleData data;

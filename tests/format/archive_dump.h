@@ -16,4 +16,10 @@ namespace cylacc::test {
 // arrays), its JSON text as a string, or null for a kind the reader does not know.
 nlohmann::json archive_records(const std::filesystem::path& path);
 
+// Locates every point of `points` (f32 x, y, z triples in the axis frame) through every
+// structure the archive stores, as format/locate.h does, and writes per structure and point
+// the cell found and the work counted, with the grid leaf and the point's structure
+// coordinates: what a reader written from the spec must reproduce.
+nlohmann::json locate_points(const std::filesystem::path& archive, const std::filesystem::path& points);
+
 }  // namespace cylacc::test
