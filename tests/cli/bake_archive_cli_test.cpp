@@ -14,14 +14,9 @@
 
 #include "tests/cli/run_tool.h"
 
-using cylacc::test::run_tool;
-using cylacc::test::shell_quote;
-using cylacc::test::slurp;
-using cylacc::test::TempDir;
+using namespace cylacc::test;
 
 namespace {
-const std::string kBake = CYLACC_BAKE_EXE;
-const std::string kValidate = CYLACC_VALIDATE_EXE;
 
 std::size_t files_in(const std::filesystem::path& dir) {
     std::size_t n = 0;

@@ -5,12 +5,9 @@
 
 #include "tests/cli/run_tool.h"
 
-using cylacc::test::run_tool;
-using cylacc::test::shell_quote;
-using cylacc::test::TempDir;
+using namespace cylacc::test;
 
 namespace {
-const std::string kBake = CYLACC_BAKE_EXE;
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;

@@ -6,14 +6,9 @@
 
 #include "tests/cli/run_tool.h"
 
-using cylacc::test::run_tool;
-using cylacc::test::shell_quote;
-using cylacc::test::slurp;
-using cylacc::test::TempDir;
+using namespace cylacc::test;
 
 namespace {
-const std::string kBake = CYLACC_BAKE_EXE;
-const std::string kRender = CYLACC_RENDER_EXE;
 
 // One small rotor archive with every structure and two frames, baked once for the file.
 const std::filesystem::path& small_archive() {
@@ -135,19 +130,13 @@ TEST_CASE("cylacc-render handles the hard views") {
 }
 
 TEST_CASE("cylacc-render --json conforms to schemas/render-report.schema.json, on the GPU and the CPU") {
-    const auto python = std::filesystem::path(CYLACC_SOURCE_DIR) / ".venv/bin/python";
-    REQUIRE(std::filesystem::exists(python));  // made by scripts/setup.sh
-    const auto schema = std::filesystem::path(CYLACC_SOURCE_DIR) / "schemas/render-report.schema.json";
-    const std::string script = "import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
-                               "jsonschema.Draft202012Validator.check_schema(s); "
-                               "jsonschema.validate(json.load(open(sys.argv[2])), s, cls=jsonschema.Draft202012Validator)";
     TempDir dir;
     for (const char* device : {"gpu", "cpu"}) {
         INFO(device);
         const auto report = dir / (std::string(device) + ".json");
         REQUIRE(run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") + " --size 8x8 --device " +
                                       device + " --json " + shell_quote(report)).exit_code == 0);
-        const auto check = run_tool(python.string(), "-c " + shell_quote(script) + " " + shell_quote(schema) + " " + shell_quote(report));
+        const auto check = schema_check("render-report.schema.json", report);
         INFO(check.err);
         CHECK(check.exit_code == 0);
     }
@@ -155,6 +144,5 @@ TEST_CASE("cylacc-render --json conforms to schemas/render-report.schema.json, o
     auto broken = nlohmann::json::parse(slurp(dir / "gpu.json"));
     broken.erase("counters");
     std::ofstream(dir / "broken.json") << broken.dump();
-    CHECK(run_tool(python.string(), "-c " + shell_quote(script) + " " + shell_quote(schema) + " " + shell_quote(dir / "broken.json"))
-              .exit_code != 0);
+    CHECK(schema_check("render-report.schema.json", dir / "broken.json").exit_code != 0);
 }

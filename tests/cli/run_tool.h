@@ -1,5 +1,8 @@
 #pragma once
-// Runs one of the built tools as a user would and captures what it said.
+// Runs one of the built tools as a user would and captures what it said; the tools' paths, the
+// project's virtualenv and the JSON Schema check the cli suites share.
+#include <catch2/catch.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -62,5 +65,31 @@ struct TempDir {
     ~TempDir() { std::filesystem::remove_all(path); }
     std::filesystem::path operator/(const std::string& name) const { return path / name; }
 };
+
+// The built tools (tests/CMakeLists.txt gives the cli suite their paths).
+inline const std::string kBake = CYLACC_BAKE_EXE;
+inline const std::string kValidate = CYLACC_VALIDATE_EXE;
+inline const std::string kRender = CYLACC_RENDER_EXE;
+// The project's virtualenv (scripts/setup.sh), whose jsonschema checks the reports.
+inline const std::filesystem::path kVenvPython = std::filesystem::path(CYLACC_SOURCE_DIR) / ".venv/bin/python";
+
+// Runs a tool that must succeed; its stderr is shown when it does not.
+inline ToolRun run_tool_ok(const std::string& executable, const std::string& arguments) {
+    ToolRun run = run_tool(executable, arguments);
+    INFO(executable << " " << arguments << "\n" << run.err);
+    REQUIRE(run.exit_code == 0);
+    return run;
+}
+
+// jsonschema (Draft 2020-12) validating the JSON file `report` against schemas/`schema`. Without
+// the virtualenv the check cannot run, and that is a failure, not a skip.
+inline ToolRun schema_check(const std::string& schema, const std::filesystem::path& report) {
+    REQUIRE(std::filesystem::exists(kVenvPython));
+    const std::string script = "import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
+                               "jsonschema.Draft202012Validator.check_schema(s); "
+                               "jsonschema.validate(json.load(open(sys.argv[2])), s, cls=jsonschema.Draft202012Validator)";
+    const auto schema_path = std::filesystem::path(CYLACC_SOURCE_DIR) / "schemas" / schema;
+    return run_tool(kVenvPython.string(), "-c " + shell_quote(script) + " " + shell_quote(schema_path) + " " + shell_quote(report));
+}
 
 }  // namespace cylacc::test

@@ -14,15 +14,9 @@
 #include "runtime/render_sweep.h"
 #include "tests/cli/run_tool.h"
 
-using cylacc::test::run_tool;
-using cylacc::test::shell_quote;
-using cylacc::test::slurp;
-using cylacc::test::TempDir;
+using namespace cylacc::test;
 
 namespace {
-const std::string kBake = CYLACC_BAKE_EXE;
-const std::string kRender = CYLACC_RENDER_EXE;
-const std::filesystem::path kVenvPython = std::filesystem::path(CYLACC_SOURCE_DIR) / ".venv/bin/python";
 
 // A small rotor with two of the four structures, baked once for the file.
 const std::filesystem::path& small_archive() {
@@ -117,16 +111,8 @@ TEST_CASE("cylacc-render --sweep writes a table, CSV, JSON and SVG that list the
 }
 
 TEST_CASE("cylacc-render --sweep JSON conforms to schemas/sweep-report.schema.json") {
-    // scripts/setup.sh makes the virtualenv; without it the check cannot run, which is a failure.
-    REQUIRE(std::filesystem::exists(kVenvPython));
     const Sweep& s = small_sweep();
-    const std::string script = "import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
-                               "jsonschema.Draft202012Validator.check_schema(s); "
-                               "jsonschema.validate(json.load(open(sys.argv[2])), s, cls=jsonschema.Draft202012Validator)";
-    const auto schema = std::filesystem::path(CYLACC_SOURCE_DIR) / "schemas/sweep-report.schema.json";
-    const auto check = [&](const std::filesystem::path& report) {
-        return run_tool(kVenvPython.string(), "-c " + shell_quote(script) + " " + shell_quote(schema) + " " + shell_quote(report));
-    };
+    const auto check = [](const std::filesystem::path& report) { return schema_check("sweep-report.schema.json", report); };
     const auto good = check(s.dir / "out/sweep.json");
     INFO(good.err);
     CHECK(good.exit_code == 0);

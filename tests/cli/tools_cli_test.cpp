@@ -2,7 +2,7 @@
 
 #include "tests/cli/run_tool.h"
 
-using cylacc::test::run_tool;
+using namespace cylacc::test;
 
 TEST_CASE("every tool answers --help and --version with exit 0") {
     for (const std::string exe : {CYLACC_BAKE_EXE, CYLACC_VALIDATE_EXE, CYLACC_RENDER_EXE}) {

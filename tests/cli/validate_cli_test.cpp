@@ -7,15 +7,9 @@
 
 #include "tests/cli/run_tool.h"
 
-using cylacc::test::run_tool;
-using cylacc::test::shell_quote;
-using cylacc::test::slurp;
-using cylacc::test::TempDir;
+using namespace cylacc::test;
 
 namespace {
-const std::string kBake = CYLACC_BAKE_EXE;
-const std::string kValidate = CYLACC_VALIDATE_EXE;
-const std::filesystem::path kPython = std::filesystem::path(CYLACC_SOURCE_DIR) / ".venv/bin/python";
 
 std::filesystem::path bake_small(const TempDir& dir, const std::string& part) {
     const auto out = dir / (part + ".cylacc");
@@ -28,12 +22,7 @@ std::filesystem::path bake_small(const TempDir& dir, const std::string& part) {
 // Exit status of jsonschema validating `report` against the validate report schema.
 int schema_check(const TempDir& dir, const std::string& report) {
     std::ofstream(dir / "report.json") << report;
-    const std::string script = "import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
-                               "jsonschema.Draft202012Validator.check_schema(s); "
-                               "jsonschema.validate(json.load(open(sys.argv[2])), s, cls=jsonschema.Draft202012Validator)";
-    const auto schema = std::filesystem::path(CYLACC_SOURCE_DIR) / "schemas/validate-report.schema.json";
-    return run_tool(kPython.string(), "-c " + shell_quote(script) + " " + shell_quote(schema) + " " + shell_quote(dir / "report.json"))
-        .exit_code;
+    return cylacc::test::schema_check("validate-report.schema.json", dir / "report.json").exit_code;
 }
 }  // namespace
 
@@ -56,10 +45,6 @@ TEST_CASE("cylacc-validate exits 0 on a valid archive, 1 on a damaged or missing
 }
 
 TEST_CASE("cylacc-validate --json conforms to the report schema, valid or not") {
-    if (!std::filesystem::exists(kPython)) {
-        WARN("no " << kPython << ": the schema check needs the project's virtualenv");
-        return;
-    }
     TempDir dir;
     const auto good = bake_small(dir, "rotor");
     const auto run = run_tool(kValidate, shell_quote(good) + " --json --exact --oracle 500");
