@@ -12,10 +12,21 @@
 #include "preprocess/cli/mesh_input.h"
 #include "preprocess/cli/mesh_statistics.h"
 #include "preprocess/mesh/vtu_writer.h"
+#include "preprocess/structures/structure_params.h"
 #include "preprocess/structures/structure_stats.h"
 
 namespace cylacc {
 namespace {
+
+const StructureParams kStructureDefaults;
+
+// "OX,OY,OZ,DX,DY,DZ" as --axis reads it.
+std::string axis_option_text(const AxisFrame& axis) {
+    std::string text;
+    for (double v : {axis.origin.x, axis.origin.y, axis.origin.z, axis.e3.x, axis.e3.y, axis.e3.z})
+        text.append(text.empty() ? "" : ",").append(option_value_text(v));
+    return text;
+}
 
 const ToolSpec kBake{
     .name = "cylacc-bake",
@@ -37,26 +48,30 @@ const ToolSpec kBake{
         "  cylacc-bake --scene pump.json -o pump.cylacc --stats",
     .options =
         {
-            {"-o", "FILE.cylacc", "Write the archive to FILE (same as --output)."},
-            {"--output", "FILE.cylacc", "Write the archive to FILE."},
-            {"--scene", "FILE.json", "Read INPUT and options from a scene file (schemas/scene.schema.json)."},
-            {"--structures", "LIST", "Structures to build: cart-grid, cyl-grid, cart-bvh, cyl-bvh, comma-separated, or all.", "all"},
-            {"--fields", "LIST", "Point fields to store, comma-separated, or all.", "all"},
-            {"--frames", "LIST", "Frames to store, e.g. 0,5,10-19, or all.", "all"},
-            {"--lambda1", "X", "Top-level grid density, cells per mesh cell (the paper's eq. 1 and 2).", "0.0625"},
-            {"--lambda2", "X", "Second-level grid density per top cell.", "4"},
-            {"--leaf-size", "N", "Cells per BVH leaf.", "1"},
-            {"--boundary", "", "Store the boundary surface in the archive (a cold zstd section)."},
-            {"--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."},
-            {"--stats", "", "Print the paper's statistics per structure (Tables 2 and 3)."},
-            {"--threads", "N", "Threads for bounds and structures; 0 = all.", "0"},
-            {"--quiet", "", "Print nothing on success."},
-            {"--dry-run", "", "Read the mesh and print its statistics; write nothing."},
-            {"--json", "", "Print statistics (and, when baking, the bake report) as JSON on stdout instead of text."},
-            {"--axis", "OX,OY,OZ,DX,DY,DZ",
-             "Axis of the cylindrical frame: a point on it and its direction (any length).", "0,0,0,0,0,1"},
-            {"--skip-non-hex", "", "Drop cells that are not hexahedra (and say how many) instead of failing."},
-            {"--export-mesh", "FILE.vtu", "Also write the mesh as VTU (frame 0 of every field), e.g. for ParaView."},
+            option::text("--output", "FILE.cylacc", "Write the archive to FILE.").with_alias("-o"),
+            option::text("--scene", "FILE.json", "Read INPUT and options from a scene file (schemas/scene.schema.json)."),
+            option::choice_list("--structures", "LIST", "Structures to build.", choice_names(kAllStructures, structure_name))
+                .with_words({"all"})
+                .with_default("all"),
+            option::text_list("--fields", "LIST", "Point fields to store.").with_words({"all"}).with_default("all"),
+            option::text("--frames", "LIST", "Frames to store, e.g. 0,5,10-19, or all.").with_default("all"),
+            option::number("--lambda1", "X", "Top-level grid density, cells per mesh cell (the paper's eq. 1 and 2).",
+                           NumberSign::positive)
+                .with_default(kStructureDefaults.lambda1),
+            option::number("--lambda2", "X", "Second-level grid density per top cell.", NumberSign::positive)
+                .with_default(kStructureDefaults.lambda2),
+            option::integer("--leaf-size", "N", "Cells per BVH leaf.", 1, 64).with_default(kStructureDefaults.bvh_leaf_size),
+            option::flag("--boundary", "Store the boundary surface in the archive (a cold zstd section)."),
+            option::text("--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."),
+            option::flag("--stats", "Print the paper's statistics per structure (Tables 2 and 3)."),
+            option::threads("Threads for bounds and structures; 0 = all.", kStructureDefaults.threads),
+            option::flag("--quiet", "Print nothing on success."),
+            option::flag("--dry-run", "Read the mesh and print its statistics; write nothing."),
+            option::flag("--json", "Print statistics (and, when baking, the bake report) as JSON on stdout instead of text."),
+            option::text("--axis", "OX,OY,OZ,DX,DY,DZ", "Axis of the cylindrical frame: a point on it and its direction (any length).")
+                .with_default(axis_option_text(AxisFrame{})),
+            option::flag("--skip-non-hex", "Drop cells that are not hexahedra (and say how many) instead of failing."),
+            option::text("--export-mesh", "FILE.vtu", "Also write the mesh as VTU (frame 0 of every field), e.g. for ParaView."),
         },
     .min_positionals = 0,
     .max_positionals = 1,
@@ -65,31 +80,26 @@ const ToolSpec kBake{
 // The scene file first, then every option given on the command line over it.
 BakeConfig make_config(const ParsedArgs& args) {
     BakeConfig config;
-    if (args.has("--scene")) apply_scene_file(args.value("--scene"), config);
+    if (args.has("--scene")) apply_scene_file(args.text("--scene"), config);
     if (!args.positionals().empty()) config.input = args.positionals()[0];
-    if (args.has("--structures")) config.structures = parse_structure_list(args.value("--structures"), "--structures");
-    if (args.has("--fields")) config.fields = parse_field_list(args.value("--fields"), "--fields");
-    if (args.has("--frames")) config.frames = parse_frame_list(args.value("--frames"), "--frames");
-    config.lambda1 = args.number("--lambda1", config.lambda1);
-    config.lambda2 = args.number("--lambda2", config.lambda2);
-    if (args.has("--leaf-size")) {
-        const long long n = args.integer("--leaf-size", 1);
-        if (n < 1 || n > 64) throw InputError("--leaf-size", "must be in [1, 64], got " + std::to_string(n));
-        config.leaf_size = static_cast<unsigned>(n);
-    }
-    if (args.has("--axis")) config.axis = parse_axis_option(args.value("--axis"));
+    if (args.has("--structures")) config.structures = parse_structure_list(args.text("--structures"), "--structures");
+    if (args.has("--fields")) config.fields = parse_field_list(args.text("--fields"), "--fields");
+    if (args.has("--frames")) config.frames = parse_frame_list(args.text("--frames"), "--frames");
+    if (args.has("--lambda1")) config.lambda1 = args.number("--lambda1");
+    if (args.has("--lambda2")) config.lambda2 = args.number("--lambda2");
+    if (args.has("--leaf-size")) config.leaf_size = args.integer<unsigned>("--leaf-size");
+    if (args.has("--axis")) config.axis = parse_axis_option(args.text("--axis"));
     if (args.has("--boundary")) config.boundary = true;
     check_bake_config(config, "command line");
     return config;
 }
 
 int bake(const ParsedArgs& args) {
-    const std::optional<std::string> output =
-        args.has("-o") ? args.optional_value("-o") : args.optional_value("--output");
+    const std::optional<std::string> output = args.optional_value("--output");
     std::vector<std::filesystem::path> targets;
     if (output) targets.emplace_back(*output);
-    if (args.has("--export-boundary")) targets.emplace_back(args.value("--export-boundary"));
-    if (args.has("--export-mesh")) targets.emplace_back(args.value("--export-mesh"));
+    if (args.has("--export-boundary")) targets.emplace_back(args.text("--export-boundary"));
+    if (args.has("--export-mesh")) targets.emplace_back(args.text("--export-mesh"));
     // Before any thread exists, so that every thread inherits the blocked signals.
     install_interrupt_cleanup(targets);
 
@@ -98,8 +108,7 @@ int bake(const ParsedArgs& args) {
     const InputSpec input = parse_input_spec(*config.input);
     if (!args.has("--dry-run") && !args.has("--export-mesh") && !output)
         throw UsageError("nothing to do: give -o OUT.cylacc to bake, --dry-run for statistics or --export-mesh FILE.vtu");
-    const long long threads = args.integer("--threads", 0);
-    if (threads < 0 || threads > 1024) throw InputError("--threads", "must be in [0, 1024], got " + std::to_string(threads));
+    const unsigned threads = args.integer<unsigned>("--threads");
     const bool quiet = args.has("--quiet");
     const bool json = args.has("--json");
 
@@ -111,8 +120,8 @@ int bake(const ParsedArgs& args) {
     load_progress.finish();
 
     if (args.has("--export-mesh")) {
-        write_vtu(mesh, args.value("--export-mesh"), VtuWriteOptions{});
-        if (!json && !quiet) std::cerr << "wrote " << args.value("--export-mesh") << "\n";
+        write_vtu(mesh, args.text("--export-mesh"), VtuWriteOptions{});
+        if (!json && !quiet) std::cerr << "wrote " << args.text("--export-mesh") << "\n";
     }
     if (args.has("--dry-run")) {
         const MeshStatistics stats = compute_mesh_statistics(mesh, config.axis);
@@ -125,9 +134,9 @@ int bake(const ParsedArgs& args) {
     BakeOptions bake_options;
     bake_options.input_text = input.text;
     if (!input.synthetic) bake_options.input_path = input.path;
-    bake_options.threads = static_cast<unsigned>(threads);
+    bake_options.threads = threads;
     bake_options.progress = !quiet;
-    if (args.has("--export-boundary")) bake_options.export_boundary = args.value("--export-boundary");
+    if (args.has("--export-boundary")) bake_options.export_boundary = args.text("--export-boundary");
     const BakeReport report = bake_archive(mesh, config, bake_options, *output);
 
     if (json) {

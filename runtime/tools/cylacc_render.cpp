@@ -1,10 +1,11 @@
 // cylacc-render: memory-maps a .cylacc archive and ray-casts it.
-#include <algorithm>
-#include <cmath>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <tuple>
 
 #include "format/atomic_file.h"
 #include "format/command_line.h"
@@ -18,6 +19,17 @@
 
 namespace cylacc {
 namespace {
+
+const RenderRequest kDefaults;
+
+constexpr RenderDevice kDevices[] = {RenderDevice::gpu, RenderDevice::cpu};
+constexpr Interpolation kInterpolations[] = {Interpolation::kTrilinear, Interpolation::kInverseDistance};
+
+constexpr const char* device_name(RenderDevice device) { return device == RenderDevice::cpu ? "cpu" : "gpu"; }
+
+std::string size_text(std::uint32_t width, std::uint32_t height) {
+    return std::to_string(width) + "x" + std::to_string(height);
+}
 
 const ToolSpec kRender{
     .name = "cylacc-render",
@@ -47,49 +59,68 @@ const ToolSpec kRender{
         "  cylacc-render rotor.cylacc --sweep --size 128x128 --structures cyl-bvh,cart-grid --out-dir sweep",
     .options =
         {
-            {"-o", "OUT.exr", "The OpenEXR image to write: linear RGBA, plus per-pixel work counters."},
-            {"--png", "OUT.png", "Also write an 8-bit sRGB preview over black."},
-            {"--structure", "NAME", "cart-grid, cyl-grid, cart-bvh or cyl-bvh.", "the best stored (cyl-bvh first)"},
-            {"--field", "NAME", "The field to render.", "the archive's first"},
-            {"--frame", "K", "The frame (time step) to render.", "the field's first stored frame"},
-            {"--size", "WxH", "Image size in pixels.", "512x512"},
-            {"--step", "D", "Sampling distance along rays, in the mesh's units.", "part diagonal / 512"},
-            {"--camera", "SPEC",
-             "eye=x,y,z[:target=x,y,z][:up=x,y,z][:fov=deg] or azimuth=deg:elevation=deg[:distance=d]",
-             "azimuth=30:elevation=25, framing the part"},
-            {"--tf", "NAME|FILE", "Transfer function: viridis, inferno, coolwarm, grayscale, or a JSON file.", "viridis"},
-            {"--range", "LO,HI", "Field values mapped to the ends of the transfer function.", "the frame's min and max"},
-            {"--device", "gpu|cpu", "Vulkan device or the CPU reference renderer.", "gpu"},
-            {"--gpu", "NAME", "Use the Vulkan device whose name contains NAME.", "the best device"},
-            {"--interpolation", "trilinear|idw", "Trilinear, or the paper's inverse distance weighting.", "trilinear"},
-            {"--no-early-termination", "", "March every ray to the end (counters then depend only on the view)."},
-            {"--no-counters", "", "Leave the per-pixel counter channels out of the EXR."},
-            {"--validation", "", "Run with the Khronos validation layer and report its messages."},
-            {"--threads", "N", "Threads of the CPU renderer.", "all"},
-            {"--stats", "", "Print the device, load path, timings and the paper's counters."},
-            {"--json", "FILE",
-             "Write the same as JSON (schemas/render-report.schema.json); with --sweep, the sweep report.",
-             "with --sweep, OUT-DIR/sweep.json"},
-            {"--sweep", "", "Measure error against run time over sampling distances instead of writing one image."},
-            {"--steps", "LIST", "Sweep: comma-separated sampling distances.", "the default step x 4,2,1,0.5"},
-            {"--structures", "LIST", "Sweep: comma-separated structures, or all.", "all stored"},
-            {"--interpolations", "LIST", "Sweep: comma-separated trilinear, idw.", "trilinear"},
-            {"--reference-step", "D", "Sweep: the reference render's sampling distance.", "finest swept step / 4"},
-            {"--out-dir", "DIR", "Sweep: where sweep.csv, sweep.json and sweep.svg go.", "the current directory"},
+            option::text("--output", "OUT.exr", "The OpenEXR image to write: linear RGBA, plus per-pixel work counters.")
+                .with_alias("-o"),
+            option::text("--png", "OUT.png", "Also write an 8-bit sRGB preview over black."),
+            option::choice("--structure", "The acceleration structure samples are located through.",
+                           choice_names(kAllStructures, structure_name))
+                .with_default_text("the best stored (cyl-bvh first)"),
+            option::text("--field", "NAME", "The field to render.").with_default_text("the archive's first"),
+            option::integer("--frame", "K", "The frame (time step) to render.", 0, std::numeric_limits<std::uint32_t>::max())
+                .with_default_text("the field's first stored frame"),
+            option::text("--size", "WxH", "Image size in pixels.").with_default(size_text(kDefaults.width, kDefaults.height)),
+            option::number("--step", "D", "Sampling distance along rays, in the mesh's units.", NumberSign::positive)
+                .with_default_text("part diagonal / 512"),
+            option::text("--camera", "SPEC",
+                         "eye=x,y,z[:target=x,y,z][:up=x,y,z][:fov=deg] or azimuth=deg:elevation=deg[:distance=d]")
+                .with_default_text("azimuth=30:elevation=25, framing the part"),
+            option::text("--tf", "NAME|FILE", "Transfer function: viridis, inferno, coolwarm, grayscale, or a JSON file.")
+                .with_default(kDefaults.tf),
+            option::text("--range", "LO,HI", "Field values mapped to the ends of the transfer function.")
+                .with_default_text("the frame's min and max"),
+            option::choice("--device", "Vulkan device or the CPU reference renderer.", choice_names(kDevices, device_name))
+                .with_default(device_name(kDefaults.device)),
+            option::text("--gpu", "NAME", "Use the Vulkan device whose name contains NAME.").with_default_text("the best device"),
+            option::choice("--interpolation", "Trilinear, or the paper's inverse distance weighting.",
+                           choice_names(kInterpolations, interpolation_name))
+                .with_default(interpolation_name(kDefaults.interpolation)),
+            option::flag("--no-early-termination", "March every ray to the end (counters then depend only on the view)."),
+            option::flag("--no-counters", "Leave the per-pixel counter channels out of the EXR."),
+            option::flag("--validation", "Run with the Khronos validation layer and report its messages."),
+            option::threads("Threads of the CPU renderer; 0 = all.", kDefaults.threads),
+            option::flag("--stats", "Print the device, load path, timings and the paper's counters."),
+            option::text("--json", "FILE", "Write the same as JSON (schemas/render-report.schema.json); with --sweep, the sweep report.")
+                .with_default_text("with --sweep, OUT-DIR/sweep.json"),
+            option::flag("--sweep", "Measure error against run time over sampling distances instead of writing one image."),
+            option::number_list("--steps", "LIST", "Sweep: sampling distances.", NumberSign::positive)
+                .with_distinct_items()
+                .with_default_text("the default step x 4,2,1,0.5"),
+            option::choice_list("--structures", "LIST", "Sweep: structures.", choice_names(kAllStructures, structure_name))
+                .with_words({"all"})
+                .with_distinct_items()
+                .with_default_text("all stored"),
+            option::choice_list("--interpolations", "LIST", "Sweep: interpolations.", choice_names(kInterpolations, interpolation_name))
+                .with_distinct_items()
+                .with_default(interpolation_name(kDefaults.interpolation)),
+            option::number("--reference-step", "D", "Sweep: the reference render's sampling distance.", NumberSign::positive)
+                .with_default_text("finest swept step / 4"),
+            option::text("--out-dir", "DIR", "Sweep: where sweep.csv, sweep.json and sweep.svg go.").with_default("."),
         },
     .min_positionals = 1,
     .max_positionals = 1,
 };
 
+// "WxH" as two integers; what sizes a renderer accepts is the render settings' check.
 std::pair<std::uint32_t, std::uint32_t> parse_size(const std::string& text) {
-    const std::size_t x = text.find('x');
-    char* end = nullptr;
-    const auto side = [&](const std::string& s) {
-        const long v = std::strtol(s.c_str(), &end, 10);
-        if (s.empty() || end != s.c_str() + s.size() || v < 1 || v > 16384)
-            throw InputError("--size", "expected WxH with sides in [1, 16384], got '" + text + "'");
+    const auto side = [&](const std::string& digits) {
+        char* end = nullptr;
+        const unsigned long long v = std::strtoull(digits.c_str(), &end, 10);
+        if (digits.empty() || !std::isdigit(static_cast<unsigned char>(digits[0])) || end != digits.c_str() + digits.size() ||
+            v > std::numeric_limits<std::uint32_t>::max())
+            throw InputError("--size", "expected WxH, two whole numbers of pixels, got '" + text + "'");
         return static_cast<std::uint32_t>(v);
     };
+    const std::size_t x = text.find('x');
     if (x == std::string::npos) throw InputError("--size", "expected WxH, got '" + text + "'");
     return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
@@ -108,64 +139,22 @@ std::pair<double, double> parse_range(const std::string& text) {
 
 RenderRequest make_request(const ParsedArgs& args) {
     RenderRequest r;
-    if (const auto s = args.optional_value("--structure")) {
-        r.structure = parse_structure_name(*s);
-        if (!r.structure) throw InputError("--structure", "unknown structure '" + *s + "'; expected cart-grid, cyl-grid, cart-bvh or cyl-bvh");
-    }
+    if (args.has("--structure")) r.structure = named_value(args.text("--structure"), kAllStructures, structure_name);
     r.field = args.optional_value("--field");
-    if (args.has("--frame")) {
-        const long long k = args.integer("--frame", 0);
-        if (k < 0 || k > 0xffffffffLL) throw InputError("--frame", "expected a frame number >= 0");
-        r.frame = static_cast<std::uint32_t>(k);
-    }
-    if (args.has("--size")) std::tie(r.width, r.height) = parse_size(args.value("--size"));
-    r.step = args.number("--step", 0);
-    if (args.has("--step") && !(r.step > 0)) throw InputError("--step", "the sampling distance must be positive, got " + args.value("--step"));
-    if (args.has("--camera")) r.camera = parse_camera_option(args.value("--camera"));
-    r.tf = args.value("--tf", "viridis");
-    if (args.has("--range")) r.range = parse_range(args.value("--range"));
-    const std::string device = args.value("--device", "gpu");
-    if (device == "cpu") r.device = RenderDevice::cpu;
-    else if (device != "gpu") throw InputError("--device", "expected gpu or cpu, got '" + device + "'");
-    const std::string interpolation = args.value("--interpolation", "trilinear");
-    if (interpolation == "idw") r.interpolation = Interpolation::kInverseDistance;
-    else if (interpolation != "trilinear") throw InputError("--interpolation", "expected trilinear or idw, got '" + interpolation + "'");
+    if (args.has("--frame")) r.frame = args.integer<std::uint32_t>("--frame");
+    std::tie(r.width, r.height) = parse_size(args.text("--size"));
+    if (args.has("--step")) r.step = args.number("--step");
+    if (args.has("--camera")) r.camera = parse_camera_option(args.text("--camera"));
+    r.tf = args.text("--tf");
+    if (args.has("--range")) r.range = parse_range(args.text("--range"));
+    r.device = named_value(args.text("--device"), kDevices, device_name);
+    r.interpolation = named_value(args.text("--interpolation"), kInterpolations, interpolation_name);
     if (args.has("--no-early-termination")) r.termination_alpha = 2.0;
     r.counters = !args.has("--no-counters");
     r.validation = args.has("--validation");
     r.gpu_name = args.value("--gpu");
-    const long long threads = args.integer("--threads", 0);
-    if (threads < 0 || threads > 1024) throw InputError("--threads", "expected 0..1024");
-    r.threads = static_cast<unsigned>(threads);
+    r.threads = args.integer<unsigned>("--threads");
     return r;
-}
-
-// A comma-separated list of non-empty items; `option` names it in the error.
-std::vector<std::string> parse_list(const ParsedArgs& args, std::string_view option) {
-    const std::string text = args.value(option);
-    std::vector<std::string> items;
-    std::size_t begin = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', begin);
-        items.push_back(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
-        if (items.back().empty())
-            throw InputError(std::string(option), "expected a comma-separated list without empty items, got '" + text + "'");
-        if (comma == std::string::npos) break;
-        begin = comma + 1;
-    }
-    std::vector<std::string> sorted = items;
-    std::sort(sorted.begin(), sorted.end());
-    if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
-        throw InputError(std::string(option), "'" + *twice + "' is listed twice");
-    return items;
-}
-
-double parse_distance(const std::string& text, const std::string& option) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || !(v > 0))
-        throw InputError(option, "expected a positive sampling distance, got '" + text + "'");
-    return v;
 }
 
 SweepConfig make_sweep_config(const ParsedArgs& args) {
@@ -175,21 +164,13 @@ SweepConfig make_sweep_config(const ParsedArgs& args) {
                                                    "and --interpolations and writes into --out-dir)");
     SweepConfig config;
     config.view = make_request(args);
-    if (args.has("--steps"))
-        for (const std::string& s : parse_list(args, "--steps")) config.steps.push_back(parse_distance(s, "--steps"));
-    if (args.has("--structures") && args.value("--structures") != "all")
-        for (const std::string& s : parse_list(args, "--structures")) {
-            const std::optional<StructureKind> k = parse_structure_name(s);
-            if (!k) throw InputError("--structures", "unknown structure '" + s + "'; expected cart-grid, cyl-grid, cart-bvh or cyl-bvh");
-            config.structures.push_back(*k);
-        }
-    if (args.has("--interpolations"))
-        for (const std::string& s : parse_list(args, "--interpolations")) {
-            if (s == "trilinear") config.interpolations.push_back(Interpolation::kTrilinear);
-            else if (s == "idw") config.interpolations.push_back(Interpolation::kInverseDistance);
-            else throw InputError("--interpolations", "expected trilinear or idw, got '" + s + "'");
-        }
-    if (args.has("--reference-step")) config.reference_step = parse_distance(args.value("--reference-step"), "--reference-step");
+    if (args.has("--steps")) config.steps = args.numbers("--steps");
+    if (args.has("--structures") && args.text("--structures") != "all")
+        for (const std::string& s : args.list("--structures"))
+            config.structures.push_back(named_value(s, kAllStructures, structure_name));
+    for (const std::string& s : args.list("--interpolations"))
+        config.interpolations.push_back(named_value(s, kInterpolations, interpolation_name));
+    if (args.has("--reference-step")) config.reference_step = args.number("--reference-step");
     return config;
 }
 
@@ -207,12 +188,12 @@ int sweep(const ParsedArgs& args) {
     const SweepReport report = run_sweep(archive, config);
     progress.finish();
 
-    const std::filesystem::path dir = args.value("--out-dir", ".");
+    const std::filesystem::path dir = args.text("--out-dir");
     std::error_code error;
     std::filesystem::create_directories(dir, error);
     if (error) throw InputError(dir.string(), "cannot create the output directory: " + error.message());
     write_text_file(dir / "sweep.csv", to_csv(report));
-    write_text_file(args.has("--json") ? std::filesystem::path(args.value("--json")) : dir / "sweep.json",
+    write_text_file(args.has("--json") ? std::filesystem::path(args.text("--json")) : dir / "sweep.json",
                     to_json(report).dump(2) + "\n");
     write_text_file(dir / "sweep.svg", to_svg(report));
     std::cout << to_text(report);
@@ -232,14 +213,9 @@ int render(const ParsedArgs& args) {
     const double open_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - open_start).count();
     RenderOutcome outcome = render_archive(archive, request);
     outcome.archive_open_seconds = open_seconds;
-    write_exr(outcome.image, args.value("-o"));
-    if (args.has("--png")) write_png(outcome.image, args.value("--png"));
-    if (args.has("--json")) {
-        const std::string text = to_json(outcome).dump(2) + "\n";
-        AtomicFile file(args.value("--json"));
-        file.write(text.data(), text.size());
-        file.commit();
-    }
+    write_exr(outcome.image, args.text("--output"));
+    if (args.has("--png")) write_png(outcome.image, args.text("--png"));
+    if (args.has("--json")) write_text_file(args.text("--json"), to_json(outcome).dump(2) + "\n");
     if (args.has("--stats")) std::cout << to_text(outcome);
     if (outcome.validation_messages) {
         std::cerr << "cylacc-render: error: the validation layer reported " << outcome.validation_messages

@@ -11,7 +11,8 @@ const ToolSpec kSpec{
     .summary = "a tool for testing the parser",
     .usage = "INPUT [options]",
     .description = "",
-    .options = {{"--structures", "LIST", "Which structures.", "all"}, {"--dry-run", "", "Only look."}},
+    .options = {option::text("--structures", "LIST", "Which structures.").with_default("all"),
+                option::flag("--dry-run", "Only look.")},
     .min_positionals = 1,
     .max_positionals = 1,
 };
