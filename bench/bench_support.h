@@ -120,26 +120,6 @@ inline double paper_step(PumpPart part) {
     return 1e-3;
 }
 
-inline std::vector<PumpPart> parse_parts(const std::string& list) {
-    std::vector<PumpPart> parts;
-    std::stringstream ss(list);
-    std::string name;
-    while (std::getline(ss, name, ',')) {
-        const auto p = parse_pump_part(name);
-        if (!p) throw std::runtime_error("unknown part '" + name + "' (diffuser, inlet, rotor)");
-        parts.push_back(*p);
-    }
-    return parts;
-}
-
-inline std::vector<double> parse_doubles(const std::string& list) {
-    std::vector<double> v;
-    std::stringstream ss(list);
-    std::string item;
-    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-    return v;
-}
-
 // ---- A part as the structures see it.
 
 struct PreparedPart {

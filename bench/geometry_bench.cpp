@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_options.h"
 #include "bench/bench_support.h"
 #include "format/hex_predicate.h"
 #include "format/locate.h"
@@ -34,33 +35,24 @@ namespace {
 using namespace cylacc;
 using bench::Clock;
 using bench::seconds_since;
-struct Options {
-    double scale = 1.0;
-    std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
+struct Options : bench::PumpRun {
     std::size_t points = 1'000'000;
-    std::size_t exact_cells = 0;
-    unsigned threads = 0;
+    std::size_t exact_cells = 0;  // 0: every cell
+
+    Options() = default;
+    explicit Options(const ParsedArgs& args)
+        : PumpRun(args), points(args.integer<std::size_t>("--points")), exact_cells(args.integer<std::size_t>("--exact-cells")) {}
 };
 
-Options parse(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const auto next = [&]() -> std::string {
-            if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--scale") o.scale = std::stod(next());
-        else if (a == "--points") o.points = std::stoull(next());
-        else if (a == "--exact-cells") o.exact_cells = std::stoull(next());
-        else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(next()));
-        else if (a == "--parts") o.parts = bench::parse_parts(next());
-        else {
-            throw std::runtime_error("usage: geometry_bench [--scale S] [--parts LIST] [--points N] [--exact-cells N] [--threads N]");
-        }
-    }
-    return o;
-}
+const Options kDefaults;
+
+const ToolSpec kGeometryBench = bench::pump_program(
+    "geometry_bench", "stored bounds, the CGAL exact check and Newton's iterations on the synthetic pump",
+    {
+        option::integer("--points", "N", "Sample points of the Newton workload.", 1).with_default(kDefaults.points),
+        option::integer("--exact-cells", "N", "Cells the exact check covers, an evenly strided sample beyond; 0 = all.", 0)
+            .with_default(kDefaults.exact_cells),
+    });
 
 // The exact check over `threads` slices of the cells, merged.
 ExactCheckReport exact_check_parallel(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds,
@@ -147,10 +139,7 @@ void print_newton(const char* precision, const NewtonStats<T>& s) {
                         static_cast<unsigned long long>(s.accepted[b]), static_cast<unsigned long long>(s.all[b]));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
-    const Options o = parse(argc, argv);
+int run(const Options& o) {
     const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     std::printf("machine: %s\nscale %g, %zu sample points, threads %u\n", bench::machine_info().line().c_str(), o.scale,
                 o.points, threads);
@@ -218,7 +207,8 @@ int main(int argc, char** argv) try {
         print_newton("double", double_stats);
     }
     return 0;
-} catch (const std::exception& e) {
-    std::fprintf(stderr, "geometry_bench: %s\n", e.what());
-    return 1;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_program(kGeometryBench, argc, argv, run); }

@@ -31,6 +31,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_options.h"
 #include "bench/bench_support.h"
 #include "preprocess/mesh/vtu_writer.h"
 #include "preprocess/oracles/cell_oracle.h"
@@ -40,40 +41,35 @@ namespace {
 using namespace cylacc;
 using namespace cylacc::bench;
 
-struct Options {
-    double scale = 1.0;
-    std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
+struct Options : bench::PumpRun {
     std::vector<std::string> meshes;
     std::uint64_t points = 200000;
-    unsigned threads = 0;  // 0: all hardware threads
     unsigned repeats = 3;  // each timing is the best of this many runs: the machine is shared
     std::string work_dir = "bench-work";
     std::string json_path;
+
+    Options() = default;
+    explicit Options(const ParsedArgs& args)
+        : PumpRun(args),
+          meshes(args.all("--mesh")),
+          points(args.integer<std::uint64_t>("--points")),
+          repeats(args.integer<unsigned>("--repeats")),
+          work_dir(args.text("--work-dir")),
+          json_path(args.value("--json")) {}
 };
 
-Options parse(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--scale") o.scale = std::stod(value());
-        else if (a == "--parts") {
-            const std::string list = value();
-            o.parts = list == "none" ? std::vector<PumpPart>{} : parse_parts(list);
-        } else if (a == "--mesh") o.meshes.push_back(value());
-        else if (a == "--points") o.points = std::stoull(value());
-        else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(value()));
-        else if (a == "--repeats") o.repeats = std::max(1u, static_cast<unsigned>(std::stoul(value())));
-        else if (a == "--work-dir") o.work_dir = value();
-        else if (a == "--json") o.json_path = value();
-        else throw std::runtime_error("unknown option " + a + " (see the comment at the top of locate_peers_bench.cpp)");
-    }
-    if (!(o.scale > 0.0) || o.points == 0) throw std::runtime_error("scale and points must be positive");
-    return o;
-}
+const Options kDefaults;
+
+const ToolSpec kLocatePeersBench = bench::pump_program(
+    "locate_peers_bench", "CPU point location: cylacc's structures beside Embree's point query, and inputs for VTK's",
+    {
+        option::text("--mesh", "FILE", "Also a mesh file cylacc-bake reads, named by its stem.").with_repeats(),
+        option::integer("--points", "N", "Samples of the default view per input.", 1).with_default(kDefaults.points),
+        option::integer("--repeats", "N", "Each timing is the best of N runs.", 1).with_default(kDefaults.repeats),
+        option::text("--work-dir", "DIR", "Where the inputs of the VTK peer go.").with_default(kDefaults.work_dir),
+        option::text("--json", "FILE", "Also write the results as JSON."),
+    },
+    bench::parts_option().with_words({"none"}));
 
 template <class T>
 void write_raw(const std::filesystem::path& path, const std::vector<T>& v) {
@@ -88,10 +84,7 @@ struct Timing {
     double qps() const { return ratio(double(queries), seconds); }
 };
 
-}  // namespace
-
-int main(int argc, char** argv) try {
-    const Options opt = parse(argc, argv);
+int run(const Options& opt) {
     const MachineInfo machine = machine_info();
     const unsigned all = opt.threads ? opt.threads : std::max(1u, machine.hardware_threads);
     std::vector<unsigned> thread_counts{1};
@@ -103,9 +96,7 @@ int main(int argc, char** argv) try {
                 RTC_VERSION_PATCH);
     nlohmann::json report = {{"bench", "locate_peers"}, {"machine", machine.to_json()}, {"scale", opt.scale},
                              {"threads", thread_counts}, {"repeats", opt.repeats}};
-    std::string command;
-    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-    report["command"] = command;
+    report["command"] = opt.command;
 
     // The pump's parts, then the mesh files, one at a time.
     const std::size_t inputs = opt.parts.size() + opt.meshes.size();
@@ -224,7 +215,8 @@ int main(int argc, char** argv) try {
     }
     if (!opt.json_path.empty()) std::ofstream(opt.json_path) << report.dump(1) << '\n';
     return 0;
-} catch (const std::exception& e) {
-    std::fprintf(stderr, "locate_peers_bench: %s\n", e.what());
-    return 1;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_program(kLocatePeersBench, argc, argv, run); }

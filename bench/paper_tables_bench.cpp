@@ -31,6 +31,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_options.h"
 #include "bench/bench_support.h"
 #include "preprocess/structures/structure_stats.h"
 
@@ -97,45 +98,50 @@ nlohmann::json paper_json(PumpPart part) {
 
 // ---- Options.
 
-struct Options {
-    double scale = 1.0;
-    std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
-    unsigned threads = 0;  // 0: all hardware threads
+struct Options : PumpRun {
     std::uint32_t size = 768;
     std::uint64_t min_samples = 1000000;
     std::uint32_t stride = 0;  // 0: from min_samples
     std::uint64_t sweep_min_samples = 250000;  // the sweeps' own, coarser pixel subset (at 1x the step)
-    std::vector<double> lambda2_sweep, step_sweep;
+    std::vector<double> lambda2_sweep, step_sweep;  // empty: no sweep
     std::string json_path;
     std::string callgrind_structure;
     std::uint64_t callgrind_samples = 20000;
+
+    Options() = default;
+    explicit Options(const ParsedArgs& args)
+        : PumpRun(args),
+          size(args.integer<std::uint32_t>("--size")),
+          min_samples(args.integer<std::uint64_t>("--min-samples")),
+          stride(args.integer<std::uint32_t>("--stride")),
+          sweep_min_samples(args.integer<std::uint64_t>("--sweep-min-samples")),
+          json_path(args.value("--json")),
+          callgrind_structure(args.value("--callgrind-workload")),
+          callgrind_samples(args.integer<std::uint64_t>("--callgrind-samples")) {
+        if (args.has("--lambda2-sweep")) lambda2_sweep = args.numbers("--lambda2-sweep");
+        if (args.has("--step-sweep")) step_sweep = args.numbers("--step-sweep");
+    }
 };
 
-Options parse(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--scale") o.scale = std::stod(value());
-        else if (a == "--parts") o.parts = parse_parts(value());
-        else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(value()));
-        else if (a == "--size") o.size = static_cast<std::uint32_t>(std::stoul(value()));
-        else if (a == "--min-samples") o.min_samples = std::stoull(value());
-        else if (a == "--sweep-min-samples") o.sweep_min_samples = std::stoull(value());
-        else if (a == "--stride") o.stride = static_cast<std::uint32_t>(std::stoul(value()));
-        else if (a == "--lambda2-sweep") o.lambda2_sweep = parse_doubles(value());
-        else if (a == "--step-sweep") o.step_sweep = parse_doubles(value());
-        else if (a == "--json") o.json_path = value();
-        else if (a == "--callgrind-workload") o.callgrind_structure = value();
-        else if (a == "--callgrind-samples") o.callgrind_samples = std::stoull(value());
-        else throw std::runtime_error("unknown option " + a + " (see the comment at the top of paper_tables_bench.cpp)");
-    }
-    if (!(o.scale > 0.0) || o.size == 0 || o.min_samples == 0) throw std::runtime_error("scale, size and min-samples must be positive");
-    return o;
-}
+const Options kDefaults;
+
+const ToolSpec kPaperTablesBench = pump_program(
+    "paper_tables_bench", "the paper's Tables 2 and 3 and Figures 9 and 10 (CPU side) on the synthetic pump",
+    {
+        option::integer("--size", "N", "Side of the view in pixels.", 1, 0xffffffffLL).with_default(kDefaults.size),
+        option::integer("--min-samples", "N", "Samples of the view subset at least.", 1).with_default(kDefaults.min_samples),
+        option::integer("--stride", "K", "Every K-th pixel in x and y; 0 = from --min-samples.", 0, 0xffffffffLL)
+            .with_default(kDefaults.stride),
+        option::number_list("--lambda2-sweep", "LIST", "Second-level densities to sweep.", NumberSign::positive),
+        option::number_list("--step-sweep", "LIST", "Multiples of the paper's sampling distance to sweep.", NumberSign::positive),
+        option::integer("--sweep-min-samples", "N", "Samples of the sweeps' own subset at least.", 1)
+            .with_default(kDefaults.sweep_min_samples),
+        option::text("--json", "FILE", "Also write the results as JSON."),
+        option::choice("--callgrind-workload", "Run only the queries of this structure, on one thread, for callgrind.",
+                       {std::begin(kStructureNames), std::end(kStructureNames)}),
+        option::integer("--callgrind-samples", "N", "Queries of the callgrind workload.", 1)
+            .with_default(kDefaults.callgrind_samples),
+    });
 
 // ---- Work over a sample set.
 
@@ -257,10 +263,7 @@ int callgrind_workload(const Options& opt) {
     return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
-    const Options opt = parse(argc, argv);
+int run(const Options& opt) {
     if (!opt.callgrind_structure.empty()) return callgrind_workload(opt);
 
     const MachineInfo machine = machine_info();
@@ -280,9 +283,7 @@ int main(int argc, char** argv) try {
                              {"leaf_size", 1},
                              {"min_samples", opt.min_samples},
                              {"sweep_min_samples", opt.sweep_min_samples}};
-    std::string command;
-    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-    report["command"] = command;
+    report["command"] = opt.command;
     const auto run_start = Clock::now();
 
     for (PumpPart part_id : opt.parts) {
@@ -491,7 +492,8 @@ int main(int argc, char** argv) try {
     std::printf("total %.1f s; process peak resident %.0f MiB\n", seconds_since(run_start), run_peak_mib());
     if (!opt.json_path.empty()) std::ofstream(opt.json_path) << report.dump(1) << '\n';
     return 0;
-} catch (const std::exception& e) {
-    std::fprintf(stderr, "paper_tables_bench: %s\n", e.what());
-    return 1;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_program(kPaperTablesBench, argc, argv, run); }

@@ -9,7 +9,6 @@
 // (one part per run, e.g. with --part, gives each part's own); `/usr/bin/time -v` agrees.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <sys/resource.h>
@@ -17,9 +16,12 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_options.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 
 namespace {
+
+using namespace cylacc;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -31,33 +33,23 @@ double peak_rss_mib() {
     return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    using namespace cylacc;
-    std::vector<PumpPart> parts = {PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
-    PumpConfig config;
+struct Options : bench::PumpRun {
     bool time_frame = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        if (arg == "--part" && i + 1 < argc) {
-            const auto part = parse_pump_part(argv[++i]);
-            if (!part) {
-                std::fprintf(stderr, "unknown part '%s'\n", argv[i]);
-                return 2;
-            }
-            parts = {*part};
-        } else if (arg == "--scale" && i + 1 < argc) {
-            config.scale = std::atof(argv[++i]);
-        } else if (arg == "--threads" && i + 1 < argc) {
-            config.threads = static_cast<unsigned>(std::atoi(argv[++i]));
-        } else if (arg == "--frame") {
-            time_frame = true;
-        } else {
-            std::fprintf(stderr, "usage: %s [--part P] [--scale S] [--threads N] [--frame]\n", argv[0]);
-            return 2;
-        }
-    }
+
+    Options() = default;
+    explicit Options(const ParsedArgs& args) : PumpRun(args), time_frame(args.has("--frame")) {}
+};
+
+const ToolSpec kPumpGenerateBench = bench::pump_program(
+    "pump_generate_bench", "generation time of the synthetic pump's parts",
+    {option::flag("--frame", "Also time one frame of each field.")}, bench::parts_option().with_alias("--part"));
+
+int run(const Options& opt) {
+    const std::vector<PumpPart>& parts = opt.parts;
+    PumpConfig config;
+    config.scale = opt.scale;
+    config.threads = opt.threads;
+    const bool time_frame = opt.time_frame;
     utsname machine{};
     uname(&machine);
     std::printf("machine: %s %s, %u hardware threads; scale %g, threads %u (0 = all)\n", machine.sysname,
@@ -91,3 +83,7 @@ int main(int argc, char** argv) {
     std::printf("total build %.3f s\n", total);
     return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return cylacc::bench::run_program(kPumpGenerateBench, argc, argv, run); }

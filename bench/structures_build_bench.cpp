@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_options.h"
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/structures/cartesian_bvh_builder.h"
@@ -146,46 +147,26 @@ std::vector<Vec3f> inside_points(const CellMesh& mesh, std::size_t n) {
     return out;
 }
 
-struct Options {
-    double scale = 1.0;
-    std::vector<PumpPart> parts{PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
-    unsigned threads = 0;
+struct Options : bench::PumpRun {
     std::size_t queries = 0;
     std::string json_path;
+
+    Options() = default;
+    explicit Options(const ParsedArgs& args)
+        : PumpRun(args), queries(args.integer<std::size_t>("--queries")), json_path(args.value("--json")) {}
 };
 
-Options parse(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--scale") o.scale = std::stod(value());
-        else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(value()));
-        else if (a == "--queries") o.queries = std::stoul(value());
-        else if (a == "--json") o.json_path = value();
-        else if (a == "--parts") {
-            o.parts.clear();
-            std::stringstream ss(value());
-            std::string name;
-            while (std::getline(ss, name, ',')) {
-                const auto p = parse_pump_part(name);
-                if (!p) throw std::runtime_error("unknown part " + name);
-                o.parts.push_back(*p);
-            }
-        } else {
-            throw std::runtime_error("unknown option " + a);
-        }
-    }
-    return o;
-}
+const Options kDefaults;
 
-}  // namespace
+const ToolSpec kStructuresBuildBench = bench::pump_program(
+    "structures_build_bench", "build the four structures for the synthetic pump beside Embree's BVH builder",
+    {
+        option::integer("--queries", "N", "Points inside cells to locate through each structure; 0 = none.", 0)
+            .with_default(kDefaults.queries),
+        option::text("--json", "FILE", "Also write the results as JSON."),
+    });
 
-int main(int argc, char** argv) try {
-    const Options opt = parse(argc, argv);
+int run(const Options& opt) {
     const unsigned threads = opt.threads ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
     std::printf("machine: %s, %u hardware threads; building on %u threads\n", cpu_model().c_str(),
                 std::thread::hardware_concurrency(), threads);
@@ -282,7 +263,8 @@ int main(int argc, char** argv) try {
     rtcReleaseDevice(device);
     if (!opt.json_path.empty()) std::ofstream(opt.json_path) << report.dump(2) << '\n';
     return 0;
-} catch (const std::exception& e) {
-    std::fprintf(stderr, "structures_build_bench: %s\n", e.what());
-    return 1;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_program(kStructuresBuildBench, argc, argv, run); }
