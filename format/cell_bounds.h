@@ -24,6 +24,24 @@ struct CylBox {
     friend constexpr bool operator==(const CylBox&, const CylBox&) = default;
 };
 
+// The box of a cell's corners, and its longest side (the scale of the cell's size tolerances).
+template <class T, std::size_t N>
+constexpr Aabb<T> corner_box(const std::array<Vec3<T>, N>& corners) {
+    Aabb<T> b{corners[0], corners[0]};
+    for (const Vec3<T>& c : corners)
+        for (int k = 0; k < 3; ++k) {
+            b.lo[k] = c[k] < b.lo[k] ? c[k] : b.lo[k];
+            b.hi[k] = b.hi[k] < c[k] ? c[k] : b.hi[k];
+        }
+    return b;
+}
+
+template <class T>
+constexpr T longest_side(const Aabb<T>& b) {
+    const T x = b.hi.x - b.lo.x, y = b.hi.y - b.lo.y, z = b.hi.z - b.lo.z;
+    return x < y ? (y < z ? z : y) : (x < z ? z : x);
+}
+
 using AabbD = Aabb<double>;
 using AabbF = Aabb<float>;
 using CylBoxD = CylBox<double>;

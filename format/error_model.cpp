@@ -38,14 +38,7 @@ CellErrorScale cell_error_scale(const std::array<Vec3d, 8>& corners) {
         const double len = length(corners[kHexEdges[e][1]] - corners[kHexEdges[e][0]]);
         longest[kEdgeDirection[e]] = std::max(longest[kEdgeDirection[e]], len);
     }
-    Vec3d lo = corners[0], hi = corners[0];
-    for (const Vec3d& c : corners)
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], c[k]);
-            hi[k] = std::max(hi[k], c[k]);
-        }
-    const Vec3d ext = hi - lo;
-    return {longest[0] + longest[1] + longest[2], std::max({ext.x, ext.y, ext.z})};
+    return {longest[0] + longest[1] + longest[2], longest_side(corner_box(corners))};
 }
 
 double accepted_distance(const CellErrorScale& scale) {

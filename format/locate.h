@@ -22,6 +22,7 @@
 #include "format/cell_mesh.h"
 #include "format/cylindrical.h"
 #include "format/grid_layout.h"
+#include "format/counters.h"
 #include "format/hex_predicate.h"
 #include "format/parallel.h"
 #include "format/vec3.h"
@@ -39,16 +40,12 @@ struct LocateCounters {
     std::uint64_t not_converged = 0;       // predicate gave up: counted as "not inside"
     std::uint64_t invalid_references = 0;  // hostile input: index out of range, stack or loop bound hit
 
-    LocateCounters& operator+=(const LocateCounters& o) {
-        queries += o.queries;
-        found += o.found;
-        cells_tested += o.cells_tested;
-        internal_nodes_visited += o.internal_nodes_visited;
-        leaf_nodes_visited += o.leaf_nodes_visited;
-        not_converged += o.not_converged;
-        invalid_references += o.invalid_references;
-        return *this;
+    static constexpr auto fields() {
+        using C = LocateCounters;
+        return std::tuple{&C::queries, &C::found, &C::cells_tested, &C::internal_nodes_visited,
+                          &C::leaf_nodes_visited, &C::not_converged, &C::invalid_references};
     }
+    LocateCounters& operator+=(const LocateCounters& o) { return add_counters(*this, o); }
     friend bool operator==(const LocateCounters&, const LocateCounters&) = default;
 };
 

@@ -38,14 +38,7 @@ CellQuality assess_cell(const std::array<Vec3d, 8>& corners) {
     for (double u : {0.5 - g, 0.5 + g})
         for (double v : {0.5 - g, 0.5 + g})
             for (double w : {0.5 - g, 0.5 + g}) q.volume += jacobian_det(corners, u, v, w) / 8;
-    Vec3d lo = corners[0], hi = corners[0];
-    for (const Vec3d& c : corners)
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], c[k]);
-            hi[k] = std::max(hi[k], c[k]);
-        }
-    const Vec3d ext = hi - lo;
-    const double s = std::max({ext.x, ext.y, ext.z});
+    const double s = longest_side(corner_box(corners));
     q.degenerate = !(s > 0) || std::abs(q.volume) <= kDegenerateVolume * s * s * s;
     return q;
 }

@@ -16,15 +16,6 @@
 
 namespace cylacc {
 
-CellOracleCounters& CellOracleCounters::operator+=(const CellOracleCounters& o) {
-    queries += o.queries;
-    found += o.found;
-    shared += o.shared;
-    cells_tested += o.cells_tested;
-    not_converged += o.not_converged;
-    return *this;
-}
-
 namespace {
 
 using Predicate = HexPredicateTraits<double>;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "format/cell_mesh.h"
+#include "format/counters.h"
 #include "format/vec3.h"
 
 namespace cylacc {
@@ -35,7 +36,11 @@ struct CellOracleCounters {
     std::uint64_t cells_tested = 0;    // predicate calls, i.e. cells whose Embree box held the point
     std::uint64_t not_converged = 0;   // predicate gave up: counted as "not inside"
 
-    CellOracleCounters& operator+=(const CellOracleCounters& o);
+    static constexpr auto fields() {
+        using C = CellOracleCounters;
+        return std::tuple{&C::queries, &C::found, &C::shared, &C::cells_tested, &C::not_converged};
+    }
+    CellOracleCounters& operator+=(const CellOracleCounters& o) { return add_counters(*this, o); }
     friend bool operator==(const CellOracleCounters&, const CellOracleCounters&) = default;
 };
 

@@ -26,19 +26,6 @@ std::vector<Vec3d> default_ray_directions() {
     };
 }
 
-SurfaceOracleCounters& SurfaceOracleCounters::operator+=(const SurfaceOracleCounters& o) {
-    queries += o.queries;
-    inside += o.inside;
-    outside += o.outside;
-    in_band += o.in_band;
-    undetermined += o.undetermined;
-    rays += o.rays;
-    degenerate_rays += o.degenerate_rays;
-    degenerate_hits += o.degenerate_hits;
-    split_votes += o.split_votes;
-    return *this;
-}
-
 namespace {
 
 Vec3d to_double(Vec3f p) { return {p.x, p.y, p.z}; }

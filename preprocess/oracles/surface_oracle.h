@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "format/cell_mesh.h"
+#include "format/counters.h"
 #include "format/hex_predicate.h"
 #include "format/vec3.h"
 #include "preprocess/oracles/boundary_surface.h"
@@ -65,7 +66,13 @@ struct SurfaceOracleCounters {
     std::uint64_t degenerate_hits = 0;  // hits near an edge or vertex, or at t ≈ 0
     std::uint64_t split_votes = 0;      // points whose non-abstaining directions disagreed
 
-    SurfaceOracleCounters& operator+=(const SurfaceOracleCounters& o);
+    static constexpr auto fields() {
+        using C = SurfaceOracleCounters;
+        return std::tuple{&C::queries,         &C::inside,          &C::outside,
+                          &C::in_band,         &C::undetermined,    &C::rays,
+                          &C::degenerate_rays, &C::degenerate_hits, &C::split_votes};
+    }
+    SurfaceOracleCounters& operator+=(const SurfaceOracleCounters& o) { return add_counters(*this, o); }
 };
 
 // What the band is made of, for the report.

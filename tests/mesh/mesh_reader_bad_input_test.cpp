@@ -33,21 +33,24 @@ const std::string kCube =
     "LOOKUP_TABLE default\n"
     "0 1 2 3 4 5 6 7\n";
 
-void expect_legacy_error(const std::string& tag, const std::string& text, const std::string& problem,
-                         ReadOptions options = {}) {
+// `text` written as `file_name` in a fresh scratch directory must fail to read with `problem`.
+void expect_file_error(const std::string& tag, const std::string& file_name, const std::string& text,
+                       const std::string& problem, ReadOptions options = {}) {
     ScratchDir dir(tag);
-    const auto path = dir / "bad.vtk";
+    const auto path = dir / file_name;
     test::spit(path, text);
     require_input_error([&] { read_mesh(path, options); }, path, problem);
+}
+
+void expect_legacy_error(const std::string& tag, const std::string& text, const std::string& problem,
+                         ReadOptions options = {}) {
+    expect_file_error(tag, "bad.vtk", text, problem, options);
 }
 
 // A valid file from a third-party writer, edited.
 void expect_fixture_edit_error(const std::string& tag, const std::string& fixture_name, const std::string& from,
                                const std::string& to, const std::string& problem) {
-    ScratchDir dir(tag);
-    const auto path = dir / fixture_name;
-    test::spit(path, replace_once(test::slurp(fixture(fixture_name)), from, to));
-    require_input_error([&] { read_mesh(path); }, path, problem);
+    expect_file_error(tag, fixture_name, replace_once(test::slurp(fixture(fixture_name)), from, to), problem);
 }
 
 }  // namespace
@@ -150,9 +153,7 @@ TEST_CASE("legacy: unknown keyword", "[bad-input]") {
 
 TEST_CASE("vtu: malformed XML", "[bad-input]") {
     const std::string text = test::slurp(fixture("vtk_xml_ascii.vtu"));
-    ScratchDir dir("xml");
-    test::spit(dir / "cut.vtu", text.substr(0, text.size() / 2));
-    require_input_error([&] { read_mesh(dir / "cut.vtu"); }, dir / "cut.vtu", "malformed XML");
+    expect_file_error("xml", "cut.vtu", text.substr(0, text.size() / 2), "malformed XML");
 }
 
 TEST_CASE("vtu: wrong cell count", "[bad-input]") {
@@ -173,9 +174,7 @@ TEST_CASE("vtu: base64 garbage", "[bad-input]") {
     const std::size_t at = text.find('>', text.find("Name=\"pressure\"")) + 20;
     std::string bad = text;
     bad[at] = '!';
-    ScratchDir dir("b64");
-    test::spit(dir / "bad.vtu", bad);
-    require_input_error([&] { read_mesh(dir / "bad.vtu"); }, dir / "bad.vtu", "invalid base64 character '!'");
+    expect_file_error("b64", "bad.vtu", bad, "invalid base64 character '!'");
 }
 
 TEST_CASE("vtu: zlib data that does not decompress", "[bad-input]") {
@@ -187,18 +186,14 @@ TEST_CASE("vtu: zlib data that does not decompress", "[bad-input]") {
     std::memcpy(&blocks, text.data() + base, 4);
     const std::size_t data = base + 4 * (3 + blocks);
     for (std::size_t i = 2; i < 12; ++i) text[data + i] = static_cast<char>(text[data + i] ^ 0x5a);
-    ScratchDir dir("zlib");
-    test::spit(dir / "bad.vtu", text);
-    require_input_error([&] { read_mesh(dir / "bad.vtu"); }, dir / "bad.vtu", "does not decompress");
+    expect_file_error("zlib", "bad.vtu", text, "does not decompress");
 }
 
 TEST_CASE("vtu: appended data cut short", "[bad-input]") {
     const std::string text = test::slurp(fixture("vtk_xml_appended_raw.vtu"));
-    ScratchDir dir("short");
     // The file ends with offsets (4 + 64 bytes), types (4 + 8) and 29 bytes of closing tags:
     // cut inside the offsets.
-    test::spit(dir / "short.vtu", text.substr(0, text.size() - 50));
-    require_input_error([&] { read_mesh(dir / "short.vtu"); }, dir / "short.vtu", "the file holds at most");
+    expect_file_error("short", "short.vtu", text.substr(0, text.size() - 50), "the file holds at most");
 }
 
 TEST_CASE("vtu: an appended offset beyond the data", "[bad-input]") {

@@ -91,6 +91,15 @@ void check_equals_brute_force(const CellMesh& mesh, std::size_t float_points, st
     CHECK(shared > 0);
 }
 
+// The positions of `count` agreement points (inside, near the boundary and outside) of a mesh.
+std::vector<Vec3f> agreement_positions(const CellMesh& mesh, const BoundarySurface& surface, std::size_t count) {
+    AgreementConfig config;
+    config.points = count;
+    std::vector<Vec3f> p;
+    for (const SamplePoint& sp : draw_agreement_points(mesh.view(), surface, config)) p.push_back(sp.p);
+    return p;
+}
+
 }  // namespace
 
 TEST_CASE("cell oracle equals brute force on a jittered cube grid across the axis") {
@@ -133,10 +142,7 @@ TEST_CASE("cell oracle batch queries are the single queries on any thread count"
     const CellMesh& mesh = pump_mesh(PumpPart::inlet, 0.002);
     const CellOracle oracle(mesh.view());
     const BoundarySurface surface = extract_boundary_surface(mesh.view());
-    AgreementConfig config;
-    config.points = 4000;
-    std::vector<Vec3f> p;
-    for (const SamplePoint& sp : draw_agreement_points(mesh.view(), surface, config)) p.push_back(sp.p);
+    const std::vector<Vec3f> p = agreement_positions(mesh, surface, 4000);
     std::vector<std::uint32_t> one(p.size()), two(p.size());
     const CellOracleCounters c1 = oracle.query_batch(p, one, 1);
     const CellOracleCounters c2 = oracle.query_batch(p, two, 2);
@@ -160,10 +166,7 @@ TEST_CASE("cell oracle throughput against brute force on the same points") {
         const CellOracle oracle(mesh.view());
         const BruteForceLocator brute(mesh.view());
         const BoundarySurface surface = extract_boundary_surface(mesh.view());
-        AgreementConfig config;
-        config.points = 2000;
-        std::vector<Vec3f> p;
-        for (const SamplePoint& sp : draw_agreement_points(mesh.view(), surface, config)) p.push_back(sp.p);
+        const std::vector<Vec3f> p = agreement_positions(mesh, surface, 2000);
         std::vector<std::uint32_t> out(p.size());
         auto t0 = Clock::now();
         oracle.query_batch(p, out, 1);

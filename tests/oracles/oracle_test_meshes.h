@@ -27,6 +27,16 @@ inline double hash_unit(std::uint64_t x) {
     return double((x ^ (x >> 31)) >> 11) * 0x1p-53;
 }
 
+// The ni×nj×nk cells of a structured vertex numbering id(i, j, k), in VTK order.
+template <class VertexId>
+void add_structured_hexes(CellMesh& mesh, int ni, int nj, int nk, const VertexId& id) {
+    for (int h = 0; h < nk; ++h)
+        for (int j = 0; j < nj; ++j)
+            for (int i = 0; i < ni; ++i)
+                mesh.hexes.push_back({id(i, j, h), id(i + 1, j, h), id(i + 1, j + 1, h), id(i, j + 1, h),
+                                      id(i, j, h + 1), id(i + 1, j, h + 1), id(i + 1, j + 1, h + 1), id(i, j + 1, h + 1)});
+}
+
 // A k×l×m block of cells over [lo, lo + size], every vertex moved by up to `jitter` of the
 // spacing in each coordinate (0: a regular grid). Cells are in VTK order, positive Jacobian.
 inline CellMesh structured_block(int k, int l, int m, Vec3d lo, Vec3d size, double jitter = 0, std::uint64_t seed = 1) {
@@ -42,11 +52,7 @@ inline CellMesh structured_block(int k, int l, int m, Vec3d lo, Vec3d size, doub
                 ++n;
                 mesh.positions.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
             }
-    for (int h = 0; h < m; ++h)
-        for (int j = 0; j < l; ++j)
-            for (int i = 0; i < k; ++i)
-                mesh.hexes.push_back({id(i, j, h), id(i + 1, j, h), id(i + 1, j + 1, h), id(i, j + 1, h),
-                                      id(i, j, h + 1), id(i + 1, j, h + 1), id(i + 1, j + 1, h + 1), id(i, j + 1, h + 1)});
+    add_structured_hexes(mesh, k, l, m, id);
     return mesh;
 }
 
@@ -70,11 +76,7 @@ inline CellMesh cylindrical_block(double r0, double r1, double theta0, double sp
                 mesh.positions.push_back({static_cast<float>(r * std::cos(t)), static_cast<float>(r * std::sin(t)),
                                           static_cast<float>(z)});
             }
-    for (int h = 0; h < nz; ++h)
-        for (int j = 0; j < nt; ++j)
-            for (int i = 0; i < nr; ++i)
-                mesh.hexes.push_back({id(i, j, h), id(i + 1, j, h), id(i + 1, j + 1, h), id(i, j + 1, h),
-                                      id(i, j, h + 1), id(i + 1, j, h + 1), id(i + 1, j + 1, h + 1), id(i, j + 1, h + 1)});
+    add_structured_hexes(mesh, nr, nt, nz, id);
     return mesh;
 }
 
