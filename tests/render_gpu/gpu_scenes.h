@@ -26,22 +26,9 @@
 #include "runtime/gpu_renderer.h"
 #include "runtime/transfer_function.h"
 #include "runtime/vulkan_context.h"
+#include "tests/runtime/validated_context.h"
 
 namespace cylacc::test {
-
-inline VulkanContext::Config validated() {
-    VulkanContext::Config c;
-    c.validation = true;
-    // A hang in a test is a failure within a minute, not a stalled suite.
-    c.wait_timeout_ns = 120'000'000'000ull;
-    return c;
-}
-
-#define CYLACC_REQUIRE_VALIDATION_SILENT(context)             \
-    do {                                                      \
-        INFO((context).validation_report());                  \
-        REQUIRE((context).validation_message_count() == 0);   \
-    } while (false)
 
 inline constexpr std::array<GpuStructure, 4> kAllStructures = {
     GpuStructure::kCartesianGrid, GpuStructure::kCylindricalGrid, GpuStructure::kCartesianBvh,

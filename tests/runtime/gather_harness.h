@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the runtime tests: a validated lavapipe context and the self-test kernel
-// (shaders/section_gather.comp) with its CPU reference.
+// Shared by the runtime tests: the self-test kernel (shaders/section_gather.comp) with its CPU
+// reference, beside the validated context (tests/runtime/validated_context.h).
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -14,23 +14,9 @@
 #include "runtime/vulkan_context.h"
 #include "shaders/section_gather.h"
 #include "shaders/section_gather.spv.h"
+#include "tests/runtime/validated_context.h"
 
 namespace cylacc::test {
-
-// Validation on: every case also asserts it stayed silent. A machine without any Vulkan driver
-// fails here with the context's message (it names vkCreateInstance or
-// vkEnumeratePhysicalDevices and the package to install), never skips.
-inline VulkanContext::Config validated() {
-    VulkanContext::Config c;
-    c.validation = true;
-    return c;
-}
-
-#define CYLACC_REQUIRE_VALIDATION_SILENT(context)     \
-    do {                                              \
-        INFO((context).validation_report());          \
-        REQUIRE((context).validation_message_count() == 0); \
-    } while (false)
 
 // Odd, distinct-looking values, so an unwritten pixel (0) or a wrong index shows.
 inline std::vector<std::uint32_t> pattern(std::size_t count, std::uint32_t seed = 0x9e3779b9u) {
