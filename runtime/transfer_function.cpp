@@ -13,35 +13,34 @@
 namespace cylacc {
 namespace {
 
-// Colour-map control points {x, r, g, b}. viridis and inferno are every 16th entry (and the
-// last) of the 256-entry tables published with matplotlib by N. J. Smith, S. van der Walt and
+// Colour-map control points. viridis and inferno are every 16th entry (and the last) of the
+// 256-entry tables published with matplotlib by N. J. Smith, S. van der Walt and
 // E. Firing (2015, "A Better Default Colormap for Matplotlib", released CC0). coolwarm is every
 // other entry of the 33-entry table of K. Moreland's diverging cool-to-warm map ("Diverging Color
 // Maps for Scientific Visualization", ISVC 2009): end points (0.230, 0.299, 0.754) and
 // (0.706, 0.016, 0.150) through the grey (0.865, 0.865, 0.865). Linear interpolation between these
 // 17 points stays within 0.03 of the full tables in every component (0.020 viridis, 0.025
-// inferno, 0.029 coolwarm): the hue order is kept; more points are a table edit away.
-constexpr double kViridis[][4] = {
-    {0.000000, 0.267004, 0.004874, 0.329415}, {0.062745, 0.282327, 0.094955, 0.417331},
-    {0.125490, 0.278826, 0.175490, 0.483397}, {0.188235, 0.258965, 0.251537, 0.524736},
-    {0.250980, 0.229739, 0.322361, 0.545706}, {0.313725, 0.199430, 0.387607, 0.554642},
-    {0.376471, 0.172719, 0.448791, 0.557885}, {0.439216, 0.149039, 0.508051, 0.557250},
-    {0.501961, 0.127568, 0.566949, 0.550556}, {0.564706, 0.120638, 0.625828, 0.533488},
-    {0.627451, 0.157851, 0.683765, 0.501686}, {0.690196, 0.246070, 0.738910, 0.452024},
-    {0.752941, 0.369214, 0.788888, 0.382914}, {0.815686, 0.515992, 0.831158, 0.294279},
-    {0.878431, 0.678489, 0.863742, 0.189503}, {0.941176, 0.845561, 0.887322, 0.099702},
-    {1.000000, 0.993248, 0.906157, 0.143936},
-};
-constexpr double kInferno[][4] = {
-    {0.000000, 0.001462, 0.000466, 0.013866}, {0.062745, 0.042253, 0.028139, 0.141141},
-    {0.125490, 0.129285, 0.047293, 0.290788}, {0.188235, 0.238273, 0.036621, 0.396353},
-    {0.250980, 0.341500, 0.062325, 0.429425}, {0.313725, 0.441207, 0.099338, 0.431594},
-    {0.376471, 0.540920, 0.134729, 0.415123}, {0.439216, 0.640135, 0.171438, 0.381065},
-    {0.501961, 0.735683, 0.215906, 0.330245}, {0.564706, 0.822386, 0.275197, 0.266085},
-    {0.627451, 0.894305, 0.353399, 0.193584}, {0.690196, 0.946965, 0.449191, 0.115272},
-    {0.752941, 0.978422, 0.557937, 0.034931}, {0.815686, 0.987874, 0.675267, 0.065257},
-    {0.878431, 0.974638, 0.797692, 0.206332}, {0.941176, 0.947594, 0.917399, 0.410665},
-    {1.000000, 0.988362, 0.998364, 0.644924},
+// inferno, 0.029 coolwarm): the hue order is kept; more points are a table edit away. The two
+// matplotlib maps share their positions, so they share a table: {x, viridis r, g, b, inferno r, g,
+// b}; the others are {x, r, g, b}.
+constexpr double kViridisInferno[][7] = {
+    {0.000000, 0.267004, 0.004874, 0.329415, 0.001462, 0.000466, 0.013866},
+    {0.062745, 0.282327, 0.094955, 0.417331, 0.042253, 0.028139, 0.141141},
+    {0.125490, 0.278826, 0.175490, 0.483397, 0.129285, 0.047293, 0.290788},
+    {0.188235, 0.258965, 0.251537, 0.524736, 0.238273, 0.036621, 0.396353},
+    {0.250980, 0.229739, 0.322361, 0.545706, 0.341500, 0.062325, 0.429425},
+    {0.313725, 0.199430, 0.387607, 0.554642, 0.441207, 0.099338, 0.431594},
+    {0.376471, 0.172719, 0.448791, 0.557885, 0.540920, 0.134729, 0.415123},
+    {0.439216, 0.149039, 0.508051, 0.557250, 0.640135, 0.171438, 0.381065},
+    {0.501961, 0.127568, 0.566949, 0.550556, 0.735683, 0.215906, 0.330245},
+    {0.564706, 0.120638, 0.625828, 0.533488, 0.822386, 0.275197, 0.266085},
+    {0.627451, 0.157851, 0.683765, 0.501686, 0.894305, 0.353399, 0.193584},
+    {0.690196, 0.246070, 0.738910, 0.452024, 0.946965, 0.449191, 0.115272},
+    {0.752941, 0.369214, 0.788888, 0.382914, 0.978422, 0.557937, 0.034931},
+    {0.815686, 0.515992, 0.831158, 0.294279, 0.987874, 0.675267, 0.065257},
+    {0.878431, 0.678489, 0.863742, 0.189503, 0.974638, 0.797692, 0.206332},
+    {0.941176, 0.845561, 0.887322, 0.099702, 0.947594, 0.917399, 0.410665},
+    {1.000000, 0.993248, 0.906157, 0.143936, 0.988362, 0.998364, 0.644924},
 };
 constexpr double kCoolwarm[][4] = {
     {0.000000, 0.229806, 0.298718, 0.753683}, {0.062500, 0.303869, 0.406535, 0.844959},
@@ -56,16 +55,21 @@ constexpr double kCoolwarm[][4] = {
 };
 constexpr double kGrayscale[][4] = {{0, 0, 0, 0}, {1, 1, 1, 1}};
 
+// One control point: the position in row[0], the colour from row[rgb] on.
+constexpr TfColorPoint color_point(const double* row, std::size_t rgb) {
+    return {row[0], row[rgb], row[rgb + 1], row[rgb + 2]};
+}
+
 struct Builtin {
     const char* name;
-    const double (*points)[4];
     std::size_t count;
+    TfColorPoint (*point)(std::size_t i);
 };
 constexpr Builtin kBuiltins[] = {
-    {"coolwarm", kCoolwarm, std::size(kCoolwarm)},
-    {"grayscale", kGrayscale, std::size(kGrayscale)},
-    {"inferno", kInferno, std::size(kInferno)},
-    {"viridis", kViridis, std::size(kViridis)},
+    {"coolwarm", std::size(kCoolwarm), [](std::size_t i) { return color_point(kCoolwarm[i], 1); }},
+    {"grayscale", std::size(kGrayscale), [](std::size_t i) { return color_point(kGrayscale[i], 1); }},
+    {"inferno", std::size(kViridisInferno), [](std::size_t i) { return color_point(kViridisInferno[i], 4); }},
+    {"viridis", std::size(kViridisInferno), [](std::size_t i) { return color_point(kViridisInferno[i], 1); }},
 };
 
 const Builtin* find_builtin(std::string_view name) {
@@ -171,8 +175,7 @@ TransferFunction builtin_transfer_function(std::string_view name) {
         throw InputError("--tf", "unknown transfer function '" + std::string(name) + "' (built-in: " + builtin_list() +
                                      "; or give a file path)");
     TransferFunction tf;
-    for (std::size_t i = 0; i < b->count; ++i)
-        tf.color.push_back({b->points[i][0], b->points[i][1], b->points[i][2], b->points[i][3]});
+    for (std::size_t i = 0; i < b->count; ++i) tf.color.push_back(b->point(i));
     tf.opacity = default_ramp();
     return tf;
 }
