@@ -36,6 +36,45 @@ double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// Every buffer has a device address: the shaders reach sections through them. `next` chains
+// an external-memory description; `suffix` (", imported") follows the size in errors.
+void create_buffer(VkDevice device, VkDeviceSize size, VkBufferUsageFlags usage, const void* next,
+                   const std::string& what, const char* suffix, VkBuffer& buffer) {
+    VkBufferCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
+    info.pNext = next;
+    info.size = size;
+    info.usage = usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    vk_check(vkCreateBuffer(device, &info, nullptr, &buffer), "vkCreateBuffer",
+             [&] { return bytes_detail(what, size) + suffix; });
+}
+
+// `size` bytes of memory type `type` that can back a device address, bound to `buffer`; `next`
+// chains an import. `memory` is set before binding, so a caller's clean-up frees it on failure.
+void allocate_bound_memory(VkDevice device, VkBuffer buffer, VkDeviceSize size, std::uint32_t type,
+                           const void* next, const std::string& what, const char* suffix, VkDeviceMemory& memory) {
+    VkMemoryAllocateFlagsInfo flags{};
+    flags.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO;
+    flags.pNext = next;
+    flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+    VkMemoryAllocateInfo alloc{};
+    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+    alloc.pNext = &flags;
+    alloc.allocationSize = size;
+    alloc.memoryTypeIndex = type;
+    vk_check(vkAllocateMemory(device, &alloc, nullptr, &memory), "vkAllocateMemory",
+             [&] { return bytes_detail(what, size) + suffix; });
+    vk_check(vkBindBufferMemory(device, buffer, memory, 0), "vkBindBufferMemory", [&] { return what + suffix; });
+}
+
+VkDeviceAddress buffer_address(VkDevice device, VkBuffer buffer) {
+    VkBufferDeviceAddressInfo address{};
+    address.sType = VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO;
+    address.buffer = buffer;
+    return vkGetBufferDeviceAddress(device, &address);
+}
+
 }  // namespace
 
 const char* upload_path_name(UploadPath path) {
@@ -111,35 +150,16 @@ DeviceBuffer::Allocation DeviceBuffer::allocate(VkDeviceSize bytes, VkBufferUsag
     bytes = std::max(bytes, kMinBufferBytes);
     Allocation a;
     try {
-        VkBufferCreateInfo info{};
-        info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
-        info.size = bytes;
-        info.usage = usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
-        info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-        vk_check(vkCreateBuffer(device, &info, nullptr, &a.buffer), "vkCreateBuffer",
-                 [&] { return bytes_detail(what, bytes); });
+        create_buffer(device, bytes, usage, nullptr, what, "", a.buffer);
         VkMemoryRequirements req{};
         vkGetBufferMemoryRequirements(device, a.buffer, &req);
-
-        VkMemoryAllocateFlagsInfo flags{};
-        flags.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO;
-        flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
-        VkMemoryAllocateInfo alloc{};
-        alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-        alloc.pNext = &flags;
-        alloc.allocationSize = req.size;
-        alloc.memoryTypeIndex = context_->find_memory_type(req.memoryTypeBits, required, preferred, what);
-        vk_check(vkAllocateMemory(device, &alloc, nullptr, &a.memory), "vkAllocateMemory",
-                 [&] { return bytes_detail(what, req.size); });
-        vk_check(vkBindBufferMemory(device, a.buffer, a.memory, 0), "vkBindBufferMemory", [&] { return what; });
+        const std::uint32_t type = context_->find_memory_type(req.memoryTypeBits, required, preferred, what);
+        allocate_bound_memory(device, a.buffer, req.size, type, nullptr, what, "", a.memory);
         if ((required & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) != 0) {
             vk_check(vkMapMemory(device, a.memory, 0, VK_WHOLE_SIZE, 0, &a.mapped), "vkMapMemory",
                      [&] { return bytes_detail(what, req.size); });
         }
-        VkBufferDeviceAddressInfo address{};
-        address.sType = VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO;
-        address.buffer = a.buffer;
-        a.address = vkGetBufferDeviceAddress(device, &address);
+        a.address = buffer_address(device, a.buffer);
     } catch (...) {
         if (a.mapped != nullptr) {
             vkUnmapMemory(device, a.memory);
@@ -238,14 +258,7 @@ bool DeviceBuffer::try_import(std::span<const std::byte> bytes, const UploadConf
             VkExternalMemoryBufferCreateInfo external{};
             external.sType = VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_BUFFER_CREATE_INFO;
             external.handleTypes = VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
-            VkBufferCreateInfo info{};
-            info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
-            info.pNext = &external;
-            info.size = size;
-            info.usage = kSectionUsage;
-            info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-            vk_check(vkCreateBuffer(device, &info, nullptr, &slot.buffer), "vkCreateBuffer",
-                     [&] { return bytes_detail(what, size) + ", imported"; });
+            create_buffer(device, size, kSectionUsage, &external, what, ", imported", slot.buffer);
             VkMemoryRequirements req{};
             vkGetBufferMemoryRequirements(device, slot.buffer, &req);
             const std::uint32_t types = req.memoryTypeBits & host_props.memoryTypeBits;
@@ -257,24 +270,10 @@ bool DeviceBuffer::try_import(std::span<const std::byte> bytes, const UploadConf
             import.sType = VK_STRUCTURE_TYPE_IMPORT_MEMORY_HOST_POINTER_INFO_EXT;
             import.handleType = VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
             import.pHostPointer = host;
-            VkMemoryAllocateFlagsInfo flags{};
-            flags.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO;
-            flags.pNext = &import;
-            flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
-            VkMemoryAllocateInfo alloc{};
-            alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-            alloc.pNext = &flags;
-            alloc.allocationSize = size;
-            alloc.memoryTypeIndex =
+            const std::uint32_t type =
                 context_->find_memory_type(types, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, what + ", imported");
-            vk_check(vkAllocateMemory(device, &alloc, nullptr, &slot.memory), "vkAllocateMemory",
-                     [&] { return bytes_detail(what, size) + ", imported"; });
-            vk_check(vkBindBufferMemory(device, slot.buffer, slot.memory, 0), "vkBindBufferMemory",
-                     [&] { return what + ", imported"; });
-            VkBufferDeviceAddressInfo address{};
-            address.sType = VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO;
-            address.buffer = slot.buffer;
-            slot.address = vkGetBufferDeviceAddress(device, &address) + r.delta;
+            allocate_bound_memory(device, slot.buffer, size, type, &import, what, ", imported", slot.memory);
+            slot.address = buffer_address(device, slot.buffer) + r.delta;
         }
     } catch (const VulkanError& e) {
         // A driver may refuse some host pages (e.g. a file mapping on a discrete GPU); copying
