@@ -40,14 +40,13 @@ struct DeviceInfo {
 class VulkanContext;
 
 // One submission in flight: a command buffer and the fence that says it finished. Waits in its
-// destructor, so work never outlives the resources it reads.
+// destructor, so work never outlives the resources it reads. Move-only (declaring the moves
+// deletes the copies).
 class PendingWork {
 public:
     PendingWork() = default;
     PendingWork(PendingWork&& other) noexcept;
     PendingWork& operator=(PendingWork&& other) noexcept;
-    PendingWork(const PendingWork&) = delete;
-    PendingWork& operator=(const PendingWork&) = delete;
     ~PendingWork();
 
     void wait();  // blocks until the device finished; idempotent
@@ -140,8 +139,10 @@ private:
                                                      const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                      void* self);
     void create_instance(const Config& config);
+    // In vulkan_device.cpp.
     void choose_device(const Config& config);
     void create_device(const Config& config);
+    void create_logical_device(bool host_import);
     void destroy() noexcept;
 
     VkInstance instance_ = VK_NULL_HANDLE;
