@@ -24,15 +24,22 @@
 #include "runtime/camera.h"
 #include "runtime/image.h"
 #include "runtime/ray_sampling.h"
+#include "runtime/render_result.h"
+#include "runtime/render_settings.h"
 #include "runtime/transfer_function.h"
 
 namespace cylacc {
+
+struct LocateCounters;
 
 // Work one sample cost, added up by the sample function (the paper's indicators, section 7).
 struct SampleCounters {
     std::uint64_t cells_tested = 0;
     std::uint64_t internal_nodes_visited = 0;
     std::uint64_t leaf_nodes_visited = 0;
+
+    // Adds the traversal work of one point location (format/locate.h).
+    void add(const LocateCounters& work);
 };
 
 // Returns the field's value at an axis-frame point, or nullopt outside every cell, and adds the
@@ -41,59 +48,17 @@ using SampleFunction = std::function<std::optional<double>(const Vec3d& point, S
 
 enum class RenderPrecision : std::uint8_t { kDouble, kFloat };
 
-// Names of the per-pixel counter channels (UINT, saturating at 2^32 − 1).
-inline constexpr const char* kChannelSamplesTaken = "samples_taken";
-inline constexpr const char* kChannelCellsTested = "cells_tested";
-inline constexpr const char* kChannelInternalNodes = "internal_nodes_visited";
-inline constexpr const char* kChannelLeafNodes = "leaf_nodes_visited";
-
 struct CpuRenderConfig {
-    std::uint32_t width = 256;
-    std::uint32_t height = 256;
-    // Sampling distance along the ray in axis-frame units; 0: the part's diagonal / 512.
-    double step = 0;
-    // Length the transfer function's opacity refers to; 0: the part's diagonal / 512, so that a
-    // finer step changes the sampling and not the look.
-    double reference_step = 0;
-    double termination_alpha = kDefaultTerminationAlpha;  // > 1 disables early termination
-    std::uint32_t max_samples_per_ray = kDefaultMaxSamplesPerRay;
+    // Size, steps, termination, sample cap; `counters` adds the four kChannel* channels (the
+    // frame totals are counted either way). The sample function does the interpolation.
+    RenderSettings settings;
     unsigned threads = 0;  // 0: one per hardware thread
     RenderPrecision precision = RenderPrecision::kDouble;
-    bool counter_channels = true;  // add the four kChannel* channels to the image
 };
 
-// Frame totals.
-struct RenderStats {
-    std::uint64_t rays = 0;
-    std::uint64_t rays_hit = 0;         // rays that met the part's box
-    std::uint64_t rays_terminated = 0;  // stopped early, pixel saturated
-    std::uint64_t rays_truncated = 0;   // stopped by max_samples_per_ray
-    std::uint64_t samples = 0;          // sample positions, one point-location query each
-    std::uint64_t samples_found = 0;    // samples the sample function gave a value
-    std::uint64_t cells_tested = 0;
-    std::uint64_t internal_nodes_visited = 0;
-    std::uint64_t leaf_nodes_visited = 0;
-    double step = 0;                    // the step used (after defaults)
-    double reference_step = 0;
-    double seconds = 0;                 // wall clock of the render
-};
-
-// The default step and reference step for a part: its diagonal / kDefaultSamplesPerDiagonal.
-double default_step_for(const AabbD& part_bounds);
-
-// The upper bound on image sides: 16384² RGBA float plus counters is ~6 GB, more is a typo.
-inline constexpr std::uint32_t kMaxImageSide = 16384;
-
-// The checks of a render's settings that every renderer makes: InputError naming the setting by
-// its cylacc-render option ("--size", "--step", "--reference-step", "--tf"); the termination
-// threshold, which the tool sets only through --no-early-termination, is named
-// "--termination-alpha".
-void check_render_settings(std::uint32_t width, std::uint32_t height, double step, double reference_step,
-                           double termination_alpha, const TransferFunction& tf);
-
-// Throws InputError naming the option ("--step", "--size", ...) for an unusable configuration,
-// and InputError("--tf", ...) for a transfer function without a range. Exceptions thrown by the
-// sample function are rethrown after all threads have stopped.
+// Throws InputError for unusable settings (check_render_settings), InputError("--tf", ...) for
+// a transfer function without a range, and InputError("bounds", ...) for an empty part box.
+// Exceptions thrown by the sample function are rethrown after all threads have stopped.
 Image render_cpu(const Camera& camera, const AabbD& part_bounds, const TransferFunction& tf,
                  const SampleFunction& sample, const CpuRenderConfig& config, RenderStats* stats = nullptr);
 

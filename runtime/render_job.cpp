@@ -55,11 +55,7 @@ std::pair<double, double> value_range(std::span<const float> values) {
 }
 
 void check_request(const RenderRequest& r) {
-    if (r.width < 1 || r.height < 1 || r.width > kMaxImageSide || r.height > kMaxImageSide)
-        throw InputError("--size", "each side must be in [1, " + std::to_string(kMaxImageSide) + "], got " +
-                                       std::to_string(r.width) + "x" + std::to_string(r.height));
-    if (!std::isfinite(r.step) || r.step < 0)
-        throw InputError("--step", "the sampling distance must be a positive number, got " + std::to_string(r.step));
+    check_render_settings(r.settings);
     if (r.range && !(std::isfinite(r.range->first) && std::isfinite(r.range->second) && r.range->first < r.range->second))
         throw InputError("--range", "expected two finite numbers lo < hi");
 }
@@ -76,9 +72,7 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
         LocateCounters work;
         const Vec3f pf{float(p.x), float(p.y), float(p.z)};
         const std::uint32_t cell = grid ? locate(*grid, mesh, pf, work) : locate(*bvh, mesh, pf, work);
-        counters.cells_tested += work.cells_tested;
-        counters.internal_nodes_visited += work.internal_nodes_visited;
-        counters.leaf_nodes_visited += work.leaf_nodes_visited;
+        counters.add(work);
         if (cell == kNoCell) return std::nullopt;
         const Hex& hex = mesh.hexes[cell];
         std::array<Vec3d, 8> corners;
@@ -101,6 +95,56 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
         for (int a = 0; a < 3; ++a) loc.uvw[a] = std::clamp(loc.uvw[a], 0.0, 1.0);
         return interpolate_trilinear(corner_values, loc.uvw);
     };
+}
+
+// A request with every default resolved: the outcome's what-was-rendered part, the field frame's
+// values and the transfer function with its range.
+struct ResolvedRender {
+    RenderOutcome outcome;
+    std::span<const float> values;
+    TransferFunction tf;
+};
+
+ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request) {
+    check_request(request);
+    ResolvedRender r;
+    RenderOutcome& out = r.outcome;
+    out.structure = choose_structure(archive, request.structure);
+    const FieldNameEntry& field = choose_field(archive, request.field);
+    out.field = field.name;
+    out.frame = choose_frame(field, request.frame);
+    r.values = archive.field_values(out.field, out.frame);
+    out.range = request.range ? *request.range : value_range(r.values);
+
+    r.tf = transfer_function_from_option(request.tf);
+    if (request.range || !r.tf.has_range) r.tf.set_range(out.range.first, out.range.second);
+    out.range = {r.tf.lo, r.tf.hi};
+
+    out.part_bounds = part_bounds(archive.mesh());
+    out.camera = resolve_camera(request.camera, out.part_bounds,
+                                double(request.settings.width) / double(request.settings.height));
+    return r;
+}
+
+RenderOutcome render_on_cpu(const SceneArchive& archive, const RenderRequest& request, ResolvedRender r) {
+    RenderOutcome& out = r.outcome;
+    const CpuRenderConfig config{request.settings, request.threads, RenderPrecision::kDouble};
+    const unsigned threads = request.threads ? request.threads : std::max(1u, std::thread::hardware_concurrency());
+    out.result.device = "cpu reference (double precision), " + std::to_string(threads) + " threads";
+    out.result.image = render_cpu(out.camera, out.part_bounds, r.tf,
+                                  cpu_sample_function(archive, out.structure, r.values, request.settings.interpolation),
+                                  config, &out.result.stats.frame);
+    out.result.wall_seconds = out.result.stats.frame.seconds;
+    return std::move(out);
+}
+
+RenderOutcome render_on_gpu(RenderContext& context, const RenderRequest& request, ResolvedRender r) {
+    RenderOutcome& out = r.outcome;
+    GpuRenderConfig config;
+    config.settings = request.settings;
+    out.result = context.render(out.structure, out.field, out.frame, out.part_bounds, out.camera, r.tf, config);
+    out.validation_messages = context.vulkan().validation_message_count();
+    return std::move(out);
 }
 
 }  // namespace
@@ -135,128 +179,77 @@ AabbD part_bounds(const CellMeshView& mesh) {
     return box;
 }
 
+VulkanContext::Config vulkan_config(const RenderRequest& request) {
+    VulkanContext::Config config;
+    config.validation = request.validation;
+    config.device_name = request.gpu_name;
+    return config;
+}
+
 RenderOutcome render_archive(const SceneArchive& archive, const RenderRequest& request) {
-    check_request(request);
-    RenderOutcome out;
-    out.structure = choose_structure(archive, request.structure);
-    const FieldNameEntry& field = choose_field(archive, request.field);
-    out.field = field.name;
-    out.frame = choose_frame(field, request.frame);
-    const std::span<const float> values = archive.field_values(out.field, out.frame);
-    out.range = request.range ? *request.range : value_range(values);
+    ResolvedRender r = resolve(archive, request);
+    if (request.device == RenderDevice::cpu) return render_on_cpu(archive, request, std::move(r));
+    RenderContext context(archive, vulkan_config(request));
+    return render_on_gpu(context, request, std::move(r));
+}
 
-    TransferFunction tf = transfer_function_from_option(request.tf);
-    if (request.range || !tf.has_range) tf.set_range(out.range.first, out.range.second);
-    out.range = {tf.lo, tf.hi};
-
-    const CellMeshView mesh = archive.mesh();
-    out.part_bounds = part_bounds(mesh);
-    out.camera = resolve_camera(request.camera, out.part_bounds, double(request.width) / double(request.height));
-
-    if (request.device == RenderDevice::cpu) {
-        CpuRenderConfig config;
-        config.width = request.width;
-        config.height = request.height;
-        config.step = request.step;
-        config.reference_step = request.reference_step;
-        config.termination_alpha = request.termination_alpha;
-        config.threads = request.threads;
-        config.precision = RenderPrecision::kDouble;
-        config.counter_channels = request.counters;
-        const unsigned threads = request.threads ? request.threads : std::max(1u, std::thread::hardware_concurrency());
-        out.device = "cpu reference (double precision), " + std::to_string(threads) + " threads";
-        out.image = render_cpu(out.camera, out.part_bounds, tf,
-                               cpu_sample_function(archive, out.structure, values, request.interpolation), config,
-                               &out.stats);
-        out.wall_seconds = out.stats.seconds;
-        return out;
-    }
-
-    VulkanContext::Config context_config;
-    context_config.validation = request.validation;
-    context_config.device_name = request.gpu_name;
-    VulkanContext context(context_config);
-
-    GpuScene::Config scene_config;
-    scene_config.upload.enclosing = archive.archive().bytes();  // sections import zero-copy where allowed
-    scene_config.part_bounds = out.part_bounds;
-    const std::optional<GridView> grid = archive.grid(out.structure);
-    const std::optional<BvhView> bvh = archive.bvh(out.structure);
-    const GpuScene scene = grid ? GpuScene::upload(context, mesh, values, *grid, scene_config)
-                                : GpuScene::upload(context, mesh, values, *bvh, scene_config);
-    GpuRenderer renderer(context);
-    GpuRenderConfig config;
-    config.width = request.width;
-    config.height = request.height;
-    config.step = request.step;
-    config.reference_step = request.reference_step;
-    config.termination_alpha = request.termination_alpha;
-    config.interpolation = request.interpolation;
-    config.counters = request.counters;
-    GpuRenderResult result = renderer.render(scene, out.camera, tf, config);
-    out.image = std::move(result.image);
-    out.stats = result.stats.frame;
-    out.device = result.device;
-    out.load = result.load;
-    out.load_seconds = result.load_seconds;
-    out.gpu_seconds = result.gpu_seconds;
-    out.gpu_passes = result.passes;
-    out.wall_seconds = result.wall_seconds;
-    out.not_converged = result.stats.not_converged;
-    out.rays_cut_short = result.stats.rays_cut_short;
-    out.validation_messages = context.validation_message_count();
-    return out;
+RenderOutcome render_archive(RenderContext& context, const RenderRequest& request) {
+    ResolvedRender r = resolve(context.archive(), request);
+    if (request.device == RenderDevice::cpu) return render_on_cpu(context.archive(), request, std::move(r));
+    return render_on_gpu(context, request, std::move(r));
 }
 
 nlohmann::json to_json(const RenderOutcome& o) {
-    const RenderStats& s = o.stats;
+    const RenderResult& r = o.result;
+    const RenderStats& s = r.stats.frame;
     const auto vec = [](const Vec3d& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
     nlohmann::json j = {
         {"structure", structure_name(o.structure)},
         {"field", o.field},
         {"frame", o.frame},
         {"range", {o.range.first, o.range.second}},
-        {"size", {o.image.width(), o.image.height()}},
+        {"size", {r.image.width(), r.image.height()}},
         {"step", s.step},
         {"reference_step", s.reference_step},
         {"camera", {{"eye", vec(o.camera.eye)}, {"forward", vec(o.camera.forward)}, {"up", vec(o.camera.up)},
                     {"vertical_fov_deg", o.camera.vertical_fov_deg}}},
-        {"device", o.device},
+        {"device", r.device},
         {"archive_open_seconds", o.archive_open_seconds},
-        {"load", o.load},
-        {"load_seconds", o.load_seconds},
-        {"wall_seconds", o.wall_seconds},
+        {"load", r.load},
+        {"load_seconds", r.load_seconds},
+        {"wall_seconds", r.wall_seconds},
         {"counters",
          {{"rays", s.rays},
           {"rays_hit", s.rays_hit},
           {"rays_terminated", s.rays_terminated},
           {"rays_truncated", s.rays_truncated},
-          {"rays_cut_short", o.rays_cut_short},
+          {"rays_cut_short", r.stats.rays_cut_short},
           {"samples", s.samples},
           {"samples_found", s.samples_found},
           {"cells_tested", s.cells_tested},
           {"internal_nodes_visited", s.internal_nodes_visited},
           {"leaf_nodes_visited", s.leaf_nodes_visited},
-          {"not_converged", o.not_converged}}},
+          {"not_converged", r.stats.not_converged}}},
         {"validation_messages", o.validation_messages},
     };
-    j["gpu_seconds"] = o.gpu_seconds ? nlohmann::json(*o.gpu_seconds) : nlohmann::json(nullptr);
-    if (o.gpu_passes) j["gpu_passes"] = o.gpu_passes;
+    j["gpu_seconds"] = r.gpu_seconds ? nlohmann::json(*r.gpu_seconds) : nlohmann::json(nullptr);
+    if (r.passes) j["gpu_passes"] = r.passes;
     return j;
 }
 
 std::string to_text(const RenderOutcome& o) {
-    const RenderStats& s = o.stats;
+    const RenderResult& r = o.result;
+    const RenderStats& s = r.stats.frame;
     std::ostringstream out;
     const double found = s.samples_found ? double(s.samples_found) : 1.0;
-    out << "device       " << o.device << "\n";
+    out << "device       " << r.device << "\n";
     if (o.archive_open_seconds > 0) out << "archive      opened and checked in " << o.archive_open_seconds << " s\n";
-    if (!o.load.empty()) out << "load         " << o.load << " (" << o.load_seconds * 1e3 << " ms)\n";
+    if (!r.load.empty()) out << "load         " << r.load << " (" << r.load_seconds * 1e3 << " ms)\n";
     out << "render       " << structure_name(o.structure) << ", field " << o.field << " frame " << o.frame << ", "
-        << o.image.width() << "x" << o.image.height() << ", step " << s.step << "\n"
-        << "time         wall " << o.wall_seconds << " s";
-    if (o.gpu_seconds) out << ", gpu " << *o.gpu_seconds << " s (timestamps)";
-    if (o.gpu_passes) out << ", " << o.gpu_passes << " passes";
+        << r.image.width() << "x" << r.image.height() << ", step " << s.step << "\n"
+        << "time         wall " << r.wall_seconds << " s";
+    if (r.gpu_seconds) out << ", gpu " << *r.gpu_seconds << " s (timestamps)";
+    if (r.passes) out << ", " << r.passes << " passes";
     out << "\nsamples      " << s.samples << " (" << s.samples_found << " in a cell) on " << s.rays_hit << " of "
         << s.rays << " rays; " << s.rays_terminated << " rays saturated\n"
         << "cells tested " << s.cells_tested << " (" << double(s.cells_tested) / found << " per located sample)\n";
@@ -264,7 +257,8 @@ std::string to_text(const RenderOutcome& o) {
         out << "nodes        " << s.internal_nodes_visited << " internal, " << s.leaf_nodes_visited << " leaf ("
             << double(s.internal_nodes_visited) / found << " and " << double(s.leaf_nodes_visited) / found
             << " per located sample)\n";
-    if (o.rays_cut_short) out << "warning      " << o.rays_cut_short << " rays cut short by the driver's loop limit\n";
+    if (r.stats.rays_cut_short)
+        out << "warning      " << r.stats.rays_cut_short << " rays cut short by the driver's loop limit\n";
     return out.str();
 }
 

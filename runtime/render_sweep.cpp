@@ -9,9 +9,8 @@
 #include <sstream>
 
 #include "format/error.h"
-#include "runtime/gpu_renderer.h"
+#include "runtime/render_context.h"
 #include "runtime/svg_plot.h"
-#include "runtime/vulkan_context.h"
 
 namespace cylacc {
 namespace {
@@ -68,10 +67,6 @@ SweepPlan plan_sweep(const SceneArchive& archive, const SweepConfig& config, dou
 
 }  // namespace
 
-const char* interpolation_name(Interpolation interpolation) {
-    return interpolation == Interpolation::kInverseDistance ? "idw" : "trilinear";
-}
-
 ImageError compare_images(const Image& image, const Image& reference) {
     assert(image.width() == reference.width() && image.height() == reference.height());
     const auto& a = image.rgba_pixels();
@@ -111,9 +106,8 @@ void mark_pareto_front(SweepReport& report) {
 }
 
 SweepReport run_sweep(const SceneArchive& archive, const SweepConfig& config) {
-    const CellMeshView mesh = archive.mesh();
-    const AabbD bounds = part_bounds(mesh);
-    const double default_step = default_step_for(bounds);
+    check_render_settings(config.view.settings);
+    const double default_step = default_step_for(part_bounds(archive.mesh()));
     const SweepPlan plan = plan_sweep(archive, config, default_step);
 
     SweepReport report;
@@ -131,98 +125,63 @@ SweepReport run_sweep(const SceneArchive& archive, const SweepConfig& config) {
 
     // The references, one per interpolation; the first also resolves field, frame, range and camera.
     RenderRequest base = config.view;
-    base.reference_step = report.opacity_step;
+    base.settings.reference_step = report.opacity_step;
     std::vector<Image> reference_images;
     for (Interpolation interpolation : plan.interpolations) {
         RenderRequest r = base;
         r.device = RenderDevice::cpu;
         r.structure = report.reference_structure;
-        r.step = plan.reference_step;
-        r.interpolation = interpolation;
-        r.counters = false;
+        r.settings.step = plan.reference_step;
+        r.settings.interpolation = interpolation;
+        r.settings.counters = false;
         RenderOutcome o = render_archive(archive, r);
         report.field = o.field;
         report.frame = o.frame;
         report.range = o.range;
         report.camera = o.camera;
-        report.reference_device = o.device;
-        report.references.push_back({interpolation, o.wall_seconds, o.stats});
-        reference_images.push_back(std::move(o.image));
+        report.reference_device = o.result.device;
+        report.references.push_back({interpolation, o.result.wall_seconds, o.result.stats.frame});
+        reference_images.push_back(std::move(o.result.image));
         advance();
     }
-    report.width = base.width;
-    report.height = base.height;
+    report.width = base.settings.width;
+    report.height = base.settings.height;
     // Pin what the references resolved so every swept render shows exactly the same thing.
     base.field = report.field;
     base.frame = report.frame;
     base.range = report.range;
-    base.counters = true;
+    base.settings.counters = true;
 
-    const auto add_row = [&](StructureKind kind, std::size_t interpolation_index, double step, const Image& image,
-                             const RenderStats& stats, std::optional<double> gpu_seconds, double wall_seconds) {
-        SweepRow row;
-        row.structure = kind;
-        row.interpolation = plan.interpolations[interpolation_index];
-        row.step = step;
-        row.gpu_seconds = gpu_seconds;
-        row.wall_seconds = wall_seconds;
-        row.error = compare_images(image, reference_images[interpolation_index]);
-        row.stats = stats;
-        report.rows.push_back(std::move(row));
-        advance();
-    };
-
-    if (base.device == RenderDevice::cpu) {
-        for (StructureKind kind : plan.structures)
-            for (std::size_t i = 0; i < plan.interpolations.size(); ++i)
-                for (double step : plan.steps) {
-                    RenderRequest r = base;
-                    r.structure = kind;
-                    r.interpolation = plan.interpolations[i];
-                    r.step = step;
-                    const RenderOutcome o = render_archive(archive, r);
-                    report.device = o.device;
-                    add_row(kind, i, step, o.image, o.stats, std::nullopt, o.wall_seconds);
-                }
-    } else {
-        // One context and renderer for the whole sweep (its kernels are cached), one scene per
-        // structure, and one untimed render per structure and interpolation first, so no timed
-        // render pays for pipeline creation, shader compilation or first-touch of the buffers.
-        VulkanContext::Config context_config;
-        context_config.device_name = base.gpu_name;
-        VulkanContext context(context_config);
-        GpuRenderer renderer(context);
-        const std::span<const float> values = archive.field_values(report.field, report.frame);
-        TransferFunction tf = transfer_function_from_option(base.tf);
-        tf.set_range(report.range.first, report.range.second);
-        GpuScene::Config scene_config;
-        scene_config.upload.enclosing = archive.archive().bytes();
-        scene_config.part_bounds = bounds;
-        for (StructureKind kind : plan.structures) {
-            const std::optional<GridView> grid = archive.grid(kind);
-            const std::optional<BvhView> bvh = archive.bvh(kind);
-            const GpuScene scene = grid ? GpuScene::upload(context, mesh, values, *grid, scene_config)
-                                        : GpuScene::upload(context, mesh, values, *bvh, scene_config);
-            for (std::size_t i = 0; i < plan.interpolations.size(); ++i) {
-                GpuRenderConfig rc;
-                rc.width = base.width;
-                rc.height = base.height;
-                rc.reference_step = report.opacity_step;
-                rc.termination_alpha = base.termination_alpha;
-                rc.interpolation = plan.interpolations[i];
-                rc.counters = true;
-                rc.step = plan.steps.front();
-                (void)renderer.render(scene, report.camera, tf, rc);  // the warm-up
-                for (double step : plan.steps) {
-                    rc.step = step;
-                    const GpuRenderResult result = renderer.render(scene, report.camera, tf, rc);
-                    report.device = result.device;
-                    add_row(kind, i, step, result.image, result.stats.frame, result.gpu_seconds, result.wall_seconds);
-                    report.rows.back().rays_cut_short = result.stats.rays_cut_short;
-                }
+    // On the GPU one context for the whole sweep (its kernels are cached), one scene per
+    // structure, and one untimed render per structure and interpolation first, so no timed
+    // render pays for pipeline creation, shader compilation or first-touch of the buffers.
+    std::optional<RenderContext> gpu;
+    if (base.device == RenderDevice::gpu) gpu.emplace(archive, vulkan_config(base));
+    const auto render = [&](const RenderRequest& r) { return gpu ? render_archive(*gpu, r) : render_archive(archive, r); };
+    for (StructureKind kind : plan.structures)
+        for (std::size_t i = 0; i < plan.interpolations.size(); ++i) {
+            RenderRequest r = base;
+            r.structure = kind;
+            r.settings.interpolation = plan.interpolations[i];
+            r.settings.step = plan.steps.front();
+            if (gpu) (void)render(r);  // the warm-up
+            for (double step : plan.steps) {
+                r.settings.step = step;
+                const RenderOutcome o = render(r);
+                report.device = o.result.device;
+                SweepRow row;
+                row.structure = kind;
+                row.interpolation = plan.interpolations[i];
+                row.step = step;
+                row.gpu_seconds = o.result.gpu_seconds;
+                row.wall_seconds = o.result.wall_seconds;
+                row.error = compare_images(o.result.image, reference_images[i]);
+                row.stats = o.result.stats.frame;
+                row.rays_cut_short = o.result.stats.rays_cut_short;
+                report.rows.push_back(std::move(row));
+                advance();
             }
         }
-    }
 
     report.uses_gpu_seconds =
         !report.rows.empty() && std::all_of(report.rows.begin(), report.rows.end(),

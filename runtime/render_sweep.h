@@ -7,7 +7,7 @@
 // swept step / 4) through one stored structure: point location is exact whatever the structure,
 // so the reference is the same image for every structure and only the sampling differs. Every
 // render, reference included, uses one opacity normalisation length (RenderRequest's
-// reference_step), so a finer step converges to the same image instead of a more opaque one.
+// settings.reference_step), so a finer step converges to the same image instead of a more opaque one.
 // There is one reference per interpolation swept: IDW and trilinear are different fields.
 //
 // Error is measured on the linear premultiplied RGBA of every pixel (the four components
@@ -98,8 +98,6 @@ inline constexpr double kRmseTieTolerance = 1e-6;
 // Sets each row's pareto flag: no other row is at most as slow and at most as wrong, and
 // strictly better in one of the two (errors compared with kRmseTieTolerance).
 void mark_pareto_front(SweepReport& report);
-
-const char* interpolation_name(Interpolation interpolation);  // "trilinear", "idw"
 
 nlohmann::json to_json(const SweepReport& report);  // schemas/sweep-report.schema.json
 std::string to_csv(const SweepReport& report);      // one header line, one line per row

@@ -163,6 +163,12 @@ Rgba<double> TransferFunction::evaluate(double value) const {
             interpolate(color, x, 2, color_component), interpolate(opacity, x, 0, opacity_component)};
 }
 
+void check_transfer_function(const TransferFunction& tf) {
+    if (!tf.has_range) throw InputError("--tf", "the transfer function has no value range (set_range)");
+    if (tf.color.empty() || tf.opacity.empty())
+        throw InputError("--tf", "the transfer function needs colour and opacity points");
+}
+
 std::vector<std::string> builtin_transfer_function_names() {
     std::vector<std::string> names;
     for (const Builtin& b : kBuiltins) names.emplace_back(b.name);

@@ -64,6 +64,10 @@ struct TransferFunction {
     friend bool operator==(const TransferFunction&, const TransferFunction&) = default;
 };
 
+// Throws InputError("--tf", ...) unless a renderer can use `tf`: it has a range and colour and
+// opacity points.
+void check_transfer_function(const TransferFunction& tf);
+
 // "coolwarm", "grayscale", "inferno", "viridis".
 std::vector<std::string> builtin_transfer_function_names();
 

@@ -68,7 +68,7 @@ const ToolSpec kRender{
             option::text("--field", "NAME", "The field to render.").with_default_text("the archive's first"),
             option::integer("--frame", "K", "The frame (time step) to render.", 0, std::numeric_limits<std::uint32_t>::max())
                 .with_default_text("the field's first stored frame"),
-            option::text("--size", "WxH", "Image size in pixels.").with_default(size_text(kDefaults.width, kDefaults.height)),
+            option::text("--size", "WxH", "Image size in pixels.").with_default(size_text(kDefaults.settings.width, kDefaults.settings.height)),
             option::number("--step", "D", "Sampling distance along rays, in the mesh's units.", NumberSign::positive)
                 .with_default_text("part diagonal / 512"),
             option::text("--camera", "SPEC",
@@ -83,7 +83,7 @@ const ToolSpec kRender{
             option::text("--gpu", "NAME", "Use the Vulkan device whose name contains NAME.").with_default_text("the best device"),
             option::choice("--interpolation", "Trilinear, or the paper's inverse distance weighting.",
                            choice_names(kInterpolations, interpolation_name))
-                .with_default(interpolation_name(kDefaults.interpolation)),
+                .with_default(interpolation_name(kDefaults.settings.interpolation)),
             option::flag("--no-early-termination", "March every ray to the end (counters then depend only on the view)."),
             option::flag("--no-counters", "Leave the per-pixel counter channels out of the EXR."),
             option::flag("--validation", "Run with the Khronos validation layer and report its messages."),
@@ -101,7 +101,7 @@ const ToolSpec kRender{
                 .with_default_text("all stored"),
             option::choice_list("--interpolations", "LIST", "Sweep: interpolations.", choice_names(kInterpolations, interpolation_name))
                 .with_distinct_items()
-                .with_default(interpolation_name(kDefaults.interpolation)),
+                .with_default(interpolation_name(kDefaults.settings.interpolation)),
             option::number("--reference-step", "D", "Sweep: the reference render's sampling distance.", NumberSign::positive)
                 .with_default_text("finest swept step / 4"),
             option::text("--out-dir", "DIR", "Sweep: where sweep.csv, sweep.json and sweep.svg go.").with_default("."),
@@ -142,15 +142,15 @@ RenderRequest make_request(const ParsedArgs& args) {
     if (args.has("--structure")) r.structure = named_value(args.text("--structure"), kAllStructures, structure_name);
     r.field = args.optional_value("--field");
     if (args.has("--frame")) r.frame = args.integer<std::uint32_t>("--frame");
-    std::tie(r.width, r.height) = parse_size(args.text("--size"));
-    if (args.has("--step")) r.step = args.number("--step");
+    std::tie(r.settings.width, r.settings.height) = parse_size(args.text("--size"));
+    if (args.has("--step")) r.settings.step = args.number("--step");
     if (args.has("--camera")) r.camera = parse_camera_option(args.text("--camera"));
     r.tf = args.text("--tf");
     if (args.has("--range")) r.range = parse_range(args.text("--range"));
     r.device = named_value(args.text("--device"), kDevices, device_name);
-    r.interpolation = named_value(args.text("--interpolation"), kInterpolations, interpolation_name);
-    if (args.has("--no-early-termination")) r.termination_alpha = 2.0;
-    r.counters = !args.has("--no-counters");
+    r.settings.interpolation = named_value(args.text("--interpolation"), kInterpolations, interpolation_name);
+    if (args.has("--no-early-termination")) r.settings.termination_alpha = 2.0;
+    r.settings.counters = !args.has("--no-counters");
     r.validation = args.has("--validation");
     r.gpu_name = args.value("--gpu");
     r.threads = args.integer<unsigned>("--threads");
@@ -213,8 +213,8 @@ int render(const ParsedArgs& args) {
     const double open_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - open_start).count();
     RenderOutcome outcome = render_archive(archive, request);
     outcome.archive_open_seconds = open_seconds;
-    write_exr(outcome.image, args.text("--output"));
-    if (args.has("--png")) write_png(outcome.image, args.text("--png"));
+    write_exr(outcome.result.image, args.text("--output"));
+    if (args.has("--png")) write_png(outcome.result.image, args.text("--png"));
     if (args.has("--json")) write_text_file(args.text("--json"), to_json(outcome).dump(2) + "\n");
     if (args.has("--stats")) std::cout << to_text(outcome);
     if (outcome.validation_messages) {

@@ -37,10 +37,10 @@ TransferFunction thin_grey() {
 
 CpuRenderConfig small_config() {
     CpuRenderConfig c;
-    c.width = 33;
-    c.height = 33;
-    c.step = 0.02;
-    c.reference_step = 0.01;
+    c.settings.width = 33;
+    c.settings.height = 33;
+    c.settings.step = 0.02;
+    c.settings.reference_step = 0.01;
     c.threads = 2;
     return c;
 }
@@ -181,9 +181,9 @@ TEST_CASE("the image does not depend on the thread count") {
 TEST_CASE("opacity correction keeps the look when the step changes") {
     const Camera camera = camera_orbit({0, 0, 0}, 0, 90, 4, 60);
     CpuRenderConfig config = small_config();
-    config.counter_channels = false;
+    config.settings.counters = false;
     const Image coarse = render_cpu(camera, kBox, thin_grey(), cone, config);
-    config.step = 0.005;
+    config.settings.step = 0.005;
     const Image fine = render_cpu(camera, kBox, thin_grey(), cone, config);
     CHECK(fine.channels().empty());
     CHECK(fine.rgba(16, 16)[3] == Approx(coarse.rgba(16, 16)[3]).epsilon(2e-3));
@@ -204,10 +204,10 @@ TEST_CASE("early termination stops saturated rays and counts them") {
 TEST_CASE("render errors: bad configuration, missing range, a failing sample function") {
     const Camera camera = default_camera_for(kBox);
     CpuRenderConfig config = small_config();
-    config.step = -1;
+    config.settings.step = -1;
     CHECK_THROWS_AS(render_cpu(camera, kBox, thin_grey(), cone, config), InputError);
     config = small_config();
-    config.width = 0;
+    config.settings.width = 0;
     CHECK_THROWS_AS(render_cpu(camera, kBox, thin_grey(), cone, config), InputError);
     TransferFunction no_range = builtin_transfer_function("viridis");
     try {

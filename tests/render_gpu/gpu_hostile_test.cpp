@@ -24,37 +24,28 @@ void check_hostile(VulkanContext& context, GpuRenderer& renderer, const test::Pa
     config.part_bounds = s.bounds;
     const GpuScene scene = h.is_grid ? GpuScene::upload(context, h.mesh.view(), s.field, h.grid.view(), config)
                                      : GpuScene::upload(context, h.mesh.view(), s.field, h.bvh.view(), config);
+    RenderSettings settings;
+    settings.width = settings.height = 24;
+    settings.termination_alpha = 2.0;
     GpuRenderConfig g;
-    g.width = g.height = 24;
-    g.termination_alpha = 2.0;
+    g.settings = settings;
     const Camera camera = default_camera_for(s.bounds);
-    const GpuRenderResult r = renderer.render(scene, camera, s.tf, g);
+    const RenderResult r = renderer.render(scene, camera, s.tf, g);
     CHECK(r.stats.invalid_references > 0);
 
-    const GpuStructure st = scene.structure();
+    const bool grid = is_grid(scene.structure());
     const SampleFunction sample = [&](const Vec3d& pd, SampleCounters& counters) -> std::optional<double> {
         const Vec3f p{static_cast<float>(pd.x), static_cast<float>(pd.y), static_cast<float>(pd.z)};
         LocateCounters c;
-        const bool grid = st == GpuStructure::kCartesianGrid || st == GpuStructure::kCylindricalGrid;
         const std::uint32_t cell = grid ? locate(h.grid.view(), h.mesh.view(), p, c) : locate(h.bvh.view(), h.mesh.view(), p, c);
-        counters.cells_tested += c.cells_tested;
-        counters.internal_nodes_visited += c.internal_nodes_visited;
-        counters.leaf_nodes_visited += c.leaf_nodes_visited;
+        counters.add(c);
         if (cell == kNoCell) return std::nullopt;
         return 0.0;
     };
-    CpuRenderConfig c;
-    c.width = c.height = 24;
-    c.termination_alpha = 2.0;
-    c.precision = RenderPrecision::kFloat;
-    c.threads = 2;
     RenderStats cs;
-    const Image ci = render_cpu(camera, s.bounds, s.tf, sample, c, &cs);
-    CHECK(r.stats.frame.samples == cs.samples);
-    CHECK(r.stats.frame.cells_tested == cs.cells_tested);
-    CHECK(r.stats.frame.internal_nodes_visited == cs.internal_nodes_visited);
+    const Image ci = render_cpu(camera, s.bounds, s.tf, sample, {settings, 2, RenderPrecision::kFloat}, &cs);
+    test::check_same_work(r.stats.frame, cs);
     CHECK(r.stats.frame.leaf_nodes_visited == cs.leaf_nodes_visited);
-    CHECK(r.stats.frame.samples_found == cs.samples_found);
     for (const float v : {r.image.rgba_pixels()[0][0], r.image.rgba_pixels().back()[3]}) CHECK(std::isfinite(v));
 }
 

@@ -36,7 +36,7 @@ void check_points(const test::PartScene& s) {
     VulkanContext context(test::validated());
     GpuRenderer renderer(context);
     const std::vector<Vec3f> points = probe_points(s, 3000);
-    for (GpuStructure structure : test::kAllStructures) {
+    for (StructureKind structure : kAllStructures) {
         const GpuScene scene = s.upload(context, structure);
         const std::vector<GpuLocateResult> gpu = renderer.locate(scene, points);
         std::size_t found = 0, cell_mismatch = 0, uvw_mismatch = 0, count_mismatch = 0, value_mismatch = 0;
@@ -56,10 +56,10 @@ void check_points(const test::PartScene& s) {
             const float v = interpolate_trilinear(s.values(cell), loc.uvw);
             if (std::fabs(v - g.value) > 1e-6f * std::fabs(v) + 1e-6f) ++value_mismatch;
         }
-        std::cout << s.name << " " << gpu_structure_name(structure) << ": " << points.size() << " points, " << found
+        std::cout << s.name << " " << structure_name(structure) << ": " << points.size() << " points, " << found
                   << " found; mismatches: cell " << cell_mismatch << ", counters " << count_mismatch << ", uvw "
                   << uvw_mismatch << ", value " << value_mismatch << "\n";
-        INFO(gpu_structure_name(structure));
+        INFO(structure_name(structure));
         CHECK(found > points.size() / 4);
         CHECK(cell_mismatch == 0);
         CHECK(count_mismatch == 0);

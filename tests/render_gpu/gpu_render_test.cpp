@@ -14,23 +14,18 @@ constexpr std::uint32_t kSide = 40;
 // limit, and the exact comparisons assert they were complete (rays_cut_short == 0).
 GpuRenderConfig gpu_config(const AabbD& bounds, std::uint32_t side = kSide) {
     GpuRenderConfig c;
-    c.width = side;
-    c.height = side;
-    c.step = default_step_for(bounds);
+    c.settings.width = side;
+    c.settings.height = side;
+    c.settings.step = default_step_for(bounds);
     return c;
 }
 
-CpuRenderConfig cpu_float_config(const GpuRenderConfig& g) {
-    CpuRenderConfig c;
-    c.width = g.width;
-    c.height = g.height;
-    c.step = g.step;
-    c.reference_step = g.reference_step;
-    c.termination_alpha = g.termination_alpha;
-    c.max_samples_per_ray = g.max_samples_per_ray;
-    c.threads = 2;
-    c.precision = RenderPrecision::kFloat;
-    return c;
+CpuRenderConfig cpu_float_config(const GpuRenderConfig& g) { return {g.settings, 2, RenderPrecision::kFloat}; }
+
+// `tf` with eight times the opacity: rays saturate inside the part.
+TransferFunction saturating(TransferFunction tf) {
+    for (TfOpacityPoint& p : tf.opacity) p.a = std::min(1.0, 8.0 * p.a);
+    return tf;
 }
 
 // Per-pixel counters of the GPU against the CPU float render; returns pixels that differ.
@@ -52,15 +47,13 @@ std::size_t counter_mismatches(const Image& gpu, const Image& cpu) {
 // grids answer with the lowest-numbered containing cell and the BVHs with the first found, and
 // trilinear interpolation from either side agrees up to float rounding of the (u, v, w) (1e-5 of
 // the field range), which the compositing carries into the colour.
-TEST_CASE("gpu render: every structure renders the same image from each test view") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: every structure renders the same image from each test view") {
     const test::PartScene& s = test::rotor_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
     std::vector<GpuScene> scenes;
-    for (GpuStructure st : test::kAllStructures) scenes.push_back(s.upload(context, st));
+    for (StructureKind st : kAllStructures) scenes.push_back(s.upload(context, st));
     for (const test::TestView& view : test::test_views(s.bounds)) {
         INFO(view.name);
-        const GpuRenderResult base = renderer.render(scenes[0], view.camera, s.tf, gpu_config(s.bounds));
+        const RenderResult base = renderer.render(scenes[0], view.camera, s.tf, gpu_config(s.bounds));
         const test::ImageDiff self = test::compare(base.image, base.image);
         if (view.expect_empty) {
             CHECK(self.mean_alpha == 0.0);
@@ -70,12 +63,12 @@ TEST_CASE("gpu render: every structure renders the same image from each test vie
             CHECK(base.stats.frame.samples_found > 0);
         }
         for (std::size_t i = 1; i < scenes.size(); ++i) {
-            const GpuRenderResult other = renderer.render(scenes[i], view.camera, s.tf, gpu_config(s.bounds));
+            const RenderResult other = renderer.render(scenes[i], view.camera, s.tf, gpu_config(s.bounds));
             const test::ImageDiff d = test::compare(base.image, other.image);
-            std::cout << view.name << ": " << gpu_structure_name(test::kAllStructures[i]) << " vs cartesian-grid rmse "
+            std::cout << view.name << ": " << structure_name(kAllStructures[i]) << " vs cart-grid rmse "
                       << d.rmse << " max " << d.max_abs << " (mean alpha " << self.mean_alpha << ", samples found "
                       << other.stats.frame.samples_found << " vs " << base.stats.frame.samples_found << ")\n";
-            INFO(gpu_structure_name(test::kAllStructures[i]));
+            INFO(structure_name(kAllStructures[i]));
             CHECK(d.rmse <= 1e-5);
             CHECK(d.max_abs <= 1e-4);
             CHECK(other.stats.frame.samples == base.stats.frame.samples);
@@ -90,21 +83,19 @@ TEST_CASE("gpu render: every structure renders the same image from each test vie
 // Tolerance against the CPU: the same floats except the opacity correction, where GLSL's pow
 // is allowed a few ulp more than std::pow; an ulp of α' moves a composited component by about
 // 1e-7, and a ray ending one sample earlier or later (termination at 0.99) by at most 1 − 0.99.
-TEST_CASE("gpu render: the image matches the CPU float renderer through the same structure") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: the image matches the CPU float renderer through the same structure") {
     const test::PartScene& s = test::rotor_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
     const std::vector<test::TestView> views = test::test_views(s.bounds);
-    for (GpuStructure st : test::kAllStructures) {
+    for (StructureKind st : kAllStructures) {
         const GpuScene scene = s.upload(context, st);
         for (const test::TestView& view : {views[0], views[3]}) {
-            const GpuRenderResult g = renderer.render(scene, view.camera, s.tf, gpu_config(s.bounds));
+            const RenderResult g = renderer.render(scene, view.camera, s.tf, gpu_config(s.bounds));
             RenderStats cpu_stats;
             const Image c = render_cpu(view.camera, s.bounds, s.tf, s.sampler(st), cpu_float_config(gpu_config(s.bounds)), &cpu_stats);
             const test::ImageDiff d = test::compare(c, g.image);
-            std::cout << gpu_structure_name(st) << ", " << view.name << ": GPU vs CPU float rmse " << d.rmse << " max "
+            std::cout << structure_name(st) << ", " << view.name << ": GPU vs CPU float rmse " << d.rmse << " max "
                       << d.max_abs << ", mean alpha " << d.mean_alpha << "\n";
-            INFO(gpu_structure_name(st) << ", " << view.name);
+            INFO(structure_name(st) << ", " << view.name);
             CHECK(d.mean_alpha > 0.01);
             CHECK(d.rmse <= 1e-4);
             CHECK(d.max_abs <= 1e-2);
@@ -114,24 +105,22 @@ TEST_CASE("gpu render: the image matches the CPU float renderer through the same
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("gpu render: inverse distance weighting matches the CPU float renderer") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: inverse distance weighting matches the CPU float renderer") {
     const test::PartScene& s = test::inlet_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
     const Camera camera = default_camera_for(s.bounds);
-    for (GpuStructure st : {GpuStructure::kCylindricalGrid, GpuStructure::kCylindricalBvh}) {
+    for (StructureKind st : {StructureKind::cyl_grid, StructureKind::cyl_bvh}) {
         const GpuScene scene = s.upload(context, st);
         GpuRenderConfig config = gpu_config(s.bounds);
-        config.interpolation = Interpolation::kInverseDistance;
-        const GpuRenderResult idw = renderer.render(scene, camera, s.tf, config);
-        const GpuRenderResult tri = renderer.render(scene, camera, s.tf, gpu_config(s.bounds));
+        config.settings.interpolation = Interpolation::kInverseDistance;
+        const RenderResult idw = renderer.render(scene, camera, s.tf, config);
+        const RenderResult tri = renderer.render(scene, camera, s.tf, gpu_config(s.bounds));
         const Image c = render_cpu(camera, s.bounds, s.tf, s.sampler(st, Interpolation::kInverseDistance),
                                    cpu_float_config(config));
         const test::ImageDiff d = test::compare(c, idw.image);
         const test::ImageDiff vs_tri = test::compare(tri.image, idw.image);
-        std::cout << gpu_structure_name(st) << " IDW: GPU vs CPU rmse " << d.rmse << " max " << d.max_abs
+        std::cout << structure_name(st) << " IDW: GPU vs CPU rmse " << d.rmse << " max " << d.max_abs
                   << "; IDW vs trilinear rmse " << vs_tri.rmse << "\n";
-        INFO(gpu_structure_name(st));
+        INFO(structure_name(st));
         CHECK(d.rmse <= 1e-4);
         CHECK(d.max_abs <= 1e-2);
         CHECK(vs_tri.rmse > 10 * d.rmse);  // the option really changes the interpolation
@@ -141,29 +130,24 @@ TEST_CASE("gpu render: inverse distance weighting matches the CPU float renderer
 
 // Without early termination the samples a ray takes depend on geometry alone, so every
 // pixel's samples, cells tested and nodes visited must equal the CPU float path's.
-TEST_CASE("gpu render: per-pixel counters equal the CPU float path's exactly") {
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: per-pixel counters equal the CPU float path's exactly") {
     for (const test::PartScene* s : {&test::rotor_scene(), &test::inlet_scene()}) {
         const std::vector<test::TestView> views = test::test_views(s->bounds);
-        for (GpuStructure st : test::kAllStructures) {
+        for (StructureKind st : kAllStructures) {
             const GpuScene scene = s->upload(context, st);
             for (const test::TestView& view : {views[0], views[4]}) {
                 GpuRenderConfig config = gpu_config(s->bounds, 32);
-                config.termination_alpha = 2.0;
-                const GpuRenderResult g = renderer.render(scene, view.camera, s->tf, config);
+                config.settings.termination_alpha = 2.0;
+                const RenderResult g = renderer.render(scene, view.camera, s->tf, config);
                 RenderStats c_stats;
                 const Image c = render_cpu(view.camera, s->bounds, s->tf, s->sampler(st), cpu_float_config(config), &c_stats);
-                INFO(s->name << ", " << gpu_structure_name(st) << ", " << view.name);
+                INFO(s->name << ", " << structure_name(st) << ", " << view.name);
                 CHECK(g.stats.frame.samples > 1000);
                 REQUIRE(g.stats.rays_cut_short == 0);
                 CHECK(counter_mismatches(g.image, c) == 0);
-                CHECK(g.stats.frame.samples == c_stats.samples);
-                CHECK(g.stats.frame.cells_tested == c_stats.cells_tested);
-                CHECK(g.stats.frame.internal_nodes_visited == c_stats.internal_nodes_visited);
+                test::check_same_work(g.stats.frame, c_stats);
                 CHECK(g.stats.frame.leaf_nodes_visited == c_stats.leaf_nodes_visited);
-                CHECK(g.stats.frame.samples_found == c_stats.samples_found);
-                if (st == GpuStructure::kCartesianBvh || st == GpuStructure::kCylindricalBvh) {
+                if (!is_grid(st)) {
                     CHECK(g.stats.frame.internal_nodes_visited > 0);
                     CHECK(g.stats.frame.cells_tested == g.stats.frame.leaf_nodes_visited);  // one cell per leaf
                 }
@@ -175,22 +159,19 @@ TEST_CASE("gpu render: per-pixel counters equal the CPU float path's exactly") {
 
 // With early termination the last sample of a ray depends on the accumulated opacity, where
 // GLSL's pow may differ from std::pow by an ulp; measured: no pixel differs on these views.
-TEST_CASE("gpu render: with early termination the counters still equal the CPU's") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: with early termination the counters still equal the CPU's") {
     const test::PartScene& s = test::rotor_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
-    TransferFunction dense = s.tf;
-    for (TfOpacityPoint& p : dense.opacity) p.a = std::min(1.0, 8.0 * p.a);  // rays saturate inside the part
-    for (GpuStructure st : {GpuStructure::kCylindricalGrid, GpuStructure::kCylindricalBvh}) {
+    const TransferFunction dense = saturating(s.tf);
+    for (StructureKind st : {StructureKind::cyl_grid, StructureKind::cyl_bvh}) {
         const GpuScene scene = s.upload(context, st);
         const Camera camera = default_camera_for(s.bounds);
-        const GpuRenderResult g = renderer.render(scene, camera, dense, gpu_config(s.bounds, 32));
+        const RenderResult g = renderer.render(scene, camera, dense, gpu_config(s.bounds, 32));
         RenderStats c_stats;
         const Image c = render_cpu(camera, s.bounds, dense, s.sampler(st), cpu_float_config(gpu_config(s.bounds, 32)), &c_stats);
-        std::cout << gpu_structure_name(st) << " with termination: " << g.stats.frame.rays_terminated << " of "
+        std::cout << structure_name(st) << " with termination: " << g.stats.frame.rays_terminated << " of "
                   << g.stats.frame.rays_hit << " rays terminated, " << counter_mismatches(g.image, c)
                   << " counter mismatches\n";
-        INFO(gpu_structure_name(st));
+        INFO(structure_name(st));
         CHECK(g.stats.frame.rays_terminated > 50);
         CHECK(g.stats.frame.rays_terminated == c_stats.rays_terminated);
         CHECK(counter_mismatches(g.image, c) == 0);
@@ -198,12 +179,10 @@ TEST_CASE("gpu render: with early termination the counters still equal the CPU's
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("gpu render: the result reports device, timings, load path and totals") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: the result reports device, timings, load path and totals") {
     const test::PartScene& s = test::inlet_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
-    const GpuScene scene = s.upload(context, GpuStructure::kCylindricalBvh);
-    const GpuRenderResult r = renderer.render(scene, default_camera_for(s.bounds), s.tf, gpu_config(s.bounds, 24));
+    const GpuScene scene = s.upload(context, StructureKind::cyl_bvh);
+    const RenderResult r = renderer.render(scene, default_camera_for(s.bounds), s.tf, gpu_config(s.bounds, 24));
     std::cout << "device " << r.device << "\nload " << r.load << "\n";
     CHECK(r.device == context.info().summary());
     REQUIRE(r.gpu_seconds.has_value());
@@ -221,24 +200,22 @@ TEST_CASE("gpu render: the result reports device, timings, load path and totals"
     CHECK(r.stats.frame.cells_tested >= r.stats.frame.samples_found);
 
     GpuRenderConfig off = gpu_config(s.bounds, 24);
-    off.counters = false;
-    const GpuRenderResult quiet = renderer.render(scene, default_camera_for(s.bounds), s.tf, off);
+    off.settings.counters = false;
+    const RenderResult quiet = renderer.render(scene, default_camera_for(s.bounds), s.tf, off);
     CHECK(quiet.image.channels().empty());
     CHECK(test::compare(r.image, quiet.image).max_abs == 0.0);
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("gpu render: unusable configurations are input errors naming the option") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: unusable configurations are input errors naming the option") {
     const test::PartScene& s = test::inlet_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
-    const GpuScene scene = s.upload(context, GpuStructure::kCartesianGrid);
+    const GpuScene scene = s.upload(context, StructureKind::cart_grid);
     const Camera camera = default_camera_for(s.bounds);
     GpuRenderConfig zero = gpu_config(s.bounds);
-    zero.width = 0;
+    zero.settings.width = 0;
     CHECK_THROWS_WITH(renderer.render(scene, camera, s.tf, zero), Catch::Contains("--size"));
     GpuRenderConfig nan_step = gpu_config(s.bounds);
-    nan_step.step = std::nan("");
+    nan_step.settings.step = std::nan("");
     CHECK_THROWS_WITH(renderer.render(scene, camera, s.tf, nan_step), Catch::Contains("--step"));
     CHECK_THROWS_WITH(renderer.render(scene, camera, builtin_transfer_function("viridis"), gpu_config(s.bounds)),
                       Catch::Contains("--tf"));
@@ -250,27 +227,22 @@ TEST_CASE("gpu render: unusable configurations are input errors naming the optio
 // The fine default step through the Cartesian BVH of the rotor, seen from inside: in one
 // uninterrupted march some rays exceed lavapipe's loop limit (21 of 555 were cut short before
 // marching was resumable). Over passes every ray completes, and its counters are the CPU's.
-TEST_CASE("gpu render: rays past the driver's loop limit finish over several passes") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: rays past the driver's loop limit finish over several passes") {
     const test::PartScene& s = test::rotor_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
-    const GpuScene scene = s.upload(context, GpuStructure::kCartesianBvh);
+    const GpuScene scene = s.upload(context, StructureKind::cart_bvh);
     const Camera camera = test::test_views(s.bounds)[3].camera;
     GpuRenderConfig config = gpu_config(s.bounds, 24);
-    config.termination_alpha = 2.0;
-    const GpuRenderResult g = renderer.render(scene, camera, s.tf, config);
+    config.settings.termination_alpha = 2.0;
+    const RenderResult g = renderer.render(scene, camera, s.tf, config);
     RenderStats c_stats;
-    const Image c = render_cpu(camera, s.bounds, s.tf, s.sampler(GpuStructure::kCartesianBvh), cpu_float_config(config), &c_stats);
-    std::cout << "cartesian-bvh from inside at the default step: " << g.passes << " passes, "
+    const Image c = render_cpu(camera, s.bounds, s.tf, s.sampler(StructureKind::cart_bvh), cpu_float_config(config), &c_stats);
+    std::cout << "cart-bvh from inside at the default step: " << g.passes << " passes, "
               << g.stats.rays_cut_short << " of " << g.stats.frame.rays_hit << " rays cut short; samples "
               << g.stats.frame.samples << " of " << c_stats.samples << "\n";
     CHECK(g.passes > 1);
     REQUIRE(g.stats.rays_cut_short == 0);
     CHECK(counter_mismatches(g.image, c) == 0);
-    CHECK(g.stats.frame.samples == c_stats.samples);
-    CHECK(g.stats.frame.cells_tested == c_stats.cells_tested);
-    CHECK(g.stats.frame.internal_nodes_visited == c_stats.internal_nodes_visited);
-    CHECK(g.stats.frame.samples_found == c_stats.samples_found);
+    test::check_same_work(g.stats.frame, c_stats);
     CHECK(g.stats.frame.rays_hit == c_stats.rays_hit);
     const test::ImageDiff d = test::compare(c, g.image);
     CHECK(d.rmse <= 1e-4);
@@ -281,7 +253,7 @@ TEST_CASE("gpu render: rays past the driver's loop limit finish over several pas
     GpuRenderConfig one_pass = config;
     one_pass.samples_per_pass = kMaxSampleIndex;
     one_pass.loop_iterations_per_pass = 0xffffffffu;
-    const GpuRenderResult u = renderer.render(scene, camera, s.tf, one_pass);
+    const RenderResult u = renderer.render(scene, camera, s.tf, one_pass);
     std::cout << "  in one pass: " << u.stats.rays_cut_short << " rays cut short by the driver; samples "
               << u.stats.frame.samples << "\n";
     CHECK(u.passes == 1);
@@ -296,23 +268,20 @@ TEST_CASE("gpu render: rays past the driver's loop limit finish over several pas
 // Resuming is exact: one sample per pass (hundreds of passes) gives the bits of a render whose
 // passes are limited by the iteration budget alone, with early termination on, so the resumed
 // accumulator decides when to stop.
-TEST_CASE("gpu render: the pass budgets change the number of passes, never the result") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: the pass budgets change the number of passes, never the result") {
     const test::PartScene& s = test::inlet_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
-    TransferFunction dense = s.tf;
-    for (TfOpacityPoint& p : dense.opacity) p.a = std::min(1.0, 8.0 * p.a);
+    const TransferFunction dense = saturating(s.tf);
     const Camera camera = default_camera_for(s.bounds);
-    for (GpuStructure st : {GpuStructure::kCylindricalGrid, GpuStructure::kCylindricalBvh}) {
-        INFO(gpu_structure_name(st));
+    for (StructureKind st : {StructureKind::cyl_grid, StructureKind::cyl_bvh}) {
+        INFO(structure_name(st));
         const GpuScene scene = s.upload(context, st);
         GpuRenderConfig wide = gpu_config(s.bounds, 16);
         wide.samples_per_pass = 1u << 20;
-        const GpuRenderResult a = renderer.render(scene, camera, dense, wide);
+        const RenderResult a = renderer.render(scene, camera, dense, wide);
         GpuRenderConfig narrow = wide;
         narrow.samples_per_pass = 1;
-        const GpuRenderResult b = renderer.render(scene, camera, dense, narrow);
-        std::cout << gpu_structure_name(st) << ": " << a.passes << " passes at the iteration budget, " << b.passes
+        const RenderResult b = renderer.render(scene, camera, dense, narrow);
+        std::cout << structure_name(st) << ": " << a.passes << " passes at the iteration budget, " << b.passes
                   << " at one sample per pass\n";
         CHECK(b.passes > 10 * a.passes);
         CHECK(b.stats.frame.rays_terminated > 0);
@@ -328,11 +297,9 @@ TEST_CASE("gpu render: the pass budgets change the number of passes, never the r
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("gpu render: rays unfinished after the pass limit are an error") {
+TEST_CASE_METHOD(test::GpuDevice, "gpu render: rays unfinished after the pass limit are an error") {
     const test::PartScene& s = test::inlet_scene();
-    VulkanContext context(test::validated());
-    GpuRenderer renderer(context);
-    const GpuScene scene = s.upload(context, GpuStructure::kCylindricalGrid);
+    const GpuScene scene = s.upload(context, StructureKind::cyl_grid);
     GpuRenderConfig config = gpu_config(s.bounds, 8);
     config.samples_per_pass = 1;
     config.max_passes = 3;

@@ -30,9 +30,11 @@
 
 namespace cylacc::test {
 
-inline constexpr std::array<GpuStructure, 4> kAllStructures = {
-    GpuStructure::kCartesianGrid, GpuStructure::kCylindricalGrid, GpuStructure::kCartesianBvh,
-    GpuStructure::kCylindricalBvh};
+// A validated device and a renderer on it, for the cases that render (TEST_CASE_METHOD).
+struct GpuDevice {
+    VulkanContext context{validated()};
+    GpuRenderer renderer{context};
+};
 
 // A part, its first pressure frame and the four structures over its stored bounds.
 struct PartScene {
@@ -44,15 +46,18 @@ struct PartScene {
     AabbD bounds;
     TransferFunction tf;
 
+    // The grid of a grid kind, the BVH of a BVH kind; null for the other family.
+    const TwoLevelGrid* grid(StructureKind s) const {
+        return s == StructureKind::cart_grid ? &cartesian_grid : s == StructureKind::cyl_grid ? &cylindrical_grid : nullptr;
+    }
+    const Bvh* bvh(StructureKind s) const {
+        return s == StructureKind::cart_bvh ? &cartesian_bvh : s == StructureKind::cyl_bvh ? &cylindrical_bvh : nullptr;
+    }
+
     // The CPU point location of one structure, as the shader does it.
-    std::uint32_t locate(GpuStructure s, Vec3f p, LocateCounters& c) const {
-        switch (s) {
-            case GpuStructure::kCartesianGrid: return cylacc::locate(cartesian_grid.view(), mesh.view(), p, c);
-            case GpuStructure::kCylindricalGrid: return cylacc::locate(cylindrical_grid.view(), mesh.view(), p, c);
-            case GpuStructure::kCartesianBvh: return cylacc::locate(cartesian_bvh.view(), mesh.view(), p, c);
-            case GpuStructure::kCylindricalBvh: return cylacc::locate(cylindrical_bvh.view(), mesh.view(), p, c);
-        }
-        return kNoCell;
+    std::uint32_t locate(StructureKind s, Vec3f p, LocateCounters& c) const {
+        if (const TwoLevelGrid* g = grid(s)) return cylacc::locate(g->view(), mesh.view(), p, c);
+        return cylacc::locate(bvh(s)->view(), mesh.view(), p, c);
     }
 
     std::array<Vec3f, 8> corners(std::uint32_t cell) const {
@@ -66,28 +71,21 @@ struct PartScene {
         return v;
     }
 
-    GpuScene upload(VulkanContext& context, GpuStructure s, const GpuScene::Config& config = {}) const {
+    GpuScene upload(VulkanContext& context, StructureKind s, const GpuScene::Config& config = {}) const {
         GpuScene::Config c = config;
         c.part_bounds = bounds;
-        switch (s) {
-            case GpuStructure::kCartesianGrid: return GpuScene::upload(context, mesh.view(), field, cartesian_grid.view(), c);
-            case GpuStructure::kCylindricalGrid: return GpuScene::upload(context, mesh.view(), field, cylindrical_grid.view(), c);
-            case GpuStructure::kCartesianBvh: return GpuScene::upload(context, mesh.view(), field, cartesian_bvh.view(), c);
-            case GpuStructure::kCylindricalBvh: return GpuScene::upload(context, mesh.view(), field, cylindrical_bvh.view(), c);
-        }
-        throw std::logic_error("structure");
+        if (const TwoLevelGrid* g = grid(s)) return GpuScene::upload(context, mesh.view(), field, g->view(), c);
+        return GpuScene::upload(context, mesh.view(), field, bvh(s)->view(), c);
     }
 
     // The CPU reference sample function: locate through `s` in float, then interpolate in the
     // containing cell with the float predicate's (u, v, w) (or inverse distance).
-    SampleFunction sampler(GpuStructure s, Interpolation interpolation = Interpolation::kTrilinear) const {
+    SampleFunction sampler(StructureKind s, Interpolation interpolation = Interpolation::kTrilinear) const {
         return [this, s, interpolation](const Vec3d& pd, SampleCounters& counters) -> std::optional<double> {
             const Vec3f p{static_cast<float>(pd.x), static_cast<float>(pd.y), static_cast<float>(pd.z)};
             LocateCounters c;
             const std::uint32_t cell = locate(s, p, c);
-            counters.cells_tested += c.cells_tested;
-            counters.internal_nodes_visited += c.internal_nodes_visited;
-            counters.leaf_nodes_visited += c.leaf_nodes_visited;
+            counters.add(c);
             if (cell == kNoCell) return std::nullopt;
             const std::array<Vec3f, 8> k = corners(cell);
             if (interpolation == Interpolation::kInverseDistance)
@@ -155,6 +153,15 @@ inline std::vector<TestView> test_views(const AabbD& b) {
     v.push_back({"grazing view along the seam plane", camera_look_at({radius + d, 0.0, c.z}, {0.0, 0.0, c.z}, {0, 0, 1})});
     v.push_back({"empty view", camera_look_at(c + Vec3d{0, 0, d}, c + Vec3d{0, 0, 2 * d}, {1, 0, 0}), true});
     return v;
+}
+
+// The frame totals the GPU and the CPU float path agree on exactly whenever they take the same
+// samples through the same structure.
+inline void check_same_work(const RenderStats& gpu, const RenderStats& cpu) {
+    CHECK(gpu.samples == cpu.samples);
+    CHECK(gpu.cells_tested == cpu.cells_tested);
+    CHECK(gpu.internal_nodes_visited == cpu.internal_nodes_visited);
+    CHECK(gpu.samples_found == cpu.samples_found);
 }
 
 struct ImageDiff {
