@@ -236,3 +236,38 @@ TEST_CASE("cylacc-render --sweep rejects bad options with one line, exit 1, and 
     CHECK(run_tool(kRender, archive + " --sweep --step 0.001").exit_code == 2);
     CHECK(!std::filesystem::exists(dir / "a.exr"));
 }
+
+// The sweep's renders go through one RenderContext; a render through a context is the render
+// cylacc-render makes alone, and the context uploads a scene only when the structure changes.
+TEST_CASE("cylacc-render's render context uploads each scene once and renders what a lone render does") {
+    using namespace cylacc;
+    const SceneArchive archive = SceneArchive::open(small_archive());
+    RenderRequest request;
+    request.settings.width = request.settings.height = 16;
+    request.structure = StructureKind::cyl_bvh;
+    const RenderOutcome alone = render_archive(archive, request);
+
+    RenderContext context(archive, vulkan_config(request));
+    CHECK(context.uploads() == 0);
+    const RenderOutcome first = render_archive(context, request);
+    request.settings.step = 2 * first.result.stats.frame.step;
+    const RenderOutcome coarser = render_archive(context, request);
+    CHECK(context.uploads() == 1);
+    CHECK(first.result.image.rgba_pixels() == alone.result.image.rgba_pixels());
+    CHECK(first.result.stats.frame.cells_tested == alone.result.stats.frame.cells_tested);
+    CHECK(coarser.result.stats.frame.samples < first.result.stats.frame.samples);
+
+    request.structure = StructureKind::cart_grid;
+    const RenderOutcome grid = render_archive(context, request);
+    CHECK(context.uploads() == 2);
+    CHECK(grid.structure == StructureKind::cart_grid);
+    CHECK(grid.result.stats.frame.samples == coarser.result.stats.frame.samples);
+
+    // The CPU path needs no upload.
+    request.device = RenderDevice::cpu;
+    const RenderOutcome cpu = render_archive(context, request);
+    CHECK(context.uploads() == 2);
+    CHECK(cpu.result.device.find("cpu reference") == 0);
+    CHECK(cpu.result.stats.frame.samples == grid.result.stats.frame.samples);
+    CHECK(first.validation_messages == 0);
+}
