@@ -31,8 +31,7 @@
 namespace cylacc::test {
 
 // A validated device and a renderer on it, for the cases that render (TEST_CASE_METHOD).
-struct GpuDevice {
-    VulkanContext context{validated()};
+struct GpuDevice : ValidatedContext {
     GpuRenderer renderer{context};
 };
 

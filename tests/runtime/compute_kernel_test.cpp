@@ -33,8 +33,7 @@ TEST_CASE("compute kernel: tiles cover every pixel exactly once, on whole workgr
     CHECK(plan_tiles(100, 8, 10, 8, {8, 8}).size() == 7);
 }
 
-TEST_CASE("compute kernel: a tiled dispatch over several submissions writes every pixel right") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: a tiled dispatch over several submissions writes every pixel right") {
     const std::vector<std::uint32_t> source = test::pattern(1000);
     DeviceBuffer buffer = DeviceBuffer::upload(context, "source", test::bytes_of(source), 4);
     // 70 x 45 in 16 x 16 tiles: 5 x 3 tiles, edge tiles overhang, 2 tiles a submission.
@@ -47,8 +46,7 @@ TEST_CASE("compute kernel: a tiled dispatch over several submissions writes ever
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("compute kernel: specialization and push constants reach the shader") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: specialization and push constants reach the shader") {
     const std::vector<std::uint32_t> source = test::pattern(97);
     DeviceBuffer buffer = DeviceBuffer::upload(context, "source", test::bytes_of(source), 4);
     const std::uint32_t w = 16, h = 8;
@@ -63,8 +61,7 @@ TEST_CASE("compute kernel: specialization and push constants reach the shader") 
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("compute kernel: timestamps are positive, per tile, and within the wall clock") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: timestamps are positive, per tile, and within the wall clock") {
     const std::vector<std::uint32_t> source = test::pattern(4096);
     DeviceBuffer buffer = DeviceBuffer::upload(context, "source", test::bytes_of(source), 4);
     const test::GatherRun run =
@@ -89,8 +86,7 @@ TEST_CASE("compute kernel: timestamps are positive, per tile, and within the wal
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("compute kernel: the timestamp overhead of a near-empty dispatch is small") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: the timestamp overhead of a near-empty dispatch is small") {
     const std::vector<std::uint32_t> source = test::pattern(16);
     DeviceBuffer buffer = DeviceBuffer::upload(context, "source", test::bytes_of(source), 4);
     std::vector<double> gpu, wall;

@@ -45,8 +45,7 @@ void check_gather(VulkanContext& context, const DeviceBuffer& buffer, std::span<
 
 }  // namespace
 
-TEST_CASE("device buffer: a page-aligned region of a mapped file is imported, zero-copy") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: a page-aligned region of a mapped file is imported, zero-copy") {
     PatternFile file("aligned", 3 * 1024 + 100);  // 3 pages and a partial one
     MappedFile mapped(file.path);
     // Page 1 onwards: aligned start, unaligned end inside the mapping's last page.
@@ -73,8 +72,7 @@ TEST_CASE("device buffer: a page-aligned region of a mapped file is imported, ze
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("device buffer: an exactly aligned region is imported without an enclosing range") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: an exactly aligned region is imported without an enclosing range") {
     PatternFile file("exact", 2 * 1024);
     MappedFile mapped(file.path);
     DeviceBuffer buffer = DeviceBuffer::upload(context, "exact", mapped.bytes(), 4);
@@ -84,8 +82,7 @@ TEST_CASE("device buffer: an exactly aligned region is imported without an enclo
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("device buffer: an unaligned region is staged, and says why") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: an unaligned region is staged, and says why") {
     PatternFile file("unaligned", 3 * 1024);
     MappedFile mapped(file.path);
     const std::span<const std::byte> section = mapped.bytes().subspan(4, 4000);
@@ -96,8 +93,7 @@ TEST_CASE("device buffer: an unaligned region is staged, and says why") {
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("device buffer: an unaligned region inside an enclosing mapping is imported at an offset") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: an unaligned region inside an enclosing mapping is imported at an offset") {
     PatternFile file("offset", 3 * 1024);
     MappedFile mapped(file.path);
     const std::span<const std::byte> section = mapped.bytes().subspan(4 * 37, 4 * 2000);
@@ -108,8 +104,7 @@ TEST_CASE("device buffer: an unaligned region inside an enclosing mapping is imp
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("device buffer: import can be refused, and the staged copy reads the same") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: import can be refused, and the staged copy reads the same") {
     PatternFile file("forced", 4 * 1024);
     MappedFile mapped(file.path);
     // Slots smaller than the section, so the ring wraps several times.
@@ -123,8 +118,7 @@ TEST_CASE("device buffer: import can be refused, and the staged copy reads the s
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("device buffer: a section split into chunks reads the same, imported or staged") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: a section split into chunks reads the same, imported or staged") {
     // 12-byte elements, as positions are: chunk boundaries cannot fall inside an element only if
     // chunks hold whole elements.
     PatternFile file("split", 3 * 8192);
@@ -152,8 +146,7 @@ TEST_CASE("device buffer: a section split into chunks reads the same, imported o
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("device buffer: a section larger than maxStorageBufferRange is read through its address") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: a section larger than maxStorageBufferRange is read through its address") {
     const std::size_t range = context.limits().maxStorageBufferRange;
     // Just past the limit (130 MiB on lavapipe's 128 MiB), so no descriptor could bind it whole.
     const std::size_t bytes = (range + (2u << 20)) / 4096 * 4096;
@@ -191,8 +184,7 @@ TEST_CASE("device buffer: a section larger than maxStorageBufferRange is read th
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("device buffer: an empty section still has an address and no elements") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "device buffer: an empty section still has an address and no elements") {
     DeviceBuffer buffer = DeviceBuffer::upload(context, "empty", {}, 4);
     CHECK(buffer.size() == 0);
     CHECK(buffer.binding().address[1] == 0);

@@ -16,6 +16,11 @@ inline VulkanContext::Config validated() {
     return c;
 }
 
+// The validated context as a fixture, for TEST_CASE_METHOD.
+struct ValidatedContext {
+    VulkanContext context{validated()};
+};
+
 #define CYLACC_REQUIRE_VALIDATION_SILENT(context)             \
     do {                                                      \
         INFO((context).validation_report());                  \

@@ -8,8 +8,7 @@
 
 using namespace cylacc;
 
-TEST_CASE("vulkan context: the default device is lavapipe, described, with validation silent") {
-    VulkanContext context(test::validated());
+TEST_CASE_METHOD(test::ValidatedContext, "vulkan context: the default device is lavapipe, described, with validation silent") {
     const DeviceInfo& info = context.info();
     std::cout << "device: " << info.summary() << "\n";
     CHECK(!info.name.empty());
