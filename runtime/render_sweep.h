@@ -25,7 +25,8 @@ namespace cylacc {
 
 struct SweepConfig {
     // The view: size, camera, field, frame, transfer function, range, device, GPU name, threads,
-    // termination. Its structure, step, reference_step and interpolation are not used.
+    // termination. Its structure and its settings' step, reference_step and interpolation are
+    // not used.
     RenderRequest view;
     std::vector<double> steps;                  // empty: the default step × 4, 2, 1, 0.5
     std::vector<StructureKind> structures;      // empty: every stored structure
@@ -52,7 +53,7 @@ struct SweepRow {
     double wall_seconds = 0;
     ImageError error;
     RenderStats stats;
-    // Rays the driver stopped early (lavapipe's loop limit, GpuRenderStats): their pixels are
+    // Rays the driver stopped early (lavapipe's loop limit, RenderTotals): their pixels are
     // incomplete, so the row's error is larger than the sampling alone explains.
     std::uint64_t rays_cut_short = 0;
     bool pareto = false;
