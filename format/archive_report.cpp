@@ -1,6 +1,7 @@
 #include "format/archive_report.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace cylacc {
 
@@ -11,6 +12,14 @@ std::string_view severity_name(Severity severity) {
     case Severity::kError: return "error";
     }
     return "error";
+}
+
+void FindingReporter::operator()(ValidationReport& report, std::string_view code, std::string message,
+                                 std::optional<std::uint64_t> section) const {
+    const std::span<const FindingCode> table = codes();
+    const auto row = std::find_if(table.begin(), table.end(), [&](const FindingCode& c) { return c.code == code; });
+    if (row == table.end()) std::abort();
+    report.add({std::string(code), row->severity, std::string(row->pass), std::move(message), section});
 }
 
 std::size_t ValidationReport::count(Severity severity) const {

@@ -4,6 +4,7 @@
 // or as JSON (schemas/validate-report.schema.json) and exits non-zero when it holds an error.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +16,15 @@ namespace cylacc {
 enum class Severity : std::uint8_t { kInfo, kWarning, kError };
 std::string_view severity_name(Severity severity);
 
+// The passes' names, as findings and reports carry them, in the order cylacc-validate runs them.
+namespace pass {
+inline constexpr std::string_view kContainer = "container";
+inline constexpr std::string_view kSections = "sections";
+inline constexpr std::string_view kContent = "content";
+inline constexpr std::string_view kExact = "exact";
+inline constexpr std::string_view kOracle = "oracle";
+}  // namespace pass
+
 struct Finding {
     std::string code;                      // stable, e.g. "S003"; listed in the pass's spec
     Severity severity = Severity::kError;
@@ -22,6 +32,14 @@ struct Finding {
     std::string message;                   // names the section and the numbers involved
     std::optional<std::uint64_t> section;  // index in the section table, if about one section
     friend bool operator==(const Finding&, const Finding&) = default;
+};
+
+// One row of a pass's code table (each table is schemas/ARCHIVE.md's, in its order).
+struct FindingCode {
+    std::string_view code;
+    Severity severity;
+    std::string_view pass;
+    std::string_view summary;
 };
 
 class ValidationReport {
@@ -48,6 +66,15 @@ private:
     std::string subject_;
     std::vector<std::string> passes_;
     std::vector<Finding> findings_;
+};
+
+// Adds findings of the codes of one pass's table (`codes` returns it), with the severity and pass
+// of their rows. Each pass has one, add_content_finding for instance. Aborts on a code the table
+// lacks: every code a check reports is in its pass's table, so that is a bug.
+struct FindingReporter {
+    std::span<const FindingCode> (*codes)();
+    void operator()(ValidationReport& report, std::string_view code, std::string message,
+                    std::optional<std::uint64_t> section = std::nullopt) const;
 };
 
 }  // namespace cylacc

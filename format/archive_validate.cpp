@@ -21,8 +21,8 @@ using archive::Codec;
 using archive::SectionEntry;
 using archive::kAlignment;
 
-constexpr std::string_view kContainer = "container";
-constexpr std::string_view kSections = "sections";
+using pass::kContainer;
+using pass::kSections;
 
 // Keep equal to the table "Validation codes" in schemas/ARCHIVE.md (a test compares them).
 constexpr std::array kCodes = {
@@ -65,17 +65,7 @@ constexpr std::array kCodes = {
     FindingCode{"S019", Severity::kError, kContainer, "frame or field id on a kind without them"},
 };
 
-const FindingCode& code_info(std::string_view code) {
-    for (const FindingCode& c : kCodes)
-        if (c.code == code) return c;
-    std::abort();  // every code used below is in the table
-}
-
-void add(ValidationReport& report, std::string_view code, std::string message,
-         std::optional<std::uint64_t> section = std::nullopt) {
-    const FindingCode& info = code_info(code);
-    report.add({std::string(code), info.severity, std::string(info.pass), std::move(message), section});
-}
+constexpr FindingReporter add{archive_finding_codes};
 
 std::string num(std::uint64_t v) { return std::to_string(v); }
 std::string hex(std::uint64_t v) {

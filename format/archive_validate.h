@@ -37,12 +37,6 @@ struct ContainerLayout {
     std::uint64_t table_end = 0;  // first byte after the table
 };
 
-struct FindingCode {
-    std::string_view code;
-    Severity severity;
-    std::string_view pass;
-    std::string_view summary;
-};
 // Every code the container and sections passes can report, in spec order.
 std::span<const FindingCode> archive_finding_codes();
 

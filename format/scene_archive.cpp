@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
 #include "format/cylindrical.h"
@@ -12,7 +11,7 @@
 namespace cylacc {
 namespace {
 
-constexpr std::string_view kContent = "content";
+using pass::kContent;
 
 // Keep equal to the table "Content codes" in schemas/ARCHIVE.md (tests/bake compares them).
 // The reader (this file) reports the ones marked R; cylacc-validate adds the others.
@@ -122,13 +121,7 @@ std::span<const FindingCode> content_finding_codes() { return kCodes; }
 
 void add_content_finding(ValidationReport& report, std::string_view code, std::string message,
                          std::optional<std::uint64_t> section) {
-    for (const FindingCode& c : kCodes) {
-        if (c.code == code) {
-            report.add({std::string(code), c.severity, std::string(c.pass), std::move(message), section});
-            return;
-        }
-    }
-    std::abort();  // every code used is in the table
+    FindingReporter{content_finding_codes}(report, code, std::move(message), section);
 }
 
 std::vector<FieldNameEntry> parse_field_names(std::string_view json_text, const std::string& subject) {
