@@ -131,10 +131,10 @@ void check_axis_frame(const ArchiveHeader& h, ValidationReport& report) {
     if (det < 0) add(report, "C030", "axis frame is left-handed (e1 × e2 = −e3)");
 }
 
-// The per-entry checks that need no payload byte.
-void check_entry(const SectionEntry& e, std::size_t i, std::uint64_t file_size, bool check_reserved,
-                 const ArchiveLimits& limits, ValidationReport& report) {
-    const std::string label = section_label(i, e.kind);
+// What an entry says about its section's kind: known kind, flags, reserved bytes, codec, element
+// type and stride, and the storage its kind allows.
+void check_entry_kind(const SectionEntry& e, std::size_t i, const std::string& label, bool check_reserved,
+                      ValidationReport& report) {
     const auto kind = find_section_kind(e.kind);
     const bool required = (e.flags & archive::kSectionRequired) != 0;
     if (!kind) {
@@ -177,7 +177,13 @@ void check_entry(const SectionEntry& e, std::size_t i, std::uint64_t file_size, 
     }
     if (compressed && (e.flags & archive::kSectionGpuBindable) != 0)
         add(report, "S013", label + ": a compressed section cannot be GPU-bindable", i);
+}
 
+// What an entry says about its section's bytes: sizes that agree, a decompressed size under the
+// cap, and a place inside the file on a 4096 boundary.
+void check_entry_extent(const SectionEntry& e, std::size_t i, const std::string& label, std::uint64_t file_size,
+                        const ArchiveLimits& limits, ValidationReport& report) {
+    const bool compressed = e.codec != static_cast<std::uint8_t>(Codec::kNone);
     std::uint64_t bytes = 0;
     if (__builtin_mul_overflow(e.count, std::uint64_t{e.stride}, &bytes))
         add(report, "S006", label + ": count " + num(e.count) + " × stride " + num(e.stride) + " overflows", i);
@@ -203,16 +209,16 @@ void check_entry(const SectionEntry& e, std::size_t i, std::uint64_t file_size, 
         add(report, "S008", label + ": offset " + num(e.offset) + " is not a multiple of 4096", i);
 }
 
-}  // namespace
-
-std::span<const FindingCode> archive_finding_codes() { return kCodes; }
-
-std::string section_label(std::size_t index, std::uint32_t kind) {
-    return "section " + std::to_string(index) + " (" + section_kind_name(kind) + ")";
+// The per-entry checks that need no payload byte.
+void check_entry(const SectionEntry& e, std::size_t i, std::uint64_t file_size, bool check_reserved,
+                 const ArchiveLimits& limits, ValidationReport& report) {
+    const std::string label = section_label(i, e.kind);
+    check_entry_kind(e, i, label, check_reserved, report);
+    check_entry_extent(e, i, label, file_size, limits, report);
 }
 
-std::optional<ContainerLayout> check_container(std::span<const std::byte> file, const ArchiveLimits& limits,
-                                               ValidationReport& report) {
+// C006, C001: whether the file can be a .cylacc archive at all.
+bool check_magic(std::span<const std::byte> file, ValidationReport& report) {
     const std::uint64_t size = file.size();
     if (size < archive::kMagic.size() ||
         std::memcmp(file.data(), archive::kMagic.data(), archive::kMagic.size()) != 0) {
@@ -220,20 +226,19 @@ std::optional<ContainerLayout> check_container(std::span<const std::byte> file, 
             add(report, "C006", "file is " + num(size) + " bytes, shorter than the 256-byte header");
         else
             add(report, "C001", "bad magic: " + describe_bad_magic(file));
-        return std::nullopt;
+        return false;
     }
     if (size < archive::kHeaderSize) {
         add(report, "C006", "file is " + num(size) + " bytes, shorter than the 256-byte header (truncated?)");
-        return std::nullopt;
+        return false;
     }
-    ContainerLayout layout;
-    ArchiveHeader& h = layout.header;
-    std::memcpy(&h, file.data(), sizeof h);
-    if (h.major != archive::kMajorVersion) {
-        add(report, "C002", "major version " + num(h.major) + " is not supported (this reader reads " +
-                                num(archive::kMajorVersion) + ".x)");
-        return std::nullopt;
-    }
+    return true;
+}
+
+// The header of a major version this reader reads: checksum, minor version, feature bits,
+// reserved bytes, file size, axis frame. Returns whether reserved bytes and bits must be zero.
+bool check_header_fields(std::span<const std::byte> file, const ArchiveHeader& h, ValidationReport& report) {
+    const std::uint64_t size = file.size();
     if (checksum64(file.first(archive::kHeaderChecksumOffset)) != h.header_checksum)
         add(report, "C005", "header checksum " + hex(h.header_checksum) + " does not match the header bytes (" +
                                 hex(checksum64(file.first(archive::kHeaderChecksumOffset))) + ")");
@@ -257,7 +262,12 @@ std::optional<ContainerLayout> check_container(std::span<const std::byte> file, 
     if (size % kAlignment != 0)
         add(report, "C011", "file size " + num(size) + " is not a multiple of 4096 (truncated?)");
     check_axis_frame(h, report);
+    return check_reserved;
+}
 
+// C020, C021, C022: whether the section table can be read where and as the header says.
+bool check_table_shape(const ArchiveHeader& h, bool check_reserved, const ArchiveLimits& limits,
+                       ValidationReport& report) {
     bool table_readable = true;
     if (h.section_table_offset != archive::kTableOffset) {
         add(report, "C020", "section table offset " + num(h.section_table_offset) + " is not 256");
@@ -275,22 +285,17 @@ std::optional<ContainerLayout> check_container(std::span<const std::byte> file, 
         add(report, "C022", "section count " + num(h.section_count) + " exceeds the cap of " + num(limits.max_sections));
         table_readable = false;
     }
-    if (!table_readable) return std::nullopt;
+    return table_readable;
+}
 
-    // Both factors are capped above, so the product cannot overflow 64 bits.
-    const std::uint64_t table_bytes = std::uint64_t{h.section_count} * entry_size;
-    layout.table_end = archive::kTableOffset + table_bytes;
-    if (layout.table_end > size) {
-        add(report, "C023", "section table of " + num(h.section_count) + " entries ends at " + num(layout.table_end) +
-                                ", beyond the end of the file (" + num(size) + " bytes)");
-        return std::nullopt;
-    }
-    const auto table = file.subspan(archive::kTableOffset, table_bytes);
-    if (checksum64(table) != h.table_checksum)
-        add(report, "C024", "section table checksum " + hex(h.table_checksum) + " does not match the table (" +
-                                hex(checksum64(table)) + ")");
-
-    layout.entries.resize(h.section_count);
+// Reads every entry of `table` into `layout` and checks it alone (check_entry), against the
+// section before it (overlap, hole) and against all before it (duplicate); then the bytes after
+// the last section.
+void check_entries(std::span<const std::byte> file, std::span<const std::byte> table, bool check_reserved,
+                   const ArchiveLimits& limits, ContainerLayout& layout, ValidationReport& report) {
+    const std::uint64_t size = file.size();
+    const std::uint32_t entry_size = layout.header.section_entry_size;
+    layout.entries.resize(layout.header.section_count);
     std::set<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> seen;
     std::uint64_t previous_end = layout.table_end;  // within the file: only in-file ends are taken
     std::string previous_name = "the section table";
@@ -316,6 +321,43 @@ std::optional<ContainerLayout> check_container(std::span<const std::byte> file, 
     if (size > align_up(previous_end) && size % kAlignment == 0)
         add(report, "C012", "file has " + num(size - align_up(previous_end)) + " bytes after the padding of " +
                                 previous_name);
+}
+
+}  // namespace
+
+std::span<const FindingCode> archive_finding_codes() { return kCodes; }
+
+std::string section_label(std::size_t index, std::uint32_t kind) {
+    return "section " + std::to_string(index) + " (" + section_kind_name(kind) + ")";
+}
+
+std::optional<ContainerLayout> check_container(std::span<const std::byte> file, const ArchiveLimits& limits,
+                                               ValidationReport& report) {
+    if (!check_magic(file, report)) return std::nullopt;
+    ContainerLayout layout;
+    ArchiveHeader& h = layout.header;
+    std::memcpy(&h, file.data(), sizeof h);
+    if (h.major != archive::kMajorVersion) {
+        add(report, "C002", "major version " + num(h.major) + " is not supported (this reader reads " +
+                                num(archive::kMajorVersion) + ".x)");
+        return std::nullopt;
+    }
+    const bool check_reserved = check_header_fields(file, h, report);
+    if (!check_table_shape(h, check_reserved, limits, report)) return std::nullopt;
+
+    // Both factors are capped above, so the product cannot overflow 64 bits.
+    const std::uint64_t table_bytes = std::uint64_t{h.section_count} * h.section_entry_size;
+    layout.table_end = archive::kTableOffset + table_bytes;
+    if (layout.table_end > file.size()) {
+        add(report, "C023", "section table of " + num(h.section_count) + " entries ends at " + num(layout.table_end) +
+                                ", beyond the end of the file (" + num(file.size()) + " bytes)");
+        return std::nullopt;
+    }
+    const auto table = file.subspan(archive::kTableOffset, table_bytes);
+    if (checksum64(table) != h.table_checksum)
+        add(report, "C024", "section table checksum " + hex(h.table_checksum) + " does not match the table (" +
+                                hex(checksum64(table)) + ")");
+    check_entries(file, table, check_reserved, limits, layout, report);
     return layout;
 }
 
