@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 
 #include "format/cylindrical.h"
 #include "format/error.h"
@@ -122,55 +121,6 @@ std::span<const FindingCode> content_finding_codes() { return kCodes; }
 void add_content_finding(ValidationReport& report, std::string_view code, std::string message,
                          std::optional<std::uint64_t> section) {
     FindingReporter{content_finding_codes}(report, code, std::move(message), section);
-}
-
-std::vector<FieldNameEntry> parse_field_names(std::string_view json_text, const std::string& subject) {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(json_text);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(subject, std::string("field_names is not valid JSON: ") + e.what());
-    }
-    if (!j.is_array()) throw InputError(subject, "field_names must be a JSON array");
-    std::vector<FieldNameEntry> fields;
-    for (std::size_t i = 0; i < j.size(); ++i) {
-        const nlohmann::json& e = j[i];
-        const std::string where = "field_names[" + num(i) + "]";
-        if (!e.is_object() || !e.contains("name") || !e["name"].is_string() || !e.contains("frames") ||
-            !e["frames"].is_array())
-            throw InputError(subject, where + " needs \"name\" (a string) and \"frames\" (an array)");
-        FieldNameEntry f;
-        f.name = e["name"].get<std::string>();
-        if (e.contains("association")) {
-            if (!e["association"].is_string() || e["association"] != "point")
-                throw InputError(subject, where + ".association must be \"point\"");
-        }
-        for (const nlohmann::json& fr : e["frames"]) {
-            if (!fr.is_object() || !fr.contains("id") || !fr["id"].is_number_unsigned() ||
-                fr["id"].get<std::uint64_t>() > UINT32_MAX || (fr.contains("time") && !fr["time"].is_number()))
-                throw InputError(subject, where + " has a frame without an unsigned 32-bit \"id\" or with a non-numeric \"time\"");
-            FieldFrame frame;
-            frame.id = fr["id"].get<std::uint32_t>();
-            frame.time = fr.contains("time") ? fr["time"].get<double>() : double(frame.id);
-            if (!f.frames.empty() && frame.id <= f.frames.back().id)
-                throw InputError(subject, where + " lists its frames out of ascending order");
-            f.frames.push_back(frame);
-        }
-        for (const FieldNameEntry& other : fields)
-            if (other.name == f.name) throw InputError(subject, where + " repeats the field name '" + f.name + "'");
-        fields.push_back(std::move(f));
-    }
-    return fields;
-}
-
-nlohmann::json field_names_json(const std::vector<FieldNameEntry>& fields) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const FieldNameEntry& f : fields) {
-        nlohmann::json frames = nlohmann::json::array();
-        for (const FieldFrame& fr : f.frames) frames.push_back({{"id", fr.id}, {"time", fr.time}});
-        j.push_back({{"name", f.name}, {"association", f.association}, {"frames", frames}});
-    }
-    return j;
 }
 
 SceneArchive SceneArchive::open(const std::filesystem::path& path, const SceneArchiveOptions& options) {
@@ -593,26 +543,7 @@ std::span<const float> SceneArchive::field_values(std::string_view field, std::u
 StoredBoundarySurface SceneArchive::boundary_surface() const {
     if (!boundary_section_) throw InputError(subject(), "the archive has no boundary_surface section");
     const std::size_t index = *boundary_section_;
-    const std::vector<std::byte> bytes = archive_.load(index);
-    const std::string where = section_label(index, archive_.sections()[index].kind);
-    StoredBoundarySurface s;
-    if (bytes.size() < sizeof s.header) throw InputError(subject(), where + ": shorter than its header");
-    std::memcpy(&s.header, bytes.data(), sizeof s.header);
-    const std::uint64_t expected = boundary_surface_bytes(s.header.vertex_count, s.header.triangle_count);
-    if (s.header.reserved != 0 || expected != bytes.size())
-        throw InputError(subject(), where + ": " + num(bytes.size()) + " bytes, its header (" + num(s.header.vertex_count) +
-                                        " vertices, " + num(s.header.triangle_count) + " triangles) needs " + num(expected) +
-                                        (s.header.reserved != 0 ? " and a zero reserved field" : ""));
-    const std::byte* p = bytes.data() + sizeof s.header;
-    s.positions.resize(s.header.vertex_count);
-    std::memcpy(s.positions.data(), p, s.positions.size() * sizeof(Vec3f));
-    p += s.positions.size() * sizeof(Vec3f);
-    s.mesh_vertex.resize(s.header.vertex_count);
-    std::memcpy(s.mesh_vertex.data(), p, s.mesh_vertex.size() * sizeof(std::uint32_t));
-    p += s.mesh_vertex.size() * sizeof(std::uint32_t);
-    s.triangles.resize(s.header.triangle_count);
-    std::memcpy(s.triangles.data(), p, s.triangles.size() * sizeof(s.triangles[0]));
-    return s;
+    return decode_boundary_surface(archive_.load(index), subject(), label(archive_, index));
 }
 
 }  // namespace cylacc

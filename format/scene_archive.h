@@ -42,6 +42,7 @@
 #include "format/cell_bounds.h"
 #include "format/cell_mesh.h"
 #include "format/content_layout.h"
+#include "format/field_names_section.h"
 #include "format/grid_layout.h"
 #include "format/structure_kind.h"
 
@@ -57,14 +58,6 @@ struct SceneArchiveOptions {
     // corners: the costliest) may be skipped with check_geometry.
     bool check_content = true;
     bool check_geometry = true;
-};
-
-// The boundary_surface section, decoded (format/boundary_layout.h).
-struct StoredBoundarySurface {
-    BoundarySurfaceHeader header;
-    std::vector<Vec3f> positions;
-    std::vector<std::uint32_t> mesh_vertex;
-    std::vector<std::array<std::uint32_t, 3>> triangles;
 };
 
 class SceneArchive {
@@ -140,9 +133,5 @@ std::span<const FindingCode> content_finding_codes();
 // Adds a finding of a code from content_finding_codes() (aborts on an unknown code: a bug).
 void add_content_finding(ValidationReport& report, std::string_view code, std::string message,
                          std::optional<std::uint64_t> section = std::nullopt);
-
-// Parses the field_names JSON; throws InputError(subject, ...) on a malformed table.
-std::vector<FieldNameEntry> parse_field_names(std::string_view json_text, const std::string& subject);
-nlohmann::json field_names_json(const std::vector<FieldNameEntry>& fields);
 
 }  // namespace cylacc

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <ctime>
 #include <sstream>
 
@@ -318,23 +317,9 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         Step step(report, "boundary", options.progress);
         surface = extract_boundary_surface(view);
         if (options.export_boundary) write_boundary_surface(*surface, *options.export_boundary);
-        if (config.boundary) {
-            const std::vector<std::array<std::uint32_t, 3>> triangles = surface->triangles();
-            BoundarySurfaceHeader h;
-            h.vertex_count = static_cast<std::uint32_t>(surface->positions.size());
-            h.triangle_count = static_cast<std::uint32_t>(triangles.size());
-            h.quad_count = static_cast<std::uint32_t>(surface->quads.size());
-            boundary_bytes.resize(boundary_surface_bytes(h.vertex_count, h.triangle_count));
-            std::byte* p = boundary_bytes.data();
-            auto put = [&](const void* data, std::size_t size) {
-                if (size != 0) std::memcpy(p, data, size);
-                p += size;
-            };
-            put(&h, sizeof h);
-            put(surface->positions.data(), surface->positions.size() * sizeof(Vec3f));
-            put(surface->mesh_vertex.data(), surface->mesh_vertex.size() * sizeof(std::uint32_t));
-            put(triangles.data(), triangles.size() * sizeof(triangles[0]));
-        }
+        if (config.boundary)
+            boundary_bytes = encode_boundary_surface(surface->positions, surface->mesh_vertex, surface->triangles(),
+                                                     static_cast<std::uint32_t>(surface->quads.size()));
     }
 
     // Per-cell bounds, only for the spaces a stored structure works in.
