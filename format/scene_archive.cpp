@@ -1,85 +1,21 @@
 #include "format/scene_archive.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "format/cylindrical.h"
 #include "format/error.h"
 
+// SceneArchive's opening and the indexing of everything but the acceleration structures (those
+// are in format/scene_structures.cpp): the mesh, the metadata, the per-cell bounds, the fields
+// and the cold extras, each found, checked and only then given a view.
+
 namespace cylacc {
 namespace {
 
-using pass::kContent;
-
-// Keep equal to the table "Content codes" in schemas/ARCHIVE.md (tests/bake compares them).
-// The reader (this file) reports the ones marked R; cylacc-validate adds the others.
-constexpr std::array kCodes = {
-    FindingCode{"K001", Severity::kError, kContent, "metadata missing or malformed"},            // R
-    FindingCode{"K002", Severity::kError, kContent, "metadata counts differ from the mesh sections"},  // R
-    FindingCode{"K003", Severity::kError, kContent, "mesh section missing"},                     // R
-    FindingCode{"K010", Severity::kError, kContent, "connectivity index out of range"},          // R
-    FindingCode{"K011", Severity::kError, kContent, "position not finite"},                      // R
-    FindingCode{"K012", Severity::kError, kContent, "vertex used by no cell"},                   // R
-    FindingCode{"K020", Severity::kError, kContent, "per-cell bounds of the wrong count, order or flags"},  // R
-    FindingCode{"K021", Severity::kError, kContent, "stored bounds do not contain the cell"},    // R
-    FindingCode{"K022", Severity::kError, kContent, "stored bounds differ from bounds recomputed from the mesh"},
-    FindingCode{"K030", Severity::kError, kContent, "field names missing or malformed"},         // R
-    FindingCode{"K031", Severity::kError, kContent, "field values not listed in the field names"},  // R
-    FindingCode{"K032", Severity::kError, kContent, "field values count differs from the vertex count"},  // R
-    FindingCode{"K033", Severity::kError, kContent, "listed field frame without its section"},   // R
-    FindingCode{"K040", Severity::kError, kContent, "structure incomplete"},                     // R
-    FindingCode{"K041", Severity::kError, kContent, "structure header counts differ from its sections"},  // R
-    FindingCode{"K042", Severity::kError, kContent, "structure space differs from its kind"},    // R
-    FindingCode{"K043", Severity::kError, kContent, "grid resolution differs from the top cell count"},  // R
-    FindingCode{"K044", Severity::kError, kContent, "grid top cell's leaves outside the leaf array"},  // R
-    FindingCode{"K045", Severity::kError, kContent, "grid leaf range outside the references"},   // R
-    FindingCode{"K046", Severity::kError, kContent, "structure reference not below the cell count"},  // R
-    FindingCode{"K047", Severity::kError, kContent, "BVH child index out of range or not after its parent"},  // R
-    FindingCode{"K048", Severity::kError, kContent, "BVH leaf references outside the reference array"},  // R
-    FindingCode{"K049", Severity::kError, kContent, "BVH deeper than its header or the traversal limit"},  // R (header)
-    FindingCode{"K050", Severity::kError, kContent, "cell unreachable through a structure"},
-    FindingCode{"K051", Severity::kError, kContent, "BVH box does not contain its children or its cells"},
-    FindingCode{"K052", Severity::kError, kContent, "BVH node not reached exactly once from the root"},
-    FindingCode{"K053", Severity::kError, kContent, "grid leaf references not ascending"},
-    FindingCode{"K060", Severity::kError, kContent, "bake metadata malformed"},                  // R
-    FindingCode{"K061", Severity::kError, kContent, "boundary surface malformed"},               // R
-};
-
 std::string num(std::uint64_t v) { return std::to_string(v); }
 
-// Counts the failures of one check over a section and reports them as one finding: the first
-// example and how many there were, so a hostile file cannot flood the report.
-class Tally {
-public:
-    Tally(ValidationReport& report, std::string_view code, std::optional<std::size_t> section)
-        : report_(report), code_(code), section_(section) {}
-    ~Tally() {
-        if (count_ == 0) return;
-        std::string message = first_;
-        if (count_ > 1) message += " (and " + num(count_ - 1) + " more)";
-        add_content_finding(report_, code_, message, section_);
-    }
-    Tally(const Tally&) = delete;
-    Tally& operator=(const Tally&) = delete;
-    template <class F>
-    void fail(F&& describe) {
-        if (count_++ == 0) first_ = describe();
-    }
-    std::size_t count() const { return count_; }
-
-private:
-    ValidationReport& report_;
-    std::string_view code_;
-    std::optional<std::size_t> section_;
-    std::size_t count_ = 0;
-    std::string first_;
-};
-
 std::string label(const Archive& a, std::size_t index) { return section_label(index, a.sections()[index].kind); }
-
-// The one section of `kind` (ids 0), or nullopt; duplicates are the container's S015.
-std::optional<std::size_t> find_one(const Archive& a, SectionKind kind) { return a.find(kind); }
 
 std::optional<nlohmann::json> load_json(const Archive& a, std::size_t index, ValidationReport& report,
                                         std::string_view code) {
@@ -96,16 +32,6 @@ std::optional<nlohmann::json> load_json(const Archive& a, std::size_t index, Val
     return std::nullopt;
 }
 
-// a·b·c in 64 bits, saturating: the result is only compared against array sizes.
-std::uint64_t product3(const std::uint32_t r[3]) {
-    std::uint64_t p = r[0];
-    for (int k = 1; k < 3; ++k) {
-        if (r[k] != 0 && p > UINT64_MAX / r[k]) return UINT64_MAX;
-        p *= r[k];
-    }
-    return p;
-}
-
 bool contains(const AabbF& b, Vec3f p) {
     return p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y && p.y <= b.hi.y && p.z >= b.lo.z && p.z <= b.hi.z;
 }
@@ -114,14 +40,124 @@ bool contains(const CylBoxF& b, const Cyl<float>& c) {
            c.h <= b.h_max;
 }
 
-}  // namespace
+// The two sections every archive has (ids 0; duplicates are the container's S015).
+struct MeshSections {
+    std::size_t positions = 0;
+    std::size_t hexes = 0;
+};
 
-std::span<const FindingCode> content_finding_codes() { return kCodes; }
-
-void add_content_finding(ValidationReport& report, std::string_view code, std::string message,
-                         std::optional<std::uint64_t> section) {
-    FindingReporter{content_finding_codes}(report, code, std::move(message), section);
+std::optional<MeshSections> find_mesh_sections(const Archive& a, ValidationReport& report) {
+    const auto positions = a.find(SectionKind::kPositions);
+    const auto hexes = a.find(SectionKind::kHexes);
+    if (!positions || !hexes) {
+        add_content_finding(report, "K003", std::string("the archive has no ") + (!positions ? "positions" : "hexes") +
+                                                " section");
+        return std::nullopt;
+    }
+    return MeshSections{*positions, *hexes};
 }
+
+// K010: every corner names an existing vertex.
+void check_connectivity(const Archive& a, const CellMeshView& mesh, std::size_t section, ValidationReport& report) {
+    const std::size_t vertices = mesh.positions.size();
+    FindingTally bad(report, "K010", section);
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+        for (int k = 0; k < 8; ++k) {
+            const std::uint32_t v = mesh.hexes[c][static_cast<std::size_t>(k)];
+            if (v >= vertices)
+                bad.fail([&] {
+                    return label(a, section) + ": cell " + num(c) + " corner " + num(std::uint64_t(k)) + " is vertex " +
+                           num(v) + ", but there are " + num(vertices) + " vertices";
+                });
+        }
+}
+
+// K011, K012: every position is finite and used by some cell. Reads the connectivity, so only
+// after check_connectivity passed.
+void check_vertices(const Archive& a, const CellMeshView& mesh, std::size_t section, ValidationReport& report) {
+    const std::size_t vertices = mesh.positions.size();
+    {
+        FindingTally bad(report, "K011", section);
+        for (std::size_t v = 0; v < vertices; ++v) {
+            const Vec3f p = mesh.positions[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                bad.fail([&] {
+                    return label(a, section) + ": vertex " + num(v) + " is (" + std::to_string(p.x) + ", " +
+                           std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
+                });
+        }
+    }
+    std::vector<bool> used(vertices, false);
+    for (const Hex& h : mesh.hexes)
+        for (std::uint32_t v : h) used[v] = true;
+    FindingTally bad(report, "K012", section);
+    for (std::size_t v = 0; v < vertices; ++v)
+        if (!used[v]) bad.fail([&] { return label(a, section) + ": vertex " + num(v) + " is used by no cell"; });
+}
+
+// K021 for the Cartesian boxes: each contains its cell's corners.
+void check_aabbs_contain_cells(const Archive& a, const CellMeshView& mesh, std::size_t section,
+                               std::span<const AabbF> boxes, ValidationReport& report) {
+    FindingTally bad(report, "K021", section);
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+        for (std::uint32_t v : mesh.hexes[c])
+            if (!contains(boxes[c], mesh.positions[v])) {
+                bad.fail([&] { return label(a, section) + ": the box of cell " + num(c) + " misses its vertex " + num(v); });
+                break;
+            }
+}
+
+// K020 for the cylindrical boxes: ascending cells, each once or twice, all of them (box i's cell
+// is the previous box's or the next one), and no reserved flag bit.
+void check_cyl_box_order(const Archive& a, std::size_t cells, std::size_t section,
+                         std::span<const CellCylBoxRecord> boxes, ValidationReport& report) {
+    FindingTally bad(report, "K020", section);
+    std::uint64_t expected = 0;  // the next cell that must appear
+    std::size_t run = 0;         // boxes of the current cell so far
+    for (std::size_t i = 0; i < boxes.size() && bad.count() == 0; ++i) {
+        const std::uint32_t cell = boxes[i].cell;
+        if (cell + std::uint64_t{1} == expected && run < 2) {
+            ++run;
+        } else if (cell == expected) {
+            ++expected;
+            run = 1;
+        } else {
+            bad.fail([&] {
+                return label(a, section) + ": box " + num(i) + " is of cell " + num(cell) +
+                       "; boxes must name every cell once or twice, in ascending order";
+            });
+        }
+        if ((boxes[i].flags & ~kKnownCellFlags) != 0)
+            bad.fail([&] { return label(a, section) + ": box " + num(i) + " has reserved flag bits set"; });
+    }
+    if (bad.count() == 0 && expected != cells)
+        bad.fail([&] { return label(a, section) + ": boxes name " + num(expected) + " of " + num(cells) + " cells"; });
+}
+
+// K021 for the cylindrical boxes: each corner of a cell, converted to (r, θ, h) as the shader
+// does, lies in one of the cell's boxes. Needs the order check_cyl_box_order establishes.
+void check_cyl_boxes_contain_cells(const Archive& a, const CellMeshView& mesh, std::size_t section,
+                                   std::span<const CellCylBoxRecord> boxes, ValidationReport& report) {
+    FindingTally bad(report, "K021", section);
+    for (std::size_t i = 0; i < boxes.size();) {
+        const std::uint32_t cell = boxes[i].cell;
+        const std::size_t n = i + 1 < boxes.size() && boxes[i + 1].cell == cell ? 2 : 1;
+        for (std::uint32_t v : mesh.hexes[cell]) {
+            const Cyl<float> c = to_cylindrical(mesh.positions[v]);
+            if (!contains(boxes[i].box, c) && !(n == 2 && contains(boxes[i + 1].box, c))) {
+                bad.fail([&] {
+                    return label(a, section) + ": the cylindrical box of cell " + num(cell) + " misses its vertex " +
+                           num(v) + " at (r, θ, h) = (" + std::to_string(c.r) + ", " + std::to_string(c.theta) +
+                           ", " + std::to_string(c.h) + ")";
+                });
+                break;
+            }
+        }
+        i += n;
+    }
+}
+
+}  // namespace
 
 SceneArchive SceneArchive::open(const std::filesystem::path& path, const SceneArchiveOptions& options) {
     return make(Archive::open(path, options.limits), options);
@@ -136,7 +172,7 @@ SceneArchive SceneArchive::make(Archive archive, const SceneArchiveOptions& opti
     if (options.verify_checksums) archive.verify();
     SceneArchive scene(std::move(archive));
     ValidationReport report(scene.subject());
-    scene.index(report, options.check_content, options.check_geometry);
+    scene.index(report, {options.check_content, options.check_content && options.check_geometry});
     if (const Finding* f = report.first_error()) throw InputError(scene.subject(), f->code + " " + f->message);
     return scene;
 }
@@ -144,152 +180,80 @@ SceneArchive SceneArchive::make(Archive archive, const SceneArchiveOptions& opti
 std::optional<SceneArchive> SceneArchive::check(Archive archive, ValidationReport& report, bool check_geometry) {
     SceneArchive scene(std::move(archive));
     const std::size_t errors = report.count(Severity::kError);
-    scene.index(report, true, check_geometry);
+    scene.index(report, {true, check_geometry});
     if (report.count(Severity::kError) != errors) return std::nullopt;
     return scene;
 }
 
-// Finds every content section, makes its view, and (when `check`) runs the content checks.
-// Views are made only from sections whose checks passed, so a caller never gets a bad one.
-void SceneArchive::index(ValidationReport& report, bool check, bool check_geometry) {
-    const Archive& a = archive_;
-    mesh_.frame = a.frame();
+void SceneArchive::index(ValidationReport& report, const ContentChecks& checks) {
+    mesh_.frame = archive_.frame();
     const std::size_t errors_before = report.count(Severity::kError);
-    auto failed = [&] { return report.count(Severity::kError) != errors_before; };
+    const auto mesh = find_mesh_sections(archive_, report);
+    if (!mesh) return;
+    mesh_.positions = archive_.view<Vec3f>(mesh->positions);
+    mesh_.hexes = archive_.view<Hex>(mesh->hexes);
+    index_metadata(report, checks);
+    if (checks.content) check_connectivity(archive_, mesh_, mesh->hexes, report);
+    if (report.count(Severity::kError) != errors_before) return;  // everything below reads corners through the connectivity
+    if (checks.geometry) check_vertices(archive_, mesh_, mesh->positions, report);
+    index_cell_bounds(report, checks);
+    index_fields(report);
+    index_structures(report, checks);
+    index_cold_extras(report, checks);
+}
 
-    // Mesh.
-    const auto positions = find_one(a, SectionKind::kPositions);
-    const auto hexes = find_one(a, SectionKind::kHexes);
-    if (!positions || !hexes) {
-        add_content_finding(report, "K003", std::string("the archive has no ") + (!positions ? "positions" : "hexes") +
-                                                " section");
+// K001, K002: the metadata is an object with the mesh sections' counts.
+void SceneArchive::index_metadata(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    const auto m = a.find(SectionKind::kMetadata);
+    if (!m) {
+        add_content_finding(report, "K001", "the archive has no metadata section");
         return;
     }
-    mesh_.positions = a.view<Vec3f>(*positions);
-    mesh_.hexes = a.view<Hex>(*hexes);
-    const std::size_t vertices = mesh_.positions.size(), cells = mesh_.hexes.size();
-
-    if (const auto m = find_one(a, SectionKind::kMetadata)) {
-        if (auto j = load_json(a, *m, report, "K001")) {
-            if (!j->is_object() || !(*j)["cells"].is_number_unsigned() || !(*j)["vertices"].is_number_unsigned()) {
-                add_content_finding(report, "K001", label(a, *m) + ": needs an object with \"cells\" and \"vertices\"", *m);
-            } else {
-                metadata_ = *j;
-                if (check && ((*j)["cells"].get<std::uint64_t>() != cells || (*j)["vertices"].get<std::uint64_t>() != vertices))
-                    add_content_finding(report, "K002",
-                                        label(a, *m) + ": says " + num((*j)["cells"].get<std::uint64_t>()) + " cells and " +
-                                            num((*j)["vertices"].get<std::uint64_t>()) + " vertices, the mesh sections hold " +
-                                            num(cells) + " and " + num(vertices),
-                                        *m);
-            }
-        }
-    } else {
-        add_content_finding(report, "K001", "the archive has no metadata section");
+    auto j = load_json(a, *m, report, "K001");
+    if (!j) return;
+    if (!j->is_object() || !(*j)["cells"].is_number_unsigned() || !(*j)["vertices"].is_number_unsigned()) {
+        add_content_finding(report, "K001", label(a, *m) + ": needs an object with \"cells\" and \"vertices\"", *m);
+        return;
     }
+    metadata_ = *j;
+    const std::uint64_t cells = (*j)["cells"].get<std::uint64_t>(), vertices = (*j)["vertices"].get<std::uint64_t>();
+    if (checks.content && (cells != cell_count() || vertices != vertex_count()))
+        add_content_finding(report, "K002",
+                            label(a, *m) + ": says " + num(cells) + " cells and " + num(vertices) +
+                                " vertices, the mesh sections hold " + num(cell_count()) + " and " + num(vertex_count()),
+                            *m);
+}
 
-    if (check) {
-        Tally bad(report, "K010", *hexes);
-        for (std::size_t c = 0; c < cells; ++c)
-            for (int k = 0; k < 8; ++k) {
-                const std::uint32_t v = mesh_.hexes[c][static_cast<std::size_t>(k)];
-                if (v >= vertices)
-                    bad.fail([&] {
-                        return label(a, *hexes) + ": cell " + num(c) + " corner " + num(std::uint64_t(k)) + " is vertex " +
-                               num(v) + ", but there are " + num(vertices) + " vertices";
-                    });
-            }
-    }
-    if (failed()) return;  // everything below reads corners through the connectivity
-    if (check && check_geometry) {
-        {
-            Tally bad(report, "K011", *positions);
-            for (std::size_t v = 0; v < vertices; ++v) {
-                const Vec3f p = mesh_.positions[v];
-                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-                    bad.fail([&] {
-                        return label(a, *positions) + ": vertex " + num(v) + " is (" + std::to_string(p.x) + ", " +
-                               std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
-                    });
-            }
-        }
-        std::vector<bool> used(vertices, false);
-        for (const Hex& h : mesh_.hexes)
-            for (std::uint32_t v : h) used[v] = true;
-        Tally bad(report, "K012", *positions);
-        for (std::size_t v = 0; v < vertices; ++v)
-            if (!used[v]) bad.fail([&] { return label(a, *positions) + ": vertex " + num(v) + " is used by no cell"; });
-    }
-
-    // Per-cell bounds.
-    if (const auto s = find_one(a, SectionKind::kCellAabbs)) {
+// K020, K021: one AABB per cell; one or two cylindrical boxes per cell in ascending order; each
+// containing its cell.
+void SceneArchive::index_cell_bounds(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    if (const auto s = a.find(SectionKind::kCellAabbs)) {
         const auto boxes = a.view<AabbF>(*s);
-        if (boxes.size() != cells) {
-            add_content_finding(report, "K020", label(a, *s) + ": " + num(boxes.size()) + " boxes for " + num(cells) + " cells", *s);
+        if (boxes.size() != cell_count()) {
+            add_content_finding(report, "K020",
+                                label(a, *s) + ": " + num(boxes.size()) + " boxes for " + num(cell_count()) + " cells", *s);
         } else {
-            if (check && check_geometry) {
-                Tally bad(report, "K021", *s);
-                for (std::size_t c = 0; c < cells; ++c)
-                    for (std::uint32_t v : mesh_.hexes[c])
-                        if (!contains(boxes[c], mesh_.positions[v])) {
-                            bad.fail([&] { return label(a, *s) + ": the box of cell " + num(c) + " misses its vertex " + num(v); });
-                            break;
-                        }
-            }
+            if (checks.geometry) check_aabbs_contain_cells(a, mesh_, *s, boxes, report);
             aabbs_ = boxes;
         }
     }
-    if (const auto s = find_one(a, SectionKind::kCellCylBoxes)) {
+    if (const auto s = a.find(SectionKind::kCellCylBoxes)) {
         const auto boxes = a.view<CellCylBoxRecord>(*s);
         const std::size_t errors = report.count(Severity::kError);
-        if (check) {
-            // Ascending cells, each once or twice, all of them: box i's cell is the previous
-            // box's or the next one.
-            Tally bad(report, "K020", *s);
-            std::uint64_t expected = 0;  // the next cell that must appear
-            std::size_t run = 0;         // boxes of the current cell so far
-            for (std::size_t i = 0; i < boxes.size() && bad.count() == 0; ++i) {
-                const std::uint32_t cell = boxes[i].cell;
-                if (cell + std::uint64_t{1} == expected && run < 2) {
-                    ++run;
-                } else if (cell == expected) {
-                    ++expected;
-                    run = 1;
-                } else {
-                    bad.fail([&] {
-                        return label(a, *s) + ": box " + num(i) + " is of cell " + num(cell) +
-                               "; boxes must name every cell once or twice, in ascending order";
-                    });
-                }
-                if ((boxes[i].flags & ~kKnownCellFlags) != 0)
-                    bad.fail([&] { return label(a, *s) + ": box " + num(i) + " has reserved flag bits set"; });
-            }
-            if (bad.count() == 0 && expected != cells)
-                bad.fail([&] { return label(a, *s) + ": boxes name " + num(expected) + " of " + num(cells) + " cells"; });
-        }
-        if (check && check_geometry && report.count(Severity::kError) == errors) {
-            Tally bad(report, "K021", *s);
-            for (std::size_t i = 0; i < boxes.size();) {
-                const std::uint32_t cell = boxes[i].cell;
-                const std::size_t n = i + 1 < boxes.size() && boxes[i + 1].cell == cell ? 2 : 1;
-                for (std::uint32_t v : mesh_.hexes[cell]) {
-                    const Cyl<float> c = to_cylindrical(mesh_.positions[v]);
-                    if (!contains(boxes[i].box, c) && !(n == 2 && contains(boxes[i + 1].box, c))) {
-                        bad.fail([&] {
-                            return label(a, *s) + ": the cylindrical box of cell " + num(cell) + " misses its vertex " +
-                                   num(v) + " at (r, θ, h) = (" + std::to_string(c.r) + ", " + std::to_string(c.theta) +
-                                   ", " + std::to_string(c.h) + ")";
-                        });
-                        break;
-                    }
-                }
-                i += n;
-            }
-        }
+        if (checks.content) check_cyl_box_order(a, cell_count(), *s, boxes, report);
+        if (checks.geometry && report.count(Severity::kError) == errors)
+            check_cyl_boxes_contain_cells(a, mesh_, *s, boxes, report);
         if (report.count(Severity::kError) == errors) cyl_boxes_ = boxes;
     }
+}
 
-    // Fields.
-    const auto names = find_one(a, SectionKind::kFieldNames);
+// K030–K033: the field names parse, and they and the field_values sections list each other;
+// only a frame listed in both and of one value per vertex gets a section.
+void SceneArchive::index_fields(ValidationReport& report) {
+    const Archive& a = archive_;
+    const auto names = a.find(SectionKind::kFieldNames);
     if (names) {
         try {
             const std::vector<std::byte> bytes = a.load(*names);
@@ -312,8 +276,9 @@ void SceneArchive::index(ValidationReport& report, bool check, bool check_geomet
                                 i);
             continue;
         }
-        if (e.count != vertices) {
-            add_content_finding(report, "K032", label(a, i) + ": " + num(e.count) + " values for " + num(vertices) + " vertices", i);
+        if (e.count != vertex_count()) {
+            add_content_finding(report, "K032",
+                                label(a, i) + ": " + num(e.count) + " values for " + num(vertex_count()) + " vertices", i);
             continue;
         }
         field_sections_[{e.field_id, e.frame_id}] = i;
@@ -325,187 +290,37 @@ void SceneArchive::index(ValidationReport& report, bool check, bool check_geomet
                 add_content_finding(report, "K033",
                                     "field '" + fields_[f].name + "' lists frame " + num(fr.id) + ", but no field_values section holds it",
                                     names);
+}
 
-    // Structures.
-    for (StructureKind kind : kAllStructures) {
-        const StructureSections ss = structure_sections(kind);
-        const auto h = find_one(a, ss.header), n = find_one(a, ss.nodes), r = find_one(a, ss.ranges);
-        const auto f = ss.refs ? find_one(a, *ss.refs) : std::optional<std::size_t>{};
-        const bool grid = is_grid(kind);
-        const int present = int(h.has_value()) + int(n.has_value()) + int(r.has_value()) + int(f.has_value());
-        const int expected = grid ? 4 : 3;
-        if (present == 0) continue;
-        const std::string name = structure_name(kind);
-        if (present != expected) {
-            add_content_finding(report, "K040", name + ": " + num(std::uint64_t(present)) + " of its " +
-                                                    num(std::uint64_t(expected)) + " sections are present");
-            continue;
-        }
-        const std::size_t errors = report.count(Severity::kError);
-        const auto space = static_cast<std::uint32_t>(structure_space(kind));
-        if (grid) {
-            const auto headers = a.view<GridHeader>(*h);
-            GridView g{{}, a.view<GridTopCell>(*n), a.view<GridLeaf>(*r), a.view<std::uint32_t>(*f)};
-            if (headers.size() != 1) {
-                add_content_finding(report, "K041", label(a, *h) + ": " + num(headers.size()) + " headers, expected 1", *h);
-                continue;
-            }
-            g.header = headers[0];
-            const GridHeader& gh = g.header;
-            if (check) {
-                if (gh.top_cell_count != g.top.size() || gh.leaf_count != g.leaves.size() || gh.ref_count != g.refs.size())
-                    add_content_finding(report, "K041",
-                                        label(a, *h) + ": header counts " + num(gh.top_cell_count) + " top cells, " +
-                                            num(gh.leaf_count) + " leaves, " + num(gh.ref_count) + " refs; the sections hold " +
-                                            num(g.top.size()) + ", " + num(g.leaves.size()) + ", " + num(g.refs.size()),
-                                        *h);
-                if (gh.space != space)
-                    add_content_finding(report, "K042", label(a, *h) + ": space " + num(gh.space) + " in a " + name + " header", *h);
-                if (product3(gh.res) != g.top.size())
-                    add_content_finding(report, "K043",
-                                        label(a, *h) + ": resolution " + num(gh.res[0]) + "×" + num(gh.res[1]) + "×" +
-                                            num(gh.res[2]) + " for " + num(g.top.size()) + " top cells",
-                                        *h);
-                {
-                    Tally bad(report, "K044", *n);
-                    for (std::size_t i = 0; i < g.top.size(); ++i) {
-                        const GridTopCell& t = g.top[i];
-                        if (t.res[0] == 0 && t.res[1] == 0 && t.res[2] == 0) continue;
-                        const std::uint64_t leaves = product3(t.res);
-                        if (t.res[0] == 0 || t.res[1] == 0 || t.res[2] == 0 || t.leaf_offset > g.leaves.size() ||
-                            leaves > g.leaves.size() - t.leaf_offset)
-                            bad.fail([&] {
-                                return label(a, *n) + ": top cell " + num(i) + " has leaves [" + num(t.leaf_offset) + ", +" +
-                                       num(t.res[0]) + "×" + num(t.res[1]) + "×" + num(t.res[2]) + ") of " +
-                                       num(g.leaves.size());
-                            });
-                    }
-                }
-                {
-                    Tally bad(report, "K045", *r);
-                    for (std::size_t i = 0; i < g.leaves.size(); ++i) {
-                        const GridLeaf& l = g.leaves[i];
-                        if (l.start > l.end || l.end > g.refs.size())
-                            bad.fail([&] {
-                                return label(a, *r) + ": leaf " + num(i) + " is [" + num(l.start) + ", " + num(l.end) +
-                                       ") of " + num(g.refs.size()) + " references";
-                            });
-                    }
-                }
-                Tally bad(report, "K046", *f);
-                for (std::size_t i = 0; i < g.refs.size(); ++i)
-                    if (g.refs[i] >= cells)
-                        bad.fail([&] {
-                            return label(a, *f) + ": reference " + num(i) + " is cell " + num(g.refs[i]) + " of " + num(cells);
-                        });
-            }
-            if (report.count(Severity::kError) == errors) grids_[kind == StructureKind::cart_grid ? 0 : 1] = g;
-        } else {
-            const auto headers = a.view<BvhHeader>(*h);
-            BvhView b{{}, a.view<BvhNode>(*n), a.view<std::uint32_t>(*r)};
-            if (headers.size() != 1) {
-                add_content_finding(report, "K041", label(a, *h) + ": " + num(headers.size()) + " headers, expected 1", *h);
-                continue;
-            }
-            b.header = headers[0];
-            const BvhHeader& bh = b.header;
-            if (check) {
-                if (bh.node_count != b.nodes.size() || bh.ref_count != b.refs.size())
-                    add_content_finding(report, "K041",
-                                        label(a, *h) + ": header counts " + num(bh.node_count) + " nodes, " +
-                                            num(bh.ref_count) + " refs; the sections hold " + num(b.nodes.size()) + ", " +
-                                            num(b.refs.size()),
-                                        *h);
-                if (bh.space != space)
-                    add_content_finding(report, "K042", label(a, *h) + ": space " + num(bh.space) + " in a " + name + " header", *h);
-                if (bh.depth >= kBvhMaxDepth)
-                    add_content_finding(report, "K049",
-                                        label(a, *h) + ": depth " + num(bh.depth) + ", traversal keeps at most " +
-                                            num(kBvhMaxDepth) + " pending nodes",
-                                        *h);
-                const std::size_t count = b.nodes.size();
-                Tally children(report, "K047", *n);
-                Tally leaves(report, "K048", *n);
-                for (std::size_t i = 0; i < count; ++i) {
-                    const BvhNode& node = b.nodes[i];
-                    if (node.is_leaf()) {
-                        if (node.index > b.refs.size() || node.count > b.refs.size() - node.index)
-                            leaves.fail([&] {
-                                return label(a, *n) + ": leaf " + num(i) + " has references [" + num(node.index) + ", +" +
-                                       num(node.count) + ") of " + num(b.refs.size());
-                            });
-                    } else if (i + 1 >= count || node.index <= i || node.index >= count) {
-                        children.fail([&] {
-                            return label(a, *n) + ": internal node " + num(i) + " has children " + num(i + 1) + " and " +
-                                   num(node.index) + " of " + num(count) + " nodes (children must follow their parent)";
-                        });
-                    }
-                }
-                Tally bad(report, "K046", *r);
-                for (std::size_t i = 0; i < b.refs.size(); ++i)
-                    if (b.refs[i] >= cells)
-                        bad.fail([&] {
-                            return label(a, *r) + ": reference " + num(i) + " is cell " + num(b.refs[i]) + " of " + num(cells);
-                        });
-            }
-            if (report.count(Severity::kError) == errors) bvhs_[kind == StructureKind::cart_bvh ? 0 : 1] = b;
-        }
-    }
-
-    // Bake metadata and boundary surface: cold extras, checked when present.
-    if (const auto s = find_one(a, SectionKind::kBakeMetadata)) {
+// K060, K061: the bake metadata and the boundary surface, cold extras checked when present.
+void SceneArchive::index_cold_extras(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    if (const auto s = a.find(SectionKind::kBakeMetadata)) {
         if (auto j = load_json(a, *s, report, "K060")) {
             if (!j->is_object()) add_content_finding(report, "K060", label(a, *s) + ": not a JSON object", *s);
             else bake_metadata_ = *j;
         }
     }
-    if (const auto s = find_one(a, SectionKind::kBoundarySurface)) {
-        boundary_section_ = s;
-        if (check) {
-            try {
-                const StoredBoundarySurface surface = boundary_surface();
-                Tally bad(report, "K061", *s);
-                for (std::uint32_t v : surface.mesh_vertex)
-                    if (v >= vertices) bad.fail([&] { return label(a, *s) + ": surface vertex names mesh vertex " + num(v); });
-                for (const auto& t : surface.triangles)
-                    for (std::uint32_t v : t)
-                        if (v >= surface.header.vertex_count)
-                            bad.fail([&] { return label(a, *s) + ": triangle corner " + num(v) + " of " +
-                                                  num(surface.header.vertex_count) + " surface vertices"; });
-            } catch (const InputError& e) {
-                add_content_finding(report, "K061", e.what(), *s);
-                boundary_section_.reset();
-            }
-        }
+    const auto s = a.find(SectionKind::kBoundarySurface);
+    if (!s) return;
+    boundary_section_ = s;
+    if (!checks.content) return;
+    try {
+        const StoredBoundarySurface surface = boundary_surface();
+        FindingTally bad(report, "K061", *s);
+        for (std::uint32_t v : surface.mesh_vertex)
+            if (v >= vertex_count()) bad.fail([&] { return label(a, *s) + ": surface vertex names mesh vertex " + num(v); });
+        for (const auto& t : surface.triangles)
+            for (std::uint32_t v : t)
+                if (v >= surface.header.vertex_count)
+                    bad.fail([&] {
+                        return label(a, *s) + ": triangle corner " + num(v) + " of " + num(surface.header.vertex_count) +
+                               " surface vertices";
+                    });
+    } catch (const InputError& e) {
+        add_content_finding(report, "K061", e.what(), *s);
+        boundary_section_.reset();
     }
-}
-
-std::vector<StructureKind> SceneArchive::structures() const {
-    std::vector<StructureKind> kinds;
-    for (StructureKind k : kAllStructures)
-        if (is_grid(k) ? grid(k).has_value() : bvh(k).has_value()) kinds.push_back(k);
-    return kinds;
-}
-
-std::optional<GridView> SceneArchive::grid(StructureKind kind) const {
-    if (kind == StructureKind::cart_grid) return grids_[0];
-    if (kind == StructureKind::cyl_grid) return grids_[1];
-    return std::nullopt;
-}
-
-std::optional<BvhView> SceneArchive::bvh(StructureKind kind) const {
-    if (kind == StructureKind::cart_bvh) return bvhs_[0];
-    if (kind == StructureKind::cyl_bvh) return bvhs_[1];
-    return std::nullopt;
-}
-
-std::vector<std::size_t> SceneArchive::structure_section_indices(StructureKind kind) const {
-    const StructureSections ss = structure_sections(kind);
-    std::vector<std::size_t> out;
-    for (auto k : {std::optional(ss.header), std::optional(ss.nodes), std::optional(ss.ranges), ss.refs})
-        if (k)
-            if (auto i = archive_.find(*k)) out.push_back(*i);
-    return out;
 }
 
 std::optional<std::size_t> SceneArchive::field_section(std::string_view field, std::uint32_t frame) const {

@@ -41,6 +41,7 @@
 #include "format/bvh_layout.h"
 #include "format/cell_bounds.h"
 #include "format/cell_mesh.h"
+#include "format/content_findings.h"
 #include "format/content_layout.h"
 #include "format/field_names_section.h"
 #include "format/grid_layout.h"
@@ -109,9 +110,23 @@ public:
                                              bool check_geometry = true);
 
 private:
+    // Which of the content checks index() runs.
+    struct ContentChecks {
+        bool content = true;   // the checks listed at the top of this file
+        bool geometry = true;  // with `content`: finite positions, unused vertices, bounds containing corners
+    };
+
     explicit SceneArchive(Archive archive) : archive_(std::move(archive)) {}
     static SceneArchive make(Archive archive, const SceneArchiveOptions& options);
-    void index(ValidationReport& report, bool check_content, bool check_geometry);
+    // Finds every content section, runs its checks and then makes its view, so that a caller
+    // never gets a bad one: the mesh, then the steps below in this order, each filling its
+    // members (format/scene_archive.cpp; the structures in format/scene_structures.cpp).
+    void index(ValidationReport& report, const ContentChecks& checks);
+    void index_metadata(ValidationReport& report, const ContentChecks& checks);
+    void index_cell_bounds(ValidationReport& report, const ContentChecks& checks);
+    void index_fields(ValidationReport& report);
+    void index_structures(ValidationReport& report, const ContentChecks& checks);
+    void index_cold_extras(ValidationReport& report, const ContentChecks& checks);
 
     Archive archive_;
     CellMeshView mesh_;
@@ -126,12 +141,5 @@ private:
     std::optional<std::size_t> boundary_section_;
     mutable std::map<std::size_t, std::vector<std::byte>> loaded_;  // decoded cold field frames
 };
-
-// Every code of pass "content" (K0xx), in the order of schemas/ARCHIVE.md's table
-// "Content codes"; cylacc-validate's own content checks use these too.
-std::span<const FindingCode> content_finding_codes();
-// Adds a finding of a code from content_finding_codes() (aborts on an unknown code: a bug).
-void add_content_finding(ValidationReport& report, std::string_view code, std::string message,
-                         std::optional<std::uint64_t> section = std::nullopt);
 
 }  // namespace cylacc
