@@ -1,7 +1,7 @@
 #pragma once
 // The on-disk layout of a .cylacc archive, version 1.0. schemas/ARCHIVE.md is the specification;
-// these structs are its C++ form and tests/format/archive_layout_test.cpp checks every offset
-// below against the spec's tables (and tests/format/ksy_parse_test.py checks schemas/cylacc.ksy).
+// these structs are its C++ form and tests/format/archive_layout_test.cpp checks every field's
+// offset against the spec's tables (and tests/format/ksy_parse_test.py checks schemas/cylacc.ksy).
 // All integers and floats are little-endian; the structs are read and written with memcpy on
 // little-endian hosts only (static_assert below).
 //
@@ -15,6 +15,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 namespace cylacc::archive {
 
@@ -99,40 +100,22 @@ inline constexpr std::uint32_t kHeaderSize = 256;
 inline constexpr std::uint32_t kEntrySize = 96;
 inline constexpr std::uint32_t kHeaderChecksumOffset = 248;
 
+// Neither struct has padding: its members' sizes add up to its size, so each member lies where
+// the members before it end, at the offsets the spec's tables list (the layout test compares them
+// field by field). The header checksum covers the bytes before header_checksum.
 static_assert(sizeof(ArchiveHeader) == kHeaderSize);
-static_assert(offsetof(ArchiveHeader, magic) == 0);
-static_assert(offsetof(ArchiveHeader, major) == 8);
-static_assert(offsetof(ArchiveHeader, minor) == 10);
-static_assert(offsetof(ArchiveHeader, section_entry_size) == 12);
-static_assert(offsetof(ArchiveHeader, required_features) == 16);
-static_assert(offsetof(ArchiveHeader, optional_features) == 24);
-static_assert(offsetof(ArchiveHeader, file_size) == 32);
-static_assert(offsetof(ArchiveHeader, section_table_offset) == 40);
-static_assert(offsetof(ArchiveHeader, section_count) == 48);
-static_assert(offsetof(ArchiveHeader, reserved0) == 52);
-static_assert(offsetof(ArchiveHeader, axis_origin) == 56);
-static_assert(offsetof(ArchiveHeader, axis_e1) == 80);
-static_assert(offsetof(ArchiveHeader, axis_e2) == 104);
-static_assert(offsetof(ArchiveHeader, axis_e3) == 128);
-static_assert(offsetof(ArchiveHeader, table_checksum) == 152);
-static_assert(offsetof(ArchiveHeader, reserved1) == 160);
+static_assert(sizeof(ArchiveHeader::magic) + sizeof(ArchiveHeader::major) + sizeof(ArchiveHeader::minor) +
+                  sizeof(ArchiveHeader::section_entry_size) + sizeof(ArchiveHeader::required_features) +
+                  sizeof(ArchiveHeader::optional_features) + sizeof(ArchiveHeader::file_size) +
+                  sizeof(ArchiveHeader::section_table_offset) + sizeof(ArchiveHeader::section_count) +
+                  sizeof(ArchiveHeader::reserved0) + sizeof(ArchiveHeader::axis_origin) +
+                  sizeof(ArchiveHeader::axis_e1) + sizeof(ArchiveHeader::axis_e2) + sizeof(ArchiveHeader::axis_e3) +
+                  sizeof(ArchiveHeader::table_checksum) + sizeof(ArchiveHeader::reserved1) +
+                  sizeof(ArchiveHeader::header_checksum) ==
+              kHeaderSize);
 static_assert(offsetof(ArchiveHeader, header_checksum) == kHeaderChecksumOffset);
-
 static_assert(sizeof(SectionEntry) == kEntrySize);
-static_assert(offsetof(SectionEntry, kind) == 0);
-static_assert(offsetof(SectionEntry, flags) == 4);
-static_assert(offsetof(SectionEntry, codec) == 6);
-static_assert(offsetof(SectionEntry, element_type) == 7);
-static_assert(offsetof(SectionEntry, stride) == 8);
-static_assert(offsetof(SectionEntry, frame_id) == 12);
-static_assert(offsetof(SectionEntry, field_id) == 16);
-static_assert(offsetof(SectionEntry, reserved0) == 20);
-static_assert(offsetof(SectionEntry, count) == 24);
-static_assert(offsetof(SectionEntry, offset) == 32);
-static_assert(offsetof(SectionEntry, stored_size) == 40);
-static_assert(offsetof(SectionEntry, uncompressed_size) == 48);
-static_assert(offsetof(SectionEntry, checksum) == 56);
-static_assert(offsetof(SectionEntry, reserved1) == 64);
+static_assert(std::has_unique_object_representations_v<SectionEntry>);  // integers only: no padding
 
 // Size in bytes of one component of `type`; 1 for kRecord (a record's stride is its size);
 // 0 for kInvalid and unknown values.
