@@ -4,6 +4,8 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "format/archive_writer.h"
 #include "tests/format/archive_samples.h"
@@ -11,6 +13,25 @@
 using namespace cylacc;
 
 namespace {
+
+struct Seed {
+    std::string name;
+    std::vector<std::byte> bytes;
+};
+
+std::vector<Seed> seeds() {
+    const test::SampleData data;
+    ArchiveWriter odd(AxisFrame{});
+    odd.add(SectionKind::kHexes, std::span(data.hexes));
+    SectionSpec spec;
+    spec.kind = 0x7001;
+    spec.count = data.metadata.size();
+    spec.codec = archive::Codec::kZstd;
+    odd.add_raw(spec, std::as_bytes(std::span(data.metadata)));
+    return {{"sample.cylacc", data.bytes()},
+            {"empty.cylacc", ArchiveWriter(AxisFrame{}).to_bytes()},
+            {"unknown_optional.cylacc", odd.to_bytes()}};
+}
 
 void save(const std::vector<std::byte>& bytes, const std::filesystem::path& path) {
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
@@ -24,20 +45,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: archive_fuzz_seeds DIR\n");
         return 2;
     }
+    const std::filesystem::path dir = argv[1];
     try {
-        const std::filesystem::path dir = argv[1];
         std::filesystem::create_directories(dir);
-        const test::SampleData data;
-        save(data.bytes(), dir / "sample.cylacc");
-        save(ArchiveWriter(AxisFrame{}).to_bytes(), dir / "empty.cylacc");
-        ArchiveWriter odd(AxisFrame{});
-        odd.add(SectionKind::kHexes, std::span(data.hexes));
-        SectionSpec spec;
-        spec.kind = 0x7001;
-        spec.count = data.metadata.size();
-        spec.codec = archive::Codec::kZstd;
-        odd.add_raw(spec, std::as_bytes(std::span(data.metadata)));
-        save(odd.to_bytes(), dir / "unknown_optional.cylacc");
+        for (const Seed& seed : seeds()) save(seed.bytes, dir / seed.name);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "archive_fuzz_seeds: %s\n", e.what());
         return 1;
