@@ -264,19 +264,19 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         Step step(report, structure_name(k), options.progress);
         switch (k) {
         case StructureKind::cart_grid:
-            grids[0] = build_cartesian_grid(bounds, {.lambda1 = config.lambda1, .lambda2 = config.lambda2, .threads = options.threads});
+            grids[0] = build_cartesian_grid(bounds, {.lambda1 = config.structure_params.lambda1, .lambda2 = config.structure_params.lambda2, .threads = options.threads});
             report.stats.push_back(grid_stats(*grids[0], "cartesian_grid", view, bounds));
             break;
         case StructureKind::cyl_grid:
-            grids[1] = build_cylindrical_grid(bounds, {.lambda1 = config.lambda1, .lambda2 = config.lambda2, .threads = options.threads});
+            grids[1] = build_cylindrical_grid(bounds, {.lambda1 = config.structure_params.lambda1, .lambda2 = config.structure_params.lambda2, .threads = options.threads});
             report.stats.push_back(grid_stats(*grids[1], "cylindrical_grid", view, bounds));
             break;
         case StructureKind::cart_bvh:
-            bvhs[0] = build_cartesian_bvh(bounds, {.max_leaf_size = config.leaf_size, .threads = options.threads});
+            bvhs[0] = build_cartesian_bvh(bounds, {.max_leaf_size = config.structure_params.bvh_leaf_size, .threads = options.threads});
             report.stats.push_back(bvh_stats(*bvhs[0], "cartesian_bvh", view, bounds));
             break;
         case StructureKind::cyl_bvh:
-            bvhs[1] = build_cylindrical_bvh(bounds, {.max_leaf_size = config.leaf_size, .threads = options.threads});
+            bvhs[1] = build_cylindrical_bvh(bounds, {.max_leaf_size = config.structure_params.bvh_leaf_size, .threads = options.threads});
             report.stats.push_back(bvh_stats(*bvhs[1], "cylindrical_bvh", view, bounds));
             break;
         }

@@ -1,7 +1,6 @@
 #include "preprocess/cli/bake_config.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -36,7 +35,7 @@ std::vector<StructureKind> parse_structure_list(const std::string& text, const s
     for (const std::string& item : split_list(text)) {
         const auto kind = parse_structure_name(item);
         if (!kind)
-            throw InputError(option, "unknown structure '" + item + "'; expected cart-grid, cyl-grid, cart-bvh, cyl-bvh or all");
+            throw InputError(option, "unknown structure '" + item + "'; expected " + structure_names(", ") + " or all");
         if (std::find(kinds.begin(), kinds.end(), *kind) == kinds.end()) kinds.push_back(*kind);
     }
     if (kinds.empty()) throw InputError(option, "names no structure");
@@ -72,14 +71,7 @@ std::optional<std::vector<std::size_t>> parse_frame_list(const std::string& text
 }
 
 void check_bake_config(const BakeConfig& c, const std::string& subject) {
-    // λ1 and λ2 set cells per primitive; beyond these the grids would need more memory than any
-    // machine has, below them a grid has a single cell.
-    if (!std::isfinite(c.lambda1) || c.lambda1 <= 0 || c.lambda1 > 64)
-        throw InputError(subject, "lambda1 must be in (0, 64], got " + std::to_string(c.lambda1));
-    if (!std::isfinite(c.lambda2) || c.lambda2 <= 0 || c.lambda2 > 1024)
-        throw InputError(subject, "lambda2 must be in (0, 1024], got " + std::to_string(c.lambda2));
-    if (c.leaf_size < 1 || c.leaf_size > 64)
-        throw InputError(subject, "leaf size must be in [1, 64], got " + std::to_string(c.leaf_size));
+    check_structure_params(c.structure_params, subject);
     if (c.structures.empty()) throw InputError(subject, "no structure selected");
 }
 
@@ -114,11 +106,12 @@ void apply_scene_json(const nlohmann::json& scene, const std::string& subject, B
     if (scene.contains("structures")) c.structures = parse_structure_list(list_text("structures"), where + " 'structures'");
     if (scene.contains("fields")) c.fields = parse_field_list(list_text("fields"), where + " 'fields'");
     if (scene.contains("frames")) c.frames = parse_frame_list(list_text("frames"), where + " 'frames'");
-    if (scene.contains("lambda1")) c.lambda1 = number("lambda1");
-    if (scene.contains("lambda2")) c.lambda2 = number("lambda2");
+    if (scene.contains("lambda1")) c.structure_params.lambda1 = number("lambda1");
+    if (scene.contains("lambda2")) c.structure_params.lambda2 = number("lambda2");
     if (scene.contains("leaf_size")) {
         if (!scene["leaf_size"].is_number_unsigned()) throw InputError(subject, "'leaf_size' must be a positive integer");
-        c.leaf_size = static_cast<unsigned>(std::min<std::uint64_t>(scene["leaf_size"].get<std::uint64_t>(), 1u << 20));
+        c.structure_params.bvh_leaf_size =
+            static_cast<std::uint32_t>(std::min<std::uint64_t>(scene["leaf_size"].get<std::uint64_t>(), 1u << 20));
     }
     if (scene.contains("axis")) {
         const nlohmann::json& a = scene["axis"];
@@ -161,9 +154,9 @@ nlohmann::json to_json(const BakeConfig& c) {
     for (StructureKind k : c.structures) structures.push_back(structure_name(k));
     nlohmann::json j = {
         {"structures", structures},
-        {"lambda1", c.lambda1},
-        {"lambda2", c.lambda2},
-        {"leaf_size", c.leaf_size},
+        {"lambda1", c.structure_params.lambda1},
+        {"lambda2", c.structure_params.lambda2},
+        {"leaf_size", c.structure_params.bvh_leaf_size},
         {"axis", {{"origin", {c.axis.origin.x, c.axis.origin.y, c.axis.origin.z}},
                   {"direction", {c.axis.e3.x, c.axis.e3.y, c.axis.e3.z}}}},
         {"boundary", c.boundary},

@@ -12,18 +12,18 @@
 
 #include "format/axis_frame.h"
 #include "format/structure_kind.h"  // StructureKind, structure_name, parse_structure_name
+#include "preprocess/structures/structure_params.h"
 
 namespace cylacc {
-
 
 struct BakeConfig {
     std::optional<std::string> input;              // a scene file may name its mesh
     std::vector<StructureKind> structures{std::begin(kAllStructures), std::end(kAllStructures)};
     std::optional<std::vector<std::string>> fields;    // unset: every field of the mesh
     std::optional<std::vector<std::size_t>> frames;    // unset: every frame
-    double lambda1 = 1.0 / 16;   // top-level grid density, paper eq. (1)/(2) (Kalojanov et al. 2011)
-    double lambda2 = 4;          // second-level density, paper section 7.1
-    unsigned leaf_size = 1;      // cells per BVH leaf; the paper uses one
+    // λ1, λ2 and the BVH leaf size come from the scene file or the command line (JSON keys
+    // lambda1, lambda2, leaf_size); the bake sets the threads from BakeOptions.
+    StructureParams structure_params;
     AxisFrame axis;              // default: world z through the origin
     bool boundary = false;       // store the boundary surface as a cold section
     // The scene file's views, a list kept as given and recorded in the archive's metadata

@@ -85,9 +85,9 @@ BakeConfig make_config(const ParsedArgs& args) {
     if (args.has("--structures")) config.structures = parse_structure_list(args.text("--structures"), "--structures");
     if (args.has("--fields")) config.fields = parse_field_list(args.text("--fields"), "--fields");
     if (args.has("--frames")) config.frames = parse_frame_list(args.text("--frames"), "--frames");
-    if (args.has("--lambda1")) config.lambda1 = args.number("--lambda1");
-    if (args.has("--lambda2")) config.lambda2 = args.number("--lambda2");
-    if (args.has("--leaf-size")) config.leaf_size = args.integer<unsigned>("--leaf-size");
+    if (args.has("--lambda1")) config.structure_params.lambda1 = args.number("--lambda1");
+    if (args.has("--lambda2")) config.structure_params.lambda2 = args.number("--lambda2");
+    if (args.has("--leaf-size")) config.structure_params.bvh_leaf_size = args.integer<std::uint32_t>("--leaf-size");
     if (args.has("--axis")) config.axis = parse_axis_option(args.text("--axis"));
     if (args.has("--boundary")) config.boundary = true;
     check_bake_config(config, "command line");

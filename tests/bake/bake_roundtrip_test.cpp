@@ -202,7 +202,7 @@ TEST_CASE("the boundary surface is stored when asked and reads back as extracted
 
 TEST_CASE("the bake metadata records the tool, the input and every parameter") {
     BakeConfig config;
-    config.lambda1 = 0.125;
+    config.structure_params.lambda1 = 0.125;
     config.structures = {StructureKind::cart_grid};
     config.frames = std::vector<std::size_t>{0};
     const SceneArchive scene = SceneArchive::open(baked("lambda", config));
