@@ -1,7 +1,7 @@
 #pragma once
 // What the benchmark programs share: the machine they ran on, clocks and resident memory, the
-// paper's sampling distances, a pump part as the structures see it, the four structures behind
-// one interface, and the sample points a 768×768 view takes along its rays.
+// paper's sampling distances, a pump part as the structures see it, the structures built by kind
+// and measured, and the sample points a 768×768 view takes along its rays.
 //
 // The view samples are those the renderer takes (runtime/cpu_renderer.h, float path): the
 // default camera of the part, RayGenerator<float>, the float slab test against the part's box,
@@ -25,7 +25,6 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
-#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -33,10 +32,7 @@
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/mesh/mesh_reader.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/structure_builder.h"
 #include "preprocess/structures/structure_stats.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 #include "runtime/camera.h"
@@ -187,79 +183,39 @@ inline HexMesh stored_mesh_as_hex_mesh(const PreparedPart& p) {
     return hm;
 }
 
-// ---- The four structures behind one interface.
+// ---- The structures, built by kind and measured.
 
-inline constexpr const char* kStructureNames[4] = {"cartesian_grid", "cylindrical_grid", "cartesian_bvh",
-                                                   "cylindrical_bvh"};
-
-struct BuildParams {
-    double lambda1 = 1.0 / 16.0;  // the paper's section 7.1
-    double lambda2 = 4.0;         // the paper's Table 2
-    std::uint32_t leaf_size = 1;  // the paper's Table 3
-    unsigned threads = 0;
-};
-
+// A structure with its paper rows and the resident memory its build took.
 struct Structure {
-    std::string name;
-    bool is_grid = false;
-    std::variant<TwoLevelGrid, Bvh> data;
+    BuiltStructure built;
     StructureStats stats;
     double build_peak_mib = 0.0;  // resident peak during the build, above the resident size before it
 
-    std::uint64_t bytes() const {
-        return std::visit([](const auto& s) { return static_cast<std::uint64_t>(s.bytes()); }, data);
-    }
+    std::string name() const { return stats.name(); }  // "cartesian_grid", ...: the benchmarks' JSON keys
+    std::uint64_t bytes() const { return built.bytes(); }
     // Locates points[i] into out[i] on `threads` threads, adding the work to `counters`.
     void locate(const CellMeshView& mesh, std::span<const Vec3f> points, std::span<std::uint32_t> out,
                 LocateCounters& counters, unsigned threads) const {
-        std::visit([&](const auto& s) { locate_batch(s.view(), mesh, points, out, counters, threads); }, data);
+        built.locate_batch(mesh, points, out, counters, threads);
     }
 };
 
-// index: 0..3 in the order of kStructureNames.
-inline Structure build_structure(int index, const PreparedPart& part, const BuildParams& bp) {
-    Structure s;
-    s.name = kStructureNames[index];
-    s.is_grid = index < 2;
-    const CellMeshView mv = part.mesh.view();
+// Builds `kind` over the part's stored bounds (StructureParams: the paper's λ1 = 1/16, λ2 = 4,
+// one cell per BVH leaf, unless the caller sets others) and measures its build.
+inline Structure build_measured(StructureKind kind, const PreparedPart& part, const StructureParams& params) {
     reset_peak();
     const double before = resident_mib();
-    switch (index) {
-        case 0: {
-            TwoLevelGrid g = build_cartesian_grid(part.bounds, {.lambda1 = bp.lambda1, .lambda2 = bp.lambda2,
-                                                               .threads = bp.threads});
-            s.stats = grid_stats(g, s.name, mv, part.bounds);
-            s.data = std::move(g);
-            break;
-        }
-        case 1: {
-            TwoLevelGrid g = build_cylindrical_grid(part.bounds, {.lambda1 = bp.lambda1, .lambda2 = bp.lambda2,
-                                                                 .threads = bp.threads});
-            s.stats = grid_stats(g, s.name, mv, part.bounds);
-            s.data = std::move(g);
-            break;
-        }
-        case 2: {
-            Bvh b = build_cartesian_bvh(part.bounds, {.max_leaf_size = bp.leaf_size, .threads = bp.threads});
-            s.stats = bvh_stats(b, s.name, mv, part.bounds);
-            s.data = std::move(b);
-            break;
-        }
-        default: {
-            Bvh b = build_cylindrical_bvh(part.bounds, {.max_leaf_size = bp.leaf_size, .threads = bp.threads});
-            s.stats = bvh_stats(b, s.name, mv, part.bounds);
-            s.data = std::move(b);
-            break;
-        }
-    }
-    s.build_peak_mib = peak_mib() - before;
-    return s;
+    BuiltStructure built = build_structure(kind, part.bounds, params);
+    const double peak = peak_mib() - before;
+    StructureStats stats = built.stats(part.mesh.view(), part.bounds);
+    return {std::move(built), std::move(stats), peak};
 }
 
-inline int structure_index(const std::string& name) {
-    for (int i = 0; i < 4; ++i)
-        if (name == kStructureNames[i]) return i;
-    throw std::runtime_error("unknown structure '" + name + "'");
+// The kind named by its key ("cartesian_grid", ...), as the benchmarks' options give it.
+inline StructureKind structure_kind_by_key(const std::string& key) {
+    const auto kind = parse_structure_key(key);
+    if (!kind) throw std::runtime_error("unknown structure '" + key + "'");
+    return *kind;
 }
 
 // ---- The view's samples.

@@ -27,7 +27,7 @@
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/exact/exact_bounds_check.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/two_level_grid_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 
 namespace {
@@ -168,7 +168,7 @@ int run(const Options& o) {
         // Sample points: half inside random cells (random parametric coordinates mapped through
         // the trilinear map), half uniform in the part's box, so both accepting and rejecting
         // calls are counted.
-        const TwoLevelGrid grid = build_cylindrical_grid(bounds);
+        const TwoLevelGrid grid = build_two_level_grid(bounds, StructureSpace::kCylindrical);
         std::mt19937_64 rng(12345);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         AabbD box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};

@@ -129,10 +129,10 @@ int run(const Options& opt) {
 
         std::vector<std::uint32_t> reference(pts.size());
         double best_peer_qps[2] = {0.0, 0.0};
-        for (int i = 0; i < 4; ++i) {
-            const Structure s = build_structure(i, part, {.threads = all});
+        for (StructureKind kind : kAllStructures) {
+            const Structure s = build_measured(kind, part, {.threads = all});
             std::vector<std::uint32_t> out(pts.size());
-            nlohmann::json sj = {{"name", s.name}, {"build_seconds", s.stats.build_seconds},
+            nlohmann::json sj = {{"name", s.name()}, {"build_seconds", s.stats.build_seconds},
                                  {"bytes", s.bytes()}, {"bytes_per_cell", double(s.bytes()) / cells},
                                  {"build_peak_mib", s.build_peak_mib}};
             std::vector<Timing> timings;
@@ -152,10 +152,10 @@ int run(const Options& opt) {
                                       {"cells_tested", c.cells_tested}});
             }
             std::uint64_t agree = 0;
-            if (i == 0) reference = out;
+            if (kind == StructureKind::cart_grid) reference = out;
             for (std::size_t k = 0; k < pts.size(); ++k) agree += out[k] == reference[k] ? 1 : 0;
             sj["agreement_with_cartesian_grid"] = ratio(double(agree), double(pts.size()));
-            std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", s.name.c_str(), s.stats.build_seconds,
+            std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", s.name().c_str(), s.stats.build_seconds,
                         double(s.bytes()) / cells, static_cast<unsigned long long>(timings[0].found), timings[0].qps(),
                         timings.back().qps(), ratio(timings.back().qps(), timings[0].qps()),
                         ratio(double(agree), double(pts.size())));

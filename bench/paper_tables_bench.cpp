@@ -40,6 +40,9 @@ namespace {
 using namespace cylacc;
 using namespace cylacc::bench;
 
+// The structures' parameters: the paper's, StructureParams' defaults.
+constexpr StructureParams kDefaults{};
+
 // ---- The paper's values (section 7, Tables 2 and 3), per part: diffuser, inlet, rotor.
 
 struct PaperTable2 {
@@ -211,7 +214,7 @@ nlohmann::json work_json(const Structure& s, const Work& w, const ViewSamples& v
     const LocateCounters& c = w.counters;
     const double scale = v.frame_scale();
     nlohmann::json j = {
-        {"name", s.name},
+        {"name", s.name()},
         {"queries", c.queries},
         {"found", c.found},
         {"cells_tested", c.cells_tested},
@@ -242,10 +245,10 @@ nlohmann::json view_json(const ViewSamples& v) {
 }
 
 int callgrind_workload(const Options& opt) {
-    const int index = structure_index(opt.callgrind_structure);
+    const StructureKind kind = structure_kind_by_key(opt.callgrind_structure);
     const PumpPart part_id = opt.parts.front();
     const PreparedPart part = prepare_part(part_id, opt.scale, 1);
-    const Structure s = build_structure(index, part, {.threads = 1});
+    const Structure s = build_measured(kind, part, {.threads = 1});
     ViewConfig view{.width = opt.size, .height = opt.size, .step = paper_step(part_id)};
     view.stride = stride_for(part.box, view, opt.callgrind_samples);
     ViewSamples v = make_view_samples(part.box, view);
@@ -253,7 +256,7 @@ int callgrind_workload(const Options& opt) {
     std::vector<std::uint32_t> out(v.points.size());
     const LocateCounters c = callgrind_queries(s, part.mesh.view(), v.points, out);
     std::printf("callgrind workload: %s on %s scale %g (%zu cells), %zu view samples (stride %u, step %g), one thread\n",
-                s.name.c_str(), part.name.c_str(), opt.scale, part.mesh.hexes.size(), v.points.size(), view.stride,
+                s.name().c_str(), part.name.c_str(), opt.scale, part.mesh.hexes.size(), v.points.size(), view.stride,
                 view.step);
     std::printf("queries %llu found %llu cells_tested %llu internal %llu leaf %llu\n",
                 static_cast<unsigned long long>(c.queries), static_cast<unsigned long long>(c.found),
@@ -278,9 +281,9 @@ int run(const Options& opt) {
                              {"machine", machine.to_json()},
                              {"scale", opt.scale},
                              {"threads", threads},
-                             {"lambda1", 1.0 / 16.0},
-                             {"lambda2", 4.0},
-                             {"leaf_size", 1},
+                             {"lambda1", kDefaults.lambda1},
+                             {"lambda2", kDefaults.lambda2},
+                             {"leaf_size", kDefaults.bvh_leaf_size},
                              {"min_samples", opt.min_samples},
                              {"sweep_min_samples", opt.sweep_min_samples}};
     report["command"] = opt.command;
@@ -295,7 +298,7 @@ int run(const Options& opt) {
                     part.mesh.hexes.size(), part.mesh.positions.size(), part.mesh_seconds, part.bounds_seconds);
 
         std::vector<Structure> st;
-        for (int i = 0; i < 4; ++i) st.push_back(build_structure(i, part, {.threads = threads}));
+        for (StructureKind kind : kAllStructures) st.push_back(build_measured(kind, part, {.threads = threads}));
         const double hex_area = hex_surface_area(part.mesh.view());
 
         ViewConfig view{.width = opt.size, .height = opt.size, .step = paper_step(part_id), .stride = opt.stride};
@@ -442,8 +445,8 @@ int run(const Options& opt) {
             std::printf("\n");
         }
 
-        // Figure 9: λ2 for both grids, over the sweep samples. λ2 = 4 is measured on the grids
-        // already built; then everything is freed, since the finest grids take gigabytes.
+        // Figure 9: λ2 for both grids, over the sweep samples. The default λ2 is measured on the
+        // grids already built; then everything is freed, since the finest grids take gigabytes.
         if (!opt.lambda2_sweep.empty()) {
             struct Entry {
                 double mib = 0, secs = 0, cps = 0, qps = 0;
@@ -461,8 +464,8 @@ int run(const Options& opt) {
                 e.json["work"] = work_json(s, w, sweep_samples);
                 return e;
             };
-            Entry at4[2];
-            for (int i = 0; i < 2; ++i) at4[i] = measure(st[static_cast<std::size_t>(i)]);
+            Entry at_default[2];
+            for (int i = 0; i < 2; ++i) at_default[i] = measure(st[static_cast<std::size_t>(i)]);
             st.clear();
             std::printf("lambda2 sweep (Figure 9), %zu samples (stride %u):\n", sweep_samples.points.size(),
                         sweep_view.stride);
@@ -473,7 +476,10 @@ int run(const Options& opt) {
                 nlohmann::json lj = {{"lambda2", l2}};
                 Entry e[2];
                 for (int i = 0; i < 2; ++i) {
-                    e[i] = l2 == 4.0 ? at4[i] : measure(build_structure(i, part, {.lambda2 = l2, .threads = threads}));
+                    e[i] = l2 == kDefaults.lambda2
+                               ? at_default[i]
+                               : measure(build_measured(kAllStructures[static_cast<std::size_t>(i)], part,
+                                                        {.lambda2 = l2, .threads = threads}));
                     lj["structures"].push_back(e[i].json);
                 }
                 std::printf("%-8g %10.1f %10.1f %6.2f %9.2f %9.2f %10.2f %10.2f %6.2f %10.3f %10.3f %6.2f\n", l2,

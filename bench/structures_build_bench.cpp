@@ -26,10 +26,7 @@
 #include "bench/bench_options.h"
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/structure_builder.h"
 #include "preprocess/structures/structure_stats.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 
@@ -198,33 +195,25 @@ int run(const Options& opt) {
         if (opt.queries) points = inside_points(mesh, opt.queries);
         std::vector<LocateCounters> work;
         std::vector<double> locate_s;
-        auto measure = [&](auto&& build, auto&& make_stats) {
+        const CellMeshView mv = mesh.view();
+        for (StructureKind kind : kAllStructures) {
             reset_peak_memory();
             const double before = peak_memory_mib();
-            const auto s = build();
+            const BuiltStructure s = build_structure(kind, bounds, {.threads = threads});
             const double peak = peak_memory_mib();
             g_run_peak_mib = std::max(g_run_peak_mib, peak);
             peaks.push_back(peak - before);
-            stats.push_back(make_stats(s));
+            stats.push_back(s.stats(mv, bounds));
             total_build += stats.back().build_seconds;
             if (!points.empty()) {
                 std::vector<std::uint32_t> out(points.size());
                 LocateCounters c;
                 const auto q = Clock::now();
-                locate_batch(s.view(), mesh.view(), points, out, c, threads);
+                s.locate_batch(mv, points, out, c, threads);
                 locate_s.push_back(seconds_since(q));
                 work.push_back(c);
             }
-        };
-        const CellMeshView mv = mesh.view();
-        measure([&] { return build_cartesian_grid(bounds, {.threads = threads}); },
-                [&](const TwoLevelGrid& g) { return grid_stats(g, "cartesian_grid", mv, bounds); });
-        measure([&] { return build_cylindrical_grid(bounds, {.threads = threads}); },
-                [&](const TwoLevelGrid& g) { return grid_stats(g, "cylindrical_grid", mv, bounds); });
-        measure([&] { return build_cartesian_bvh(bounds, {.threads = threads}); },
-                [&](const Bvh& b) { return bvh_stats(b, "cartesian_bvh", mv, bounds); });
-        measure([&] { return build_cylindrical_bvh(bounds, {.threads = threads}); },
-                [&](const Bvh& b) { return bvh_stats(b, "cylindrical_bvh", mv, bounds); });
+        }
         const double hex_area = hex_surface_area(mv);
         for (StructureStats& s : stats) s.hex_area = hex_area;
 

@@ -17,10 +17,7 @@
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/boundary_surface_mesh.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/structure_builder.h"
 
 namespace cylacc {
 namespace {
@@ -172,12 +169,8 @@ nlohmann::json BakeReport::to_json() const {
     nlohmann::json structures = nlohmann::json::array();
     for (const StructureStats& st : stats) {
         nlohmann::json j = st.to_json();
-        for (StructureKind k : kAllStructures)
-            if (st.space == (structure_space(k) == StructureSpace::kCartesian ? "cartesian" : "cylindrical") &&
-                st.is_grid == is_grid(k)) {
-                j["structure"] = structure_name(k);
-                j["archive_bytes"] = structure_bytes(k);
-            }
+        j["structure"] = structure_name(st.kind);
+        j["archive_bytes"] = structure_bytes(st.kind);
         structures.push_back(std::move(j));
     }
     nlohmann::json timings = nlohmann::json::object();
@@ -213,14 +206,12 @@ std::string BakeReport::to_text() const {
         s << "\n";
         ++i;
     }
-    for (const StructureStats& st : stats)
-        for (StructureKind k : kAllStructures)
-            if (st.is_grid == is_grid(k) &&
-                st.space == (structure_space(k) == StructureSpace::kCartesian ? "cartesian" : "cylindrical")) {
-                const double per_cell = cells == 0 ? 0.0 : double(structure_bytes(k)) / double(cells);
-                s << "  " << structure_name(k) << ": " << mib(structure_bytes(k)) << " (" << static_cast<long>(per_cell + 0.5)
-                  << " B per cell), built in " << st.build_seconds << " s\n";
-            }
+    for (const StructureStats& st : stats) {
+        const std::uint64_t bytes = structure_bytes(st.kind);
+        const double per_cell = cells == 0 ? 0.0 : double(bytes) / double(cells);
+        s << "  " << structure_name(st.kind) << ": " << mib(bytes) << " (" << static_cast<long>(per_cell + 0.5)
+          << " B per cell), built in " << st.build_seconds << " s\n";
+    }
     s << "  total " << mib(file_size) << " in " << total_seconds << " s\n";
     return s.str();
 }
@@ -257,29 +248,14 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
     const auto wants = [&](StructureKind k) {
         return std::find(config.structures.begin(), config.structures.end(), k) != config.structures.end();
     };
-    std::optional<TwoLevelGrid> grids[2];
-    std::optional<Bvh> bvhs[2];
+    StructureParams params = config.structure_params;
+    params.threads = options.threads;
+    std::vector<BuiltStructure> structures;
     for (StructureKind k : kAllStructures) {
         if (!wants(k)) continue;
         Step step(report, structure_name(k), options.progress);
-        switch (k) {
-        case StructureKind::cart_grid:
-            grids[0] = build_cartesian_grid(bounds, {.lambda1 = config.structure_params.lambda1, .lambda2 = config.structure_params.lambda2, .threads = options.threads});
-            report.stats.push_back(grid_stats(*grids[0], "cartesian_grid", view, bounds));
-            break;
-        case StructureKind::cyl_grid:
-            grids[1] = build_cylindrical_grid(bounds, {.lambda1 = config.structure_params.lambda1, .lambda2 = config.structure_params.lambda2, .threads = options.threads});
-            report.stats.push_back(grid_stats(*grids[1], "cylindrical_grid", view, bounds));
-            break;
-        case StructureKind::cart_bvh:
-            bvhs[0] = build_cartesian_bvh(bounds, {.max_leaf_size = config.structure_params.bvh_leaf_size, .threads = options.threads});
-            report.stats.push_back(bvh_stats(*bvhs[0], "cartesian_bvh", view, bounds));
-            break;
-        case StructureKind::cyl_bvh:
-            bvhs[1] = build_cylindrical_bvh(bounds, {.max_leaf_size = config.structure_params.bvh_leaf_size, .threads = options.threads});
-            report.stats.push_back(bvh_stats(*bvhs[1], "cylindrical_bvh", view, bounds));
-            break;
-        }
+        structures.push_back(build_structure(k, bounds, params));
+        report.stats.push_back(structures.back().stats(view, bounds));
     }
     const bool cartesian = wants(StructureKind::cart_grid) || wants(StructureKind::cart_bvh);
     const bool cylindrical = wants(StructureKind::cyl_grid) || wants(StructureKind::cyl_bvh);
@@ -399,22 +375,20 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         add(writer.add(SectionKind::kFieldValues, std::span<const float>(values[i]),
                        {.frame_id = value_ids[i].second, .field_id = value_ids[i].first}),
             "field_values " + names[value_ids[i].first].name + " frame " + std::to_string(value_ids[i].second));
-    for (StructureKind k : kAllStructures) {
-        const StructureSections ss = structure_sections(k);
-        const std::string n = structure_name(k);
-        if (is_grid(k)) {
-            const auto& g = grids[k == StructureKind::cart_grid ? 0 : 1];
-            if (!g) continue;
-            add(writer.add(ss.header, std::span(&g->header, 1)), n + " header");
-            add(writer.add(ss.nodes, std::span<const GridTopCell>(g->top)), n + " top cells");
-            add(writer.add(ss.ranges, std::span<const GridLeaf>(g->leaves)), n + " leaf ranges");
-            add(writer.add(*ss.refs, std::span<const std::uint32_t>(g->refs)), n + " refs");
+    for (const BuiltStructure& st : structures) {
+        const StructureSections ss = structure_sections(st.kind());
+        const std::string n = st.name();
+        if (st.is_grid()) {
+            const TwoLevelGrid& g = st.grid();
+            add(writer.add(ss.header, std::span(&g.header, 1)), n + " header");
+            add(writer.add(ss.nodes, std::span<const GridTopCell>(g.top)), n + " top cells");
+            add(writer.add(ss.ranges, std::span<const GridLeaf>(g.leaves)), n + " leaf ranges");
+            add(writer.add(*ss.refs, std::span<const std::uint32_t>(g.refs)), n + " refs");
         } else {
-            const auto& b = bvhs[k == StructureKind::cart_bvh ? 0 : 1];
-            if (!b) continue;
-            add(writer.add(ss.header, std::span(&b->header, 1)), n + " header");
-            add(writer.add(ss.nodes, std::span<const BvhNode>(b->nodes)), n + " nodes");
-            add(writer.add(ss.ranges, std::span<const std::uint32_t>(b->refs)), n + " leaf refs");
+            const Bvh& b = st.bvh();
+            add(writer.add(ss.header, std::span(&b.header, 1)), n + " header");
+            add(writer.add(ss.nodes, std::span<const BvhNode>(b.nodes)), n + " nodes");
+            add(writer.add(ss.ranges, std::span<const std::uint32_t>(b.refs)), n + " leaf refs");
         }
     }
     if (config.boundary)

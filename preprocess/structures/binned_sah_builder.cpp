@@ -40,9 +40,9 @@ struct Split {
 class Builder {
 public:
     Builder(const Box3f* boxes, const Vec3f* centroids, std::uint32_t* perm, StructureSpace space,
-            const BinnedSahParams& p, unsigned workers)
+            const StructureParams& p, unsigned workers)
         : boxes_(boxes), centroids_(centroids), perm_(perm), space_(space), p_(p),
-          bins_(std::clamp<std::uint32_t>(p.bins, 2, kMaxBins)), workers_(workers) {}
+          bins_(std::clamp<std::uint32_t>(p.bvh_bins, 2, kMaxBins)), workers_(workers) {}
 
     std::uint32_t max_depth() const { return max_depth_.load(); }
 
@@ -52,7 +52,7 @@ public:
         const auto idx = static_cast<std::uint32_t>(out.size());
         out.push_back({box.lo, 0, box.hi, 0});
         const std::uint32_t n = e - b;
-        if (n <= std::max<std::uint32_t>(1, p_.max_leaf_size)) {
+        if (n <= std::max<std::uint32_t>(1, p_.bvh_leaf_size)) {
             out[idx].index = b;
             out[idx].count = n;
             std::uint32_t seen = max_depth_.load();
@@ -68,7 +68,7 @@ public:
         }
         if (mid == b || mid == e) mid = median_split(b, e, cbox, s);
 
-        if (n >= p_.parallel_subtree_min && acquire_worker()) {
+        if (n >= p_.bvh_parallel_subtree_min && acquire_worker()) {
             // The left subtree on a new thread. What either side throws (an allocation failing
             // on a huge mesh) reaches the caller after the join: a thread that ends by an
             // exception, or one still joinable while the stack unwinds, would terminate.
@@ -222,7 +222,7 @@ private:
     const Vec3f* centroids_;
     std::uint32_t* perm_;
     StructureSpace space_;
-    BinnedSahParams p_;
+    StructureParams p_;
     std::uint32_t bins_;
     unsigned workers_;
     std::atomic<unsigned> active_{1};
@@ -232,7 +232,7 @@ private:
 }  // namespace
 
 Bvh build_binned_sah_bvh(std::span<const CellBounds<float>> bounds, StructureSpace space,
-                         const BinnedSahParams& params) {
+                         const StructureParams& params) {
     const auto start_time = Clock::now();
     const unsigned workers = resolve_thread_count(params.threads);
     Bvh bvh;

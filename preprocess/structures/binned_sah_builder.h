@@ -8,24 +8,22 @@
 // share the work by handing whole subtrees to a second thread while one is free; each thread
 // appends to its own node array and the arrays are spliced afterwards, so nothing is
 // allocated per node.
-#include <cstdint>
 #include <span>
 
 #include "format/cell_bounds.h"
 #include "format/grid_layout.h"
 #include "preprocess/structures/bvh.h"
+#include "preprocess/structures/structure_params.h"
 
 namespace cylacc {
 
-struct BinnedSahParams {
-    std::uint32_t max_leaf_size = 1;
-    std::uint32_t bins = 32;
-    unsigned threads = 0;
-    std::uint32_t parallel_subtree_min = 1u << 14;
-};
-
-// Throws InputError("bvh", ...) if the boxes would not fit 32-bit indices.
+// The BVH over the cells' boxes in `space` (structure_boxes.h), the heuristic weighing them by
+// that space's surface area: 2(dx·dy + dx·dz + dy·dz) for AABBs, (2r+dr)(dr+dh)dθ + 2·dr·dh for
+// (r, θ, h) boxes. A cell crossing the θ seam is two leaves with one cell index (the paper's
+// Figure 8B), so no box, and hence no node, has a wrapping θ range. Reads bvh_leaf_size,
+// bvh_bins, bvh_parallel_subtree_min and threads. Throws InputError("bvh", ...) if the boxes
+// would not fit 32-bit indices.
 Bvh build_binned_sah_bvh(std::span<const CellBounds<float>> bounds, StructureSpace space,
-                         const BinnedSahParams& params);
+                         const StructureParams& params = {});
 
 }  // namespace cylacc

@@ -10,12 +10,23 @@
 namespace cylacc {
 namespace {
 
-const char* space_name(std::uint32_t space) {
-    return static_cast<StructureSpace>(space) == StructureSpace::kCylindrical ? "cylindrical" : "cartesian";
-}
-
 std::uint64_t mesh_bytes(const CellMeshView& mesh) {
     return mesh.positions.size() * sizeof(Vec3f) + mesh.hexes.size() * sizeof(Hex);
+}
+
+// The rows both families have, of a TwoLevelGrid or a Bvh.
+template <class Structure>
+StructureStats common_stats(StructureFamily family, const Structure& built, const CellMeshView& mesh,
+                            std::span<const CellBounds<float>> bounds) {
+    const auto space = static_cast<StructureSpace>(built.header.space);
+    StructureStats s;
+    s.kind = structure_kind(space, family);
+    s.cells = built.source_cells;
+    s.build_seconds = built.build_seconds;
+    s.structure_bytes = built.bytes();
+    s.mesh_bytes = mesh_bytes(mesh);
+    s.bounds_area = bounds_surface_area(bounds, space);
+    return s;
 }
 
 }  // namespace
@@ -46,17 +57,8 @@ double hex_surface_area(const CellMeshView& mesh) {
     return total;
 }
 
-StructureStats grid_stats(const TwoLevelGrid& grid, std::string name, const CellMeshView& mesh,
-                          std::span<const CellBounds<float>> bounds) {
-    StructureStats s;
-    s.name = std::move(name);
-    s.space = space_name(grid.header.space);
-    s.is_grid = true;
-    s.cells = grid.source_cells;
-    s.build_seconds = grid.build_seconds;
-    s.structure_bytes = grid.bytes();
-    s.mesh_bytes = mesh_bytes(mesh);
-    s.bounds_area = bounds_surface_area(bounds, static_cast<StructureSpace>(grid.header.space));
+StructureStats grid_stats(const TwoLevelGrid& grid, const CellMeshView& mesh, std::span<const CellBounds<float>> bounds) {
+    StructureStats s = common_stats(StructureFamily::kGrid, grid, mesh, bounds);
     for (int a = 0; a < 3; ++a) s.top_resolution[static_cast<std::size_t>(a)] = grid.header.res[a];
     s.top_cells = grid.top.size();
     s.nonempty_top_cells = static_cast<std::uint64_t>(std::count_if(
@@ -74,16 +76,8 @@ StructureStats grid_stats(const TwoLevelGrid& grid, std::string name, const Cell
     return s;
 }
 
-StructureStats bvh_stats(const Bvh& bvh, std::string name, const CellMeshView& mesh,
-                         std::span<const CellBounds<float>> bounds) {
-    StructureStats s;
-    s.name = std::move(name);
-    s.space = space_name(bvh.header.space);
-    s.cells = bvh.source_cells;
-    s.build_seconds = bvh.build_seconds;
-    s.structure_bytes = bvh.bytes();
-    s.mesh_bytes = mesh_bytes(mesh);
-    s.bounds_area = bounds_surface_area(bounds, static_cast<StructureSpace>(bvh.header.space));
+StructureStats bvh_stats(const Bvh& bvh, const CellMeshView& mesh, std::span<const CellBounds<float>> bounds) {
+    StructureStats s = common_stats(StructureFamily::kBvh, bvh, mesh, bounds);
     s.tree_levels = bvh.nodes.empty() ? 0 : bvh.header.depth + 1;
     s.nodes = bvh.nodes.size();
     s.leaves = static_cast<std::uint64_t>(
@@ -94,8 +88,8 @@ StructureStats bvh_stats(const Bvh& bvh, std::string name, const CellMeshView& m
 
 nlohmann::json StructureStats::to_json() const {
     nlohmann::json j = {
-        {"name", name},
-        {"space", space},
+        {"name", name()},
+        {"space", structure_space_name(structure_space(kind))},
         {"cells", cells},
         {"build_seconds", build_seconds},
         {"structure_bytes", structure_bytes},
@@ -106,7 +100,7 @@ nlohmann::json StructureStats::to_json() const {
         {"bounds_surface_area", bounds_area},
     };
     if (hex_area > 0.0) j["hex_surface_area"] = hex_area;
-    if (is_grid) {
+    if (is_grid()) {
         j["top_resolution"] = top_resolution;
         j["top_cells"] = top_cells;
         j["nonempty_top_cells"] = nonempty_top_cells;
@@ -147,27 +141,27 @@ void print_stats_table(std::ostream& os, std::span<const StructureStats> stats) 
         }
         return out;
     };
-    const bool any_grid = std::any_of(stats.begin(), stats.end(), [](const auto& s) { return s.is_grid; });
-    const bool any_bvh = std::any_of(stats.begin(), stats.end(), [](const auto& s) { return !s.is_grid; });
-    row("structure", [](const StructureStats& s) { return s.name; });
+    const bool any_grid = std::any_of(stats.begin(), stats.end(), [](const auto& s) { return s.is_grid(); });
+    const bool any_bvh = std::any_of(stats.begin(), stats.end(), [](const auto& s) { return !s.is_grid(); });
+    row("structure", [](const StructureStats& s) { return std::string(s.name()); });
     row("mesh cells", [&](const StructureStats& s) { return count(s.cells); });
     if (any_grid) {
         row("top grid resolution", [](const StructureStats& s) {
-            return s.is_grid ? std::to_string(s.top_resolution[0]) + "x" + std::to_string(s.top_resolution[1]) +
+            return s.is_grid() ? std::to_string(s.top_resolution[0]) + "x" + std::to_string(s.top_resolution[1]) +
                                    "x" + std::to_string(s.top_resolution[2])
                              : std::string("-");
         });
         row("cells per grid cell", [](const StructureStats& s) {
-            return s.is_grid ? std::to_string(s.refs_per_cell_min) + "-" + std::to_string(s.refs_per_cell_max)
+            return s.is_grid() ? std::to_string(s.refs_per_cell_min) + "-" + std::to_string(s.refs_per_cell_max)
                              : std::string("-");
         });
-        row("number of grid cells", [&](const StructureStats& s) { return s.is_grid ? count(s.grid_cells) : "-"; });
-        row("references in total", [&](const StructureStats& s) { return s.is_grid ? count(s.references) : "-"; });
+        row("number of grid cells", [&](const StructureStats& s) { return s.is_grid() ? count(s.grid_cells) : "-"; });
+        row("references in total", [&](const StructureStats& s) { return s.is_grid() ? count(s.references) : "-"; });
     }
     if (any_bvh) {
-        row("tree levels", [](const StructureStats& s) { return s.is_grid ? "-" : std::to_string(s.tree_levels); });
-        row("number of BVH nodes", [&](const StructureStats& s) { return s.is_grid ? "-" : count(s.nodes); });
-        row("bounding volumes in total", [&](const StructureStats& s) { return s.is_grid ? "-" : count(s.bounding_volumes); });
+        row("tree levels", [](const StructureStats& s) { return s.is_grid() ? "-" : std::to_string(s.tree_levels); });
+        row("number of BVH nodes", [&](const StructureStats& s) { return s.is_grid() ? "-" : count(s.nodes); });
+        row("bounding volumes in total", [&](const StructureStats& s) { return s.is_grid() ? "-" : count(s.bounding_volumes); });
     }
     row("memory MiB", [&](const StructureStats& s) { return num(s.structure_mib(), "%.1f"); });
     row("memory with mesh MiB", [&](const StructureStats& s) { return num(s.total_mib(), "%.1f"); });

@@ -6,22 +6,20 @@
 #include <cstdint>
 #include <ostream>
 #include <span>
-#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "format/cell_bounds.h"
 #include "format/cell_mesh.h"
 #include "format/grid_layout.h"
+#include "format/structure_kind.h"
 #include "preprocess/structures/bvh.h"
 #include "preprocess/structures/two_level_grid.h"
 
 namespace cylacc {
 
 struct StructureStats {
-    std::string name;   // "cartesian_grid", "cylindrical_grid", "cartesian_bvh", "cylindrical_bvh"
-    std::string space;  // "cartesian" or "cylindrical"
-    bool is_grid = false;
+    StructureKind kind = StructureKind::cart_grid;
     std::uint64_t cells = 0;  // mesh cells
     double build_seconds = 0.0;
     std::uint64_t structure_bytes = 0;
@@ -42,15 +40,18 @@ struct StructureStats {
     std::uint64_t nodes = 0, leaves = 0;
     std::uint64_t bounding_volumes = 0;  // leaf references: cells plus seam duplicates
 
+    // "cartesian_grid", "cylindrical_grid", "cartesian_bvh", "cylindrical_bvh": the paper's rows
+    // are labelled by the kinds' keys.
+    const char* name() const { return structure_key(kind); }
+    bool is_grid() const { return cylacc::is_grid(kind); }
     double structure_mib() const { return static_cast<double>(structure_bytes) / (1024.0 * 1024.0); }
     double total_mib() const { return static_cast<double>(structure_bytes + mesh_bytes) / (1024.0 * 1024.0); }
     nlohmann::json to_json() const;
 };
 
-StructureStats grid_stats(const TwoLevelGrid& grid, std::string name, const CellMeshView& mesh,
-                          std::span<const CellBounds<float>> bounds);
-StructureStats bvh_stats(const Bvh& bvh, std::string name, const CellMeshView& mesh,
-                         std::span<const CellBounds<float>> bounds);
+// The rows of a grid or BVH built over `bounds` of `mesh`; the kind follows from its space.
+StructureStats grid_stats(const TwoLevelGrid& grid, const CellMeshView& mesh, std::span<const CellBounds<float>> bounds);
+StructureStats bvh_stats(const Bvh& bvh, const CellMeshView& mesh, std::span<const CellBounds<float>> bounds);
 
 // Σ over cells of the surface area of their bounding volumes (both halves of a seam-split cell).
 double bounds_surface_area(std::span<const CellBounds<float>> bounds, StructureSpace space);

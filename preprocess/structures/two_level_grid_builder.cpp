@@ -134,7 +134,7 @@ std::uint32_t checked_u32(std::uint64_t v, const char* what) {
 }  // namespace
 
 TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, StructureSpace space,
-                                  const TwoLevelGridParams& params) {
+                                  const StructureParams& params) {
     const auto start_time = Clock::now();
     const unsigned workers = resolve_thread_count(params.threads);
     const std::size_t n = bounds.size();

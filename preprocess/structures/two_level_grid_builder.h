@@ -11,17 +11,10 @@
 #include "format/cell_bounds.h"
 #include "format/grid_layout.h"
 #include "format/vec3.h"
+#include "preprocess/structures/structure_params.h"
 #include "preprocess/structures/two_level_grid.h"
 
 namespace cylacc {
-
-struct TwoLevelGridParams {
-    double lambda1 = 1.0 / 16.0;
-    double lambda2 = 4.0;
-    std::uint64_t max_top_cells = 1u << 24;
-    std::uint64_t max_leaf_cells_per_top_cell = 1u << 18;
-    unsigned threads = 0;
-};
 
 // The resolution of a grid over the box [lo, lo + extent] holding n primitives, density λ:
 // the paper's eq. (1) for Cartesian space, R_a = ⌈d_a·∛(λN/V)⌉ with V = dx·dy·dz, and eq. (2)
@@ -31,8 +24,12 @@ struct TwoLevelGridParams {
 std::array<std::uint32_t, 3> grid_resolution(StructureSpace space, Vec3d lo, Vec3d extent,
                                              double lambda, double n, std::uint64_t max_cells);
 
-// Throws InputError("grid", ...) if the references would not fit 32-bit indices.
+// The grid over the cells' boxes in `space` (structure_boxes.h): a Cartesian grid over their
+// AABBs, or a cylindrical one over (r, θ, h), where a cell crossing the θ seam has two boxes and
+// is referenced from the grid cells of both, and a cell on the axis has the full θ range and is
+// referenced from every θ cell of its r and h range. Reads lambda1, lambda2, the two caps and
+// threads. Throws InputError("grid", ...) if the references would not fit 32-bit indices.
 TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, StructureSpace space,
-                                  const TwoLevelGridParams& params);
+                                  const StructureParams& params = {});
 
 }  // namespace cylacc

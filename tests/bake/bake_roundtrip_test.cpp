@@ -11,10 +11,7 @@
 #include "format/scene_archive.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/oracles/boundary_surface.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/structure_builder.h"
 
 using namespace cylacc;
 using namespace cylacc::test;
@@ -84,10 +81,10 @@ TEST_CASE("baked structures read back exactly as their builders build them") {
     const CellMesh mesh = make_cell_mesh(small_part(), AxisFrame{});
     const std::vector<CellBounds<float>> bounds = compute_stored_bounds(mesh.view());
     REQUIRE(scene.structures().size() == 4);
-    CHECK(same_grid(build_cartesian_grid(bounds), *scene.grid(StructureKind::cart_grid)));
-    CHECK(same_grid(build_cylindrical_grid(bounds), *scene.grid(StructureKind::cyl_grid)));
-    CHECK(same_bvh(build_cartesian_bvh(bounds), *scene.bvh(StructureKind::cart_bvh)));
-    CHECK(same_bvh(build_cylindrical_bvh(bounds), *scene.bvh(StructureKind::cyl_bvh)));
+    CHECK(same_grid(build_structure(StructureKind::cart_grid, bounds).grid(), *scene.grid(StructureKind::cart_grid)));
+    CHECK(same_grid(build_structure(StructureKind::cyl_grid, bounds).grid(), *scene.grid(StructureKind::cyl_grid)));
+    CHECK(same_bvh(build_structure(StructureKind::cart_bvh, bounds).bvh(), *scene.bvh(StructureKind::cart_bvh)));
+    CHECK(same_bvh(build_structure(StructureKind::cyl_bvh, bounds).bvh(), *scene.bvh(StructureKind::cyl_bvh)));
     // The per-cell bounds are the ones the structures were built from.
     REQUIRE(scene.cell_aabbs().size() == bounds.size());
     for (std::size_t c = 0; c < bounds.size(); ++c) REQUIRE(scene.cell_aabbs()[c] == bounds[c].box);

@@ -12,10 +12,7 @@
 #include "format/locate.h"
 #include "preprocess/oracles/agreement.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/structure_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 
 namespace cylacc::oracle_test {
@@ -108,23 +105,21 @@ inline const CellMesh& pump_mesh(PumpPart part, double scale) {
 }
 
 // The four structures, built with their defaults over one mesh's stored bounds, as
-// agreement-run locators named as the reports name them.
+// agreement-run locators named as the reports name them (the kinds' titles).
 struct FourStructures {
-    explicit FourStructures(const std::vector<CellBounds<float>>& bounds)
-        : cart_grid(build_cartesian_grid(bounds)),
-          cyl_grid(build_cylindrical_grid(bounds)),
-          cart_bvh(build_cartesian_bvh(bounds)),
-          cyl_bvh(build_cylindrical_bvh(bounds)) {}
-
-    std::vector<NamedLocator> locators(CellMeshView mesh) const {
-        return {{"cartesian grid", structure_locator(cart_grid.view(), mesh)},
-                {"cylindrical grid", structure_locator(cyl_grid.view(), mesh)},
-                {"cartesian bvh", structure_locator(cart_bvh.view(), mesh)},
-                {"cylindrical bvh", structure_locator(cyl_bvh.view(), mesh)}};
+    explicit FourStructures(const std::vector<CellBounds<float>>& bounds) {
+        for (StructureKind kind : kAllStructures) built.push_back(build_structure(kind, bounds));
     }
 
-    TwoLevelGrid cart_grid, cyl_grid;
-    Bvh cart_bvh, cyl_bvh;
+    std::vector<NamedLocator> locators(CellMeshView mesh) const {
+        std::vector<NamedLocator> out;
+        for (const BuiltStructure& s : built)
+            out.push_back({structure_info(s.kind()).title,
+                           s.visit_view([&](const auto& view) { return structure_locator(view, mesh); })});
+        return out;
+    }
+
+    std::vector<BuiltStructure> built;  // in kAllStructures order
 };
 
 }  // namespace cylacc::oracle_test

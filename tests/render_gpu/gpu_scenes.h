@@ -16,10 +16,8 @@
 #include "format/hex_predicate.h"
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/binned_sah_builder.h"
+#include "preprocess/structures/two_level_grid_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 #include "runtime/camera.h"
 #include "runtime/cpu_renderer.h"
@@ -101,10 +99,11 @@ inline std::unique_ptr<PartScene> make_part_scene(PumpPart part, double scale) {
     s->mesh = make_cell_mesh(hm, AxisFrame{});
     s->field = hm.find_field("pressure")->frame(0, hm.vertices.size());
     const std::vector<CellBounds<float>> bounds = compute_stored_bounds(s->mesh.view(), 2);
-    s->cartesian_grid = build_cartesian_grid(bounds, {.threads = 2});
-    s->cylindrical_grid = build_cylindrical_grid(bounds, {.threads = 2});
-    s->cartesian_bvh = build_cartesian_bvh(bounds, {.threads = 2});
-    s->cylindrical_bvh = build_cylindrical_bvh(bounds, {.threads = 2});
+    const StructureParams params{.threads = 2};
+    s->cartesian_grid = build_two_level_grid(bounds, StructureSpace::kCartesian, params);
+    s->cylindrical_grid = build_two_level_grid(bounds, StructureSpace::kCylindrical, params);
+    s->cartesian_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCartesian, params);
+    s->cylindrical_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCylindrical, params);
     Vec3f lo = s->mesh.positions[0], hi = lo;
     for (const Vec3f& p : s->mesh.positions)
         for (int k = 0; k < 3; ++k) {

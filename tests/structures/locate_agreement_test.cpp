@@ -11,7 +11,7 @@ namespace {
 void check_agreement(StructureKind kind, const std::string& mesh_name, std::uint32_t leaf_size = 1) {
     const MeshCase c = make_case(mesh_name);
     const CellMeshView mesh = c.mesh.view();
-    const BuiltStructure s = build_structure(kind, c.bounds, leaf_size);
+    const BuiltStructure s = build_structure(kind, c.bounds, {.bvh_leaf_size = leaf_size});
     LocateCounters brute_counters, counters;
     std::size_t found = 0, mismatches = 0;
     for (std::size_t i = 0; i < c.queries.size(); ++i) {
@@ -94,33 +94,33 @@ void check_agreement(StructureKind kind, const std::string& mesh_name, std::uint
         check_agreement(StructureKind::KIND, "corpus axis block");                                \
     }
 
-CYLACC_CORPUS_CASES(cartesian_grid, "cartesian grid")
-CYLACC_CORPUS_CASES(cylindrical_grid, "cylindrical grid")
-CYLACC_CORPUS_CASES(cartesian_bvh, "cartesian bvh")
-CYLACC_CORPUS_CASES(cylindrical_bvh, "cylindrical bvh")
+CYLACC_CORPUS_CASES(cart_grid, "cartesian grid")
+CYLACC_CORPUS_CASES(cyl_grid, "cylindrical grid")
+CYLACC_CORPUS_CASES(cart_bvh, "cartesian bvh")
+CYLACC_CORPUS_CASES(cyl_bvh, "cylindrical bvh")
 
-CYLACC_AGREEMENT_CASES(cartesian_grid, "cartesian grid")
-CYLACC_AGREEMENT_CASES(cylindrical_grid, "cylindrical grid")
-CYLACC_AGREEMENT_CASES(cartesian_bvh, "cartesian bvh")
-CYLACC_AGREEMENT_CASES(cylindrical_bvh, "cylindrical bvh")
+CYLACC_AGREEMENT_CASES(cart_grid, "cartesian grid")
+CYLACC_AGREEMENT_CASES(cyl_grid, "cylindrical grid")
+CYLACC_AGREEMENT_CASES(cart_bvh, "cartesian bvh")
+CYLACC_AGREEMENT_CASES(cyl_bvh, "cylindrical bvh")
 
 TEST_CASE("cartesian bvh with four cells per leaf agrees with brute force") {
-    check_agreement(StructureKind::cartesian_bvh, "twisted pipe", 4);
+    check_agreement(StructureKind::cart_bvh, "twisted pipe", 4);
 }
 TEST_CASE("cylindrical bvh with four boxes per leaf agrees with brute force") {
-    check_agreement(StructureKind::cylindrical_bvh, "twisted pipe", 4);
+    check_agreement(StructureKind::cyl_bvh, "twisted pipe", 4);
 }
 
 TEST_CASE("locate_batch gives the answers and counters of one-by-one queries") {
     const MeshCase c = make_case("twisted block");
     const CellMeshView mesh = c.mesh.view();
-    for (StructureKind kind : {StructureKind::cylindrical_grid, StructureKind::cylindrical_bvh}) {
+    for (StructureKind kind : {StructureKind::cyl_grid, StructureKind::cyl_bvh}) {
         const BuiltStructure s = build_structure(kind, c.bounds);
         LocateCounters one, batch;
         std::vector<std::uint32_t> expected, got(c.queries.size());
         for (const Vec3f& p : c.queries) expected.push_back(s.locate(mesh, p, one));
-        if (is_grid(kind)) locate_batch(s.grid.view(), mesh, c.queries, got, batch, 2);
-        else locate_batch(s.bvh.view(), mesh, c.queries, got, batch, 2);
+        if (is_grid(kind)) locate_batch(s.grid().view(), mesh, c.queries, got, batch, 2);
+        else locate_batch(s.bvh().view(), mesh, c.queries, got, batch, 2);
         CHECK(got == expected);
         CHECK(batch == one);
     }

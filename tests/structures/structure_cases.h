@@ -1,6 +1,6 @@
 #pragma once
-// The meshes the structure tests run on, each with its stored bounds and query set, and the
-// four structures behind one interface.
+// The meshes the structure tests run on, each with its stored bounds and query set. The
+// structures are built by kind (preprocess/structures/structure_builder.h).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -8,10 +8,7 @@
 
 #include "format/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
-#include "preprocess/structures/cartesian_bvh_builder.h"
-#include "preprocess/structures/cartesian_grid_builder.h"
-#include "preprocess/structures/cylindrical_bvh_builder.h"
-#include "preprocess/structures/cylindrical_grid_builder.h"
+#include "preprocess/structures/structure_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 #include "structure_test_meshes.h"
 #include "tests/bounds/corpus.h"
@@ -55,35 +52,6 @@ inline MeshCase make_case(const std::string& name) {
     c.bounds = compute_stored_bounds(c.mesh.view());
     c.queries = query_points(c.mesh, queries, 12345u);
     return c;
-}
-
-enum class StructureKind { cartesian_grid, cylindrical_grid, cartesian_bvh, cylindrical_bvh };
-
-inline bool is_grid(StructureKind k) {
-    return k == StructureKind::cartesian_grid || k == StructureKind::cylindrical_grid;
-}
-
-// One built structure of either family.
-struct BuiltStructure {
-    StructureKind kind;
-    TwoLevelGrid grid;
-    Bvh bvh;
-
-    std::uint32_t locate(const CellMeshView& mesh, Vec3f p, LocateCounters& c) const {
-        return is_grid(kind) ? cylacc::locate(grid.view(), mesh, p, c) : cylacc::locate(bvh.view(), mesh, p, c);
-    }
-};
-
-inline BuiltStructure build_structure(StructureKind kind, const std::vector<CellBounds<float>>& bounds,
-                                      std::uint32_t leaf_size = 1) {
-    BuiltStructure s{kind, {}, {}};
-    switch (kind) {
-        case StructureKind::cartesian_grid: s.grid = build_cartesian_grid(bounds); break;
-        case StructureKind::cylindrical_grid: s.grid = build_cylindrical_grid(bounds); break;
-        case StructureKind::cartesian_bvh: s.bvh = build_cartesian_bvh(bounds, {.max_leaf_size = leaf_size}); break;
-        case StructureKind::cylindrical_bvh: s.bvh = build_cylindrical_bvh(bounds, {.max_leaf_size = leaf_size}); break;
-    }
-    return s;
 }
 
 }  // namespace cylacc::test

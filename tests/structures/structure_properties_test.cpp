@@ -13,8 +13,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "preprocess/structures/binned_sah_builder.h"
 #include "preprocess/structures/structure_boxes.h"
 #include "preprocess/structures/structure_stats.h"
+#include "preprocess/structures/two_level_grid_builder.h"
 #include "structure_cases.h"
 
 namespace cylacc::test {
@@ -115,7 +117,7 @@ void check_grid_coverage(const std::string& mesh_name, const std::vector<CellBou
 
 void check_grid_coverage(StructureKind kind, const std::string& mesh_name) {
     const MeshCase c = make_case(mesh_name);
-    check_grid_coverage(mesh_name, c.bounds, build_structure(kind, c.bounds).grid);
+    check_grid_coverage(mesh_name, c.bounds, build_structure(kind, c.bounds).grid());
 }
 
 // Boxes on a unit lattice in [0, 8]³, and the same shifted by a half: with λ1 ≈ 512/N the top
@@ -142,8 +144,8 @@ std::vector<CellBounds<float>> lattice_bounds(StructureSpace space) {
 // Walks the tree from the root with the layout's rules and checks every node on the way.
 void check_bvh_invariants(StructureKind kind, const std::string& mesh_name, std::uint32_t leaf_size) {
     const MeshCase c = make_case(mesh_name);
-    const BuiltStructure s = build_structure(kind, c.bounds, leaf_size);
-    const Bvh& bvh = s.bvh;
+    const BuiltStructure s = build_structure(kind, c.bounds, {.bvh_leaf_size = leaf_size});
+    const Bvh& bvh = s.bvh();
     const auto space = static_cast<StructureSpace>(bvh.header.space);
     REQUIRE(bvh.nodes.size() == bvh.header.node_count);
     REQUIRE(bvh.refs.size() == bvh.header.ref_count);
@@ -222,37 +224,38 @@ TEST_CASE("layouts: BVH node is 32 bytes and grid records are 16-byte rows") {
 }
 
 TEST_CASE("cartesian grid references every cell whose bounds meet a grid cell: seam annulus") {
-    check_grid_coverage(StructureKind::cartesian_grid, "seam annulus");
+    check_grid_coverage(StructureKind::cart_grid, "seam annulus");
 }
 TEST_CASE("cartesian grid references every cell whose bounds meet a grid cell: pump rotor") {
-    check_grid_coverage(StructureKind::cartesian_grid, "pump rotor");
+    check_grid_coverage(StructureKind::cart_grid, "pump rotor");
 }
 TEST_CASE("cylindrical grid references every cell whose bounds meet a grid cell: seam annulus") {
-    check_grid_coverage(StructureKind::cylindrical_grid, "seam annulus");
+    check_grid_coverage(StructureKind::cyl_grid, "seam annulus");
 }
 TEST_CASE("cylindrical grid references every cell whose bounds meet a grid cell: twisted pipe") {
-    check_grid_coverage(StructureKind::cylindrical_grid, "twisted pipe");
+    check_grid_coverage(StructureKind::cyl_grid, "twisted pipe");
 }
 TEST_CASE("cylindrical grid references every cell whose bounds meet a grid cell: pump inlet") {
-    check_grid_coverage(StructureKind::cylindrical_grid, "pump inlet");
+    check_grid_coverage(StructureKind::cyl_grid, "pump inlet");
 }
 
 TEST_CASE("cartesian grid references boxes that end exactly on grid-cell boundaries") {
     const auto bounds = lattice_bounds(StructureSpace::kCartesian);
-    const TwoLevelGrid g = build_cartesian_grid(bounds, {.lambda1 = 0.95 * 512.0 / double(bounds.size())});
+    const TwoLevelGrid g =
+        build_two_level_grid(bounds, StructureSpace::kCartesian, {.lambda1 = 0.95 * 512.0 / double(bounds.size())});
     REQUIRE(g.header.res[0] == 8);
     REQUIRE(g.header.scale.x == 1.0f);
     check_grid_coverage("lattice", bounds, g);
 }
 TEST_CASE("cylindrical grid references boxes that end exactly on grid-cell boundaries") {
     const auto bounds = lattice_bounds(StructureSpace::kCylindrical);
-    const TwoLevelGrid g = build_cylindrical_grid(bounds, {.lambda1 = 1.0});
+    const TwoLevelGrid g = build_two_level_grid(bounds, StructureSpace::kCylindrical, {.lambda1 = 1.0});
     check_grid_coverage("lattice", bounds, g);
 }
 
 TEST_CASE("cylindrical grid references axis cells from every θ cell of their r range") {
     const MeshCase c = make_case("pipe");
-    const TwoLevelGrid g = build_cylindrical_grid(c.bounds);
+    const TwoLevelGrid g = build_two_level_grid(c.bounds, StructureSpace::kCylindrical);
     REQUIRE(g.header.res[1] > 1);
     std::size_t axis_cells = 0;
     for (std::size_t cell = 0; cell < c.bounds.size(); ++cell) {
@@ -275,7 +278,7 @@ TEST_CASE("cylindrical grid references axis cells from every θ cell of their r 
 
 TEST_CASE("cylindrical grid references seam-split cells on both sides of the seam") {
     const MeshCase c = make_case("seam annulus");
-    const TwoLevelGrid g = build_cylindrical_grid(c.bounds);
+    const TwoLevelGrid g = build_two_level_grid(c.bounds, StructureSpace::kCylindrical);
     std::size_t split = 0;
     for (std::size_t cell = 0; cell < c.bounds.size(); ++cell) {
         const CellBounds<float>& b = c.bounds[cell];
@@ -295,29 +298,29 @@ TEST_CASE("cylindrical grid references seam-split cells on both sides of the sea
 }
 
 TEST_CASE("cartesian bvh nodes contain their children and reach every cell: twisted pipe") {
-    check_bvh_invariants(StructureKind::cartesian_bvh, "twisted pipe", 1);
+    check_bvh_invariants(StructureKind::cart_bvh, "twisted pipe", 1);
 }
 TEST_CASE("cartesian bvh nodes contain their children and reach every cell: pump diffuser") {
-    check_bvh_invariants(StructureKind::cartesian_bvh, "pump diffuser", 1);
+    check_bvh_invariants(StructureKind::cart_bvh, "pump diffuser", 1);
 }
 TEST_CASE("cylindrical bvh nodes contain their children and reach every cell: seam annulus") {
-    check_bvh_invariants(StructureKind::cylindrical_bvh, "seam annulus", 1);
+    check_bvh_invariants(StructureKind::cyl_bvh, "seam annulus", 1);
 }
 TEST_CASE("cylindrical bvh nodes contain their children and reach every cell: pump rotor") {
-    check_bvh_invariants(StructureKind::cylindrical_bvh, "pump rotor", 1);
+    check_bvh_invariants(StructureKind::cyl_bvh, "pump rotor", 1);
 }
 TEST_CASE("cylindrical bvh with leaf size 3 keeps its invariants: pump inlet") {
-    check_bvh_invariants(StructureKind::cylindrical_bvh, "pump inlet", 3);
+    check_bvh_invariants(StructureKind::cyl_bvh, "pump inlet", 3);
 }
 
 TEST_CASE("cylindrical bvh has two leaves with one cell index for seam-split cells") {
     const MeshCase c = make_case("seam annulus");
-    const Bvh bvh = build_cylindrical_bvh(c.bounds);
+    const Bvh bvh = build_binned_sah_bvh(c.bounds, StructureSpace::kCylindrical);
     const auto split = static_cast<std::size_t>(std::count_if(
         c.bounds.begin(), c.bounds.end(), [](const CellBounds<float>& b) { return b.cyl_count == 2; }));
     CHECK(split > 0);
     CHECK(bvh.refs.size() == c.bounds.size() + split);
-    const Bvh cart = build_cartesian_bvh(c.bounds);
+    const Bvh cart = build_binned_sah_bvh(c.bounds, StructureSpace::kCartesian);
     CHECK(cart.refs.size() == c.bounds.size());
 }
 
@@ -325,12 +328,13 @@ TEST_CASE("builds do not depend on the thread count") {
     const MeshCase c = make_case("pump rotor");
     for (unsigned threads : {1u, 2u}) {
         INFO(threads << " threads");
-        const TwoLevelGrid a = build_cylindrical_grid(c.bounds, {.threads = 1});
-        const TwoLevelGrid b = build_cylindrical_grid(c.bounds, {.threads = threads});
+        const TwoLevelGrid a = build_two_level_grid(c.bounds, StructureSpace::kCylindrical, {.threads = 1});
+        const TwoLevelGrid b = build_two_level_grid(c.bounds, StructureSpace::kCylindrical, {.threads = threads});
         CHECK(a.refs == b.refs);
         CHECK(a.leaves.size() == b.leaves.size());
-        const Bvh x = build_cartesian_bvh(c.bounds, {.threads = 1});
-        const Bvh y = build_cartesian_bvh(c.bounds, {.threads = threads, .parallel_subtree_min = 8});
+        const Bvh x = build_binned_sah_bvh(c.bounds, StructureSpace::kCartesian, {.threads = 1});
+        const Bvh y = build_binned_sah_bvh(c.bounds, StructureSpace::kCartesian,
+                                           {.bvh_parallel_subtree_min = 8, .threads = threads});
         CHECK(x.refs == y.refs);
         REQUIRE(x.nodes.size() == y.nodes.size());
         bool same = true;
@@ -403,9 +407,7 @@ void check_top_resolution(StructureSpace space) {
     }
     std::uint64_t previous = 0;
     for (double lambda : {1.0 / 64.0, 1.0 / 16.0, 0.25, 1.0}) {
-        const TwoLevelGrid g = space == StructureSpace::kCartesian
-                                   ? build_cartesian_grid(c.bounds, {.lambda1 = lambda})
-                                   : build_cylindrical_grid(c.bounds, {.lambda1 = lambda});
+        const TwoLevelGrid g = build_two_level_grid(c.bounds, space, {.lambda1 = lambda});
         const auto expected = expected_resolution(space, domain, lambda, double(c.bounds.size()));
         INFO("λ1 = " << lambda);
         CHECK(g.header.res[0] == expected[0]);
@@ -423,9 +425,7 @@ TEST_CASE("λ1 sets the cylindrical top resolution as eq. (2) says") { check_top
 
 void check_second_level(StructureSpace space, double lambda2) {
     const MeshCase c = make_case("pump rotor");
-    const TwoLevelGrid g = space == StructureSpace::kCartesian
-                               ? build_cartesian_grid(c.bounds, {.lambda2 = lambda2})
-                               : build_cylindrical_grid(c.bounds, {.lambda2 = lambda2});
+    const TwoLevelGrid g = build_two_level_grid(c.bounds, space, {.lambda2 = lambda2});
     const GridHeader& h = g.header;
     std::size_t checked = 0, wrong = 0;
     for (std::uint32_t t = 0; t < g.top.size(); ++t) {
@@ -463,8 +463,8 @@ TEST_CASE("λ2 sets each cylindrical top cell's resolution from its own cells, e
 
 TEST_CASE("larger λ2 gives more grid cells and fewer cells per grid cell") {
     const MeshCase c = make_case("pump rotor");
-    const TwoLevelGrid coarse = build_cylindrical_grid(c.bounds, {.lambda2 = 1.0});
-    const TwoLevelGrid fine = build_cylindrical_grid(c.bounds, {.lambda2 = 16.0});
+    const TwoLevelGrid coarse = build_two_level_grid(c.bounds, StructureSpace::kCylindrical, {.lambda2 = 1.0});
+    const TwoLevelGrid fine = build_two_level_grid(c.bounds, StructureSpace::kCylindrical, {.lambda2 = 16.0});
     CHECK(fine.leaves.size() > 4 * coarse.leaves.size());
     CHECK(double(fine.refs.size()) / double(fine.leaves.size()) <
           double(coarse.refs.size()) / double(coarse.leaves.size()));
@@ -516,7 +516,7 @@ TEST_CASE("hostile BVH views report invalid references and never hang") {
 TEST_CASE("hostile grid views report invalid references or nothing, and never read out of range") {
     const MeshCase c = make_case("pipe");
     const CellMeshView mesh = c.mesh.view();
-    const TwoLevelGrid g = build_cartesian_grid(c.bounds);
+    const TwoLevelGrid g = build_two_level_grid(c.bounds, StructureSpace::kCartesian);
     const Vec3f p = c.mesh.positions[c.mesh.hexes[0][6]];
     LocateCounters ok;
     REQUIRE(locate(g.view(), mesh, p, ok) != kNoCell);
@@ -559,8 +559,8 @@ TEST_CASE("hostile grid views report invalid references or nothing, and never re
 TEST_CASE("statistics count what the structures hold") {
     const MeshCase c = make_case("seam annulus");
     const CellMeshView mesh = c.mesh.view();
-    const TwoLevelGrid g = build_cylindrical_grid(c.bounds);
-    const StructureStats gs = grid_stats(g, "cylindrical_grid", mesh, c.bounds);
+    const TwoLevelGrid g = build_two_level_grid(c.bounds, StructureSpace::kCylindrical);
+    const StructureStats gs = grid_stats(g, mesh, c.bounds);
     std::uint64_t refs = 0;
     std::uint32_t lo = 0xffffffffu, hi = 0;
     for (const GridLeaf& l : g.leaves) {
@@ -576,8 +576,8 @@ TEST_CASE("statistics count what the structures hold") {
     CHECK(gs.mesh_bytes == 12 * c.mesh.positions.size() + 32 * c.mesh.hexes.size());
     CHECK(gs.top_resolution[1] == g.header.res[1]);
 
-    const Bvh b = build_cylindrical_bvh(c.bounds);
-    const StructureStats bs = bvh_stats(b, "cylindrical_bvh", mesh, c.bounds);
+    const Bvh b = build_binned_sah_bvh(c.bounds, StructureSpace::kCylindrical);
+    const StructureStats bs = bvh_stats(b, mesh, c.bounds);
     double area = 0.0;
     std::size_t boxes = 0;
     for (const CellBounds<float>& cb : c.bounds)
