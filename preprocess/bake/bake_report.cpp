@@ -1,0 +1,100 @@
+// BakeReport (preprocess/bake/archive_baker.h): what cylacc-bake prints after a bake, as text
+// or JSON.
+#include "preprocess/bake/archive_baker.h"
+
+#include <sstream>
+
+#include "format/section_kinds.h"
+
+namespace cylacc {
+namespace {
+
+std::string mib(std::uint64_t bytes) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(bytes < 1024 * 1024 ? 3 : 1);
+    s << double(bytes) / (1024.0 * 1024.0) << " MiB";
+    return s.str();
+}
+
+nlohmann::json sections_json(const std::vector<BakedSection>& sections) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const BakedSection& s : sections)
+        j.push_back({{"index", s.index},
+                     {"kind", section_kind_name(s.kind)},
+                     {"name", s.name},
+                     {"codec", s.codec == archive::Codec::kZstd ? "zstd" : "none"},
+                     {"stored_bytes", s.stored_size},
+                     {"uncompressed_bytes", s.uncompressed_size}});
+    return j;
+}
+
+// A line per section, and one per field for its many alike frame sections.
+void write_section_lines(std::ostream& os, const std::vector<BakedSection>& sections) {
+    for (std::size_t i = 0; i < sections.size();) {
+        const BakedSection& b = sections[i];
+        if (b.kind == static_cast<std::uint32_t>(SectionKind::kFieldValues)) {
+            const std::string field = b.name.substr(0, b.name.rfind(" frame "));
+            std::size_t j = i;
+            std::uint64_t bytes = 0;
+            while (j < sections.size() && sections[j].kind == b.kind && sections[j].name.rfind(field + " frame ", 0) == 0)
+                bytes += sections[j++].stored_size;
+            os << "  " << i << "-" << j - 1 << "  " << field << ", " << j - i << " frames  " << mib(bytes) << "\n";
+            i = j;
+            continue;
+        }
+        os << "  " << b.index << "  " << b.name << "  " << mib(b.stored_size);
+        if (b.codec == archive::Codec::kZstd) os << " (zstd, " << mib(b.uncompressed_size) << " raw)";
+        os << "\n";
+        ++i;
+    }
+}
+
+}  // namespace
+
+std::uint64_t BakeReport::structure_bytes(StructureKind kind) const {
+    const StructureSections ss = structure_sections(kind);
+    std::uint64_t total = 0;
+    for (const BakedSection& s : sections) {
+        const auto k = static_cast<SectionKind>(s.kind);
+        if (k == ss.header || k == ss.nodes || k == ss.ranges || (ss.refs && k == *ss.refs)) total += s.stored_size;
+    }
+    return total;
+}
+
+nlohmann::json BakeReport::to_json() const {
+    nlohmann::json structures = nlohmann::json::array();
+    for (const StructureStats& st : stats) {
+        nlohmann::json j = st.to_json();
+        j["structure"] = structure_name(st.kind);
+        j["archive_bytes"] = structure_bytes(st.kind);
+        structures.push_back(std::move(j));
+    }
+    nlohmann::json timings = nlohmann::json::object();
+    for (const auto& [name, s] : seconds) timings[name] = s;
+    return {{"output", output.string()},      {"mesh", mesh_name},
+            {"cells", cells},                 {"vertices", vertices},
+            {"dropped_vertices", dropped_vertices}, {"file_bytes", file_size},
+            {"sections", sections_json(sections)}, {"structures", structures},
+            {"seconds", timings},             {"total_seconds", total_seconds}};
+}
+
+std::string BakeReport::to_text() const {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(2);
+    s << "wrote " << output.string() << ": " << cells << " cells, " << vertices << " vertices";
+    if (dropped_vertices != 0) s << " (" << dropped_vertices << " unused vertices dropped)";
+    s << "\n";
+    write_section_lines(s, sections);
+    for (const StructureStats& st : stats) {
+        const std::uint64_t bytes = structure_bytes(st.kind);
+        const double per_cell = cells == 0 ? 0.0 : double(bytes) / double(cells);
+        s << "  " << structure_name(st.kind) << ": " << mib(bytes) << " (" << static_cast<long>(per_cell + 0.5)
+          << " B per cell), built in " << st.build_seconds << " s\n";
+    }
+    s << "  total " << mib(file_size) << " in " << total_seconds << " s\n";
+    return s.str();
+}
+
+}  // namespace cylacc
