@@ -131,20 +131,18 @@ std::uint32_t checked_u32(std::uint64_t v, const char* what) {
     return static_cast<std::uint32_t>(v);
 }
 
-}  // namespace
+Vec3d header_lo(const GridHeader& h) { return {h.lo.x, h.lo.y, h.lo.z}; }
+Vec3d header_extent(const GridHeader& h) {
+    return {double(h.hi.x) - h.lo.x, double(h.hi.y) - h.lo.y, double(h.hi.z) - h.lo.z};
+}
+std::uint64_t top_cell_count(const GridHeader& h) { return std::uint64_t{h.res[0]} * h.res[1] * h.res[2]; }
 
-TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, StructureSpace space,
-                                  const StructureParams& params) {
-    const auto start_time = Clock::now();
-    const unsigned workers = resolve_thread_count(params.threads);
-    const std::size_t n = bounds.size();
-    TwoLevelGrid g;
-    g.source_cells = n;
-    GridHeader& h = g.header;
+// The top grid's header: its space, its domain (the union of all boxes, so that every accepted
+// point is inside it) and its resolution over that domain from λ1 (eq. (1)/(2)).
+void set_top_grid(GridHeader& h, std::span<const CellBounds<float>> bounds, StructureSpace space,
+                  const StructureParams& params, unsigned workers) {
     h.space = static_cast<std::uint32_t>(space);
-    checked_u32(n, "cells");
-
-    // Domain: the union of all boxes, so that every accepted point is inside it.
+    const std::size_t n = bounds.size();
     std::vector<Box3f> partial(workers);
     parallel_slices(n, workers, [&](std::size_t b, std::size_t e, unsigned w) {
         Box3f acc;
@@ -160,53 +158,69 @@ TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, Str
     if (n == 0 || domain.empty()) domain = {{0, 0, 0}, {0, 0, 0}};
     h.lo = domain.lo;
     h.hi = domain.hi;
-    const Vec3d lo{h.lo.x, h.lo.y, h.lo.z};
-    const Vec3d extent{double(h.hi.x) - h.lo.x, double(h.hi.y) - h.lo.y, double(h.hi.z) - h.lo.z};
-    const auto res = grid_resolution(space, lo, extent, params.lambda1, static_cast<double>(n),
+    const Vec3d extent = header_extent(h);
+    const auto res = grid_resolution(space, header_lo(h), extent, params.lambda1, static_cast<double>(n),
                                      params.max_top_cells);
     for (int a = 0; a < 3; ++a) {
         h.res[a] = res[static_cast<std::size_t>(a)];
         h.scale[a] = extent[a] > 0.0 ? static_cast<float>(h.res[a] / extent[a]) : 0.0f;
     }
-    const std::uint64_t top_count = std::uint64_t{h.res[0]} * h.res[1] * h.res[2];
-    h.top_cell_count = checked_u32(top_count, "top cells");
+    h.top_cell_count = checked_u32(top_cell_count(h), "top cells");
+}
 
-    // Pass 1: top-level references, counting sort by top cell. Each worker counts a fixed
-    // slice of cells, so every top cell's list comes out in ascending cell order.
+// The cells each top cell references, in ascending order: cells[begin[t], begin[t + 1]).
+struct TopLevelRefs {
+    std::vector<std::uint64_t> begin;
+    std::vector<std::uint32_t> cells;
+};
+
+// Pass 1: top-level references, counting sort by top cell. Each worker counts a fixed slice of
+// cells, so every top cell's list comes out in ascending cell order.
+TopLevelRefs top_level_refs(const GridHeader& h, std::span<const CellBounds<float>> bounds, StructureSpace space,
+                            unsigned workers) {
+    const std::size_t n = bounds.size();
+    const std::uint64_t top_count = top_cell_count(h);
     std::vector<std::vector<std::uint32_t>> counts(workers, std::vector<std::uint32_t>(top_count, 0));
     parallel_slices(n, workers, [&](std::size_t b, std::size_t e, unsigned w) {
         std::uint32_t* cnt = counts[w].data();
         for (std::size_t c = b; c < e; ++c)
             for_each_top_cell(h, cell_ranges(h, bounds[c], space), [&](std::uint32_t t) { ++cnt[t]; });
     });
-    std::vector<std::uint64_t> top_begin(top_count + 1, 0);
+    TopLevelRefs top;
+    top.begin.assign(top_count + 1, 0);
     std::uint64_t running = 0;
     for (std::uint64_t t = 0; t < top_count; ++t) {
-        top_begin[t] = running;
+        top.begin[t] = running;
         for (unsigned w = 0; w < workers; ++w) {
             const std::uint32_t c = counts[w][t];
             counts[w][t] = static_cast<std::uint32_t>(running);  // becomes the worker's cursor
             running += c;
         }
     }
-    top_begin[top_count] = running;
+    top.begin[top_count] = running;
     checked_u32(running, "top-level references");
-    std::vector<std::uint32_t> top_refs(running);
+    top.cells.resize(running);
     parallel_slices(n, workers, [&](std::size_t b, std::size_t e, unsigned w) {
         std::uint32_t* cursor = counts[w].data();
         for (std::size_t c = b; c < e; ++c)
             for_each_top_cell(h, cell_ranges(h, bounds[c], space),
-                              [&](std::uint32_t t) { top_refs[cursor[t]++] = static_cast<std::uint32_t>(c); });
+                              [&](std::uint32_t t) { top.cells[cursor[t]++] = static_cast<std::uint32_t>(c); });
     });
-    counts.clear();
-    counts.shrink_to_fit();
+    return top;
+}
 
-    // Second-level resolutions from each top cell's own count and shape (eq. (1)/(2), λ2).
+// Second-level resolutions from each top cell's own count and shape (eq. (1)/(2), λ2), and the
+// leaves they make, all empty.
+void set_second_level(TwoLevelGrid& g, const TopLevelRefs& refs, StructureSpace space,
+                      const StructureParams& params) {
+    GridHeader& h = g.header;
+    const std::uint64_t top_count = top_cell_count(h);
     g.top.resize(top_count);
+    const Vec3d lo = header_lo(h), extent = header_extent(h);
     const Vec3d cell_extent{extent.x / h.res[0], extent.y / h.res[1], extent.z / h.res[2]};
     std::uint64_t leaf_count = 0;
     for (std::uint32_t t = 0; t < top_count; ++t) {
-        const std::uint64_t k = top_begin[t + 1] - top_begin[t];
+        const std::uint64_t k = refs.begin[t + 1] - refs.begin[t];
         GridTopCell& top = g.top[t];
         if (k == 0) continue;
         std::uint32_t i[3];
@@ -222,25 +236,37 @@ TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, Str
     }
     h.leaf_count = static_cast<std::uint32_t>(leaf_count);
     g.leaves.assign(leaf_count, GridLeaf{});
+}
 
-    // Pass 2: count references per leaf (in leaf.end), one top cell per task, so no two
-    // workers touch the same leaf.
+// Calls on_leaf(leaf, cell) for every cell top cell t references and every leaf of t that the
+// cell's boxes meet.
+template <class F>
+void visit_top_cell(const GridHeader& h, std::span<const GridTopCell> tops, const TopLevelRefs& refs,
+                    std::span<const CellBounds<float>> bounds, StructureSpace space, std::size_t t, F&& on_leaf) {
+    const GridTopCell& top = tops[t];
+    if (top.res[0] == 0) return;
+    std::uint32_t i[3];
+    top_coords(h, static_cast<std::uint32_t>(t), i);
+    for (std::uint64_t r = refs.begin[t]; r < refs.begin[t + 1]; ++r) {
+        const std::uint32_t c = refs.cells[r];
+        for_each_leaf(cell_ranges(h, bounds[c], space), i, top, [&](std::uint32_t l) { on_leaf(l, c); });
+    }
+}
+
+// Pass 2 counts references per leaf (in leaf.end), one top cell per task, so no two workers
+// touch the same leaf; prefix sums inside each top cell; pass 3 fills them (leaf.end is the
+// cursor). Top cells differ wildly in cost (one cell or ten thousand), so they are handed out
+// on demand.
+void fill_leaves(TwoLevelGrid& g, const TopLevelRefs& refs, std::span<const CellBounds<float>> bounds,
+                 StructureSpace space, unsigned workers) {
+    const GridHeader& h = g.header;
+    const std::uint64_t top_count = top_cell_count(h);
+    auto visit = [&](std::size_t t, auto&& on_leaf) { visit_top_cell(h, g.top, refs, bounds, space, t, on_leaf); };
     std::vector<std::uint64_t> top_refs_total(top_count + 1, 0);
-    auto visit_top = [&](std::size_t t, auto&& on_leaf) {
-        const GridTopCell& top = g.top[t];
-        if (top.res[0] == 0) return;
-        std::uint32_t i[3];
-        top_coords(h, static_cast<std::uint32_t>(t), i);
-        for (std::uint64_t r = top_begin[t]; r < top_begin[t + 1]; ++r) {
-            const std::uint32_t c = top_refs[r];
-            for_each_leaf(cell_ranges(h, bounds[c], space), i, top, [&](std::uint32_t l) { on_leaf(l, c); });
-        }
-    };
-    // Top cells differ wildly in cost (one cell or ten thousand), so they are handed out on demand.
     parallel_chunks(top_count, workers, 16, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t t = begin; t < end; ++t) {
             std::uint64_t total = 0;
-            visit_top(t, [&](std::uint32_t l, std::uint32_t) { ++g.leaves[l].end; ++total; });
+            visit(t, [&](std::uint32_t l, std::uint32_t) { ++g.leaves[l].end; ++total; });
             top_refs_total[t] = total;
         }
     });
@@ -250,9 +276,7 @@ TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, Str
         top_refs_total[t] = ref_count;
         ref_count += k;
     }
-    h.ref_count = checked_u32(ref_count, "references");
-
-    // Prefix sums inside each top cell, then pass 3: fill (leaf.end is the cursor).
+    g.header.ref_count = checked_u32(ref_count, "references");
     parallel_chunks(top_count, workers, 64, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t t = begin; t < end; ++t) {
             const GridTopCell& top = g.top[t];
@@ -269,9 +293,25 @@ TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, Str
     g.refs.resize(ref_count);
     parallel_chunks(top_count, workers, 16, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t t = begin; t < end; ++t)
-            visit_top(t, [&](std::uint32_t l, std::uint32_t c) { g.refs[g.leaves[l].end++] = c; });
+            visit(t, [&](std::uint32_t l, std::uint32_t c) { g.refs[g.leaves[l].end++] = c; });
     });
+}
 
+}  // namespace
+
+TwoLevelGrid build_two_level_grid(std::span<const CellBounds<float>> bounds, StructureSpace space,
+                                  const StructureParams& params) {
+    const auto start_time = Clock::now();
+    checked_u32(bounds.size(), "cells");
+    const unsigned workers = resolve_thread_count(params.threads);
+    TwoLevelGrid g;
+    g.source_cells = bounds.size();
+    set_top_grid(g.header, bounds, space, params, workers);
+    {
+        const TopLevelRefs refs = top_level_refs(g.header, bounds, space, workers);
+        set_second_level(g, refs, space, params);
+        fill_leaves(g, refs, bounds, space, workers);
+    }
     g.build_seconds = std::chrono::duration<double>(Clock::now() - start_time).count();
     return g;
 }
