@@ -23,6 +23,7 @@
 // containing cell. Memory of the Embree scene is the rise in resident memory over its build.
 #include <embree3/rtcore.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,97 @@ struct Timing {
     double qps() const { return ratio(double(queries), seconds); }
 };
 
+// What one input's locators are measured on.
+struct Bench {
+    const PreparedPart& part;
+    const std::vector<Vec3f>& points;
+    const std::vector<unsigned>& thread_counts;  // 1, then all
+    unsigned repeats;
+};
+
+// The best of `repeats` runs of run(threads), which returns its counters, per thread count;
+// each thread count's best goes into `runs`.
+template <class Run>
+std::vector<Timing> best_timings(const Bench& b, Run&& run, nlohmann::json& runs) {
+    std::vector<Timing> timings;
+    for (unsigned th : b.thread_counts) {
+        decltype(run(th)) c{};
+        double best = 0.0;
+        for (unsigned r = 0; r < b.repeats; ++r) {
+            const auto t = Clock::now();
+            c = run(th);
+            const double sec = seconds_since(t);
+            best = r == 0 ? sec : std::min(best, sec);
+        }
+        timings.push_back({best, c.queries, c.found});
+        runs.push_back({{"threads", th}, {"seconds", timings.back().seconds},
+                        {"queries_per_second", timings.back().qps()}, {"found", c.found},
+                        {"cells_tested", c.cells_tested}});
+    }
+    return timings;
+}
+
+// The share of answers equal to the reference's.
+double agreement(const std::vector<std::uint32_t>& answers, const std::vector<std::uint32_t>& reference) {
+    std::uint64_t agree = 0;
+    for (std::size_t k = 0; k < answers.size(); ++k) agree += answers[k] == reference[k] ? 1 : 0;
+    return ratio(double(agree), double(answers.size()));
+}
+
+void print_row(const char* name, double build_s, double bytes_per_cell, const std::vector<Timing>& timings,
+               double agree) {
+    std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", name, build_s, bytes_per_cell,
+                static_cast<unsigned long long>(timings[0].found), timings[0].qps(), timings.back().qps(),
+                ratio(timings.back().qps(), timings[0].qps()), agree);
+}
+
+// cylacc's structures, in kAllStructures order, each into pj["cylacc"]. Returns the Cartesian
+// grid's answers: the reference every locator's agreement is measured against.
+std::vector<std::uint32_t> measure_structures(const Bench& b, nlohmann::json& pj) {
+    const CellMeshView mv = b.part.mesh.view();
+    const double cells = double(b.part.mesh.hexes.size());
+    std::vector<std::uint32_t> reference(b.points.size());
+    for (StructureKind kind : kAllStructures) {
+        const Structure s = build_measured(kind, b.part, {.threads = b.thread_counts.back()});
+        std::vector<std::uint32_t> out(b.points.size());
+        nlohmann::json sj = {{"name", s.name()}, {"build_seconds", s.stats.build_seconds},
+                             {"bytes", s.bytes()}, {"bytes_per_cell", double(s.bytes()) / cells},
+                             {"build_peak_mib", s.build_peak_mib}};
+        const std::vector<Timing> timings = best_timings(b, [&](unsigned th) {
+            LocateCounters c;
+            s.locate(mv, b.points, out, c, th);
+            return c;
+        }, sj["runs"]);
+        if (kind == StructureKind::cart_grid) reference = out;
+        sj["agreement_with_cartesian_grid"] = agreement(out, reference);
+        print_row(s.name().c_str(), s.stats.build_seconds, double(s.bytes()) / cells, timings,
+                  agreement(out, reference));
+        pj["cylacc"].push_back(sj);
+    }
+    return reference;
+}
+
+// Embree's point query over the cells, into pj["peers"]. Returns its throughput on one thread
+// and on all.
+std::array<double, 2> measure_embree(const Bench& b, const std::vector<std::uint32_t>& reference, nlohmann::json& pj) {
+    const double cells = double(b.part.mesh.hexes.size());
+    const double rss0 = resident_mib();
+    const auto t = Clock::now();
+    const CellOracle oracle(b.part.mesh.view(), {.threads = b.thread_counts.back()});
+    const double build_s = seconds_since(t);
+    const double mib = resident_mib() - rss0;
+    std::vector<std::uint32_t> out(b.points.size());
+    nlohmann::json ej = {{"name", "embree_point_query"}, {"build_seconds", build_s},
+                         {"resident_rise_mib", mib}, {"bytes_per_cell", mib * 1048576.0 / cells},
+                         {"predicate", "double"}};
+    const std::vector<Timing> timings =
+        best_timings(b, [&](unsigned th) { return oracle.query_batch(b.points, out, th); }, ej["runs"]);
+    ej["agreement_with_cartesian_grid"] = agreement(out, reference);
+    print_row("embree (double)", build_s, mib * 1048576.0 / cells, timings, agreement(out, reference));
+    pj["peers"].push_back(ej);
+    return {timings[0].qps(), timings.back().qps()};
+}
+
 int run(const Options& opt) {
     const MachineInfo machine = machine_info();
     const unsigned all = opt.threads ? opt.threads : std::max(1u, machine.hardware_threads);
@@ -104,8 +196,6 @@ int run(const Options& opt) {
         const bool pump = input < opt.parts.size();
         const PreparedPart part = pump ? prepare_part(opt.parts[input], opt.scale, all)
                                        : prepare_mesh_file(opt.meshes[input - opt.parts.size()], all);
-        const CellMeshView mv = part.mesh.view();
-        const double cells = double(part.mesh.hexes.size());
         ViewConfig view{.step = pump ? paper_step(opt.parts[input]) : default_step_for(part.box)};
         view.stride = stride_for(part.box, view, opt.points);
         const ViewSamples samples = make_view_samples(part.box, view);
@@ -115,7 +205,7 @@ int run(const Options& opt) {
 
         const std::filesystem::path dir = std::filesystem::path(opt.work_dir) / part.name;
         std::filesystem::create_directories(dir);
-        auto t = Clock::now();
+        const auto t = Clock::now();
         write_vtu(stored_mesh_as_hex_mesh(part), dir / "mesh.vtu");
         const double vtu_seconds = seconds_since(t);
         write_raw(dir / "points.f32", pts);
@@ -127,78 +217,10 @@ int run(const Options& opt) {
         std::printf("%-18s %9s %10s %9s %12s %12s %8s %9s\n", "locator", "build s", "bytes/cell", "found",
                     "q/s 1 thread", "q/s threads", "scaling", "agree");
 
-        std::vector<std::uint32_t> reference(pts.size());
-        double best_peer_qps[2] = {0.0, 0.0};
-        for (StructureKind kind : kAllStructures) {
-            const Structure s = build_measured(kind, part, {.threads = all});
-            std::vector<std::uint32_t> out(pts.size());
-            nlohmann::json sj = {{"name", s.name()}, {"build_seconds", s.stats.build_seconds},
-                                 {"bytes", s.bytes()}, {"bytes_per_cell", double(s.bytes()) / cells},
-                                 {"build_peak_mib", s.build_peak_mib}};
-            std::vector<Timing> timings;
-            for (unsigned th : thread_counts) {
-                LocateCounters c;
-                double best = 0.0;
-                for (unsigned r = 0; r < opt.repeats; ++r) {
-                    c = {};
-                    t = Clock::now();
-                    s.locate(mv, pts, out, c, th);
-                    const double sec = seconds_since(t);
-                    best = r == 0 ? sec : std::min(best, sec);
-                }
-                timings.push_back({best, c.queries, c.found});
-                sj["runs"].push_back({{"threads", th}, {"seconds", timings.back().seconds},
-                                      {"queries_per_second", timings.back().qps()}, {"found", c.found},
-                                      {"cells_tested", c.cells_tested}});
-            }
-            std::uint64_t agree = 0;
-            if (kind == StructureKind::cart_grid) reference = out;
-            for (std::size_t k = 0; k < pts.size(); ++k) agree += out[k] == reference[k] ? 1 : 0;
-            sj["agreement_with_cartesian_grid"] = ratio(double(agree), double(pts.size()));
-            std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", s.name().c_str(), s.stats.build_seconds,
-                        double(s.bytes()) / cells, static_cast<unsigned long long>(timings[0].found), timings[0].qps(),
-                        timings.back().qps(), ratio(timings.back().qps(), timings[0].qps()),
-                        ratio(double(agree), double(pts.size())));
-            pj["cylacc"].push_back(sj);
-        }
+        const Bench bench{part, pts, thread_counts, opt.repeats};
+        const std::vector<std::uint32_t> reference = measure_structures(bench, pj);
         write_raw(dir / "cylacc.u32", reference);
-
-        {
-            const double rss0 = resident_mib();
-            t = Clock::now();
-            const CellOracle oracle(mv, {.threads = all});
-            const double build_s = seconds_since(t);
-            const double mib = resident_mib() - rss0;
-            std::vector<std::uint32_t> out(pts.size());
-            nlohmann::json ej = {{"name", "embree_point_query"}, {"build_seconds", build_s},
-                                 {"resident_rise_mib", mib}, {"bytes_per_cell", mib * 1048576.0 / cells},
-                                 {"predicate", "double"}};
-            std::vector<Timing> timings;
-            for (unsigned th : thread_counts) {
-                CellOracleCounters c;
-                double best = 0.0;
-                for (unsigned r = 0; r < opt.repeats; ++r) {
-                    t = Clock::now();
-                    c = oracle.query_batch(pts, out, th);
-                    const double sec = seconds_since(t);
-                    best = r == 0 ? sec : std::min(best, sec);
-                }
-                timings.push_back({best, c.queries, c.found});
-                ej["runs"].push_back({{"threads", th}, {"seconds", timings.back().seconds},
-                                      {"queries_per_second", timings.back().qps()}, {"found", c.found},
-                                      {"cells_tested", c.cells_tested}});
-            }
-            std::uint64_t agree = 0;
-            for (std::size_t k = 0; k < pts.size(); ++k) agree += out[k] == reference[k] ? 1 : 0;
-            ej["agreement_with_cartesian_grid"] = ratio(double(agree), double(pts.size()));
-            best_peer_qps[0] = timings[0].qps();
-            best_peer_qps[1] = timings.back().qps();
-            std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", "embree (double)", build_s,
-                        mib * 1048576.0 / cells, static_cast<unsigned long long>(timings[0].found), timings[0].qps(),
-                        timings.back().qps(), ratio(timings.back().qps(), timings[0].qps()),
-                        ratio(double(agree), double(pts.size())));
-            pj["peers"].push_back(ej);
-        }
+        const std::array<double, 2> best_peer_qps = measure_embree(bench, reference, pj);
         std::printf("cylacc / Embree throughput (1 thread, %u threads):", all);
         for (const auto& sj : pj["cylacc"])
             std::printf("  %s %.2f %.2f", sj["name"].get<std::string>().c_str(),
