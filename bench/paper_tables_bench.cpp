@@ -266,6 +266,229 @@ int callgrind_workload(const Options& opt) {
     return 0;
 }
 
+// ---- One part: the tables, the located samples, the sweeps.
+
+// Memory, memory with the mesh, bytes per cell and build time, the rows both tables share.
+void print_memory_rows(const StructureStats& c, const StructureStats& y, const double (&paper_mb)[2]) {
+    row_num("memory MiB (structure; paper MB)", c.structure_mib(), y.structure_mib(), paper_mb[0], paper_mb[1], false);
+    row_ours("memory with mesh MiB", c.total_mib(), y.total_mib(), "%.1f");
+    row_ours("bytes per cell", double(c.structure_bytes) / double(c.cells), double(y.structure_bytes) / double(y.cells),
+             "%.1f");
+    row_ours("build s", c.build_seconds, y.build_seconds, "%.2f");
+}
+
+void print_fps_row(const Work& c, const Work& y, const double (&paper_fps)[2]) {
+    row("CPU queries/s (M) | paper GPU fps", fmt("%.3f", c.qps() / 1e6), fmt("%.3f", y.qps() / 1e6),
+        fmt("%.2f", ratio(y.qps(), c.qps())), fmt("%.2f", paper_fps[0]), fmt("%.2f", paper_fps[1]),
+        fmt("%.2f", ratio(paper_fps[1], paper_fps[0])));
+}
+
+// Table 2 from the grids (st[0], st[1]) and their work; fs scales the subset to the frame.
+void print_table2(const std::vector<Structure>& st, const std::vector<Work>& work, double fs, const PaperTable2& p2) {
+    const StructureStats &g0 = st[0].stats, &g1 = st[1].stats;
+    row("Table 2 (two-level grids)", "Cartesian", "cylindrical", "ratio", "paper Cart.", "paper cyl.", "ratio");
+    row("top grid resolution", res_string(g0), res_string(g1), "", p2.top_res[0], p2.top_res[1], "");
+    row("hexahedra per grid cell", std::to_string(g0.refs_per_cell_min) + "-" + std::to_string(g0.refs_per_cell_max),
+        std::to_string(g1.refs_per_cell_min) + "-" + std::to_string(g1.refs_per_cell_max), "",
+        "0-" + std::to_string(p2.per_cell_max[0]), "0-" + std::to_string(p2.per_cell_max[1]), "");
+    row_num("number of grid cells", double(g0.grid_cells), double(g1.grid_cells), p2.grid_cells[0], p2.grid_cells[1]);
+    row_num("hexahedra in total (references)", double(g0.references), double(g1.references), p2.references[0],
+            p2.references[1]);
+    print_memory_rows(g0, g1, p2.memory_mb);
+    row_ours("cells tested per located sample", work[0].per_located(work[0].counters.cells_tested),
+             work[1].per_located(work[1].counters.cells_tested), "%.2f");
+    row_num("hexahedra visited per frame", double(work[0].counters.cells_tested) * fs,
+            double(work[1].counters.cells_tested) * fs, p2.visited[0], p2.visited[1]);
+    print_fps_row(work[0], work[1], p2.fps);
+    std::printf("\n");
+}
+
+// Table 3 from the BVHs (st[2], st[3]) and their work.
+void print_table3(const std::vector<Structure>& st, const std::vector<Work>& work, double fs, const PaperTable3& p3,
+                  double hex_area) {
+    const StructureStats &b0 = st[2].stats, &b1 = st[3].stats;
+    row("Table 3 (BVHs)", "Cartesian", "cylindrical", "ratio", "paper Cart.", "paper cyl.", "ratio");
+    row("tree levels", std::to_string(b0.tree_levels), std::to_string(b1.tree_levels), "",
+        std::to_string(p3.levels[0]), std::to_string(p3.levels[1]), "");
+    row_num("number of BVH nodes", double(b0.nodes), double(b1.nodes), p3.nodes[0], p3.nodes[1]);
+    row_num("hexahedra in total (leaf refs)", double(b0.bounding_volumes), double(b1.bounding_volumes),
+            p3.hexahedra[0], p3.hexahedra[1]);
+    print_memory_rows(b0, b1, p3.memory_mb);
+    row("surface area: hexahedra", fmt("%.4g", hex_area), "", "", fmt("%.2f", p3.area_hex), "", "");
+    row("surface area: bounding volumes", fmt("%.4g", b0.bounds_area), fmt("%.4g", b1.bounds_area),
+        fmt("%.2f", ratio(b1.bounds_area, b0.bounds_area)), fmt("%.2f", p3.area_cart), fmt("%.2f", p3.area_cyl),
+        fmt("%.2f", ratio(p3.area_cyl, p3.area_cart)));
+    row_ours("internal nodes per located sample", work[2].per_located(work[2].counters.internal_nodes_visited),
+             work[3].per_located(work[3].counters.internal_nodes_visited), "%.2f");
+    row_ours("leaf nodes per located sample", work[2].per_located(work[2].counters.leaf_nodes_visited),
+             work[3].per_located(work[3].counters.leaf_nodes_visited), "%.2f");
+    row_ours("cells tested per located sample", work[2].per_located(work[2].counters.cells_tested),
+             work[3].per_located(work[3].counters.cells_tested), "%.2f");
+    row_num("internal nodes visited per frame", double(work[2].counters.internal_nodes_visited) * fs,
+            double(work[3].counters.internal_nodes_visited) * fs, p3.internal_visited[0], p3.internal_visited[1]);
+    row_num("leaf nodes visited per frame", double(work[2].counters.leaf_nodes_visited) * fs,
+            double(work[3].counters.leaf_nodes_visited) * fs, p3.leaf_visited[0], p3.leaf_visited[1]);
+    print_fps_row(work[2], work[3], p3.fps);
+}
+
+// The located samples per structure. The grids return the lowest-numbered containing cell, so
+// they must agree exactly; a BVH may pick another cell where two share a face, so only its
+// found count is compared. Returns the samples on which the grids differ.
+std::uint64_t print_located(const std::vector<Work>& work, std::size_t samples) {
+    std::uint64_t grid_differ = 0;
+    for (std::size_t i = 0; i < samples; ++i) grid_differ += work[0].answers[i] != work[1].answers[i] ? 1 : 0;
+    auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+    std::printf("\nlocated samples: %llu %llu %llu %llu of %zu (grids differ on %llu); "
+                "not converged %llu %llu %llu %llu\n\n",
+                u(work[0].counters.found), u(work[1].counters.found), u(work[2].counters.found),
+                u(work[3].counters.found), samples, u(grid_differ), u(work[0].counters.not_converged),
+                u(work[1].counters.not_converged), u(work[2].counters.not_converged),
+                u(work[3].counters.not_converged));
+    return grid_differ;
+}
+
+// What one part's sweeps run on.
+struct PartRun {
+    const Options& opt;
+    const PreparedPart& part;
+    unsigned threads;
+    ViewConfig view;              // the tables' view
+    ViewConfig sweep_view;        // the sweeps' coarser pixel subset
+    ViewSamples sweep_samples;    // its samples at the paper's step
+};
+
+// Figure 10 (CPU side): the same pixels at other sampling distances, into pj["step_sweep"].
+void step_sweep(const PartRun& r, const std::vector<Structure>& st, nlohmann::json& pj) {
+    std::printf("sampling-distance sweep (Figure 10), stride %u; per frame (x full-frame samples / subset):\n",
+                r.sweep_view.stride);
+    std::printf("%-8s %12s %14s %14s %6s %14s %14s %6s %14s %14s %6s\n", "step x", "frame smpl", "cart grid cells",
+                "cyl grid cells", "ratio", "cart internal", "cyl internal", "ratio", "cart leaf", "cyl leaf", "ratio");
+    for (double m : r.opt.step_sweep) {
+        ViewConfig v2 = r.sweep_view;
+        v2.step = r.view.step * m;
+        const ViewSamples s2 = make_view_samples(r.part.box, v2);
+        const double f2 = s2.frame_scale();
+        nlohmann::json sj = {{"step_multiple", m}, {"view", view_json(s2)}};
+        std::vector<Work> w2;
+        for (const Structure& s : st) {
+            w2.push_back(run_queries(s, r.part, s2.points, r.threads, false));
+            sj["work"].push_back(work_json(s, w2.back(), s2));
+        }
+        const double gc0 = double(w2[0].counters.cells_tested) * f2, gc1 = double(w2[1].counters.cells_tested) * f2;
+        const double in0 = double(w2[2].counters.internal_nodes_visited) * f2,
+                     in1 = double(w2[3].counters.internal_nodes_visited) * f2;
+        const double lf0 = double(w2[2].counters.leaf_nodes_visited) * f2,
+                     lf1 = double(w2[3].counters.leaf_nodes_visited) * f2;
+        std::printf("%-8g %12s %14s %14s %6.2f %14s %14s %6.2f %14s %14s %6.2f\n", m,
+                    grouped(double(s2.frame_samples)).c_str(), grouped(gc0).c_str(), grouped(gc1).c_str(),
+                    ratio(gc1, gc0), grouped(in0).c_str(), grouped(in1).c_str(), ratio(in1, in0),
+                    grouped(lf0).c_str(), grouped(lf1).c_str(), ratio(lf1, lf0));
+        pj["step_sweep"].push_back(sj);
+    }
+    std::printf("\n");
+}
+
+// Figure 9: λ2 for both grids, over the sweep samples, into pj["lambda2_sweep"]. The default
+// λ2 is measured on the grids already built; then everything is freed, since the finest grids
+// take gigabytes.
+void lambda2_sweep(const PartRun& r, std::vector<Structure>& st, nlohmann::json& pj) {
+    struct Entry {
+        double mib = 0, secs = 0, cps = 0, qps = 0;
+        nlohmann::json json;
+    };
+    // Throughput is the best of a few runs: it turns into the figure's frame time, and the
+    // machine is shared.
+    constexpr int kThroughputRuns = 3;
+    const std::vector<Vec3f>& points = r.sweep_samples.points;
+    auto measure = [&](const Structure& s) {
+        Work w = run_queries(s, r.part, points, r.threads, false);
+        for (int run = 1; run < kThroughputRuns; ++run)
+            w.seconds = std::min(w.seconds, run_queries(s, r.part, points, r.threads, false).seconds);
+        Entry e{s.stats.structure_mib(), s.stats.build_seconds, w.per_located(w.counters.cells_tested), w.qps(),
+                s.stats.to_json()};
+        e.json["work"] = work_json(s, w, r.sweep_samples);
+        return e;
+    };
+    Entry at_default[2];
+    for (int i = 0; i < 2; ++i) at_default[i] = measure(st[static_cast<std::size_t>(i)]);
+    st.clear();
+    std::printf("lambda2 sweep (Figure 9), %zu samples (stride %u):\n", points.size(), r.sweep_view.stride);
+    std::printf("%-8s %10s %10s %6s %9s %9s %10s %10s %6s %10s %10s %6s\n", "lambda2", "cart MiB", "cyl MiB", "ratio",
+                "cart s", "cyl s", "cart c/smp", "cyl c/smp", "ratio", "cart Mq/s", "cyl Mq/s", "ratio");
+    for (double l2 : r.opt.lambda2_sweep) {
+        nlohmann::json lj = {{"lambda2", l2}};
+        Entry e[2];
+        for (int i = 0; i < 2; ++i) {
+            e[i] = l2 == kDefaults.lambda2 ? at_default[i]
+                                           : measure(build_measured(kAllStructures[static_cast<std::size_t>(i)], r.part,
+                                                                    {.lambda2 = l2, .threads = r.threads}));
+            lj["structures"].push_back(e[i].json);
+        }
+        std::printf("%-8g %10.1f %10.1f %6.2f %9.2f %9.2f %10.2f %10.2f %6.2f %10.3f %10.3f %6.2f\n", l2, e[0].mib,
+                    e[1].mib, ratio(e[1].mib, e[0].mib), e[0].secs, e[1].secs, e[0].cps, e[1].cps,
+                    ratio(e[1].cps, e[0].cps), e[0].qps / 1e6, e[1].qps / 1e6, ratio(e[1].qps, e[0].qps));
+        std::fflush(stdout);
+        pj["lambda2_sweep"].push_back(lj);
+    }
+    std::printf("\n");
+}
+
+// Builds the four structures for one part, prints and returns its tables, work and sweeps.
+nlohmann::json run_part(const Options& opt, PumpPart part_id, unsigned threads) {
+    const PreparedPart part = prepare_part(part_id, opt.scale, threads);
+    const int pi = static_cast<int>(part_id);
+    std::printf("== %s: %zu cells, %zu vertices (mesh %.2f s, bounds %.2f s)\n", part.name.c_str(),
+                part.mesh.hexes.size(), part.mesh.positions.size(), part.mesh_seconds, part.bounds_seconds);
+
+    std::vector<Structure> st;
+    for (StructureKind kind : kAllStructures) st.push_back(build_measured(kind, part, {.threads = threads}));
+    const double hex_area = hex_surface_area(part.mesh.view());
+
+    ViewConfig view{.width = opt.size, .height = opt.size, .step = paper_step(part_id), .stride = opt.stride};
+    if (view.stride == 0) view.stride = stride_for(part.box, view, opt.min_samples);
+    const ViewSamples samples = make_view_samples(part.box, view);
+    auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+    std::printf("view: step %g, stride %u: %zu samples on %llu of %llu rays; full frame %llu samples on %llu rays "
+                "(%llu truncated)\n\n",
+                view.step, view.stride, samples.points.size(), u(samples.rays_hit), u(samples.rays),
+                u(samples.frame_samples), u(samples.frame_rays_hit), u(samples.truncated_rays));
+
+    std::vector<Work> work;
+    for (const Structure& s : st) work.push_back(run_queries(s, part, samples.points, threads, true));
+    print_table2(st, work, samples.frame_scale(), kPaperTable2[pi]);
+    print_table3(st, work, samples.frame_scale(), kPaperTable3[pi], hex_area);
+    const std::uint64_t grid_differ = print_located(work, samples.points.size());
+
+    nlohmann::json pj = {{"part", part.name},
+                         {"cells", part.mesh.hexes.size()},
+                         {"vertices", part.mesh.positions.size()},
+                         {"mesh_seconds", part.mesh_seconds},
+                         {"bounds_seconds", part.bounds_seconds},
+                         {"box", {{"lo", {part.box.lo.x, part.box.lo.y, part.box.lo.z}},
+                                  {"hi", {part.box.hi.x, part.box.hi.y, part.box.hi.z}}}},
+                         {"hex_surface_area", hex_area},
+                         {"view", view_json(samples)},
+                         {"grids_differ", grid_differ},
+                         {"paper", paper_json(part_id)}};
+    for (std::size_t i = 0; i < st.size(); ++i) {
+        nlohmann::json s = st[i].stats.to_json();
+        s["hex_surface_area"] = hex_area;
+        s["build_peak_mib"] = st[i].build_peak_mib;
+        pj["structures"].push_back(s);
+        pj["work"].push_back(work_json(st[i], work[i], samples));
+    }
+    work.clear();
+
+    if (opt.step_sweep.empty() && opt.lambda2_sweep.empty()) return pj;
+    PartRun r{opt, part, threads, view, view, {}};
+    r.sweep_view.stride = std::max(view.stride, stride_for(part.box, view, opt.sweep_min_samples));
+    r.sweep_samples = make_view_samples(part.box, r.sweep_view);
+    pj["sweep_view"] = view_json(r.sweep_samples);
+    if (!opt.step_sweep.empty()) step_sweep(r, st, pj);
+    if (!opt.lambda2_sweep.empty()) lambda2_sweep(r, st, pj);
+    return pj;
+}
+
 int run(const Options& opt) {
     if (!opt.callgrind_structure.empty()) return callgrind_workload(opt);
 
@@ -288,209 +511,8 @@ int run(const Options& opt) {
                              {"sweep_min_samples", opt.sweep_min_samples}};
     report["command"] = opt.command;
     const auto run_start = Clock::now();
-
     for (PumpPart part_id : opt.parts) {
-        const PreparedPart part = prepare_part(part_id, opt.scale, threads);
-        const int pi = static_cast<int>(part_id);
-        const PaperTable2& p2 = kPaperTable2[pi];
-        const PaperTable3& p3 = kPaperTable3[pi];
-        std::printf("== %s: %zu cells, %zu vertices (mesh %.2f s, bounds %.2f s)\n", part.name.c_str(),
-                    part.mesh.hexes.size(), part.mesh.positions.size(), part.mesh_seconds, part.bounds_seconds);
-
-        std::vector<Structure> st;
-        for (StructureKind kind : kAllStructures) st.push_back(build_measured(kind, part, {.threads = threads}));
-        const double hex_area = hex_surface_area(part.mesh.view());
-
-        ViewConfig view{.width = opt.size, .height = opt.size, .step = paper_step(part_id), .stride = opt.stride};
-        if (view.stride == 0) view.stride = stride_for(part.box, view, opt.min_samples);
-        const ViewSamples samples = make_view_samples(part.box, view);
-        std::printf("view: step %g, stride %u: %zu samples on %llu of %llu rays; full frame %llu samples on %llu rays "
-                    "(%llu truncated)\n\n",
-                    view.step, view.stride, samples.points.size(), static_cast<unsigned long long>(samples.rays_hit),
-                    static_cast<unsigned long long>(samples.rays), static_cast<unsigned long long>(samples.frame_samples),
-                    static_cast<unsigned long long>(samples.frame_rays_hit),
-                    static_cast<unsigned long long>(samples.truncated_rays));
-
-        std::vector<Work> work;
-        for (const Structure& s : st) work.push_back(run_queries(s, part, samples.points, threads, true));
-        const double fs = samples.frame_scale();
-
-        const StructureStats &g0 = st[0].stats, &g1 = st[1].stats, &b0 = st[2].stats, &b1 = st[3].stats;
-        row("Table 2 (two-level grids)", "Cartesian", "cylindrical", "ratio", "paper Cart.", "paper cyl.", "ratio");
-        row("top grid resolution", res_string(g0), res_string(g1), "", p2.top_res[0], p2.top_res[1], "");
-        row("hexahedra per grid cell", std::to_string(g0.refs_per_cell_min) + "-" + std::to_string(g0.refs_per_cell_max),
-            std::to_string(g1.refs_per_cell_min) + "-" + std::to_string(g1.refs_per_cell_max), "",
-            "0-" + std::to_string(p2.per_cell_max[0]), "0-" + std::to_string(p2.per_cell_max[1]), "");
-        row_num("number of grid cells", double(g0.grid_cells), double(g1.grid_cells), p2.grid_cells[0], p2.grid_cells[1]);
-        row_num("hexahedra in total (references)", double(g0.references), double(g1.references), p2.references[0],
-                p2.references[1]);
-        row_num("memory MiB (structure; paper MB)", g0.structure_mib(), g1.structure_mib(), p2.memory_mb[0],
-                p2.memory_mb[1], false);
-        row_ours("memory with mesh MiB", g0.total_mib(), g1.total_mib(), "%.1f");
-        row_ours("bytes per cell", double(g0.structure_bytes) / double(g0.cells),
-                 double(g1.structure_bytes) / double(g1.cells), "%.1f");
-        row_ours("build s", g0.build_seconds, g1.build_seconds, "%.2f");
-        row_ours("cells tested per located sample", work[0].per_located(work[0].counters.cells_tested),
-                 work[1].per_located(work[1].counters.cells_tested), "%.2f");
-        row_num("hexahedra visited per frame", double(work[0].counters.cells_tested) * fs,
-                double(work[1].counters.cells_tested) * fs, p2.visited[0], p2.visited[1]);
-        row("CPU queries/s (M) | paper GPU fps", fmt("%.3f", work[0].qps() / 1e6), fmt("%.3f", work[1].qps() / 1e6),
-            fmt("%.2f", ratio(work[1].qps(), work[0].qps())), fmt("%.2f", p2.fps[0]), fmt("%.2f", p2.fps[1]),
-            fmt("%.2f", ratio(p2.fps[1], p2.fps[0])));
-        std::printf("\n");
-
-        row("Table 3 (BVHs)", "Cartesian", "cylindrical", "ratio", "paper Cart.", "paper cyl.", "ratio");
-        row("tree levels", std::to_string(b0.tree_levels), std::to_string(b1.tree_levels), "",
-            std::to_string(p3.levels[0]), std::to_string(p3.levels[1]), "");
-        row_num("number of BVH nodes", double(b0.nodes), double(b1.nodes), p3.nodes[0], p3.nodes[1]);
-        row_num("hexahedra in total (leaf refs)", double(b0.bounding_volumes), double(b1.bounding_volumes),
-                p3.hexahedra[0], p3.hexahedra[1]);
-        row_num("memory MiB (structure; paper MB)", b0.structure_mib(), b1.structure_mib(), p3.memory_mb[0],
-                p3.memory_mb[1], false);
-        row_ours("memory with mesh MiB", b0.total_mib(), b1.total_mib(), "%.1f");
-        row_ours("bytes per cell", double(b0.structure_bytes) / double(b0.cells),
-                 double(b1.structure_bytes) / double(b1.cells), "%.1f");
-        row_ours("build s", b0.build_seconds, b1.build_seconds, "%.2f");
-        row("surface area: hexahedra", fmt("%.4g", hex_area), "", "", fmt("%.2f", p3.area_hex), "", "");
-        row("surface area: bounding volumes", fmt("%.4g", b0.bounds_area), fmt("%.4g", b1.bounds_area),
-            fmt("%.2f", ratio(b1.bounds_area, b0.bounds_area)), fmt("%.2f", p3.area_cart), fmt("%.2f", p3.area_cyl),
-            fmt("%.2f", ratio(p3.area_cyl, p3.area_cart)));
-        row_ours("internal nodes per located sample", work[2].per_located(work[2].counters.internal_nodes_visited),
-                 work[3].per_located(work[3].counters.internal_nodes_visited), "%.2f");
-        row_ours("leaf nodes per located sample", work[2].per_located(work[2].counters.leaf_nodes_visited),
-                 work[3].per_located(work[3].counters.leaf_nodes_visited), "%.2f");
-        row_ours("cells tested per located sample", work[2].per_located(work[2].counters.cells_tested),
-                 work[3].per_located(work[3].counters.cells_tested), "%.2f");
-        row_num("internal nodes visited per frame", double(work[2].counters.internal_nodes_visited) * fs,
-                double(work[3].counters.internal_nodes_visited) * fs, p3.internal_visited[0], p3.internal_visited[1]);
-        row_num("leaf nodes visited per frame", double(work[2].counters.leaf_nodes_visited) * fs,
-                double(work[3].counters.leaf_nodes_visited) * fs, p3.leaf_visited[0], p3.leaf_visited[1]);
-        row("CPU queries/s (M) | paper GPU fps", fmt("%.3f", work[2].qps() / 1e6), fmt("%.3f", work[3].qps() / 1e6),
-            fmt("%.2f", ratio(work[3].qps(), work[2].qps())), fmt("%.2f", p3.fps[0]), fmt("%.2f", p3.fps[1]),
-            fmt("%.2f", ratio(p3.fps[1], p3.fps[0])));
-
-        // The grids return the lowest-numbered containing cell, so they must agree exactly; a BVH
-        // may pick another cell where two share a face, so only its found count is compared.
-        std::uint64_t grid_differ = 0;
-        for (std::size_t i = 0; i < samples.points.size(); ++i)
-            grid_differ += work[0].answers[i] != work[1].answers[i] ? 1 : 0;
-        std::printf("\nlocated samples: %llu %llu %llu %llu of %zu (grids differ on %llu); not converged %llu %llu %llu %llu\n\n",
-                    static_cast<unsigned long long>(work[0].counters.found),
-                    static_cast<unsigned long long>(work[1].counters.found),
-                    static_cast<unsigned long long>(work[2].counters.found),
-                    static_cast<unsigned long long>(work[3].counters.found), samples.points.size(),
-                    static_cast<unsigned long long>(grid_differ),
-                    static_cast<unsigned long long>(work[0].counters.not_converged),
-                    static_cast<unsigned long long>(work[1].counters.not_converged),
-                    static_cast<unsigned long long>(work[2].counters.not_converged),
-                    static_cast<unsigned long long>(work[3].counters.not_converged));
-
-        nlohmann::json pj = {{"part", part.name},
-                             {"cells", part.mesh.hexes.size()},
-                             {"vertices", part.mesh.positions.size()},
-                             {"mesh_seconds", part.mesh_seconds},
-                             {"bounds_seconds", part.bounds_seconds},
-                             {"box", {{"lo", {part.box.lo.x, part.box.lo.y, part.box.lo.z}},
-                                      {"hi", {part.box.hi.x, part.box.hi.y, part.box.hi.z}}}},
-                             {"hex_surface_area", hex_area},
-                             {"view", view_json(samples)},
-                             {"grids_differ", grid_differ},
-                             {"paper", paper_json(part_id)}};
-        for (std::size_t i = 0; i < st.size(); ++i) {
-            nlohmann::json s = st[i].stats.to_json();
-            s["hex_surface_area"] = hex_area;
-            s["build_peak_mib"] = st[i].build_peak_mib;
-            pj["structures"].push_back(s);
-            pj["work"].push_back(work_json(st[i], work[i], samples));
-        }
-        for (Work& w : work) w.answers = {};
-
-        ViewConfig sweep_view = view;
-        ViewSamples sweep_samples;
-        if (!opt.step_sweep.empty() || !opt.lambda2_sweep.empty()) {
-            sweep_view.stride = std::max(view.stride, stride_for(part.box, view, opt.sweep_min_samples));
-            sweep_samples = make_view_samples(part.box, sweep_view);
-            pj["sweep_view"] = view_json(sweep_samples);
-        }
-
-        // Figure 10 (CPU side): the same pixels at other sampling distances.
-        if (!opt.step_sweep.empty()) {
-            std::printf("sampling-distance sweep (Figure 10), stride %u; per frame (x full-frame samples / subset):\n",
-                        sweep_view.stride);
-            std::printf("%-8s %12s %14s %14s %6s %14s %14s %6s %14s %14s %6s\n", "step x", "frame smpl",
-                        "cart grid cells", "cyl grid cells", "ratio", "cart internal", "cyl internal", "ratio",
-                        "cart leaf", "cyl leaf", "ratio");
-            for (double m : opt.step_sweep) {
-                ViewConfig v2 = sweep_view;
-                v2.step = view.step * m;
-                const ViewSamples s2 = make_view_samples(part.box, v2);
-                const double f2 = s2.frame_scale();
-                nlohmann::json sj = {{"step_multiple", m}, {"view", view_json(s2)}};
-                std::vector<Work> w2;
-                for (const Structure& s : st) {
-                    w2.push_back(run_queries(s, part, s2.points, threads, false));
-                    sj["work"].push_back(work_json(s, w2.back(), s2));
-                }
-                const double gc0 = double(w2[0].counters.cells_tested) * f2, gc1 = double(w2[1].counters.cells_tested) * f2;
-                const double in0 = double(w2[2].counters.internal_nodes_visited) * f2,
-                             in1 = double(w2[3].counters.internal_nodes_visited) * f2;
-                const double lf0 = double(w2[2].counters.leaf_nodes_visited) * f2,
-                             lf1 = double(w2[3].counters.leaf_nodes_visited) * f2;
-                std::printf("%-8g %12s %14s %14s %6.2f %14s %14s %6.2f %14s %14s %6.2f\n", m,
-                            grouped(double(s2.frame_samples)).c_str(), grouped(gc0).c_str(), grouped(gc1).c_str(),
-                            ratio(gc1, gc0), grouped(in0).c_str(), grouped(in1).c_str(), ratio(in1, in0),
-                            grouped(lf0).c_str(), grouped(lf1).c_str(), ratio(lf1, lf0));
-                pj["step_sweep"].push_back(sj);
-            }
-            std::printf("\n");
-        }
-
-        // Figure 9: λ2 for both grids, over the sweep samples. The default λ2 is measured on the
-        // grids already built; then everything is freed, since the finest grids take gigabytes.
-        if (!opt.lambda2_sweep.empty()) {
-            struct Entry {
-                double mib = 0, secs = 0, cps = 0, qps = 0;
-                nlohmann::json json;
-            };
-            // Throughput is the best of a few runs: it turns into the figure's frame time, and the
-            // machine is shared.
-            constexpr int kThroughputRuns = 3;
-            auto measure = [&](const Structure& s) {
-                Work w = run_queries(s, part, sweep_samples.points, threads, false);
-                for (int run = 1; run < kThroughputRuns; ++run)
-                    w.seconds = std::min(w.seconds, run_queries(s, part, sweep_samples.points, threads, false).seconds);
-                Entry e{s.stats.structure_mib(), s.stats.build_seconds, w.per_located(w.counters.cells_tested), w.qps(),
-                        s.stats.to_json()};
-                e.json["work"] = work_json(s, w, sweep_samples);
-                return e;
-            };
-            Entry at_default[2];
-            for (int i = 0; i < 2; ++i) at_default[i] = measure(st[static_cast<std::size_t>(i)]);
-            st.clear();
-            std::printf("lambda2 sweep (Figure 9), %zu samples (stride %u):\n", sweep_samples.points.size(),
-                        sweep_view.stride);
-            std::printf("%-8s %10s %10s %6s %9s %9s %10s %10s %6s %10s %10s %6s\n", "lambda2", "cart MiB", "cyl MiB",
-                        "ratio", "cart s", "cyl s", "cart c/smp", "cyl c/smp", "ratio", "cart Mq/s", "cyl Mq/s",
-                        "ratio");
-            for (double l2 : opt.lambda2_sweep) {
-                nlohmann::json lj = {{"lambda2", l2}};
-                Entry e[2];
-                for (int i = 0; i < 2; ++i) {
-                    e[i] = l2 == kDefaults.lambda2
-                               ? at_default[i]
-                               : measure(build_measured(kAllStructures[static_cast<std::size_t>(i)], part,
-                                                        {.lambda2 = l2, .threads = threads}));
-                    lj["structures"].push_back(e[i].json);
-                }
-                std::printf("%-8g %10.1f %10.1f %6.2f %9.2f %9.2f %10.2f %10.2f %6.2f %10.3f %10.3f %6.2f\n", l2,
-                            e[0].mib, e[1].mib, ratio(e[1].mib, e[0].mib), e[0].secs, e[1].secs, e[0].cps, e[1].cps,
-                            ratio(e[1].cps, e[0].cps), e[0].qps / 1e6, e[1].qps / 1e6, ratio(e[1].qps, e[0].qps));
-                std::fflush(stdout);
-                pj["lambda2_sweep"].push_back(lj);
-            }
-            std::printf("\n");
-        }
-        report["parts"].push_back(pj);
+        report["parts"].push_back(run_part(opt, part_id, threads));
         std::fflush(stdout);
     }
     report["seconds"] = seconds_since(run_start);

@@ -57,7 +57,8 @@ double hex_surface_area(const CellMeshView& mesh) {
     return total;
 }
 
-StructureStats grid_stats(const TwoLevelGrid& grid, const CellMeshView& mesh, std::span<const CellBounds<float>> bounds) {
+StructureStats grid_stats(const TwoLevelGrid& grid, const CellMeshView& mesh,
+                          std::span<const CellBounds<float>> bounds) {
     StructureStats s = common_stats(StructureFamily::kGrid, grid, mesh, bounds);
     for (int a = 0; a < 3; ++a) s.top_resolution[static_cast<std::size_t>(a)] = grid.header.res[a];
     s.top_cells = grid.top.size();

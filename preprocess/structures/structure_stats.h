@@ -50,7 +50,8 @@ struct StructureStats {
 };
 
 // The rows of a grid or BVH built over `bounds` of `mesh`; the kind follows from its space.
-StructureStats grid_stats(const TwoLevelGrid& grid, const CellMeshView& mesh, std::span<const CellBounds<float>> bounds);
+StructureStats grid_stats(const TwoLevelGrid& grid, const CellMeshView& mesh,
+                          std::span<const CellBounds<float>> bounds);
 StructureStats bvh_stats(const Bvh& bvh, const CellMeshView& mesh, std::span<const CellBounds<float>> bounds);
 
 // Σ over cells of the surface area of their bounding volumes (both halves of a seam-split cell).
