@@ -200,8 +200,8 @@ struct Structure {
     }
 };
 
-// Builds `kind` over the part's stored bounds (StructureParams: the paper's λ1 = 1/16, λ2 = 4,
-// one cell per BVH leaf, unless the caller sets others) and measures its build.
+// Builds `kind` over the part's stored bounds and measures its build. StructureParams' defaults
+// are the paper's parameters; the caller sets the threads and any parameter a sweep varies.
 inline Structure build_measured(StructureKind kind, const PreparedPart& part, const StructureParams& params) {
     reset_peak();
     const double before = resident_mib();
