@@ -41,7 +41,7 @@ using namespace cylacc;
 using namespace cylacc::bench;
 
 // The structures' parameters: the paper's, StructureParams' defaults.
-constexpr StructureParams kDefaults{};
+constexpr StructureParams kStructureDefaults{};
 
 // ---- The paper's values (section 7, Tables 2 and 3), per part: diffuser, inlet, rotor.
 
@@ -141,7 +141,7 @@ const ToolSpec kPaperTablesBench = pump_program(
             .with_default(kDefaults.sweep_min_samples),
         option::text("--json", "FILE", "Also write the results as JSON."),
         option::choice("--callgrind-workload", "Run only the queries of this structure, on one thread, for callgrind.",
-                       {std::begin(kStructureNames), std::end(kStructureNames)}),
+                       choice_names(kAllStructures, structure_key)),
         option::integer("--callgrind-samples", "N", "Queries of the callgrind workload.", 1)
             .with_default(kDefaults.callgrind_samples),
     });
@@ -419,7 +419,7 @@ void lambda2_sweep(const PartRun& r, std::vector<Structure>& st, nlohmann::json&
         nlohmann::json lj = {{"lambda2", l2}};
         Entry e[2];
         for (int i = 0; i < 2; ++i) {
-            e[i] = l2 == kDefaults.lambda2 ? at_default[i]
+            e[i] = l2 == kStructureDefaults.lambda2 ? at_default[i]
                                            : measure(build_measured(kAllStructures[static_cast<std::size_t>(i)], r.part,
                                                                     {.lambda2 = l2, .threads = r.threads}));
             lj["structures"].push_back(e[i].json);
@@ -504,9 +504,9 @@ int run(const Options& opt) {
                              {"machine", machine.to_json()},
                              {"scale", opt.scale},
                              {"threads", threads},
-                             {"lambda1", kDefaults.lambda1},
-                             {"lambda2", kDefaults.lambda2},
-                             {"leaf_size", kDefaults.bvh_leaf_size},
+                             {"lambda1", kStructureDefaults.lambda1},
+                             {"lambda2", kStructureDefaults.lambda2},
+                             {"leaf_size", kStructureDefaults.bvh_leaf_size},
                              {"min_samples", opt.min_samples},
                              {"sweep_min_samples", opt.sweep_min_samples}};
     report["command"] = opt.command;

@@ -91,18 +91,18 @@ OptionSpec threads(std::string_view help, unsigned default_threads);
 
 // The names of an enumeration's values, in the order of `values`, for a choice's `choices`:
 // choice_names(kAllStructures, structure_name).
-template <class Enum, std::size_t N, class NameOf>
-std::vector<std::string_view> choice_names(const Enum (&values)[N], NameOf name_of) {
+template <class Values, class NameOf>
+std::vector<std::string_view> choice_names(const Values& values, NameOf name_of) {
     std::vector<std::string_view> names;
-    for (const Enum& v : values) names.emplace_back(name_of(v));
+    for (const auto& v : values) names.emplace_back(name_of(v));
     return names;
 }
 
 // The value of `values` that `name` names: the inverse of choice_names for a value the option
 // has accepted (std::logic_error for any other name).
-template <class Enum, std::size_t N, class NameOf>
-Enum named_value(std::string_view name, const Enum (&values)[N], NameOf name_of) {
-    for (const Enum& v : values)
+template <class Values, class NameOf>
+auto named_value(std::string_view name, const Values& values, NameOf name_of) {
+    for (const auto& v : values)
         if (name == name_of(v)) return v;
     throw std::logic_error("no value is named '" + std::string(name) + "'");
 }

@@ -60,7 +60,7 @@ const ToolSpec kBake{
                 .with_default(kStructureDefaults.lambda1),
             option::number("--lambda2", "X", "Second-level grid density per top cell.", NumberSign::positive)
                 .with_default(kStructureDefaults.lambda2),
-            option::integer("--leaf-size", "N", "Cells per BVH leaf.", 1, 64).with_default(kStructureDefaults.bvh_leaf_size),
+            option::integer("--leaf-size", "N", "Cells per BVH leaf.", 1, StructureParams::kMaxBvhLeafSize).with_default(kStructureDefaults.bvh_leaf_size),
             option::flag("--boundary", "Store the boundary surface in the archive (a cold zstd section)."),
             option::text("--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."),
             option::flag("--stats", "Print the paper's statistics per structure (Tables 2 and 3)."),
