@@ -7,7 +7,6 @@
 #include <numbers>
 #include <sstream>
 #include <thread>
-#include <type_traits>
 
 #include "format/error.h"
 #include "format/hex.h"
@@ -228,128 +227,156 @@ std::vector<SamplePoint> draw_agreement_points(const CellMeshView& mesh, const B
     return out;
 }
 
-AgreementReport run_agreement(const CellOracle& cells, const SurfaceOracle& surface, std::span<const SamplePoint> points,
-                              std::span<const NamedLocator> locators, const AgreementConfig& config) {
-    using Clock = std::chrono::steady_clock;
-    const auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-    const auto rate = [](std::size_t n, double s) { return s > 0 ? double(n) / s : 0.0; };
-    const CellMeshView& mesh = cells.mesh();
-    const std::size_t n = points.size();
-    AgreementReport report;
-    report.points = n;
-    report.band = surface.band();
-    report.oracle_threads = config.oracle_threads != 0 ? config.oracle_threads
-                                                       : std::max(1u, std::thread::hardware_concurrency());
-    std::vector<Vec3f> p(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        p[i] = points[i].p;
-        ++report.points_per_kind[static_cast<std::size_t>(points[i].kind)];
-    }
+namespace {
 
-    // The oracles, timed: first containing cell on all threads and on one, every containing
-    // cell (for the comparisons), the surface verdicts.
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double rate(std::size_t n, double s) { return s > 0 ? double(n) / s : 0.0; }
+
+// What both oracles say of every point: the cell oracle's containing cells (a CSR list, lowest
+// first) and the surface oracle's verdict. The locators are judged against these.
+struct OracleAnswers {
+    std::span<const SamplePoint> points;
+    std::vector<Vec3f> p;
+    std::vector<std::uint32_t> offsets, containing;
+    std::vector<SurfaceQuery> verdicts;
+
+    std::span<const std::uint32_t> cells_of(std::size_t i) const {
+        return std::span<const std::uint32_t>(containing.data() + offsets[i], offsets[i + 1] - offsets[i]);
+    }
+    bool judged(std::size_t i) const {
+        return verdicts[i].verdict == SurfaceVerdict::inside || verdicts[i].verdict == SurfaceVerdict::outside;
+    }
+    bool surface_inside(std::size_t i) const { return verdicts[i].verdict == SurfaceVerdict::inside; }
+    Mismatch mismatch(std::size_t i, std::optional<std::uint32_t> located, Outcome o, bool surface) const {
+        const auto list = cells_of(i);
+        return Mismatch{i, points[i].kind, p[i], located, {list.begin(), list.end()}, o, surface, verdicts[i].verdict};
+    }
+};
+
+// The oracles, timed: first containing cell on all threads and on one (the one-thread time is
+// the one comparable with the locators), every containing cell (for the comparisons), the
+// surface verdicts.
+void run_oracles(const CellOracle& cells, const SurfaceOracle& surface, OracleAnswers& answers,
+                 AgreementReport& report) {
+    const std::size_t n = answers.p.size();
     std::vector<std::uint32_t> first(n);
     auto t0 = Clock::now();
-    report.cell_oracle = cells.query_batch(p, first, report.oracle_threads);
+    report.cell_oracle = cells.query_batch(answers.p, first, report.oracle_threads);
     report.cell_oracle_seconds = seconds_since(t0);
     report.cell_oracle_qps = rate(n, report.cell_oracle_seconds);
     t0 = Clock::now();
-    cells.query_batch(p, first, 1);
+    cells.query_batch(answers.p, first, 1);
     report.cell_oracle_seconds_single = seconds_since(t0);
     report.cell_oracle_qps_single = rate(n, report.cell_oracle_seconds_single);
-    std::vector<std::uint32_t> offsets, containing;
     // first() stops looking once it has the lowest cell, so only this pass sees shared points.
-    report.cell_oracle.shared = cells.query_batch_all(p, offsets, containing, report.oracle_threads).shared;
-    std::vector<SurfaceQuery> verdicts(n);
+    report.cell_oracle.shared =
+        cells.query_batch_all(answers.p, answers.offsets, answers.containing, report.oracle_threads).shared;
+    answers.verdicts.resize(n);
     t0 = Clock::now();
-    report.surface_oracle = surface.classify_batch(p, verdicts, report.oracle_threads);
+    report.surface_oracle = surface.classify_batch(answers.p, answers.verdicts, report.oracle_threads);
     report.surface_oracle_seconds = seconds_since(t0);
+}
 
-    const auto cells_of = [&](std::size_t i) {
-        return std::span<const std::uint32_t>(containing.data() + offsets[i], offsets[i + 1] - offsets[i]);
-    };
-    const auto judged = [&](std::size_t i) {
-        return verdicts[i].verdict == SurfaceVerdict::inside || verdicts[i].verdict == SurfaceVerdict::outside;
-    };
-    const auto make_mismatch = [&](std::size_t i, std::optional<std::uint32_t> located, Outcome o, bool surf) {
-        const auto list = cells_of(i);
-        return Mismatch{i, points[i].kind, p[i], located, {list.begin(), list.end()}, o, surf, verdicts[i].verdict};
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!judged(i)) continue;
-        if ((verdicts[i].verdict == SurfaceVerdict::inside) != (offsets[i + 1] > offsets[i])) {
+void count_oracle_disagreements(const OracleAnswers& answers, const AgreementConfig& config, AgreementReport& report) {
+    for (std::size_t i = 0; i < answers.p.size(); ++i) {
+        if (!answers.judged(i)) continue;
+        if (answers.surface_inside(i) != !answers.cells_of(i).empty()) {
             ++report.oracle_disagreements;
             if (report.oracle_listed.size() < config.max_listed)
-                report.oracle_listed.push_back(make_mismatch(i, std::nullopt, Outcome::both_none, true));
+                report.oracle_listed.push_back(answers.mismatch(i, std::nullopt, Outcome::both_none, true));
         }
     }
+}
 
-    // Parametric distance of p from the cell's [0,1]³, signed (> 0 inside, < 0 outside), from the
-    // predicate's converged (u,v,w); −∞ if its box test rejected p, NaN if Newton gave up. For a
-    // cell the oracle holds p in, the double predicate gives it; for a cell the locator answered
-    // and the double predicate rejects (its box test is 6τ wide, far tighter than a tie), the
-    // float predicate, the one the structures run.
-    const auto margin_of = [](const auto& loc) {
-        using T = std::decay_t<decltype(loc.uvw.x)>;
-        if (!loc.converged) return std::numeric_limits<double>::quiet_NaN();
-        if (loc.iterations == 0 && !loc.inside) return -std::numeric_limits<double>::infinity();
-        double m = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < 3; ++k) m = std::min({m, double(loc.uvw[k]), double(T(1) - loc.uvw[k])});
-        return m;
-    };
-    const auto margin = [&](std::uint32_t cell, Vec3f q) {
-        return margin_of(locate_in_hex(corners_of(mesh, cell), to_double(q)));
-    };
-    const auto margin_float = [&](std::uint32_t cell, Vec3f q) {
-        std::array<Vec3f, 8> c;
-        for (std::size_t k = 0; k < 8; ++k) c[k] = mesh.positions[mesh.hexes[cell][k]];
-        return margin_of(locate_in_hex(c, q));
-    };
+// Parametric distance of p from the cell's [0,1]³, signed (> 0 inside, < 0 outside), from the
+// predicate's converged (u,v,w); −∞ if its box test rejected p, NaN if Newton gave up.
+template <class T>
+double parametric_margin(const HexLocation<T>& loc) {
+    if (!loc.converged) return std::numeric_limits<double>::quiet_NaN();
+    if (loc.iterations == 0 && !loc.inside) return -std::numeric_limits<double>::infinity();
+    double m = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) m = std::min({m, double(loc.uvw[k]), double(T(1) - loc.uvw[k])});
+    return m;
+}
 
-    for (const NamedLocator& locator : locators) {
-        LocatorReport lr;
-        lr.name = locator.name;
-        std::vector<std::optional<std::uint32_t>> answers(n);
-        t0 = Clock::now();
-        for (std::size_t i = 0; i < n; ++i) answers[i] = locator.locate(p[i]);
-        lr.seconds = seconds_since(t0);
-        lr.queries_per_second = rate(n, lr.seconds);
+// For a cell the oracle holds p in, the double predicate gives the margin; for a cell the
+// locator answered and the double predicate rejects (its box test is 6τ wide, far tighter than a
+// tie), the float predicate, the one the structures run.
+double margin_double(const CellMeshView& mesh, std::uint32_t cell, Vec3f q) {
+    return parametric_margin(locate_in_hex(corners_of(mesh, cell), to_double(q)));
+}
+double margin_float(const CellMeshView& mesh, std::uint32_t cell, Vec3f q) {
+    std::array<Vec3f, 8> c;
+    for (std::size_t k = 0; k < 8; ++k) c[k] = mesh.positions[mesh.hexes[cell][k]];
+    return parametric_margin(locate_in_hex(c, q));
+}
 
-        for (std::size_t i = 0; i < n; ++i) {
-            const auto list = cells_of(i);
-            const std::optional<std::uint32_t> a = answers[i];
-            Outcome o;
-            if (!a) {
-                if (list.empty()) {
-                    o = Outcome::both_none;
-                } else {
-                    bool all_near_face = true;
-                    for (std::uint32_t c : list) all_near_face = all_near_face && margin(c, p[i]) < config.face_slack;
-                    o = all_near_face ? Outcome::face_tie : Outcome::missed;
-                }
-            } else if (!list.empty() && *a == list.front()) {
-                o = Outcome::same_cell;
-            } else if (std::binary_search(list.begin(), list.end(), *a)) {
-                o = Outcome::other_containing;
-            } else if (*a >= mesh.hexes.size()) {
-                o = list.empty() ? Outcome::spurious : Outcome::wrong_cell;
-            } else {
-                o = margin_float(*a, p[i]) >= -config.face_slack ? Outcome::face_tie
-                                                           : (list.empty() ? Outcome::spurious : Outcome::wrong_cell);
-            }
-            const auto kind = static_cast<std::size_t>(points[i].kind);
-            ++lr.outcomes[kind][static_cast<std::size_t>(o)];
-            if (is_mismatch(o) && lr.listed.size() < config.max_listed) lr.listed.push_back(make_mismatch(i, a, o, false));
-            if (judged(i)) {
-                ++lr.surface_judged[kind];
-                if ((verdicts[i].verdict == SurfaceVerdict::inside) != a.has_value()) {
-                    ++lr.surface_mismatches[kind];
-                    if (lr.listed.size() < config.max_listed) lr.listed.push_back(make_mismatch(i, a, o, true));
-                }
+// The locator's answer `a` for q against the oracle's containing cells `list`, by the rules of
+// agreement.h.
+Outcome classify(const CellMeshView& mesh, Vec3f q, std::optional<std::uint32_t> a,
+                 std::span<const std::uint32_t> list, double face_slack) {
+    if (!a) {
+        if (list.empty()) return Outcome::both_none;
+        bool all_near_face = true;
+        for (std::uint32_t c : list) all_near_face = all_near_face && margin_double(mesh, c, q) < face_slack;
+        return all_near_face ? Outcome::face_tie : Outcome::missed;
+    }
+    if (!list.empty() && *a == list.front()) return Outcome::same_cell;
+    if (std::binary_search(list.begin(), list.end(), *a)) return Outcome::other_containing;
+    const Outcome wrong = list.empty() ? Outcome::spurious : Outcome::wrong_cell;
+    if (*a >= mesh.hexes.size()) return wrong;
+    return margin_float(mesh, *a, q) >= -face_slack ? Outcome::face_tie : wrong;
+}
+
+// The locate calls are timed alone, before any judging, so the rate is the locator's own.
+LocatorReport judge_locator(const NamedLocator& locator, const CellMeshView& mesh, const OracleAnswers& answers,
+                            const AgreementConfig& config) {
+    const std::size_t n = answers.p.size();
+    LocatorReport lr;
+    lr.name = locator.name;
+    std::vector<std::optional<std::uint32_t>> located(n);
+    const auto t0 = Clock::now();
+    for (std::size_t i = 0; i < n; ++i) located[i] = locator.locate(answers.p[i]);
+    lr.seconds = seconds_since(t0);
+    lr.queries_per_second = rate(n, lr.seconds);
+
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::optional<std::uint32_t> a = located[i];
+        const Outcome o = classify(mesh, answers.p[i], a, answers.cells_of(i), config.face_slack);
+        const auto kind = static_cast<std::size_t>(answers.points[i].kind);
+        ++lr.outcomes[kind][static_cast<std::size_t>(o)];
+        if (is_mismatch(o) && lr.listed.size() < config.max_listed) lr.listed.push_back(answers.mismatch(i, a, o, false));
+        if (answers.judged(i)) {
+            ++lr.surface_judged[kind];
+            if (answers.surface_inside(i) != a.has_value()) {
+                ++lr.surface_mismatches[kind];
+                if (lr.listed.size() < config.max_listed) lr.listed.push_back(answers.mismatch(i, a, o, true));
             }
         }
-        report.locators.push_back(std::move(lr));
     }
+    return lr;
+}
+
+}  // namespace
+
+AgreementReport run_agreement(const CellOracle& cells, const SurfaceOracle& surface, std::span<const SamplePoint> points,
+                              std::span<const NamedLocator> locators, const AgreementConfig& config) {
+    AgreementReport report;
+    report.points = points.size();
+    report.band = surface.band();
+    report.oracle_threads = config.oracle_threads != 0 ? config.oracle_threads
+                                                       : std::max(1u, std::thread::hardware_concurrency());
+    OracleAnswers answers{points, std::vector<Vec3f>(points.size()), {}, {}, {}};
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        answers.p[i] = points[i].p;
+        ++report.points_per_kind[static_cast<std::size_t>(points[i].kind)];
+    }
+    run_oracles(cells, surface, answers, report);
+    count_oracle_disagreements(answers, config, report);
+    for (const NamedLocator& locator : locators)
+        report.locators.push_back(judge_locator(locator, cells.mesh(), answers, config));
     return report;
 }
 
