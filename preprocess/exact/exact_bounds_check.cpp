@@ -80,6 +80,169 @@ ArcVerdict corner_in_boxes(const CellBounds<float>& b, const P2& c) {
     return maybe ? ArcVerdict::kUndecided : ArcVerdict::kOutside;
 }
 
+// A cell's corners three ways: exact 3D points for the Jacobian, exact projections onto the
+// plane normal to the axis for r and θ, and the stored floats for the box and h, whose
+// comparisons are exact as they stand.
+struct Corners {
+    std::array<P3, 8> c3;
+    std::array<P2, 8> c2;
+    std::array<Vec3f, 8> cf;
+};
+
+Corners corners_of(const CellMeshView& mesh, std::size_t cell) {
+    const Hex& hex = mesh.hexes[cell];
+    Corners c;
+    for (int i = 0; i < 8; ++i) {
+        if (hex[i] >= mesh.positions.size())
+            throw InputError("cell mesh", "cell " + std::to_string(cell) + " refers to vertex " +
+                                              std::to_string(hex[i]) + " of " +
+                                              std::to_string(mesh.positions.size()));
+        c.cf[i] = mesh.positions[hex[i]];
+        c.c3[i] = P3(c.cf[i].x, c.cf[i].y, c.cf[i].z);
+        c.c2[i] = P2(c.cf[i].x, c.cf[i].y);
+    }
+    return c;
+}
+
+// The Cartesian box and every cylindrical box's h range hold the corners; counts each failure.
+bool box_and_h_hold(const std::array<Vec3f, 8>& cf, const CellBounds<float>& b, ExactCheckReport& report) {
+    bool box_ok = true, h_ok = true;
+    for (const Vec3f& p : cf) {
+        box_ok = box_ok && p.x >= b.box.lo.x && p.x <= b.box.hi.x && p.y >= b.box.lo.y && p.y <= b.box.hi.y &&
+                 p.z >= b.box.lo.z && p.z <= b.box.hi.z;
+        for (int i = 0; i < b.cyl_count; ++i) h_ok = h_ok && p.z >= b.cyl[i].h_min && p.z <= b.cyl[i].h_max;
+    }
+    if (!box_ok) ++report.box_violations;
+    if (!h_ok) ++report.h_violations;
+    return box_ok && h_ok;
+}
+
+// Inverted: the Jacobian's exact sign changes over the corners and the centre.
+bool exactly_inverted(const std::array<P3, 8>& c3) {
+    const FT half = FT(1) / 2;
+    bool pos = false, neg = false;
+    for (int i = 0; i <= 8; ++i) {
+        const CGAL::Sign sign = i < 8 ? CGAL::sign(jacobian_det(c3, kHexCornerUvw[i][0], kHexCornerUvw[i][1],
+                                                                 kHexCornerUvw[i][2]))
+                                      : CGAL::sign(jacobian_det(c3, half, half, half));
+        pos = pos || sign == CGAL::POSITIVE;
+        neg = neg || sign == CGAL::NEGATIVE;
+    }
+    return pos && neg;
+}
+
+struct AxisDistance {
+    bool on_axis = false;
+    FT r_min2 = -1;
+};
+
+// Axis decision and r_min² over the boundary segments of the projected hulls: of each face, or of
+// all 8 corners where the cell is inverted or degenerate, as the bounds are (docs/DESIGN.md §1.5).
+AxisDistance axis_distance(const std::array<P2, 8>& c2, bool whole_hull) {
+    AxisDistance d;
+    const P2 o(0, 0);
+    const auto visit = [&](const P2& a, const P2& bb) {
+        const FT d2 = a == bb ? CGAL::squared_distance(o, a) : CGAL::squared_distance(o, K::Segment_2(a, bb));
+        if (d.r_min2 < 0 || d2 < d.r_min2) d.r_min2 = d2;
+    };
+    if (whole_hull) {
+        d.on_axis = origin_in_hull(c2);
+        for (int i = 0; i < 8; ++i)
+            for (int j = i + 1; j < 8; ++j) visit(c2[i], c2[j]);
+    } else {
+        for (const auto& f : kHexFaces) {
+            const std::array<P2, 4> q{c2[f[0]], c2[f[1]], c2[f[2]], c2[f[3]]};
+            d.on_axis = d.on_axis || origin_in_hull(q);
+            for (int i = 0; i < 4; ++i)
+                for (int j = i + 1; j < 4; ++j) visit(q[i], q[j]);
+        }
+    }
+    return d;
+}
+
+// Every stored r_max is at least the largest corner radius, compared squared and exactly.
+bool r_max_holds(const std::array<P2, 8>& c2, const CellBounds<float>& b) {
+    const P2 o(0, 0);
+    FT r_max2 = 0;
+    for (const P2& p : c2) r_max2 = CGAL::max(r_max2, CGAL::squared_distance(o, p));
+    bool ok = true;
+    for (int i = 0; i < b.cyl_count; ++i) {
+        const FT stored_max = b.cyl[i].r_max;
+        ok = ok && stored_max >= 0 && stored_max * stored_max >= r_max2;
+    }
+    return ok;
+}
+
+bool r_min_holds(const FT& r_min2, const CellBounds<float>& b) {
+    bool ok = true;
+    for (int i = 0; i < b.cyl_count; ++i) {
+        const FT stored_min = b.cyl[i].r_min;
+        if (b.cyl[i].r_min > 0 && stored_min * stored_min > r_min2) ok = false;
+    }
+    return ok;
+}
+
+struct SlackSum {
+    double sum = 0;
+    std::size_t count = 0;
+};
+
+// How much tighter r_min could be, relative to the exact value; the worst and the mean are
+// reported, a measure of the bounds' quality rather than their correctness.
+void record_r_min_slack(const FT& r_min2, const CellBounds<float>& b, std::size_t cell, ExactCheckReport& report,
+                        SlackSum& slack) {
+    const double exact_r_min = std::sqrt(CGAL::to_double(r_min2));
+    if (!(exact_r_min > 0)) return;
+    const double s = (exact_r_min - b.cyl[0].r_min) / exact_r_min;
+    slack.sum += s;
+    ++slack.count;
+    if (s > report.worst_r_min_slack) {
+        report.worst_r_min_slack = s;
+        report.worst_r_min_cell = cell;
+    }
+}
+
+// No corner direction is certified outside every stored θ range; undecided corners are counted.
+bool theta_holds(const std::array<P2, 8>& c2, const CellBounds<float>& b, ExactCheckReport& report) {
+    bool ok = true;
+    for (const P2& p : c2) {
+        const ArcVerdict v = corner_in_boxes(b, p);
+        if (v == ArcVerdict::kOutside) ok = false;
+        if (v == ArcVerdict::kUndecided) ++report.theta_undecided;
+    }
+    return ok;
+}
+
+// Checks one cell against its stored bounds, counting each failure in `report`; true if any.
+bool cell_violates(const CellMeshView& mesh, std::size_t cell, const CellBounds<float>& b, ExactCheckReport& report,
+                   SlackSum& slack) {
+    const Corners c = corners_of(mesh, cell);
+    ++report.cells_checked;
+    bool bad = !box_and_h_hold(c.cf, b, report);
+
+    const bool inverted = exactly_inverted(c.c3);
+    if (inverted) {
+        ++report.inverted_cells;
+        if (!(b.flags & kCellInverted)) ++report.inverted_unflagged;
+    }
+    const AxisDistance d = axis_distance(c.c2, inverted || (b.flags & (kCellInverted | kCellDegenerate)) != 0);
+    const bool r_max_ok = r_max_holds(c.c2, b);
+    if (!r_max_ok) ++report.r_max_violations;
+    if (d.on_axis) {
+        // The axis meets the cell: only r_min = 0 over the full circle bounds it.
+        ++report.axis_cells;
+        const bool full = b.cyl[0].r_min == 0 && b.cyl[0].theta_min == 0 && b.cyl[0].theta_max >= kTwoPi;
+        if (!full) ++report.axis_violations;
+        return bad || !full || !r_max_ok;
+    }
+    const bool r_min_ok = r_min_holds(d.r_min2, b);
+    if (!r_min_ok) ++report.r_min_violations;
+    record_r_min_slack(d.r_min2, b, cell, report, slack);
+    const bool theta_ok = theta_holds(c.c2, b, report);
+    if (!theta_ok) ++report.theta_violations;
+    return bad || !theta_ok || !r_min_ok || !r_max_ok;
+}
+
 }  // namespace
 
 ExactCheckReport check_bounds_exact(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds,
@@ -91,118 +254,15 @@ ExactCheckReport check_bounds_exact(const CellMeshView& mesh, std::span<const Ce
     ExactCheckReport report;
     const std::size_t cells = mesh.hexes.size();
     const std::size_t sample = config.max_cells == 0 ? cells : std::min(cells, config.max_cells);
-    double slack_sum = 0;
-    std::size_t slack_count = 0;
-    const FT half = FT(1) / 2;
-
+    SlackSum slack;
     for (std::size_t s = 0; s < sample; ++s) {
         const std::size_t cell = sample == cells ? s : s * cells / sample;
-        const Hex& hex = mesh.hexes[cell];
-        std::array<P3, 8> c3;
-        std::array<P2, 8> c2;
-        std::array<Vec3f, 8> cf;
-        for (int i = 0; i < 8; ++i) {
-            if (hex[i] >= mesh.positions.size())
-                throw InputError("cell mesh", "cell " + std::to_string(cell) + " refers to vertex " +
-                                                  std::to_string(hex[i]) + " of " +
-                                                  std::to_string(mesh.positions.size()));
-            cf[i] = mesh.positions[hex[i]];
-            c3[i] = P3(cf[i].x, cf[i].y, cf[i].z);
-            c2[i] = P2(cf[i].x, cf[i].y);
-        }
-        const CellBounds<float>& b = bounds[cell];
-        ++report.cells_checked;
-        bool bad = false;
-
-        // Cartesian box and h: corner values are exact doubles.
-        bool box_ok = true, h_ok = true;
-        for (const Vec3f& p : cf) {
-            box_ok = box_ok && p.x >= b.box.lo.x && p.x <= b.box.hi.x && p.y >= b.box.lo.y && p.y <= b.box.hi.y &&
-                     p.z >= b.box.lo.z && p.z <= b.box.hi.z;
-            for (int i = 0; i < b.cyl_count; ++i) h_ok = h_ok && p.z >= b.cyl[i].h_min && p.z <= b.cyl[i].h_max;
-        }
-        if (!box_ok) ++report.box_violations;
-        if (!h_ok) ++report.h_violations;
-        bad = bad || !box_ok || !h_ok;
-
-        // Exact inversion: sign change over the corners and the centre.
-        bool pos = false, neg = false;
-        for (int i = 0; i <= 8; ++i) {
-            const CGAL::Sign sign = i < 8 ? CGAL::sign(jacobian_det(c3, kHexCornerUvw[i][0], kHexCornerUvw[i][1],
-                                                                     kHexCornerUvw[i][2]))
-                                          : CGAL::sign(jacobian_det(c3, half, half, half));
-            pos = pos || sign == CGAL::POSITIVE;
-            neg = neg || sign == CGAL::NEGATIVE;
-        }
-        const bool inverted = pos && neg;
-        if (inverted) {
-            ++report.inverted_cells;
-            if (!(b.flags & kCellInverted)) ++report.inverted_unflagged;
-        }
-        const bool whole_hull = inverted || (b.flags & (kCellInverted | kCellDegenerate)) != 0;
-
-        // Axis decision and r_min² over the hulls' boundary segments.
-        bool on_axis = false;
-        FT r_min2 = -1;
-        const P2 o(0, 0);
-        const auto visit = [&](const P2& a, const P2& bb) {
-            const FT d2 = a == bb ? CGAL::squared_distance(o, a) : CGAL::squared_distance(o, K::Segment_2(a, bb));
-            if (r_min2 < 0 || d2 < r_min2) r_min2 = d2;
-        };
-        if (whole_hull) {
-            on_axis = origin_in_hull(c2);
-            for (int i = 0; i < 8; ++i)
-                for (int j = i + 1; j < 8; ++j) visit(c2[i], c2[j]);
-        } else {
-            for (const auto& f : kHexFaces) {
-                const std::array<P2, 4> q{c2[f[0]], c2[f[1]], c2[f[2]], c2[f[3]]};
-                on_axis = on_axis || origin_in_hull(q);
-                for (int i = 0; i < 4; ++i)
-                    for (int j = i + 1; j < 4; ++j) visit(q[i], q[j]);
-            }
-        }
-        // r_max²: the largest corner radius.
-        FT r_max2 = 0;
-        for (const P2& p : c2) r_max2 = CGAL::max(r_max2, CGAL::squared_distance(o, p));
-        bool r_max_ok = true, r_min_ok = true;
-        for (int i = 0; i < b.cyl_count; ++i) {
-            const FT stored_max = b.cyl[i].r_max, stored_min = b.cyl[i].r_min;
-            r_max_ok = r_max_ok && stored_max >= 0 && stored_max * stored_max >= r_max2;
-            if (b.cyl[i].r_min > 0 && stored_min * stored_min > r_min2) r_min_ok = false;
-        }
-        if (!r_max_ok) ++report.r_max_violations;
-        if (on_axis) {
-            ++report.axis_cells;
-            const bool full = b.cyl[0].r_min == 0 && b.cyl[0].theta_min == 0 && b.cyl[0].theta_max >= kTwoPi;
-            if (!full) ++report.axis_violations;
-            bad = bad || !full || !r_max_ok;
-        } else {
-            if (!r_min_ok) ++report.r_min_violations;
-            const double exact_r_min = std::sqrt(CGAL::to_double(r_min2));
-            if (exact_r_min > 0) {
-                const double slack = (exact_r_min - b.cyl[0].r_min) / exact_r_min;
-                slack_sum += slack;
-                ++slack_count;
-                if (slack > report.worst_r_min_slack) {
-                    report.worst_r_min_slack = slack;
-                    report.worst_r_min_cell = cell;
-                }
-            }
-            bool theta_ok = true;
-            for (const P2& p : c2) {
-                const ArcVerdict v = corner_in_boxes(b, p);
-                if (v == ArcVerdict::kOutside) theta_ok = false;
-                if (v == ArcVerdict::kUndecided) ++report.theta_undecided;
-            }
-            if (!theta_ok) ++report.theta_violations;
-            bad = bad || !theta_ok || !r_min_ok || !r_max_ok;
-        }
-        if (bad) {
+        if (cell_violates(mesh, cell, bounds[cell], report, slack)) {
             ++report.violations;
             if (report.violating_cells.size() < config.max_listed) report.violating_cells.push_back(cell);
         }
     }
-    report.mean_r_min_slack = slack_count ? slack_sum / static_cast<double>(slack_count) : 0;
+    report.mean_r_min_slack = slack.count ? slack.sum / static_cast<double>(slack.count) : 0;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report.seconds_per_cell = report.cells_checked ? report.seconds / static_cast<double>(report.cells_checked) : 0;
     return report;
