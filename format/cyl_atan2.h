@@ -1,6 +1,6 @@
 #pragma once
 // The atan2 of cylacc: θ = atan2(y, x) in [0, 2π), the same polynomial on the CPU and in the
-// shaders. The float version is shaders/cyl_math.glsl compiled as C++, so the bake and the
+// shaders. The float version is format/cyl_math.glsl compiled as C++, so the bake and the
 // error model see the arithmetic the GPU performs rather than GLSL's atan, whose precision
 // the Vulkan specification leaves loose. Its error bound is kCylAtan2MaxError.
 #include <algorithm>
@@ -18,7 +18,7 @@ inline float max(float a, float b) { return a < b ? b : a; }
 inline float sqrt(float v) { return std::sqrt(v); }
 #define CYL_INLINE inline
 #define CYL_CONST inline constexpr
-#include "shaders/cyl_math.glsl"
+#include "format/cyl_math.glsl"
 #undef CYL_INLINE
 #undef CYL_CONST
 }  // namespace glsl

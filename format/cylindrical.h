@@ -1,6 +1,6 @@
 #pragma once
 // Cartesian (axis frame) → cylindrical (r, θ, h), the way the shader converts a sample point:
-// for T = float every operation is the float operation of shaders/cyl_math.glsl.
+// for T = float every operation is the float operation of format/cyl_math.glsl.
 #include <type_traits>
 
 #include "format/cyl_atan2.h"

@@ -3,12 +3,12 @@
 // Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³, backtracking by
 // halving, one polishing step after convergence when it would move the iterate by more than
 // kHexPolishStepF). Tolerances come from
-// cyl_math.glsl, the single definition the C++ side also compiles. Keep the two in lockstep:
+// format/cyl_math.glsl, the single definition the C++ side also compiles. Keep the two in lockstep:
 // the stored bounds (format/error_model.h) are only valid for exactly this arithmetic.
 #ifndef CYLACC_HEX_PREDICATE_GLSL
 #define CYLACC_HEX_PREDICATE_GLSL
 
-#include "cyl_math.glsl"
+#include "format/cyl_math.glsl"
 
 struct HexLocation {
     bool inside;

@@ -85,7 +85,7 @@ TEST_CASE("shaders: cyl_math.glsl and hex_predicate.glsl compile as GLSL") {
         WARN("glslangValidator not found: GLSL check not run");
         return;
     }
-    const std::string cmd = "glslangValidator -V -S comp -I" + dir + "/shaders " + dir +
+    const std::string cmd = "glslangValidator -V -S comp -I" + dir + " " + dir +
                             "/tests/bounds/data/geometry_check.comp -o /tmp/cylacc_geometry_check.spv > /tmp/cylacc_geometry_check.log 2>&1";
     const int rc = std::system(cmd.c_str());
     if (rc != 0) (void)std::system("cat /tmp/cylacc_geometry_check.log");

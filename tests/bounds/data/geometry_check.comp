@@ -1,7 +1,7 @@
 #version 450
 // Compile check for the shared geometry sources (tests/bounds: "shaders: ... compile as GLSL").
 #extension GL_GOOGLE_include_directive : require
-#include "hex_predicate.glsl"
+#include "shaders/hex_predicate.glsl"
 
 layout(local_size_x = 1) in;
 layout(std430, binding = 0) buffer Data {

@@ -1,8 +1,9 @@
 // Cylindrical coordinates and hexahedron tolerances, one definition for C++ and GLSL.
 //
 // This file is valid GLSL (450) and valid C++: format/cyl_atan2.h includes it inside
-// namespace cylacc::glsl after defining CYL_INLINE as `inline`, CYL_CONST as `inline constexpr` and float versions of abs, min,
-// max and sqrt, so the bake computes exactly the arithmetic the shaders run. Keep it to the
+// namespace cylacc::glsl after defining CYL_INLINE as `inline`, CYL_CONST as `inline constexpr`
+// and float versions of abs, min, max and sqrt, so the bake computes exactly the arithmetic the
+// shaders run (shaders/hex_predicate.glsl includes it as "format/cyl_math.glsl"). Keep it to the
 // common subset: float scalars, functional casts, ?:, if, no vectors, no overloading.
 #ifndef CYLACC_CYL_MATH_GLSL
 #define CYLACC_CYL_MATH_GLSL
