@@ -44,6 +44,8 @@ CYL_CONST int kHexMaxIterationsF = 24;
 CYL_CONST int kHexMaxHalvingsF = 4;
 CYL_CONST float kHexStepCapF = 0.5f;
 CYL_CONST float kHexClampMarginF = 0.5f;
+CYL_CONST float kHexRejectMarginF = 6.0f * kHexTauF + 2.0f * kHexConvergeF;  // of the cell's extent
+CYL_CONST float kHexPolishStepF = 0.25f * kHexTauF;
 
 // atan on [0, 1]: t · P(t²).
 CYL_INLINE float cyl_atan_unit(float t) {

@@ -60,8 +60,8 @@ struct HexPredicateTraits<float> {
     static constexpr int kMaxHalvings = glsl::kHexMaxHalvingsF;
     static constexpr float kStepCap = glsl::kHexStepCapF;
     static constexpr float kClampMargin = glsl::kHexClampMarginF;
-    static constexpr float kRejectMargin = 6 * kTau + 2 * kConverge;
-    static constexpr float kPolishStep = kTau / 4;
+    static constexpr float kRejectMargin = glsl::kHexRejectMarginF;
+    static constexpr float kPolishStep = glsl::kHexPolishStepF;
     static constexpr float kUnitRoundoff = 5.9604644775390625e-8f;  // 2^-24
 };
 

@@ -2,9 +2,9 @@
 // (quick reject, relative coordinates, damped Newton from the centre with the nodal residual,
 // Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³, backtracking by
 // halving, one polishing step after convergence when it would move the iterate by more than
-// kHexPolishStepF). Tolerances come from
-// format/cyl_math.glsl, the single definition the C++ side also compiles. Keep the two in lockstep:
-// the stored bounds (format/error_model.h) are only valid for exactly this arithmetic.
+// kHexPolishStepF). Tolerances come from format/cyl_math.glsl, the single definition the C++
+// side also compiles. Keep the two in lockstep: the stored bounds (format/error_model.h) are only
+// valid for exactly this arithmetic.
 #ifndef CYLACC_HEX_PREDICATE_GLSL
 #define CYLACC_HEX_PREDICATE_GLSL
 
@@ -17,19 +17,19 @@ struct HexLocation {
     vec3 uvw;
 };
 
-const float kHexRejectMarginF = 6.0f * kHexTauF + 2.0f * kHexConvergeF;
-const float kHexPolishStepF = 0.25f * kHexTauF;
-
 float hex_max_abs(vec3 a) { return max(abs(a.x), max(abs(a.y), abs(a.z))); }
+
+// The trilinear shape functions N_i(u, v, w), hex_detail::trilinear_weights.
+float[8] hex_trilinear_weights(vec3 uvw) {
+    float u = uvw.x, v = uvw.y, w = uvw.z;
+    float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
+    return float[8](iu * iv * iw, u * iv * iw, u * v * iw, iu * v * iw, iu * iv * w, u * iv * w, u * v * w, iu * v * w);
+}
 
 // The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
 vec3 hex_newton_step(vec3 q[8], vec3 uvw, vec3 res) {
-    float u = uvw.x;
-    float v = uvw.y;
-    float w = uvw.z;
-    float iu = 1.0f - u;
-    float iv = 1.0f - v;
-    float iw = 1.0f - w;
+    float u = uvw.x, v = uvw.y, w = uvw.z;
+    float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
     vec3 ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
     vec3 jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
     vec3 jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
@@ -77,14 +77,7 @@ HexLocation locate_in_hex(vec3 c[8], vec3 p) {
     int halvings = 0;
     bool polished = false;
     for (int it = 0; it <= kHexMaxIterationsF; ++it) {
-        float u = uvw.x;
-        float v = uvw.y;
-        float w = uvw.z;
-        float iu = 1.0f - u;
-        float iv = 1.0f - v;
-        float iw = 1.0f - w;
-        float n[8] = float[8](iu * iv * iw, u * iv * iw, u * v * iw, iu * v * iw,
-                              iu * iv * w, u * iv * w, u * v * w, iu * v * w);
+        float n[8] = hex_trilinear_weights(uvw);
         vec3 x = vec3(0.0f);
         for (int i = 0; i < 8; ++i) x += n[i] * q[i];
         vec3 res = d - x;
@@ -131,14 +124,9 @@ HexLocation locate_in_hex(vec3 c[8], vec3 p) {
 }
 
 float interpolate_trilinear(float values[8], vec3 uvw) {
-    float u = uvw.x;
-    float v = uvw.y;
-    float w = uvw.z;
-    float iu = 1.0f - u;
-    float iv = 1.0f - v;
-    float iw = 1.0f - w;
-    return iu * iv * iw * values[0] + u * iv * iw * values[1] + u * v * iw * values[2] + iu * v * iw * values[3] +
-           iu * iv * w * values[4] + u * iv * w * values[5] + u * v * w * values[6] + iu * v * w * values[7];
+    float n[8] = hex_trilinear_weights(uvw);
+    return n[0] * values[0] + n[1] * values[1] + n[2] * values[2] + n[3] * values[3] + n[4] * values[4] +
+           n[5] * values[5] + n[6] * values[6] + n[7] * values[7];
 }
 
 #endif  // CYLACC_HEX_PREDICATE_GLSL
