@@ -6,12 +6,11 @@
 #include <vector>
 
 #include "format/axis_frame.h"
+#include "format/gpu_mesh.h"  // the layouts the shaders read
 #include "format/hex.h"
 #include "format/vec3.h"
 
 namespace cylacc {
-
-static_assert(sizeof(Vec3f) == 12, "positions are stored as packed float triples");
 
 // A non-owning view; it may point into a memory-mapped archive.
 struct CellMeshView {

@@ -1,4 +1,3 @@
-#pragma once
 // The two-level grid as the archive stores it and the shaders read it (Kalojanov et al. 2011;
 // the paper's Figure 5). One layout serves the Cartesian grid over (x, y, z) and the cylindrical
 // grid over (r, θ, h); `space` says which coordinates a query point is converted to first.
@@ -17,13 +16,20 @@
 //
 // Conservativeness rests on one fact: every function below is monotone in its input, so a
 // point whose grid coordinates lie inside a stored box gets a leaf inside the box's leaf range.
-// Builder and query therefore call the same functions, in float32, in the same order; the
-// shaders must do the same (no fused multiply-add in grid_top_coordinate).
+// Builder and query therefore call the same functions, in float32, in the same order, and the
+// shaders call them too: the records, the constant and the index arithmetic here compile as C++
+// and as GLSL (format/gpu_shared.h gives the rules; CYLACC_GPU_PRECISE keeps the shaders from
+// fusing a multiply-add the builder did not). The views and grid_find_leaf over them are C++;
+// shaders/raycast_grid.glsl is the same lookup over section bindings.
+#ifndef CYLACC_FORMAT_GRID_LAYOUT_H
+#define CYLACC_FORMAT_GRID_LAYOUT_H
+
+#include "format/gpu_shared.h"
+
+#ifdef __cplusplus
 #include <cstddef>
 #include <cstdint>
 #include <span>
-
-#include "format/vec3.h"
 
 namespace cylacc {
 
@@ -32,33 +38,113 @@ enum class StructureSpace : std::uint32_t {
     kCylindrical = 1,  // grid coordinates are (r, θ, h) from to_cylindrical
 };
 
-struct GridHeader {
-    Vec3f lo;
-    std::uint32_t space = 0;  // StructureSpace
-    Vec3f hi;
-    std::uint32_t top_cell_count = 0;
-    Vec3f scale;
-    std::uint32_t leaf_count = 0;
-    std::uint32_t res[3] = {0, 0, 0};
-    std::uint32_t ref_count = 0;
-};
-static_assert(sizeof(GridHeader) == 64);
-static_assert(offsetof(GridHeader, space) == 12);
-static_assert(offsetof(GridHeader, hi) == 16);
-static_assert(offsetof(GridHeader, scale) == 32);
-static_assert(offsetof(GridHeader, res) == 48);
-static_assert(offsetof(GridHeader, ref_count) == 60);
+}  // namespace cylacc
+#endif
 
-struct GridTopCell {
-    std::uint32_t leaf_offset = 0;
-    std::uint32_t res[3] = {0, 0, 0};  // all zero: the top cell references nothing
-};
-static_assert(sizeof(GridTopCell) == 16);
+CYLACC_GPU_NAMESPACE_BEGIN
 
-struct GridLeaf {
-    std::uint32_t start = 0, end = 0;
-};
-static_assert(sizeof(GridLeaf) == 8);
+CYLACC_GPU_RECORD(GridHeader) {
+    vec3 lo;
+    uint space CYLACC_GPU_ZERO;  // StructureSpace
+    vec3 hi;
+    uint top_cell_count CYLACC_GPU_ZERO;
+    vec3 scale;
+    uint leaf_count CYLACC_GPU_ZERO;
+    uint res[3] CYLACC_GPU_ZERO;
+    uint ref_count CYLACC_GPU_ZERO;
+}
+CYLACC_GPU_RECORD_END(GridHeader, 64);
+
+CYLACC_GPU_RECORD(GridTopCell) {
+    uint leaf_offset CYLACC_GPU_ZERO;
+    uint res[3] CYLACC_GPU_ZERO;  // all zero: the top cell references nothing
+}
+CYLACC_GPU_RECORD_END(GridTopCell, 16);
+
+CYLACC_GPU_RECORD(GridLeaf) {
+    uint start CYLACC_GPU_ZERO;
+    uint end CYLACC_GPU_ZERO;
+}
+CYLACC_GPU_RECORD_END(GridLeaf, 8);
+
+CYLACC_GPU_CONST(uint, kNoGridLeaf, 0xffffffffu);
+
+// Continuous top-grid coordinate of grid coordinate `c` along `axis`: cell i covers [i, i+1).
+CYLACC_GPU_FN float grid_top_coordinate(GridHeader h, int axis, float c) {
+    CYLACC_GPU_PRECISE float t = (c - h.lo[axis]) * h.scale[axis];
+    return t;
+}
+
+// The cell a continuous coordinate falls in, clamped to [0, res-1]; NaN gives 0.
+CYLACC_GPU_FN uint grid_cell_coord(float t, uint res) {
+    if (!(t > 0.0f)) return 0u;
+    if (t >= float(res)) return res - 1u;
+    uint i = uint(t);
+    return i < res ? i : res - 1u;
+}
+
+// The second-level cell inside top cell `top_coord` (whose resolution along this axis is
+// `sub_res`) of continuous top coordinate t; t outside the top cell clamps to its border.
+CYLACC_GPU_FN uint grid_sub_cell_coord(float t, uint top_coord, uint sub_res) {
+    CYLACC_GPU_PRECISE float s = (t - float(top_coord)) * float(sub_res);
+    return grid_cell_coord(s, sub_res);
+}
+
+// Wraps as u32 arithmetic does; the caller checks the result against the top cell count.
+CYLACC_GPU_FN uint grid_top_index(GridHeader h, const uint i[3]) {
+    return (i[2] * h.res[1] + i[1]) * h.res[0] + i[0];
+}
+
+// In 64 bits, so that a hostile leaf_offset or resolution cannot wrap back into range.
+CYLACC_GPU_FN uint64_t grid_leaf_index(GridTopCell t, const uint j[3]) {
+    return uint64_t(t.leaf_offset) + (uint64_t(j[2]) * uint64_t(t.res[1]) + uint64_t(j[1])) * uint64_t(t.res[0]) +
+           uint64_t(j[0]);
+}
+
+// The index of the top cell holding grid coordinate `c`, kNoGridLeaf when c is outside the
+// domain (or NaN) or the grid has no cells along an axis.
+CYLACC_GPU_FN uint grid_top_cell_index(GridHeader h, vec3 c) {
+    uint i[3];
+    for (int a = 0; a < 3; ++a) {
+        if (!(c[a] >= h.lo[a] && c[a] <= h.hi[a]) || h.res[a] == 0u) return kNoGridLeaf;
+        i[a] = grid_cell_coord(grid_top_coordinate(h, a, c[a]), h.res[a]);
+    }
+    return grid_top_index(h, i);
+}
+
+// The leaf holding grid coordinate `c` inside its top cell `top` (as grid_top_cell_index found
+// it), or 2^64 − 1, past every leaf, when the top cell is empty.
+CYLACC_GPU_FN uint64_t grid_leaf_in_top_cell(GridHeader h, GridTopCell top, vec3 c) {
+    if (top.res[0] == 0u || top.res[1] == 0u || top.res[2] == 0u) return ~uint64_t(0);
+    uint j[3];
+    for (int a = 0; a < 3; ++a) {
+        float t = grid_top_coordinate(h, a, c[a]);
+        j[a] = grid_sub_cell_coord(t, grid_cell_coord(t, h.res[a]), top.res[a]);
+    }
+    return grid_leaf_index(top, j);
+}
+
+CYLACC_GPU_NAMESPACE_END
+
+#ifdef __cplusplus
+static_assert(offsetof(cylacc::gpu::GridHeader, space) == 12 && offsetof(cylacc::gpu::GridHeader, hi) == 16 &&
+              offsetof(cylacc::gpu::GridHeader, scale) == 32 && offsetof(cylacc::gpu::GridHeader, res) == 48 &&
+              offsetof(cylacc::gpu::GridHeader, ref_count) == 60 && offsetof(cylacc::gpu::GridTopCell, res) == 4,
+              "the row maps above");
+
+namespace cylacc {
+
+using gpu::grid_cell_coord;
+using gpu::grid_leaf_in_top_cell;
+using gpu::grid_leaf_index;
+using gpu::grid_sub_cell_coord;
+using gpu::grid_top_cell_index;
+using gpu::grid_top_coordinate;
+using gpu::grid_top_index;
+using gpu::GridHeader;
+using gpu::GridLeaf;
+using gpu::GridTopCell;
+using gpu::kNoGridLeaf;
 
 // A non-owning view; it may point into a memory-mapped archive.
 struct GridView {
@@ -68,54 +154,16 @@ struct GridView {
     std::span<const std::uint32_t> refs;
 };
 
-// Continuous top-grid coordinate of grid coordinate `c` along `axis`: cell i covers [i, i+1).
-inline float grid_top_coordinate(const GridHeader& h, int axis, float c) {
-    return (c - h.lo[axis]) * h.scale[axis];
-}
-
-// The cell a continuous coordinate falls in, clamped to [0, res-1]; NaN gives 0.
-inline std::uint32_t grid_cell_coord(float t, std::uint32_t res) {
-    if (!(t > 0.0f)) return 0;
-    if (t >= static_cast<float>(res)) return res - 1;
-    const auto i = static_cast<std::uint32_t>(t);
-    return i < res ? i : res - 1;
-}
-
-// The second-level cell inside top cell `top_coord` (whose resolution along this axis is
-// `sub_res`) of continuous top coordinate t; t outside the top cell clamps to its border.
-inline std::uint32_t grid_sub_cell_coord(float t, std::uint32_t top_coord, std::uint32_t sub_res) {
-    return grid_cell_coord((t - static_cast<float>(top_coord)) * static_cast<float>(sub_res), sub_res);
-}
-
-inline std::uint32_t grid_top_index(const GridHeader& h, const std::uint32_t i[3]) {
-    return (i[2] * h.res[1] + i[1]) * h.res[0] + i[0];
-}
-inline std::uint32_t grid_leaf_index(const GridTopCell& t, const std::uint32_t j[3]) {
-    return t.leaf_offset + (j[2] * t.res[1] + j[1]) * t.res[0] + j[0];
-}
-
-inline constexpr std::uint32_t kNoGridLeaf = 0xffffffffu;
-
 // The leaf holding grid coordinate `c`, or kNoGridLeaf when c is outside the domain (or NaN),
 // its top cell is empty, or the view is inconsistent (hostile input: indices out of range).
 inline std::uint32_t grid_find_leaf(const GridView& g, Vec3f c) {
-    const GridHeader& h = g.header;
-    std::uint32_t i[3];
-    float t[3];
-    for (int a = 0; a < 3; ++a) {
-        if (!(c[a] >= h.lo[a] && c[a] <= h.hi[a]) || h.res[a] == 0) return kNoGridLeaf;
-        t[a] = grid_top_coordinate(h, a, c[a]);
-        i[a] = grid_cell_coord(t[a], h.res[a]);
-    }
-    const std::uint32_t ti = grid_top_index(h, i);
-    if (ti >= g.top.size()) return kNoGridLeaf;
-    const GridTopCell& top = g.top[ti];
-    if (top.res[0] == 0 || top.res[1] == 0 || top.res[2] == 0) return kNoGridLeaf;
-    std::uint32_t j[3];
-    for (int a = 0; a < 3; ++a) j[a] = grid_sub_cell_coord(t[a], i[a], top.res[a]);
-    const std::uint64_t leaf = top.leaf_offset +
-        (static_cast<std::uint64_t>(j[2]) * top.res[1] + j[1]) * top.res[0] + j[0];
+    const std::uint32_t top = grid_top_cell_index(g.header, c);
+    if (top >= g.top.size()) return kNoGridLeaf;
+    const std::uint64_t leaf = grid_leaf_in_top_cell(g.header, g.top[top], c);
     return leaf < g.leaves.size() ? static_cast<std::uint32_t>(leaf) : kNoGridLeaf;
 }
 
 }  // namespace cylacc
+#endif
+
+#endif  // CYLACC_FORMAT_GRID_LAYOUT_H

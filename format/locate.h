@@ -29,7 +29,7 @@
 
 namespace cylacc {
 
-inline constexpr std::uint32_t kNoCell = 0xffffffffu;
+using gpu::kNoCell;  // what a query returns when no cell contains the point (format/gpu_mesh.h)
 
 struct LocateCounters {
     std::uint64_t queries = 0;
@@ -115,64 +115,49 @@ inline std::uint32_t locate(const GridView& grid, const CellMeshView& mesh, Vec3
     return kNoCell;
 }
 
-// BVH: depth-first, left child first, stopping at the first cell that contains p. The
-// answer is a containing cell; where cells overlap by the predicate's tolerance (points on a
-// shared face) it need not be the lowest-numbered one.
+namespace locate_detail {
+
+// The CPU context of format/bvh_traversal.glsl: the BVH's and the mesh's spans, and the
+// counters it adds to. The shaders run the same text over section bindings.
+class BvhTraversal {
+    using uint = std::uint32_t;
+    using uint64_t = std::uint64_t;
+    using vec3 = Vec3f;
+
+  public:
+    BvhTraversal(const BvhView& bvh, const CellMeshView& mesh, LocateCounters& counters)
+        : bvh_(bvh), mesh_(mesh), counters_(counters) {}
+
+#include "format/bvh_traversal.glsl"
+
+  private:
+    uint bvh_node_count() const {
+        return bvh_.nodes.size() < 0xffffffffu ? static_cast<uint>(bvh_.nodes.size()) : 0xffffffffu;
+    }
+    BvhNode bvh_node(uint i) const { return bvh_.nodes[i]; }
+    uint64_t bvh_ref_count() const { return bvh_.refs.size(); }
+    uint bvh_ref(uint i) const { return bvh_.refs[i]; }
+    bool mesh_test_cell(uint cell, vec3 p) { return locate_test_cell(mesh_, cell, p, counters_); }
+    void count_step() {}  // the CPU has no per-pass loop budget
+    void count_internal_node() { ++counters_.internal_nodes_visited; }
+    void count_leaf_node() { ++counters_.leaf_nodes_visited; }
+    void count_invalid_reference() { ++counters_.invalid_references; }
+
+    const BvhView& bvh_;
+    const CellMeshView& mesh_;
+    LocateCounters& counters_;
+};
+
+}  // namespace locate_detail
+
+// BVH: format/bvh_traversal.glsl, depth-first, left child first, stopping at the first cell
+// that contains p.
 inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f p, LocateCounters& c) {
     ++c.queries;
     const Vec3f q = structure_coordinates(bvh.header.space, p);
-    const std::size_t count = bvh.nodes.size();
-    if (count == 0 || !bvh_node_contains(bvh.nodes[0], q)) return kNoCell;
-    std::uint32_t stack[kBvhMaxDepth];
-    std::uint32_t depth = 0;
-    std::uint32_t node = 0;
-    // Each step enters one node; a valid tree enters each node at most once.
-    for (std::size_t step = 0; step < count; ++step) {
-        const BvhNode& n = bvh.nodes[node];
-        std::uint32_t next = kNoCell;
-        if (n.is_leaf()) {
-            ++c.leaf_nodes_visited;
-            if (n.index > bvh.refs.size() || n.count > bvh.refs.size() - n.index) {
-                ++c.invalid_references;
-                return kNoCell;
-            }
-            for (std::uint32_t i = n.index; i < n.index + n.count; ++i) {
-                if (locate_test_cell(mesh, bvh.refs[i], p, c)) {
-                    ++c.found;
-                    return bvh.refs[i];
-                }
-            }
-        } else {
-            ++c.internal_nodes_visited;
-            const std::uint32_t left = node + 1, right = n.index;
-            // Children after their parent: what depth-first order gives, and what rules out cycles.
-            if (left >= count || right <= node || right >= count) {
-                ++c.invalid_references;
-                return kNoCell;
-            }
-            const bool in_left = bvh_node_contains(bvh.nodes[left], q);
-            const bool in_right = bvh_node_contains(bvh.nodes[right], q);
-            if (in_left && in_right) {
-                if (depth == kBvhMaxDepth) {
-                    ++c.invalid_references;
-                    return kNoCell;
-                }
-                stack[depth++] = right;
-                next = left;
-            } else if (in_left) {
-                next = left;
-            } else if (in_right) {
-                next = right;
-            }
-        }
-        if (next == kNoCell) {
-            if (depth == 0) return kNoCell;
-            next = stack[--depth];
-        }
-        node = next;
-    }
-    ++c.invalid_references;
-    return kNoCell;
+    const std::uint32_t cell = locate_detail::BvhTraversal(bvh, mesh, c).bvh_locate(p, q);
+    if (cell != kNoCell) ++c.found;
+    return cell;
 }
 
 // Locates points[i] into out[i] on `threads` threads (0: all hardware threads), adding the

@@ -12,17 +12,15 @@
 //   row 5   box_hi          part box maximum.xyz     reserved, zero
 //   row 6   tf              lo, 1 / (hi − lo)        reserved, zero (×2)
 //   row 7   image (u32)     width, height, max samples per ray, point count (locate mode)
-//   row 8   grid_lo         GridHeader lo.xyz        reserved, zero
-//   row 9   grid_hi         GridHeader hi.xyz        reserved, zero
-//   row 10  grid_scale      GridHeader scale.xyz     reserved, zero
-//   row 11  grid_res (u32)  GridHeader res.xyz       structure space (StructureSpace)
-//   rows 12-13  positions   SectionBinding, Vec3f (12 B) per vertex, axis frame
+//   rows 8-11   grid        the grid's GridHeader as the archive stores it (format/grid_layout.h);
+//                           zero for BVHs
+//   rows 12-13  positions   SectionBinding, Vec3f (12 B) per vertex, axis frame (format/gpu_mesh.h)
 //   rows 14-15  hexes       SectionBinding, 8 × u32 (32 B) per cell, VTK order
 //   rows 16-17  field       SectionBinding, f32 per vertex: the frame being rendered
 //   rows 18-19  nodes       grids: GridTopCell (16 B); BVHs: BvhNode (32 B)
 //   rows 20-21  leaves      grids: GridLeaf (8 B); BVHs: unused, empty
 //   rows 22-23  refs        SectionBinding, u32 mesh cell indices
-//   row 24  tables (u64)    x: address of kTfTableSize vec4 (TfTable.rgba); y: address of the
+//   row 24  tables (u64)    x: address of a TfTableEntries (the TfTable's rgba); y: address of the
 //                           input points (locate mode: vec4 per point, xyz used), else 0
 //   row 25  outputs (u64)   x: address of width × height vec4 RGBA (premultiplied);
 //                           y: address of width × height RaycastCounters (render mode: always,
@@ -49,7 +47,9 @@
 #ifndef CYLACC_FORMAT_RENDER_PARAMS_H
 #define CYLACC_FORMAT_RENDER_PARAMS_H
 
+#include "format/gpu_mesh.h"
 #include "format/gpu_shared.h"
+#include "format/grid_layout.h"
 
 CYLACC_GPU_NAMESPACE_BEGIN
 
@@ -94,7 +94,17 @@ CYLACC_GPU_CONST(uint, kRayDone, 16u);
 CYLACC_GPU_CONST(uint, kDefaultSamplesPerPass, 1024u);
 CYLACC_GPU_CONST(uint, kDefaultLoopIterationsPerPass, 4096u);
 
-CYLACC_GPU_CONST(uint, kRaycastNoCell, 0xffffffffu);
+// Sample k of a ray sits at (k + ½)·step; k stays below 2^24, where float still counts in ones
+// (runtime/ray_sampling.h).
+CYLACC_GPU_CONST(uint, kMaxSampleIndex, 16777216u);
+
+// Entries of the transfer function's table (runtime/transfer_function.h, TfTable).
+CYLACC_GPU_CONST(uint, kTfTableSize, 256u);
+
+CYLACC_GPU_STRUCT(TfTableEntries) {
+    vec4 rgba[kTfTableSize];  // entry i: the colour at value lo + i/(N−1)·(hi − lo)
+}
+CYLACC_GPU_STRUCT_END(TfTableEntries, 256);
 
 CYLACC_GPU_STRUCT(RenderParams) {
     vec4 eye_step;
@@ -105,10 +115,7 @@ CYLACC_GPU_STRUCT(RenderParams) {
     vec4 box_hi;
     vec4 tf;
     uvec4 image;
-    vec4 grid_lo;
-    vec4 grid_hi;
-    vec4 grid_scale;
-    uvec4 grid_res;
+    GridHeader grid;
     SectionBinding positions;
     SectionBinding hexes;
     SectionBinding field;
@@ -119,7 +126,7 @@ CYLACC_GPU_STRUCT(RenderParams) {
     u64vec2 outputs;
     uvec4 march;
 }
-CYLACC_GPU_STRUCT_END(RenderParams);
+CYLACC_GPU_STRUCT_END(RenderParams, 27);
 
 // Per pixel, with counters on (saturating at 2^32 − 1).
 //   row 0  work   samples taken, cells tested, internal nodes visited, leaf nodes visited
@@ -130,32 +137,14 @@ CYLACC_GPU_STRUCT(RaycastCounters) {
     uvec4 work;
     uvec4 misc;
 }
-CYLACC_GPU_STRUCT_END(RaycastCounters);
+CYLACC_GPU_STRUCT_END(RaycastCounters, 2);
 
 CYLACC_GPU_STRUCT(RaycastPush) {
     u64vec2 params;  // x: device address of the RenderParams; y: reserved, zero
 }
-CYLACC_GPU_STRUCT_END(RaycastPush);
+CYLACC_GPU_STRUCT_END(RaycastPush, 1);
 
 CYLACC_GPU_NAMESPACE_END
 
-#ifdef __cplusplus
-static_assert(sizeof(cylacc::gpu::RenderParams) == 432);
-static_assert(offsetof(cylacc::gpu::RenderParams, image) == 7 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, grid_lo) == 8 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, grid_res) == 11 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, positions) == 12 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, hexes) == 14 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, field) == 16 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, nodes) == 18 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, leaves) == 20 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, refs) == 22 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, tables) == 24 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, outputs) == 25 * 16);
-static_assert(offsetof(cylacc::gpu::RenderParams, march) == 26 * 16);
-static_assert(sizeof(cylacc::gpu::RaycastCounters) == 32);
-static_assert(offsetof(cylacc::gpu::RaycastCounters, misc) == 16);
-static_assert(sizeof(cylacc::gpu::RaycastPush) == 16);
-#endif
 
 #endif  // CYLACC_FORMAT_RENDER_PARAMS_H

@@ -17,10 +17,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-static_assert(kBvhMaxDepth == 64, "shaders/raycast_bvh.glsl kBvhMaxDepthGpu");
-static_assert(kMaxSampleIndex == 16777216u, "shaders/raycast_sampling.glsl kMaxSampleIndexGpu");
-static_assert(kTfTableSize == 256, "shaders/raycast_sampling.glsl kTfTableSizeGpu");
-static_assert(sizeof(Hex) == 32 && sizeof(GridTopCell) == 16 && sizeof(GridLeaf) == 8 && sizeof(BvhNode) == 32);
 
 template <class T>
 std::span<const std::byte> bytes_of(std::span<const T> v) {
@@ -134,11 +130,7 @@ std::string GpuScene::load_summary() const {
 }
 
 void GpuScene::fill(gpu::RenderParams& p) const {
-    const GridHeader& h = grid_header_;
-    p.grid_lo = row(h.lo, 0);
-    p.grid_hi = row(h.hi, 0);
-    p.grid_scale = row(h.scale, 0);
-    p.grid_res = {h.res[0], h.res[1], h.res[2], h.space};
+    p.grid = grid_header_;
     p.positions = positions_.binding();
     p.hexes = hexes_.binding();
     p.field = field_.binding();

@@ -107,7 +107,7 @@ struct GpuRenderConfig {
 
 // One point located by the kernel as a sample of the render would locate it.
 struct GpuLocateResult {
-    std::uint32_t cell = gpu::kRaycastNoCell;
+    std::uint32_t cell = gpu::kNoCell;
     Vec3f uvw{};  // the predicate's parametric coordinates in `cell`
     float value = 0;
     std::uint32_t cells_tested = 0, internal_nodes = 0, leaf_nodes = 0;

@@ -28,6 +28,7 @@
 #include <limits>
 
 #include "format/cell_bounds.h"
+#include "format/render_params.h"  // kMaxSampleIndex, shared with the shader
 #include "format/vec3.h"
 
 namespace cylacc {
@@ -44,7 +45,7 @@ inline constexpr double kDefaultTerminationAlpha = 0.99;
 // Default step when none is given: the part's diagonal over this many samples.
 inline constexpr double kDefaultSamplesPerDiagonal = 512.0;
 // Sample indices stay below 2^24 so that T(k) is exact in float as in double.
-inline constexpr std::uint32_t kMaxSampleIndex = 1u << 24;
+using gpu::kMaxSampleIndex;
 
 template <class T>
 struct RayInterval {

@@ -28,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "format/render_params.h"  // kTfTableSize and TfTableEntries, shared with the shader
 #include "runtime/ray_sampling.h"
 
 namespace cylacc {
@@ -82,13 +83,14 @@ TransferFunction load_transfer_function(const std::filesystem::path& path);
 // The --tf option: a built-in name, else a file path (write ./viridis to read a file of that name).
 TransferFunction transfer_function_from_option(const std::string& text);
 
-inline constexpr std::uint32_t kTfTableSize = 256;
+using gpu::kTfTableSize;
 
 struct TfTable {
     std::array<std::array<float, 4>, kTfTableSize> rgba{};  // entry i: value lo + i/(N−1)·(hi − lo)
     float lo = 0;
     float inv_span = 1;  // 1 / (hi − lo)
 };
+static_assert(sizeof(TfTable::rgba) == sizeof(gpu::TfTableEntries), "the GPU reads rgba as one TfTableEntries");
 
 TfTable sample_table(const TransferFunction& tf);
 

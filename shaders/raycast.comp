@@ -88,7 +88,7 @@ uint locate_cell(vec3 p) {
 // The field at p, if some cell contains it.
 bool sample_value(vec3 p, out float value) {
     value = 0.0f;
-    if (locate_cell(p) == kRaycastNoCell) return false;
+    if (locate_cell(p) == kNoCell) return false;
     float values[8];
     if (!mesh_cell_values(values)) return false;
     if (kInterpolation == kInterpolationInverseDistance) {
@@ -105,18 +105,18 @@ void locate_point(uint index) {
     vec3 p = Vec4InRef(P.tables.y).v[index].xyz;
     float value = 0.0f;
     uint cell = locate_cell(p);
-    if (cell != kRaycastNoCell) {
+    if (cell != kNoCell) {
         float values[8];
         if (mesh_cell_values(values)) {
             value = kInterpolation == kInterpolationInverseDistance ? mesh_interpolate_inverse_distance(values, p)
                                                                     : interpolate_trilinear(values, g_cell_uvw);
         }
     }
-    Vec4OutRef(P.outputs.x).v[index] = vec4(cell == kRaycastNoCell ? vec3(0.0f) : g_cell_uvw, value);
+    Vec4OutRef(P.outputs.x).v[index] = vec4(cell == kNoCell ? vec3(0.0f) : g_cell_uvw, value);
     if (kCounters != 0u) {
         CountersOutRef(P.outputs.y).v[index] = RaycastCounters(
             uvec4(cell, W.cells_tested, W.internal_nodes, W.leaf_nodes),
-            uvec4(cell == kRaycastNoCell ? 0u : 1u, W.invalid_references, W.not_converged, 0u));
+            uvec4(cell == kNoCell ? 0u : 1u, W.invalid_references, W.not_converged, 0u));
     }
 }
 
@@ -172,7 +172,7 @@ void main() {
             uint i = samples;
             uint k = first + i;
             float t = sample_t(k, step);
-            if (k >= kMaxSampleIndexGpu || !(t < t1)) {
+            if (k >= kMaxSampleIndex || !(t < t1)) {
                 ended = true;
                 break;
             }

@@ -9,24 +9,7 @@
 #define CYLACC_SHADERS_RAYCAST_MESH_GLSL
 
 #include "shaders/hex_predicate.glsl"
-
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshPositionRef {
-    float x, y, z;
-};
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshHexRef {
-    uint v[8];
-};
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshF32Ref {
-    float v;
-};
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer MeshU32Ref {
-    uint v;
-};
-
-// Whether `i` indexes a section; element counts may exceed 32 bits, indices never do.
-bool section_has(SectionBinding b, uint i) { return uint64_t(i) < section_element_count(b); }
-
-uint section_u32(SectionBinding b, uint i) { return MeshU32Ref(section_element_address(b, i)).v; }
+#include "shaders/section_elements.glsl"
 
 // The cell last tested by mesh_test_cell: its vertices and corners, which interpolation reads
 // once the containing cell is found (the last cell tested is the one found).
@@ -40,14 +23,14 @@ bool mesh_test_cell(uint cell, vec3 p) {
         ++W.invalid_references;
         return false;
     }
-    MeshHexRef hex = MeshHexRef(section_element_address(P.hexes, cell));
+    MeshHex hex = section_hex(P.hexes, cell);
     for (int k = 0; k < 8; ++k) {
-        uint v = hex.v[k];
+        uint v = hex.vertex[k];
         if (!section_has(P.positions, v)) {
             ++W.invalid_references;
             return false;
         }
-        MeshPositionRef c = MeshPositionRef(section_element_address(P.positions, v));
+        MeshPosition c = section_position(P.positions, v);
         g_cell_vertices[k] = v;
         g_cell_corners[k] = vec3(c.x, c.y, c.z);
     }
@@ -70,7 +53,7 @@ bool mesh_cell_values(out float values[8]) {
             ++W.invalid_references;
             return false;
         }
-        values[k] = MeshF32Ref(section_element_address(P.field, v)).v;
+        values[k] = section_f32(P.field, v);
     }
     return true;
 }

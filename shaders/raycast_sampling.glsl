@@ -9,9 +9,6 @@
 #ifndef CYLACC_SHADERS_RAYCAST_SAMPLING_GLSL
 #define CYLACC_SHADERS_RAYCAST_SAMPLING_GLSL
 
-const uint kMaxSampleIndexGpu = 16777216u;  // runtime/ray_sampling.h kMaxSampleIndex (2^24)
-const uint kTfTableSizeGpu = 256u;          // runtime/transfer_function.h kTfTableSize
-
 float std_min(float a, float b) { return b < a ? b : a; }
 float std_max(float a, float b) { return a < b ? b : a; }
 
@@ -64,7 +61,7 @@ float sample_t(uint k, float step) {
 uint first_sample_index(float t0, float step) {
     precise float q = t0 / step - 0.5f;
     float k = ceil(q);
-    if (!(k < float(kMaxSampleIndexGpu))) return kMaxSampleIndexGpu;
+    if (!(k < float(kMaxSampleIndex))) return kMaxSampleIndex;
     uint first = k > 0.0f ? uint(k) : 0u;
     if (sample_t(first, step) < t0) ++first;
     return first;
@@ -78,18 +75,18 @@ vec3 sample_point(RaySetup ray, float t) {
 }
 
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer TfTableRef {
-    vec4 rgba[kTfTableSizeGpu];
+    TfTableEntries entries;
 };
 
 // tf_table_lookup: linear interpolation between table entries; NaN maps to entry 0.
 vec4 tf_lookup(TfTableRef table, float value) {
-    const float last = float(kTfTableSizeGpu - 1u);
+    const float last = float(kTfTableSize - 1u);
     precise float x = (value - P.tf.x) * P.tf.y;
     precise float xs = x > 0.0f ? std_min(x, 1.0f) * last : 0.0f;
-    uint i = min(uint(floor(xs)), kTfTableSizeGpu - 2u);
+    uint i = min(uint(floor(xs)), kTfTableSize - 2u);
     precise float f = xs - float(i);
-    vec4 e0 = table.rgba[i];
-    vec4 e1 = table.rgba[i + 1u];
+    vec4 e0 = table.entries.rgba[i];
+    vec4 e1 = table.entries.rgba[i + 1u];
     precise vec4 c = vec4(e0.x + f * (e1.x - e0.x), e0.y + f * (e1.y - e0.y), e0.z + f * (e1.z - e0.z),
                           e0.w + f * (e1.w - e0.w));
     return c;

@@ -24,15 +24,8 @@ CYLACC_GPU_STRUCT(SectionGatherParams) {
     SectionBinding source;
     u64vec2 results;
 }
-CYLACC_GPU_STRUCT_END(SectionGatherParams);
+CYLACC_GPU_STRUCT_END(SectionGatherParams, 4);
 
 CYLACC_GPU_NAMESPACE_END
-
-#ifdef __cplusplus
-static_assert(sizeof(cylacc::gpu::SectionGatherParams) == 64);
-static_assert(offsetof(cylacc::gpu::SectionGatherParams, image) == 0);
-static_assert(offsetof(cylacc::gpu::SectionGatherParams, source) == 16);
-static_assert(offsetof(cylacc::gpu::SectionGatherParams, results) == 48);
-#endif
 
 #endif  // CYLACC_SHADERS_SECTION_GATHER_H
