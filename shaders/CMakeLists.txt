@@ -4,6 +4,11 @@
 # their path from the source root (`#include "format/gpu_shared.h"`); glslc's depfile makes an
 # edit to any included header rebuild the shaders that include it. *.glsl and *.h here are
 # include files, not compiled on their own.
+#
+# Each shader is also compiled without optimisation, which keeps the names of its structs and
+# members, into the library cylacc_shader_reflection (`cylacc::shaders::<name>_reflection()`):
+# tests/runtime/gpu_shared_test.cpp reads the layouts glslang gave every struct the shaders read
+# from it. Optimisation does not move an Offset or ArrayStride, it only strips the names.
 find_package(Vulkan REQUIRED COMPONENTS glslc)
 find_program(CYLACC_SPIRV_VAL spirv-val REQUIRED)
 
@@ -15,6 +20,7 @@ set(gen_dir ${PROJECT_BINARY_DIR}/generated/shaders)
 file(MAKE_DIRECTORY ${gen_dir})
 
 set(embedded_sources)
+set(reflection_sources)
 foreach(src IN LISTS shader_sources)
   get_filename_component(name ${src} NAME_WE)
   if(NOT name MATCHES "^[a-z][a-z0-9_]*$")
@@ -38,7 +44,27 @@ foreach(src IN LISTS shader_sources)
     COMMENT "embed ${name}.spv"
     VERBATIM)
   list(APPEND embedded_sources ${gen_dir}/${name}.spv.cpp)
+
+  set(named_spv ${gen_dir}/${name}_reflection.spv)
+  add_custom_command(
+    OUTPUT ${named_spv}
+    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O0 -Werror -I${PROJECT_SOURCE_DIR}
+            -MD -MF ${named_spv}.d -MT ${named_spv} -o ${named_spv} ${src}
+    DEPENDS ${src}
+    DEPFILE ${named_spv}.d
+    COMMENT "glslc -O0 ${name}.comp (names kept for the layout test)"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${gen_dir}/${name}_reflection.spv.h ${gen_dir}/${name}_reflection.spv.cpp
+    COMMAND ${CMAKE_COMMAND} -DSPV=${named_spv} -DNAME=${name}_reflection -DSOURCE=${name}.comp
+            -DOUT_DIR=${gen_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    DEPENDS ${named_spv} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    COMMENT "embed ${name}_reflection.spv"
+    VERBATIM)
+  list(APPEND reflection_sources ${gen_dir}/${name}_reflection.spv.cpp)
 endforeach()
 
 add_library(cylacc_shaders STATIC ${embedded_sources})
 target_include_directories(cylacc_shaders PUBLIC ${PROJECT_BINARY_DIR}/generated)
+add_library(cylacc_shader_reflection STATIC ${reflection_sources})
+target_include_directories(cylacc_shader_reflection PUBLIC ${PROJECT_BINARY_DIR}/generated)

@@ -39,7 +39,7 @@ cylacc_test_suite(oracles    cylacc_oracles cylacc_structures cylacc_synthetic c
 cylacc_test_suite(cli        cylacc_cli cylacc_runtime)
 cylacc_test_suite(bake       cylacc_bake)
 cylacc_test_suite(validate   cylacc_validate_passes)
-cylacc_test_suite(runtime    cylacc_runtime)
+cylacc_test_suite(runtime    cylacc_runtime cylacc_shader_reflection)
 cylacc_test_suite(render     cylacc_runtime)
 cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic)
 
