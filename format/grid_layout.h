@@ -101,26 +101,33 @@ CYLACC_GPU_FN uint64_t grid_leaf_index(GridTopCell t, const uint j[3]) {
            uint64_t(j[0]);
 }
 
-// The index of the top cell holding grid coordinate `c`, kNoGridLeaf when c is outside the
-// domain (or NaN) or the grid has no cells along an axis.
-CYLACC_GPU_FN uint grid_top_cell_index(GridHeader h, vec3 c) {
+// Where a grid coordinate lies in the top grid: the index of its top cell (kNoGridLeaf when it is
+// outside the domain, or NaN, or the grid has no cells along an axis), that cell's coordinates
+// and the continuous top coordinates the second level is found from.
+struct GridTopPoint {
+    uint index;
     uint i[3];
+    float t[3];
+};
+
+CYLACC_GPU_FN GridTopPoint grid_top_point(GridHeader h, vec3 c) {
+    GridTopPoint p CYLACC_GPU_ZERO;
+    p.index = kNoGridLeaf;
     for (int a = 0; a < 3; ++a) {
-        if (!(c[a] >= h.lo[a] && c[a] <= h.hi[a]) || h.res[a] == 0u) return kNoGridLeaf;
-        i[a] = grid_cell_coord(grid_top_coordinate(h, a, c[a]), h.res[a]);
+        if (!(c[a] >= h.lo[a] && c[a] <= h.hi[a]) || h.res[a] == 0u) return p;
+        p.t[a] = grid_top_coordinate(h, a, c[a]);
+        p.i[a] = grid_cell_coord(p.t[a], h.res[a]);
     }
-    return grid_top_index(h, i);
+    p.index = grid_top_index(h, p.i);
+    return p;
 }
 
-// The leaf holding grid coordinate `c` inside its top cell `top` (as grid_top_cell_index found
-// it), or 2^64 − 1, past every leaf, when the top cell is empty.
-CYLACC_GPU_FN uint64_t grid_leaf_in_top_cell(GridHeader h, GridTopCell top, vec3 c) {
+// The leaf holding the point inside its top cell `top`, or 2^64 − 1, past every leaf, when the
+// top cell is empty.
+CYLACC_GPU_FN uint64_t grid_leaf_in_top_cell(GridTopPoint p, GridTopCell top) {
     if (top.res[0] == 0u || top.res[1] == 0u || top.res[2] == 0u) return ~uint64_t(0);
     uint j[3];
-    for (int a = 0; a < 3; ++a) {
-        float t = grid_top_coordinate(h, a, c[a]);
-        j[a] = grid_sub_cell_coord(t, grid_cell_coord(t, h.res[a]), top.res[a]);
-    }
+    for (int a = 0; a < 3; ++a) j[a] = grid_sub_cell_coord(p.t[a], p.i[a], top.res[a]);
     return grid_leaf_index(top, j);
 }
 
@@ -138,7 +145,8 @@ using gpu::grid_cell_coord;
 using gpu::grid_leaf_in_top_cell;
 using gpu::grid_leaf_index;
 using gpu::grid_sub_cell_coord;
-using gpu::grid_top_cell_index;
+using gpu::grid_top_point;
+using gpu::GridTopPoint;
 using gpu::grid_top_coordinate;
 using gpu::grid_top_index;
 using gpu::GridHeader;
@@ -157,9 +165,9 @@ struct GridView {
 // The leaf holding grid coordinate `c`, or kNoGridLeaf when c is outside the domain (or NaN),
 // its top cell is empty, or the view is inconsistent (hostile input: indices out of range).
 inline std::uint32_t grid_find_leaf(const GridView& g, Vec3f c) {
-    const std::uint32_t top = grid_top_cell_index(g.header, c);
-    if (top >= g.top.size()) return kNoGridLeaf;
-    const std::uint64_t leaf = grid_leaf_in_top_cell(g.header, g.top[top], c);
+    const GridTopPoint p = grid_top_point(g.header, c);
+    if (p.index >= g.top.size()) return kNoGridLeaf;
+    const std::uint64_t leaf = grid_leaf_in_top_cell(p, g.top[p.index]);
     return leaf < g.leaves.size() ? static_cast<std::uint32_t>(leaf) : kNoGridLeaf;
 }
 

@@ -9,9 +9,9 @@
 
 // grid_find_leaf of format/grid_layout.h; the counts are the sections', not the header's.
 uint grid_find_leaf(vec3 c) {
-    uint top = grid_top_cell_index(P.grid, c);
-    if (!section_has(P.nodes, top)) return kNoGridLeaf;
-    uint64_t leaf = grid_leaf_in_top_cell(P.grid, section_top_cell(P.nodes, top), c);
+    GridTopPoint p = grid_top_point(P.grid, c);
+    if (!section_has(P.nodes, p.index)) return kNoGridLeaf;
+    uint64_t leaf = grid_leaf_in_top_cell(p, section_top_cell(P.nodes, p.index));
     return leaf < section_element_count(P.leaves) ? uint(leaf) : kNoGridLeaf;
 }
 
