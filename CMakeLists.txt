@@ -16,7 +16,7 @@ option(CYLACC_WERROR "Treat warnings as errors" OFF)
 option(CYLACC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CYLACC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(CYLACC_BUILD_BENCH "Build the benchmark programs under bench/" ON)
-option(CYLACC_FUZZ "Build the libFuzzer targets under format/fuzz (clang only)" OFF)
+option(CYLACC_FUZZ "Build the libFuzzer targets under tests/fuzz (clang only)" OFF)
 
 # Warnings apply to cylacc's own targets only (see cylacc_target_defaults), never to
 # third-party headers, which are included as SYSTEM.
@@ -41,19 +41,38 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(pugixml REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# cylacc_include_root(OUT FOLDER): the include root that exposes FOLDER (an absolute path inside
+# the source tree) and nothing else: include_roots/<id>/<FOLDER's path> in the build tree is a
+# link to FOLDER, so code that can see this root writes `#include "format/geometry/vec3.h"` and
+# can reach no sibling folder through it.
+function(cylacc_include_root out folder)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${folder})
+  string(MAKE_C_IDENTIFIER "${rel}" id)
+  set(root ${PROJECT_BINARY_DIR}/include_roots/${id})
+  get_filename_component(parent ${root}/${rel} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(REMOVE ${root}/${rel})
+  file(CREATE_LINK ${folder} ${root}/${rel} SYMBOLIC)
+  set(${out} ${root} PARENT_SCOPE)
+endfunction()
+
 # cylacc_library(NAME DIR [DEPS ...]): one static library per folder, its sources found by glob
-# so that adding a file needs no CMake edit. The DEPS of each call are the dependency graph;
-# a folder that holds only headers so far becomes an INTERFACE library.
+# so that adding a file needs no CMake edit. The DEPS of each call are the dependency graph, and
+# the build enforces it: a library publishes only its own folder's include root, so a header of a
+# library that is not among a target's (transitive) DEPS is "No such file" there (runtime/ cannot
+# include preprocess/, format/ cannot include tests/ or shaders/; tests/layering checks this).
+# A folder that holds only headers so far becomes an INTERFACE library.
 function(cylacc_library name dir)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  cylacc_include_root(root ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
   if(sources)
     add_library(${name} STATIC ${sources})
-    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+    target_include_directories(${name} PUBLIC ${root} ${PROJECT_BINARY_DIR}/generated)
     target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE cylacc_warnings)
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+    target_include_directories(${name} INTERFACE ${root} ${PROJECT_BINARY_DIR}/generated)
     target_link_libraries(${name} INTERFACE ${ARG_DEPS})
   endif()
 endfunction()
@@ -71,7 +90,7 @@ add_subdirectory(preprocess)
 add_subdirectory(shaders)
 add_subdirectory(runtime)
 if(CYLACC_FUZZ)
-  add_subdirectory(format/fuzz)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(CYLACC_BUILD_TESTS)

@@ -1,12 +1,12 @@
 #pragma once
-// The command lines of the benchmark programs, in the option table of format/command_line.h:
+// The command lines of the benchmark programs, in the option table of format/common/command_line.h:
 // every program runs under run_tool, so each has --help, --version, the tools' checks and
 // messages and their exit codes, and the options all of them share (--scale, --parts,
 // --threads) are written here once.
 #include <string>
 #include <vector>
 
-#include "format/command_line.h"
+#include "format/common/command_line.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 
 namespace cylacc::bench {

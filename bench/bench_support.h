@@ -3,7 +3,7 @@
 // paper's sampling distances, a pump part as the structures see it, the structures built by kind
 // and measured, and the sample points a 768×768 view takes along its rays.
 //
-// The view samples are those the renderer takes (runtime/cpu_renderer.h, float path): the
+// The view samples are those the renderer takes (runtime/render/cpu_renderer.h, float path): the
 // default camera of the part, RayGenerator<float>, the float slab test against the part's box,
 // samples at t_k = (k + ½)·step from the eye for every k with t_k in [t0, t1), p = o + t·d in
 // float. No early termination, so the count depends only on the view and the step. A frame's
@@ -29,15 +29,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/locate.h"
+#include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/mesh/mesh_reader.h"
 #include "preprocess/structures/structure_builder.h"
 #include "preprocess/structures/structure_stats.h"
 #include "preprocess/synthetic/synthetic_pump.h"
-#include "runtime/camera.h"
-#include "runtime/cpu_renderer.h"
-#include "runtime/ray_sampling.h"
+#include "runtime/render/camera.h"
+#include "runtime/render/cpu_renderer.h"
+#include "runtime/render/ray_sampling.h"
 
 namespace cylacc::bench {
 

@@ -23,8 +23,8 @@
 
 #include "bench/bench_options.h"
 #include "bench/bench_support.h"
-#include "format/hex_predicate.h"
-#include "format/locate.h"
+#include "format/geometry/hex_predicate.h"
+#include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/exact/exact_bounds_check.h"
 #include "preprocess/structures/two_level_grid_builder.h"

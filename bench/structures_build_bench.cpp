@@ -24,7 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_options.h"
-#include "format/locate.h"
+#include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/structures/structure_builder.h"
 #include "preprocess/structures/structure_stats.h"

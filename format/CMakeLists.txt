@@ -1,3 +1,16 @@
-# format/: the archive, the plain-data layouts every tool shares, the geometry arithmetic the
-# shaders mirror, and the small CLI helpers. It links nothing heavy: zstd, xxHash, threads.
-cylacc_library(cylacc_format . DEPS PkgConfig::ZSTD PkgConfig::XXHASH Threads::Threads nlohmann_json::nlohmann_json)
+# format/: what every tool shares, in three layers, each its own library that sees only the
+# layers below it. It links nothing heavy: zstd, xxHash, nlohmann-json, threads.
+#   common/    errors, exit codes, files (atomic writes, memory maps), threads, progress, the
+#              command-line table, work counters
+#   geometry/  vectors, cells, the axis frame and (r, θ, h), cell bounds, the hex predicate, the
+#              error model, the structures' plain-data layouts and their CPU traversal, and the
+#              C++/GLSL layout macros (gpu_shared.h) through which the shaders read the same records
+#   archive/   the .cylacc container (layout, codecs, checksums, reader, writer, validator) and
+#              the scene archive that indexes its sections
+cylacc_library(cylacc_common   common   DEPS Threads::Threads)
+cylacc_library(cylacc_geometry geometry DEPS cylacc_common)
+cylacc_library(cylacc_archive  archive  DEPS cylacc_geometry PkgConfig::ZSTD PkgConfig::XXHASH nlohmann_json::nlohmann_json)
+
+# All of format/, for the tools and tests that want the whole shared layer.
+add_library(cylacc_format INTERFACE)
+target_link_libraries(cylacc_format INTERFACE cylacc_archive)

@@ -1,7 +1,17 @@
 # runtime/: memory-map an archive and ray-cast it. Never links CGAL, Embree or OpenMesh.
+#   vulkan/  the thin Vulkan layer: instance and device, buffers and uploads, compute kernels
+#            (the buffers lay out their address tables with format/geometry/gpu_shared.h)
+#   image/   images and their writers (EXR, PNG), the SVG plot
+#   render/  camera, transfer functions, the CPU and GPU renderers, one render and the sweep
 find_package(Vulkan REQUIRED COMPONENTS glslc)
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
 
-cylacc_library(cylacc_runtime . DEPS cylacc_format cylacc_shaders Vulkan::Vulkan OpenEXR::OpenEXR PNG::PNG)
+cylacc_library(cylacc_vulkan vulkan DEPS cylacc_geometry Vulkan::Vulkan)
+cylacc_library(cylacc_image  image  DEPS cylacc_common OpenEXR::OpenEXR PNG::PNG)
+cylacc_library(cylacc_render render DEPS cylacc_archive cylacc_vulkan cylacc_image cylacc_shaders)
+
+add_library(cylacc_runtime INTERFACE)
+target_link_libraries(cylacc_runtime INTERFACE cylacc_render)
+
 cylacc_tool(cylacc-render tools/cylacc_render.cpp cylacc_runtime)

@@ -1,7 +1,7 @@
 # shaders/: every *.comp is compiled by glslc to SPIR-V at build time, checked by spirv-val and
 # embedded in the library cylacc_shaders as words: generated/shaders/<name>.spv.h declares
 # `std::span<const std::uint32_t> cylacc::shaders::<name>()`. Shaders include shared headers by
-# their path from the source root (`#include "format/gpu_shared.h"`); glslc's depfile makes an
+# their path from the source root (`#include "format/geometry/gpu_shared.h"`); glslc's depfile makes an
 # edit to any included header rebuild the shaders that include it. *.glsl and *.h here are
 # include files, not compiled on their own.
 #
@@ -14,6 +14,11 @@ find_program(CYLACC_SPIRV_VAL spirv-val REQUIRED)
 
 # Vulkan 1.2 is the oldest target with buffer device address in core; the runtime asks for 1.2.
 set(CYLACC_SPIRV_ENV vulkan1.2)
+
+cylacc_include_root(shaders_root ${CMAKE_CURRENT_SOURCE_DIR})
+cylacc_include_root(common_root ${PROJECT_SOURCE_DIR}/format/common)
+cylacc_include_root(geometry_root ${PROJECT_SOURCE_DIR}/format/geometry)
+set(shader_includes -I${shaders_root} -I${common_root} -I${geometry_root})
 
 file(GLOB shader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
 set(gen_dir ${PROJECT_BINARY_DIR}/generated/shaders)
@@ -29,7 +34,7 @@ foreach(src IN LISTS shader_sources)
   set(spv ${gen_dir}/${name}.spv)
   add_custom_command(
     OUTPUT ${spv}
-    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O -Werror -I${PROJECT_SOURCE_DIR}
+    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O -Werror ${shader_includes}
             -MD -MF ${spv}.d -MT ${spv} -o ${spv} ${src}
     COMMAND ${CYLACC_SPIRV_VAL} --target-env ${CYLACC_SPIRV_ENV} ${spv}
     DEPENDS ${src}
@@ -48,7 +53,7 @@ foreach(src IN LISTS shader_sources)
   set(named_spv ${gen_dir}/${name}_reflection.spv)
   add_custom_command(
     OUTPUT ${named_spv}
-    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O0 -Werror -I${PROJECT_SOURCE_DIR}
+    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O0 -Werror ${shader_includes}
             -MD -MF ${named_spv}.d -MT ${named_spv} -o ${named_spv} ${src}
     DEPENDS ${src}
     DEPFILE ${named_spv}.d

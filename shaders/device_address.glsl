@@ -1,4 +1,4 @@
-// Buffer device address access to sections (format/gpu_shared.h, SectionBinding). Every section
+// Buffer device address access to sections (format/geometry/gpu_shared.h, SectionBinding). Every section
 // is reached this way, whatever its size: a storage-buffer descriptor could not span more than
 // maxStorageBufferRange (128 MiB on lavapipe), an address can span the whole allocation, and a
 // section too large for one allocation is chunked, with a table of chunk addresses.
@@ -9,7 +9,7 @@
 #ifndef CYLACC_SHADERS_DEVICE_ADDRESS_GLSL
 #define CYLACC_SHADERS_DEVICE_ADDRESS_GLSL
 
-#include "format/gpu_shared.h"
+#include "format/geometry/gpu_shared.h"
 
 layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer ChunkTable {
     uint64_t chunk[];

@@ -1,14 +1,14 @@
-// Point in hexahedron, float: the GLSL transcription of format/hex_predicate.h, step for step
+// Point in hexahedron, float: the GLSL transcription of format/geometry/hex_predicate.h, step for step
 // (quick reject, relative coordinates, damped Newton from the centre with the nodal residual,
 // Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³, backtracking by
 // halving, one polishing step after convergence when it would move the iterate by more than
-// kHexPolishStepF). Tolerances come from format/cyl_math.glsl, the single definition the C++
-// side also compiles. Keep the two in lockstep: the stored bounds (format/error_model.h) are only
+// kHexPolishStepF). Tolerances come from format/geometry/cyl_math.glsl, the single definition the C++
+// side also compiles. Keep the two in lockstep: the stored bounds (format/geometry/error_model.h) are only
 // valid for exactly this arithmetic.
 #ifndef CYLACC_HEX_PREDICATE_GLSL
 #define CYLACC_HEX_PREDICATE_GLSL
 
-#include "format/cyl_math.glsl"
+#include "format/geometry/cyl_math.glsl"
 
 struct HexLocation {
     bool inside;

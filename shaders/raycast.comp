@@ -1,23 +1,23 @@
 #version 460
 // The paper's ray caster (its sections 3 and 7.3) over one part, one ray per pixel: samples
-// evenly spaced inside the part's box (runtime/ray_sampling.h), each located through the
+// evenly spaced inside the part's box (runtime/render/ray_sampling.h), each located through the
 // acceleration structure the specialization constant kStructure names (raycast_grid.glsl,
-// raycast_bvh.glsl: the order and the counting of format/locate.h), interpolated (trilinear in
+// raycast_bvh.glsl: the order and the counting of format/geometry/locate.h), interpolated (trilinear in
 // the predicate's (u, v, w), or inverse distance), mapped by the transfer-function table,
 // corrected for the step and composited front to back until the pixel saturates.
 //
 // Every loop is bounded whatever the data: samples by the per-ray cap and the 2^24 sample
 // index, a leaf's cells by the reference count, BVH traversal by the node count with a fixed
-// stack, Newton by its iteration count; and a render is resumable (format/render_params.h): a
+// stack, Newton by its iteration count; and a render is resumable (format/geometry/render_params.h): a
 // pass stops a ray once it has used the pass's budget of samples or of loop iterations, counted in
-// W.loop_iterations, and the next pass resumes it at the same sample. format/render_params.h
+// W.loop_iterations, and the next pass resumes it at the same sample. format/geometry/render_params.h
 // describes the inputs and outputs.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
 #include "shaders/device_address.glsl"
-#include "format/render_params.h"
+#include "format/geometry/render_params.h"
 
 layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z = 1) in;
 layout(constant_id = 2) const uint kStructure = 0u;      // kStructure*
@@ -41,7 +41,7 @@ layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer C
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vec4InRef {
     vec4 v[];
 };
-// Render mode: the outputs are also the rays' state between passes (format/render_params.h).
+// Render mode: the outputs are also the rays' state between passes (format/geometry/render_params.h).
 layout(buffer_reference, std430, buffer_reference_align = 16) buffer Vec4StateRef {
     vec4 v[];
 };
@@ -49,7 +49,7 @@ layout(buffer_reference, std430, buffer_reference_align = 16) buffer CountersSta
     RaycastCounters v[];
 };
 
-// Work of the current ray (or point), the counters of format/locate.h.
+// Work of the current ray (or point), the counters of format/geometry/locate.h.
 struct RaycastWork {
     uint cells_tested;
     uint internal_nodes;
@@ -72,7 +72,7 @@ RaycastWork W;
 const bool kIsGrid = kStructure == kStructureCartesianGrid || kStructure == kStructureCylindricalGrid;
 const bool kIsCylindrical = kStructure == kStructureCylindricalGrid || kStructure == kStructureCylindricalBvh;
 
-// structure_coordinates of format/locate.h.
+// structure_coordinates of format/geometry/locate.h.
 vec3 structure_coordinates(vec3 p) {
     if (kIsCylindrical) {
         return vec3(cyl_radius(p.x, p.y), cyl_atan2(p.y, p.x), p.z);

@@ -1,12 +1,12 @@
-// Point location through a binary BVH (format/bvh_layout.h): format/bvh_traversal.glsl, the text
-// format/locate.h runs on the CPU, over the dispatch's sections. Counts internal and leaf nodes
+// Point location through a binary BVH (format/geometry/bvh_layout.h): format/geometry/bvh_traversal.glsl, the text
+// format/geometry/locate.h runs on the CPU, over the dispatch's sections. Counts internal and leaf nodes
 // visited as the CPU does, and every step and cell tested against the pass's loop budget.
 //
 // Needs, before the include: raycast_mesh.glsl and its requirements.
 #ifndef CYLACC_SHADERS_RAYCAST_BVH_GLSL
 #define CYLACC_SHADERS_RAYCAST_BVH_GLSL
 
-// The context format/bvh_traversal.glsl asks for. Counts are the sections', not the header's.
+// The context format/geometry/bvh_traversal.glsl asks for. Counts are the sections', not the header's.
 uint bvh_node_count() {
     uint64_t count = section_element_count(P.nodes);
     return count > uint64_t(0xffffffffu) ? 0xffffffffu : uint(count);
@@ -19,6 +19,6 @@ void count_internal_node() { ++W.internal_nodes; }
 void count_leaf_node() { ++W.leaf_nodes; }
 void count_invalid_reference() { ++W.invalid_references; }
 
-#include "format/bvh_traversal.glsl"
+#include "format/geometry/bvh_traversal.glsl"
 
 #endif  // CYLACC_SHADERS_RAYCAST_BVH_GLSL

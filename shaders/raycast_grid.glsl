@@ -1,13 +1,13 @@
-// Point location through a two-level grid (format/grid_layout.h), the grid `locate` of
-// format/locate.h: grid_find_leaf over the dispatch's sections, with the index arithmetic of
-// format/grid_layout.h itself (the builder's float32 operations in the same order, `precise`),
+// Point location through a two-level grid (format/geometry/grid_layout.h), the grid `locate` of
+// format/geometry/locate.h: grid_find_leaf over the dispatch's sections, with the index arithmetic of
+// format/geometry/grid_layout.h itself (the builder's float32 operations in the same order, `precise`),
 // then the cells of the one leaf in ascending order, first hit wins.
 //
 // Needs, before the include: raycast_mesh.glsl and its requirements.
 #ifndef CYLACC_SHADERS_RAYCAST_GRID_GLSL
 #define CYLACC_SHADERS_RAYCAST_GRID_GLSL
 
-// grid_find_leaf of format/grid_layout.h; the counts are the sections', not the header's.
+// grid_find_leaf of format/geometry/grid_layout.h; the counts are the sections', not the header's.
 uint grid_find_leaf(vec3 c) {
     GridTopPoint p = grid_top_point(P.grid, c);
     if (!section_has(P.nodes, p.index)) return kNoGridLeaf;

@@ -1,6 +1,6 @@
 // The mesh as raycast.comp reads it: positions, hexahedra and the field frame, through the
-// sections of RenderParams (format/render_params.h), and the one counted cell test of
-// format/locate.h (locate_test_cell). Every index read from a section is checked against the
+// sections of RenderParams (format/geometry/render_params.h), and the one counted cell test of
+// format/geometry/locate.h (locate_test_cell). Every index read from a section is checked against the
 // element count of the section it indexes before it is used.
 //
 // Needs, before the include: the extensions of device_address.glsl, `RenderParams P` (the
@@ -58,7 +58,7 @@ bool mesh_cell_values(out float values[8]) {
     return true;
 }
 
-// interpolate_inverse_distance of format/hex_predicate.h: a point on a corner takes its value.
+// interpolate_inverse_distance of format/geometry/hex_predicate.h: a point on a corner takes its value.
 float mesh_interpolate_inverse_distance(float values[8], vec3 p) {
     precise float weight_sum = 0.0f;
     precise float sum = 0.0f;

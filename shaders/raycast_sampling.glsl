@@ -1,6 +1,6 @@
 // Ray set-up, sample placement, transfer function, opacity correction and compositing: the
-// float instantiation of runtime/camera.h (generate_ray), runtime/ray_sampling.h and
-// runtime/transfer_function.h (tf_table_lookup), term by term and in the same order. Every
+// float instantiation of runtime/render/camera.h (generate_ray), runtime/render/ray_sampling.h and
+// runtime/render/transfer_function.h (tf_table_lookup), term by term and in the same order. Every
 // intermediate is `precise`, so no multiply-add is fused where the C++ rounds twice: sample
 // positions then equal the CPU float renderer's wherever the driver's division and square root
 // are correctly rounded (lavapipe's are), and the two test the same cells.

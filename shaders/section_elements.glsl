@@ -1,5 +1,5 @@
 // The elements the ray caster reads from its sections, one reader per element type: the
-// records of format/gpu_mesh.h, format/grid_layout.h and format/bvh_layout.h in their archive
+// records of format/geometry/gpu_mesh.h, format/geometry/grid_layout.h and format/geometry/bvh_layout.h in their archive
 // layout (std430 equals it; tests/runtime/gpu_shared_test.cpp checks), and plain u32 and f32.
 // Element `i` must exist: callers check it against the section's element count first
 // (section_has), as a descriptor's robustness would not apply to raw addresses.
@@ -8,9 +8,9 @@
 #ifndef CYLACC_SHADERS_SECTION_ELEMENTS_GLSL
 #define CYLACC_SHADERS_SECTION_ELEMENTS_GLSL
 
-#include "format/bvh_layout.h"
-#include "format/gpu_mesh.h"
-#include "format/grid_layout.h"
+#include "format/geometry/bvh_layout.h"
+#include "format/geometry/gpu_mesh.h"
+#include "format/geometry/grid_layout.h"
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer U32Ref { uint value; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer F32Ref { float value; };

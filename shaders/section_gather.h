@@ -1,5 +1,5 @@
 // The push constants of shaders/section_gather.comp, the runtime's self-test kernel; one
-// definition for C++ and GLSL (format/gpu_shared.h explains the rules).
+// definition for C++ and GLSL (format/geometry/gpu_shared.h explains the rules).
 //
 //   row 0     image.x  u32  width in pixels      image.y  u32  height in pixels
 //             image.z  u32  index multiplier     image.w  u32  reserved, zero
@@ -13,7 +13,7 @@
 #ifndef CYLACC_SHADERS_SECTION_GATHER_H
 #define CYLACC_SHADERS_SECTION_GATHER_H
 
-#include "format/gpu_shared.h"
+#include "format/geometry/gpu_shared.h"
 
 CYLACC_GPU_NAMESPACE_BEGIN
 

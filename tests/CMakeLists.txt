@@ -5,6 +5,12 @@ include(Catch)
 
 # cylacc_test_suite(AREA DEPS...): tests/AREA/*_test.cpp -> AREA_tests. Only the suites that
 # run the built tools as a user would (cli) depend on them, so the others build without them.
+# Tests include their shared headers by path ("tests/bounds/corpus.h") through the tests' own
+# include root, beside the roots of the libraries they link; the runtime tests also read the
+# shaders' C++/GLSL headers ("shaders/section_gather.h").
+cylacc_include_root(cylacc_tests_root ${CMAKE_CURRENT_SOURCE_DIR})
+cylacc_include_root(cylacc_shaders_root ${PROJECT_SOURCE_DIR}/shaders)
+
 function(cylacc_test_suite area)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(NOT sources)
@@ -13,6 +19,7 @@ function(cylacc_test_suite area)
   set(target ${area}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} Catch2::Catch2WithMain cylacc_warnings)
+  target_include_directories(${target} PRIVATE ${cylacc_tests_root} ${cylacc_shaders_root})
   target_compile_definitions(${target} PRIVATE
     CYLACC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CYLACC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${area}/data")
@@ -29,6 +36,7 @@ endfunction()
 # The stiff and extreme geometry corpus of tests/bounds, reused by the structures tests.
 add_library(cylacc_test_corpus STATIC bounds/corpus.cpp)
 target_link_libraries(cylacc_test_corpus PUBLIC cylacc_bounds PRIVATE cylacc_warnings)
+target_include_directories(cylacc_test_corpus PUBLIC ${cylacc_tests_root})
 
 cylacc_test_suite(format     cylacc_format)
 cylacc_test_suite(mesh       cylacc_mesh)
@@ -43,12 +51,25 @@ cylacc_test_suite(runtime    cylacc_runtime cylacc_shader_reflection)
 cylacc_test_suite(render     cylacc_runtime)
 cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic)
 
+# The layering tests compile one-line sources with the include flags each library's own sources
+# get: one flags file per library, written at generate time.
+set(layering_dir ${CMAKE_CURRENT_BINARY_DIR}/layering)
+foreach(lib cylacc_common cylacc_geometry cylacc_archive cylacc_vulkan cylacc_image cylacc_render
+            cylacc_mesh cylacc_bounds cylacc_structures)
+  file(GENERATE OUTPUT ${layering_dir}/${lib}.flags
+       CONTENT "-I$<JOIN:$<TARGET_PROPERTY:${lib},INCLUDE_DIRECTORIES>,\n-I>\n")
+endforeach()
+cylacc_test_suite(layering cylacc_format)
+target_compile_definitions(layering_tests PRIVATE CYLACC_LAYERING_DIR="${layering_dir}"
+                                                  CYLACC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+
 # The third-party view of the archive: the parser the Kaitai Struct compiler generates from
 # schemas/cylacc.ksy reads archives written by format/ and must see what the C++ reader sees, and
 # a reader written from schemas/ARCHIVE.md alone must locate points as the C++ locator does.
 # Needs node with schemas/tools/node_modules (scripts/setup.sh) and the project's virtualenv.
 add_executable(archive_dump format/archive_dump.cpp format/archive_dump_records.cpp format/archive_dump_locate.cpp)
 target_link_libraries(archive_dump PRIVATE cylacc_format ZLIB::ZLIB cylacc_warnings)
+target_include_directories(archive_dump PRIVATE ${cylacc_tests_root})
 find_program(CYLACC_NODE node)
 set(cylacc_venv_python ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 if(CYLACC_NODE AND EXISTS ${cylacc_venv_python}

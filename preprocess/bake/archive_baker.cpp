@@ -7,12 +7,12 @@
 #include <ctime>
 
 #include "cylacc_version.h"
-#include "format/archive_writer.h"
-#include "format/boundary_layout.h"
-#include "format/content_layout.h"
-#include "format/error.h"
-#include "format/progress.h"
-#include "format/scene_archive.h"
+#include "format/archive/archive_writer.h"
+#include "format/archive/boundary_layout.h"
+#include "format/archive/content_layout.h"
+#include "format/common/error.h"
+#include "format/common/progress.h"
+#include "format/archive/scene_archive.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/boundary_surface_mesh.h"

@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/archive_layout.h"
+#include "format/archive/archive_layout.h"
 #include "preprocess/cli/bake_config.h"
 #include "preprocess/mesh/hex_mesh.h"
 #include "preprocess/structures/structure_stats.h"

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "format/section_kinds.h"
+#include "format/archive/section_kinds.h"
 
 namespace cylacc {
 namespace {

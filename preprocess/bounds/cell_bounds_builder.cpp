@@ -7,10 +7,10 @@
 #include <numbers>
 #include <string>
 
-#include "format/error.h"
-#include "format/error_model.h"
-#include "format/hex.h"
-#include "format/parallel.h"
+#include "format/common/error.h"
+#include "format/geometry/error_model.h"
+#include "format/geometry/hex.h"
+#include "format/common/parallel.h"
 #include "preprocess/bounds/projected_hull.h"
 
 namespace cylacc {

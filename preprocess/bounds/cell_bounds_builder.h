@@ -1,13 +1,13 @@
 #pragma once
 // Bounds of hexahedral cells in the axis frame, exact where they can be and conservative
-// always (docs/DESIGN.md §2.1), and their float32 storage form (format/error_model.h).
+// always (docs/DESIGN.md §2.1), and their float32 storage form (format/geometry/error_model.h).
 #include <array>
 #include <vector>
 
-#include "format/axis_frame.h"
-#include "format/cell_bounds.h"
-#include "format/cell_mesh.h"
-#include "format/vec3.h"
+#include "format/geometry/axis_frame.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/vec3.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <span>
 
-#include "format/vec3.h"
+#include "format/geometry/vec3.h"
 #include "preprocess/bounds/exact_sign.h"
 
 namespace cylacc {

@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "format/error.h"
+#include "format/common/error.h"
 
 namespace cylacc {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/axis_frame.h"
-#include "format/structure_kind.h"  // StructureKind, structure_name, parse_structure_name
+#include "format/geometry/axis_frame.h"
+#include "format/archive/structure_kind.h"  // StructureKind, structure_name, parse_structure_name
 #include "preprocess/structures/structure_params.h"
 
 namespace cylacc {

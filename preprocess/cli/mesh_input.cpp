@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/mesh/mesh_reader.h"
 
 namespace cylacc {

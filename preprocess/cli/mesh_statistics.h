@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/axis_frame.h"
-#include "format/cell_bounds.h"
+#include "format/geometry/axis_frame.h"
+#include "format/geometry/cell_bounds.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc {

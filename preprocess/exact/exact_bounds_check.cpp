@@ -10,8 +10,8 @@
 #include <numbers>
 #include <string>
 
-#include "format/error.h"
-#include "format/hex.h"
+#include "format/common/error.h"
+#include "format/geometry/hex.h"
 
 namespace cylacc {
 

@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "format/cell_bounds.h"
-#include "format/cell_mesh.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/cell_mesh.h"
 
 namespace cylacc {
 

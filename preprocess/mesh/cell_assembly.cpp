@@ -3,7 +3,7 @@
 #include <array>
 #include <limits>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/mesh/vtk_cell_types.h"
 
 namespace cylacc {

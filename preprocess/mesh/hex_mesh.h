@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "format/hex.h"
-#include "format/vec3.h"
+#include "format/geometry/hex.h"
+#include "format/geometry/vec3.h"
 
 namespace cylacc {
 

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <memory>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/mesh/mesh_file.h"
 #include "preprocess/mesh/pvd_reader.h"
 #include "preprocess/mesh/vtk_legacy_reader.h"

@@ -7,8 +7,8 @@
 
 #include <pugixml.hpp>
 
-#include "format/error.h"
-#include "format/mapped_file.h"
+#include "format/common/error.h"
+#include "format/common/mapped_file.h"
 #include "preprocess/mesh/mesh_file.h"
 
 namespace cylacc {

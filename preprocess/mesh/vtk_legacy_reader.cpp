@@ -7,9 +7,9 @@
 #include <limits>
 #include <optional>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/mesh/cell_assembly.h"
-#include "format/mapped_file.h"
+#include "format/common/mapped_file.h"
 #include "preprocess/mesh/vtk_scalar.h"
 
 namespace cylacc {

@@ -7,7 +7,7 @@
 #include <limits>
 #include <optional>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/mesh/base64.h"
 
 namespace cylacc {

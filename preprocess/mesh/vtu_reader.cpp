@@ -6,9 +6,9 @@
 
 #include <pugixml.hpp>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/mesh/cell_assembly.h"
-#include "format/mapped_file.h"
+#include "format/common/mapped_file.h"
 #include "preprocess/mesh/vtk_xml_data_array.h"
 
 namespace cylacc {

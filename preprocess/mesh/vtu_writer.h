@@ -6,7 +6,7 @@
 // per field holding the chosen frame, and the frame's time as FieldData "TimeValue" (the name
 // ParaView reads) when the mesh has frame times.
 //
-// The file appears atomically (format/atomic_file.h): a reader sees the old file or the new.
+// The file appears atomically (format/common/atomic_file.h): a reader sees the old file or the new.
 #include <cstddef>
 #include <filesystem>
 

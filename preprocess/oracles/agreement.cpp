@@ -8,9 +8,9 @@
 #include <sstream>
 #include <thread>
 
-#include "format/error.h"
-#include "format/hex.h"
-#include "format/hex_predicate.h"
+#include "format/common/error.h"
+#include "format/geometry/hex.h"
+#include "format/geometry/hex_predicate.h"
 
 namespace cylacc {
 

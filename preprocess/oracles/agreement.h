@@ -30,10 +30,10 @@
 #include <string>
 #include <vector>
 
-#include "format/cell_mesh.h"
-#include "format/hex_predicate.h"
-#include "format/locate.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/hex_predicate.h"
+#include "format/geometry/locate.h"
+#include "format/geometry/vec3.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/cell_oracle.h"
 #include "preprocess/oracles/surface_oracle.h"
@@ -83,7 +83,7 @@ struct NamedLocator {
     Locate locate;
 };
 
-// A stored structure (GridView or BvhView) as a locator: format/locate.h's first containing
+// A stored structure (GridView or BvhView) as a locator: format/geometry/locate.h's first containing
 // cell, or none.
 template <class View>
 Locate structure_locator(View view, CellMeshView mesh) {

@@ -4,8 +4,8 @@
 #include <numeric>
 #include <string>
 
-#include "format/error.h"
-#include "format/hex.h"
+#include "format/common/error.h"
+#include "format/geometry/hex.h"
 
 namespace cylacc {
 namespace {

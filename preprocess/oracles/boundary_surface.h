@@ -18,8 +18,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "format/cell_mesh.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/vec3.h"
 
 namespace cylacc {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "format/atomic_file.h"
-#include "format/error.h"
+#include "format/common/atomic_file.h"
+#include "format/common/error.h"
 
 namespace cylacc {
 namespace {

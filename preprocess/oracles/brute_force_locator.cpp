@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "format/error.h"
-#include "format/hex_predicate.h"
+#include "format/common/error.h"
+#include "format/geometry/hex_predicate.h"
 
 namespace cylacc {
 

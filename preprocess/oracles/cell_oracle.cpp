@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "format/error.h"
-#include "format/hex_predicate.h"
+#include "format/common/error.h"
+#include "format/geometry/hex_predicate.h"
 #include "preprocess/oracles/embree_device.h"
 #include "preprocess/oracles/oracle_threads.h"
 

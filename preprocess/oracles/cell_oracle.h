@@ -1,13 +1,13 @@
 #pragma once
 // The cell oracle: which cells contain a point, answered independently of cylacc's own
 // structures. Embree (a BVH it builds and traverses itself) finds the cells whose box holds the
-// point, and the double-precision predicate (format/hex_predicate.h, τ = 2^-30) decides each.
+// point, and the double-precision predicate (format/geometry/hex_predicate.h, τ = 2^-30) decides each.
 // Nothing of the structures' bounds or code is used: the boxes come from the float32 positions
 // taken exactly as doubles, grown here so that they hold every point the double predicate
 // accepts, then rounded outward to float so that Embree's float boxes never miss one.
 //
 // "First containing cell" is the lowest cell index among the containing cells — the answer the
-// grids and brute force give (format/locate.h). Cells that touch share their faces, and the
+// grids and brute force give (format/geometry/locate.h). Cells that touch share their faces, and the
 // predicate's tolerance makes a point on a shared face belong to both, so a BVH may answer
 // another containing cell; compare it with containing(), not with first().
 #include <cstdint>
@@ -16,13 +16,13 @@
 #include <span>
 #include <vector>
 
-#include "format/cell_mesh.h"
-#include "format/counters.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/common/counters.h"
+#include "format/geometry/vec3.h"
 
 namespace cylacc {
 
-// The value query_batch writes for a point no cell contains; equal to format/locate.h's kNoCell.
+// The value query_batch writes for a point no cell contains; equal to format/geometry/locate.h's kNoCell.
 inline constexpr std::uint32_t kOracleNoCell = 0xffffffffu;
 
 struct CellOracleConfig {

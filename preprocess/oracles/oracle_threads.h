@@ -1,7 +1,7 @@
 #pragma once
 // The oracles' batch loops on plain std::thread: fixed contiguous slices, one per worker, so a
 // batch's answers never depend on scheduling. The structures and batch location run on
-// format/parallel.h; the oracles keep their own loop so that they share no code with what they
+// format/common/parallel.h; the oracles keep their own loop so that they share no code with what they
 // check: a loop that skipped or repeated indices could not then go unseen in both at once.
 #include <algorithm>
 #include <cstddef>

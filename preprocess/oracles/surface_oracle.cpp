@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "format/hex.h"
+#include "format/geometry/hex.h"
 #include "preprocess/oracles/embree_device.h"
 #include "preprocess/oracles/oracle_threads.h"
 

@@ -27,10 +27,10 @@
 #include <span>
 #include <vector>
 
-#include "format/cell_mesh.h"
-#include "format/counters.h"
-#include "format/hex_predicate.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/common/counters.h"
+#include "format/geometry/hex_predicate.h"
+#include "format/geometry/vec3.h"
 #include "preprocess/oracles/boundary_surface.h"
 
 namespace cylacc {

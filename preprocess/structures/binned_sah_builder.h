@@ -10,8 +10,8 @@
 // allocated per node.
 #include <span>
 
-#include "format/cell_bounds.h"
-#include "format/grid_layout.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/grid_layout.h"
 #include "preprocess/structures/bvh.h"
 #include "preprocess/structures/structure_params.h"
 

@@ -1,11 +1,11 @@
 #pragma once
-// An owned BVH (format/bvh_layout.h): what the BVH builders return and the archive writer
+// An owned BVH (format/geometry/bvh_layout.h): what the BVH builders return and the archive writer
 // stores section by section.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include "format/bvh_layout.h"
+#include "format/geometry/bvh_layout.h"
 
 namespace cylacc {
 

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <limits>
 
-#include "format/cell_bounds.h"
-#include "format/grid_layout.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/grid_layout.h"
+#include "format/geometry/vec3.h"
 
 namespace cylacc {
 

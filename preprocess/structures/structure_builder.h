@@ -2,17 +2,17 @@
 // Builds an acceleration structure by kind: the one entry point of the baker, the benchmarks
 // and the tests, so that a structure of one kind built anywhere from the same bounds and
 // parameters is the same structure, bit for bit. A new kind of an existing family is a row in
-// format/structure_kind.h; a new family is also a case in build_structure() and a member of
+// format/archive/structure_kind.h; a new family is also a case in build_structure() and a member of
 // BuiltStructure's variant.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <variant>
 
-#include "format/cell_bounds.h"
-#include "format/cell_mesh.h"
-#include "format/locate.h"
-#include "format/structure_kind.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/locate.h"
+#include "format/archive/structure_kind.h"
 #include "preprocess/structures/bvh.h"
 #include "preprocess/structures/structure_params.h"
 #include "preprocess/structures/structure_stats.h"
@@ -42,7 +42,7 @@ public:
     std::size_t bytes() const;
     double build_seconds() const;
     std::uint32_t locate(const CellMeshView& mesh, Vec3f p, LocateCounters& counters) const;
-    // Locates points[i] into out[i] on `threads` threads (format/locate.h), adding the work.
+    // Locates points[i] into out[i] on `threads` threads (format/geometry/locate.h), adding the work.
     void locate_batch(const CellMeshView& mesh, std::span<const Vec3f> points, std::span<std::uint32_t> out,
                       LocateCounters& counters, unsigned threads = 0) const;
     // The paper's rows for this structure, built over `bounds` of `mesh`.

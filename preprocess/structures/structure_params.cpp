@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "format/error.h"
+#include "format/common/error.h"
 
 namespace cylacc {
 namespace {

@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/cell_bounds.h"
-#include "format/cell_mesh.h"
-#include "format/grid_layout.h"
-#include "format/structure_kind.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/grid_layout.h"
+#include "format/archive/structure_kind.h"
 #include "preprocess/structures/bvh.h"
 #include "preprocess/structures/two_level_grid.h"
 

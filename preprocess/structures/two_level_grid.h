@@ -1,11 +1,11 @@
 #pragma once
-// An owned two-level grid (format/grid_layout.h): what the grid builders return and the
+// An owned two-level grid (format/geometry/grid_layout.h): what the grid builders return and the
 // archive writer stores section by section.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include "format/grid_layout.h"
+#include "format/geometry/grid_layout.h"
 
 namespace cylacc {
 

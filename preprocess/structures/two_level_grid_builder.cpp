@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "format/error.h"
-#include "format/parallel.h"
+#include "format/common/error.h"
+#include "format/common/parallel.h"
 #include "preprocess/structures/structure_boxes.h"
 
 namespace cylacc {

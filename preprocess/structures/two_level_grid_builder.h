@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <span>
 
-#include "format/cell_bounds.h"
-#include "format/grid_layout.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/grid_layout.h"
+#include "format/geometry/vec3.h"
 #include "preprocess/structures/structure_params.h"
 #include "preprocess/structures/two_level_grid.h"
 

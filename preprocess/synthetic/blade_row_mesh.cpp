@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "format/parallel.h"
+#include "format/common/parallel.h"
 #include "preprocess/synthetic/grid_spacing.h"
 #include "preprocess/synthetic/pump_dimensions.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "format/parallel.h"
+#include "format/common/parallel.h"
 #include "preprocess/synthetic/grid_spacing.h"
 #include "preprocess/synthetic/pump_dimensions.h"
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <span>
 
-#include "format/error.h"
-#include "format/parallel.h"
+#include "format/common/error.h"
+#include "format/common/parallel.h"
 #include "preprocess/synthetic/pump_dimensions.h"
 
 namespace cylacc {

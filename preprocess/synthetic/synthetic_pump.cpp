@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "format/error.h"
-#include "format/parallel.h"
+#include "format/common/error.h"
+#include "format/common/parallel.h"
 #include "preprocess/synthetic/blade_row_mesh.h"
 #include "preprocess/synthetic/pipe_mesh.h"
 #include "preprocess/synthetic/pump_dimensions.h"

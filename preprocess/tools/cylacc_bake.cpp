@@ -1,11 +1,11 @@
 // cylacc-bake: mesh in, .cylacc archive out (or, with --dry-run, statistics only).
 #include <iostream>
 
-#include "format/axis_frame.h"
-#include "format/command_line.h"
-#include "format/error.h"
-#include "format/exit_status.h"
-#include "format/progress.h"
+#include "format/geometry/axis_frame.h"
+#include "format/common/command_line.h"
+#include "format/common/error.h"
+#include "format/common/exit_status.h"
+#include "format/common/progress.h"
 #include "preprocess/bake/archive_baker.h"
 #include "preprocess/bake/interrupt_cleanup.h"
 #include "preprocess/cli/bake_config.h"

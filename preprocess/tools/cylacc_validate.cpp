@@ -1,8 +1,8 @@
 // cylacc-validate: checks a .cylacc archive from the bytes up.
 #include <iostream>
 
-#include "format/command_line.h"
-#include "format/exit_status.h"
+#include "format/common/command_line.h"
+#include "format/common/exit_status.h"
 #include "preprocess/validate/archive_validator.h"
 
 namespace cylacc {

@@ -3,10 +3,10 @@
 #include <chrono>
 #include <sstream>
 
-#include "format/archive_reader.h"
-#include "format/error.h"
-#include "format/mapped_file.h"
-#include "format/scene_archive.h"
+#include "format/archive/archive_reader.h"
+#include "format/common/error.h"
+#include "format/common/mapped_file.h"
+#include "format/archive/scene_archive.h"
 #include "preprocess/validate/content_pass.h"
 #include "preprocess/validate/exact_pass.h"
 #include "preprocess/validate/oracle_pass.h"

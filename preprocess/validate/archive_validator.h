@@ -1,9 +1,9 @@
 #pragma once
 // cylacc-validate as a library: the passes in order, each run only when the ones before it
 // found no error, their findings in one ValidationReport, their numbers in a JSON object.
-//   container  header and table (format/archive_validate.h)
+//   container  header and table (format/archive/archive_validate.h)
 //   sections   checksums, padding, zstd frames of every section
-//   content    SceneArchive's checks (format/scene_archive.h), then check_content_deep
+//   content    SceneArchive's checks (format/archive/scene_archive.h), then check_content_deep
 //   exact      with `exact`: the stored bounds against CGAL (exact_pass.h)
 //   oracle     with `oracle_points` > 0: every structure against the oracles (oracle_pass.h)
 #include <cstddef>
@@ -13,9 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/archive_report.h"
-#include "format/archive_validate.h"
-#include "format/structure_kind.h"
+#include "format/archive/archive_report.h"
+#include "format/archive/archive_validate.h"
+#include "format/archive/structure_kind.h"
 
 namespace cylacc {
 

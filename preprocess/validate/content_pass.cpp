@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/structures/structure_boxes.h"
 

@@ -13,9 +13,9 @@
 //         containing cell by stopping at the first hit).
 #include <vector>
 
-#include "format/archive_report.h"
-#include "format/cell_bounds.h"
-#include "format/scene_archive.h"
+#include "format/archive/archive_report.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/archive/scene_archive.h"
 
 namespace cylacc {
 

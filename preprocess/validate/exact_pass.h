@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/archive_report.h"
-#include "format/cell_bounds.h"
-#include "format/cell_mesh.h"
+#include "format/archive/archive_report.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/geometry/cell_mesh.h"
 
 namespace cylacc {
 

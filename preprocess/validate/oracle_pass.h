@@ -1,7 +1,7 @@
 #pragma once
 // Pass "oracle" (cylacc-validate --oracle N): N points drawn where point location goes wrong
 // (preprocess/oracles/agreement.h) located through every structure of the archive by the CPU
-// traversal of format/locate.h over the archive's own sections, and compared with the Embree
+// traversal of format/geometry/locate.h over the archive's own sections, and compared with the Embree
 // cell oracle and the ray-parity surface oracle, which share no code with the structures. Each
 // locator and the cell oracle are timed on the same points, one thread each.
 #include <cstddef>
@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/archive_report.h"
-#include "format/scene_archive.h"
-#include "format/structure_kind.h"
+#include "format/archive/archive_report.h"
+#include "format/archive/scene_archive.h"
+#include "format/archive/structure_kind.h"
 
 namespace cylacc {
 

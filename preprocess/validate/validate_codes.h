@@ -4,8 +4,8 @@
 // content (K) codes live with their checks in format/.
 #include <span>
 
-#include "format/archive_report.h"
-#include "format/archive_validate.h"
+#include "format/archive/archive_report.h"
+#include "format/archive/archive_validate.h"
 
 namespace cylacc {
 

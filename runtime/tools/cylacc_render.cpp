@@ -7,15 +7,15 @@
 #include <limits>
 #include <tuple>
 
-#include "format/atomic_file.h"
-#include "format/command_line.h"
-#include "format/error.h"
-#include "format/exit_status.h"
-#include "format/progress.h"
-#include "format/scene_archive.h"
-#include "runtime/image_writers.h"
-#include "runtime/render_job.h"
-#include "runtime/render_sweep.h"
+#include "format/common/atomic_file.h"
+#include "format/common/command_line.h"
+#include "format/common/error.h"
+#include "format/common/exit_status.h"
+#include "format/common/progress.h"
+#include "format/archive/scene_archive.h"
+#include "runtime/image/image_writers.h"
+#include "runtime/render/render_job.h"
+#include "runtime/render/render_sweep.h"
 
 namespace cylacc {
 namespace {

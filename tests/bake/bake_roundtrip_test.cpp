@@ -7,8 +7,8 @@
 #include <set>
 
 #include "bake_test_support.h"
-#include "format/error.h"
-#include "format/scene_archive.h"
+#include "format/common/error.h"
+#include "format/archive/scene_archive.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/structures/structure_builder.h"

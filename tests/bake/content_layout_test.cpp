@@ -1,5 +1,5 @@
-// Pins format/content_layout.h, format/boundary_layout.h and the content codes of
-// format/scene_archive.cpp to the tables of schemas/ARCHIVE.md, read and parsed here.
+// Pins format/archive/content_layout.h, format/archive/boundary_layout.h and the content codes of
+// format/archive/scene_archive.cpp to the tables of schemas/ARCHIVE.md, read and parsed here.
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "format/boundary_layout.h"
-#include "format/content_layout.h"
-#include "format/scene_archive.h"
+#include "format/archive/boundary_layout.h"
+#include "format/archive/content_layout.h"
+#include "format/archive/scene_archive.h"
 #include "tests/format/spec_tables.h"
 
 using namespace cylacc;

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bake_test_support.h"
-#include "format/scene_archive.h"
+#include "format/archive/scene_archive.h"
 #include "tests/format/spec_tables.h"
 
 using namespace cylacc;

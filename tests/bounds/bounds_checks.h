@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "format/error_model.h"
-#include "format/hex_predicate.h"
+#include "format/geometry/error_model.h"
+#include "format/geometry/hex_predicate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/exact/exact_bounds_check.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "tests/bounds/bounds_checks.h"
 #include "tests/bounds/corpus.h"
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "format/cell_mesh.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/vec3.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc::corpus {

@@ -9,7 +9,7 @@
 #include <random>
 #include <string>
 
-#include "format/cylindrical.h"
+#include "format/geometry/cylindrical.h"
 
 namespace cylacc {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "format/hex_predicate.h"
+#include "format/geometry/hex_predicate.h"
 #include "tests/bounds/bounds_checks.h"
 #include "tests/bounds/corpus.h"
 

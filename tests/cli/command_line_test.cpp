@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "format/command_line.h"
-#include "format/error.h"
+#include "format/common/command_line.h"
+#include "format/common/error.h"
 
 #include <cstdint>
 #include <stdexcept>

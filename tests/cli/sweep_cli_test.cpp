@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "runtime/render_sweep.h"
+#include "runtime/render/render_sweep.h"
 #include "tests/cli/run_tool.h"
 
 using namespace cylacc::test;
@@ -149,7 +149,7 @@ TEST_CASE("cylacc-render --sweep marks exactly the non-dominated renders as the 
         bool dominated = false;
         for (const auto& o : rows) {
             const double ot = row_time(report, o), oe = o["rmse"].get<double>();
-            // Errors closer than the tie tolerance are equal (runtime/render_sweep.h says why).
+            // Errors closer than the tie tolerance are equal (runtime/render/render_sweep.h says why).
             const bool tie = std::abs(oe - e) <= cylacc::kRmseTieTolerance * std::max(oe, e);
             const bool no_worse = tie || oe < e, better = !tie && oe < e;
             dominated = dominated || (ot <= t && no_worse && (ot < t || better));

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "format/command_line.h"
+#include "format/common/command_line.h"
 #include "preprocess/structures/structure_params.h"
 #include "tests/cli/run_tool.h"
 

@@ -13,9 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/archive_reader.h"
-#include "format/archive_validate.h"
-#include "format/archive_writer.h"
+#include "format/archive/archive_reader.h"
+#include "format/archive/archive_validate.h"
+#include "format/archive/archive_writer.h"
 #include "tests/format/archive_dump.h"
 #include "tests/format/archive_samples.h"
 

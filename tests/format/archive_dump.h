@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format/archive_reader.h"
+#include "format/archive/archive_reader.h"
 
 namespace cylacc::test {
 
@@ -17,7 +17,7 @@ namespace cylacc::test {
 nlohmann::json archive_records(const std::filesystem::path& path);
 
 // Locates every point of `points` (f32 x, y, z triples in the axis frame) through every
-// structure the archive stores, as format/locate.h does, and writes per structure and point
+// structure the archive stores, as format/geometry/locate.h does, and writes per structure and point
 // the cell found and the work counted, with the grid leaf and the point's structure
 // coordinates: what a reader written from the spec must reproduce.
 nlohmann::json locate_points(const std::filesystem::path& archive, const std::filesystem::path& points);

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "format/error.h"
-#include "format/locate.h"
-#include "format/scene_archive.h"
+#include "format/common/error.h"
+#include "format/geometry/locate.h"
+#include "format/archive/scene_archive.h"
 #include "tests/format/archive_dump.h"
 
 namespace cylacc::test {

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "format/bvh_layout.h"
-#include "format/content_layout.h"
-#include "format/error.h"
-#include "format/grid_layout.h"
-#include "format/hex.h"
-#include "format/scene_archive.h"
+#include "format/geometry/bvh_layout.h"
+#include "format/archive/content_layout.h"
+#include "format/common/error.h"
+#include "format/geometry/grid_layout.h"
+#include "format/geometry/hex.h"
+#include "format/archive/scene_archive.h"
 #include "tests/format/archive_dump.h"
 
 namespace cylacc::test {

@@ -1,4 +1,4 @@
-// Pins format/archive_layout.h, format/section_kinds.* and the codes of format/archive_validate.*
+// Pins format/archive/archive_layout.h, format/archive/section_kinds.* and the codes of format/archive/archive_validate.*
 // to the tables of schemas/ARCHIVE.md, which the test reads and parses: the spec is the source,
 // and a layout, kind or code that drifts from it fails here with the row that differs.
 #include <catch2/catch.hpp>
@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "format/archive_layout.h"
-#include "format/archive_validate.h"
-#include "format/cell_bounds.h"
-#include "format/section_kinds.h"
+#include "format/archive/archive_layout.h"
+#include "format/archive/archive_validate.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/archive/section_kinds.h"
 #include "tests/format/spec_tables.h"
 
 using namespace cylacc;

@@ -1,9 +1,9 @@
-// Pins format/archive_reader.*: typed views check what they promise, and open touches only the
+// Pins format/archive/archive_reader.*: typed views check what they promise, and open touches only the
 // header and the table.
 #include <catch2/catch.hpp>
 
-#include "format/archive_reader.h"
-#include "format/error.h"
+#include "format/archive/archive_reader.h"
+#include "format/common/error.h"
 #include "tests/format/archive_samples.h"
 
 using namespace cylacc;

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "format/archive_layout.h"
-#include "format/archive_writer.h"
-#include "format/cell_bounds.h"
-#include "format/checksum.h"
-#include "format/hex.h"
-#include "format/vec3.h"
+#include "format/archive/archive_layout.h"
+#include "format/archive/archive_writer.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/archive/checksum.h"
+#include "format/geometry/hex.h"
+#include "format/geometry/vec3.h"
 
 namespace cylacc::test {
 

@@ -1,4 +1,4 @@
-// Pins format/archive_validate.* (and the reader that runs it) against hostile input: a
+// Pins format/archive/archive_validate.* (and the reader that runs it) against hostile input: a
 // corruption corpus made here from real archives. Every damaged file must be reported with its
 // specific code and refused by the reader; nothing may crash or allocate from an unchecked value.
 #include <catch2/catch.hpp>
@@ -9,10 +9,10 @@
 
 #include <zstd.h>
 
-#include "format/archive_codec.h"
-#include "format/archive_reader.h"
-#include "format/archive_validate.h"
-#include "format/error.h"
+#include "format/archive/archive_codec.h"
+#include "format/archive/archive_reader.h"
+#include "format/archive/archive_validate.h"
+#include "format/common/error.h"
 #include "tests/format/archive_samples.h"
 
 using namespace cylacc;

@@ -1,4 +1,4 @@
-// Pins format/archive_writer.*: the layout rules of schemas/ARCHIVE.md, checked on the bytes
+// Pins format/archive/archive_writer.*: the layout rules of schemas/ARCHIVE.md, checked on the bytes
 // the writer produces (not through the reader), and the round trip through the reader.
 #include <catch2/catch.hpp>
 
@@ -9,9 +9,9 @@
 #include <unistd.h>
 #include <zstd.h>
 
-#include "format/archive_reader.h"
-#include "format/archive_writer.h"
-#include "format/error.h"
+#include "format/archive/archive_reader.h"
+#include "format/archive/archive_writer.h"
+#include "format/common/error.h"
 #include "tests/format/archive_samples.h"
 
 using namespace cylacc;

@@ -1,11 +1,11 @@
-// Pins format/checksum.*: the archive checksum is XXH3-64 with seed 0.
+// Pins format/archive/checksum.*: the archive checksum is XXH3-64 with seed 0.
 #include <catch2/catch.hpp>
 
 #include <vector>
 
 #include <xxhash.h>
 
-#include "format/checksum.h"
+#include "format/archive/checksum.h"
 
 TEST_CASE("checksum of no bytes is the published XXH3-64 value") {
     // xxHash's own sanity check (cli/xsum_sanity_check.c): XXH3_64bits of length 0 is 0x2D06800538D394C2.

@@ -1,4 +1,4 @@
-// Pins format/parallel.h: every index visited exactly once, slices fixed by n and workers,
+// Pins format/common/parallel.h: every index visited exactly once, slices fixed by n and workers,
 // worker 0 on the calling thread, and an exception from any worker rethrown on the caller.
 #include <catch2/catch.hpp>
 
@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "format/parallel.h"
+#include "format/common/parallel.h"
 
 namespace cylacc {
 namespace {

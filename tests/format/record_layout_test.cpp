@@ -1,5 +1,5 @@
-// Pins the records of the mesh and structure sections (format/cell_mesh.h, format/hex.h,
-// format/grid_layout.h, format/bvh_layout.h), the enumerations they use and the constants of the
+// Pins the records of the mesh and structure sections (format/geometry/cell_mesh.h, format/geometry/hex.h,
+// format/geometry/grid_layout.h, format/geometry/bvh_layout.h), the enumerations they use and the constants of the
 // cylindrical conversion and the traversals to the tables of schemas/ARCHIVE.md: a reader written
 // from the spec reads the bytes the C++ writes, and computes the same (r, θ, h).
 #include <catch2/catch.hpp>
@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "format/bvh_layout.h"
-#include "format/cell_bounds.h"
-#include "format/content_layout.h"
-#include "format/cyl_atan2.h"
-#include "format/grid_layout.h"
-#include "format/hex.h"
+#include "format/geometry/bvh_layout.h"
+#include "format/geometry/cell_bounds.h"
+#include "format/archive/content_layout.h"
+#include "format/geometry/cyl_atan2.h"
+#include "format/geometry/grid_layout.h"
+#include "format/geometry/hex.h"
 #include "tests/format/spec_tables.h"
 
 using namespace cylacc;

@@ -1,15 +1,15 @@
-// Pins the section encoders beside their decoders (format/boundary_layout.*,
-// format/field_names_section.*): what the bake writes is what SceneArchive reads back, and the
+// Pins the section encoders beside their decoders (format/archive/boundary_layout.*,
+// format/archive/field_names_section.*): what the bake writes is what SceneArchive reads back, and the
 // decoders refuse bytes the encoders cannot have written.
 #include <catch2/catch.hpp>
 
 #include <stdexcept>
 #include <string>
 
-#include "format/boundary_layout.h"
-#include "format/error.h"
-#include "format/field_names_section.h"
-#include "format/scene_archive.h"
+#include "format/archive/boundary_layout.h"
+#include "format/common/error.h"
+#include "format/archive/field_names_section.h"
+#include "format/archive/scene_archive.h"
 #include "tests/format/archive_samples.h"
 
 using namespace cylacc;

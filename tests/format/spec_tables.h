@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "format/archive_report.h"
-#include "format/archive_validate.h"
-#include "format/vec3.h"
+#include "format/archive/archive_report.h"
+#include "format/archive/archive_validate.h"
+#include "format/geometry/vec3.h"
 
 namespace cylacc::test {
 

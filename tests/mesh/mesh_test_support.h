@@ -9,7 +9,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "format/error.h"
+#include "format/common/error.h"
 
 namespace cylacc::test {
 

@@ -1,7 +1,7 @@
 // write_vtu -> read_mesh must give the mesh back exactly; the file appears atomically.
 #include <cmath>
 
-#include "format/atomic_file.h"
+#include "format/common/atomic_file.h"
 #include "mesh_test_support.h"
 #include "preprocess/mesh/mesh_reader.h"
 #include "preprocess/mesh/vtu_writer.h"

@@ -9,8 +9,8 @@
 #include <iostream>
 #include <unistd.h>
 
-#include "format/error.h"
-#include "format/hex.h"
+#include "format/common/error.h"
+#include "format/geometry/hex.h"
 #include "oracle_test_meshes.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/boundary_surface_mesh.h"

@@ -7,8 +7,8 @@
 #include <chrono>
 #include <iostream>
 
-#include "format/hex.h"
-#include "format/hex_predicate.h"
+#include "format/geometry/hex.h"
+#include "format/geometry/hex_predicate.h"
 #include "oracle_test_meshes.h"
 #include "preprocess/oracles/agreement.h"
 #include "preprocess/oracles/boundary_surface.h"

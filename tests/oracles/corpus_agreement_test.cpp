@@ -13,7 +13,7 @@
 #include <functional>
 #include <iostream>
 
-#include "format/locate.h"
+#include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/oracles/agreement.h"
 #include "preprocess/oracles/boundary_surface.h"

@@ -8,8 +8,8 @@
 #include <numbers>
 #include <vector>
 
-#include "format/cell_mesh.h"
-#include "format/locate.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/locate.h"
 #include "preprocess/oracles/agreement.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/structures/structure_builder.h"

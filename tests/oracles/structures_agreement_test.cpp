@@ -1,4 +1,4 @@
-// The four acceleration structures (format/locate.h over preprocess/structures) against both
+// The four acceleration structures (format/geometry/locate.h over preprocess/structures) against both
 // oracles and brute force on the small pump parts and on a real OpenFOAM mesh, on the same
 // points: the agreement run the oracles exist for.
 #include <catch2/catch.hpp>
@@ -7,7 +7,7 @@
 #include <iostream>
 #include <string>
 
-#include "format/locate.h"
+#include "format/geometry/locate.h"
 #include "oracle_test_meshes.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/mesh/mesh_reader.h"

@@ -1,4 +1,4 @@
-// Pins runtime/camera.h: orientation conventions, ray generation against an independent
+// Pins runtime/render/camera.h: orientation conventions, ray generation against an independent
 // projection, degenerate views, and the --camera option.
 #include <catch2/catch.hpp>
 
@@ -6,8 +6,8 @@
 #include <numbers>
 #include <string>
 
-#include "format/error.h"
-#include "runtime/camera.h"
+#include "format/common/error.h"
+#include "runtime/render/camera.h"
 
 namespace cylacc {
 namespace {

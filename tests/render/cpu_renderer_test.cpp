@@ -1,4 +1,4 @@
-// Pins runtime/cpu_renderer.h on an analytic volume (a radial "cone" field in a sphere, given by
+// Pins runtime/render/cpu_renderer.h on an analytic volume (a radial "cone" field in a sphere, given by
 // a lambda): the image's symmetry, the centre pixel against an independently integrated emission-
 // absorption line integral, the per-pixel counters, the float mode, threading and errors.
 #include <catch2/catch.hpp>
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "format/error.h"
-#include "runtime/cpu_renderer.h"
+#include "format/common/error.h"
+#include "runtime/render/cpu_renderer.h"
 
 namespace cylacc {
 namespace {

@@ -1,4 +1,4 @@
-// Pins runtime/image_writers.h: files read back with OpenEXR and libpng themselves equal what was
+// Pins runtime/image/image_writers.h: files read back with OpenEXR and libpng themselves equal what was
 // written, extra channels included, and a failed write leaves nothing behind.
 #include <catch2/catch.hpp>
 
@@ -16,8 +16,8 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <png.h>
 
-#include "format/error.h"
-#include "runtime/image_writers.h"
+#include "format/common/error.h"
+#include "runtime/image/image_writers.h"
 
 namespace cylacc {
 namespace {

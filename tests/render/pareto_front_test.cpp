@@ -1,10 +1,10 @@
-// Pins mark_pareto_front (runtime/render_sweep.h) on hand-made sweep rows: dominance in time and
+// Pins mark_pareto_front (runtime/render/render_sweep.h) on hand-made sweep rows: dominance in time and
 // error, the choice of GPU or wall time, and RMSEs that differ only by rounding counting as ties.
 #include <catch2/catch.hpp>
 
 #include <vector>
 
-#include "runtime/render_sweep.h"
+#include "runtime/render/render_sweep.h"
 
 namespace cylacc {
 namespace {

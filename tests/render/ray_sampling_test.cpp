@@ -1,4 +1,4 @@
-// Pins runtime/ray_sampling.h: the slab test (including rays parallel to the faces), the global
+// Pins runtime/render/ray_sampling.h: the slab test (including rays parallel to the faces), the global
 // sample grid, the sample cap, opacity correction and front-to-back compositing against
 // Beer–Lambert.
 #include <catch2/catch.hpp>
@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "runtime/ray_sampling.h"
+#include "runtime/render/ray_sampling.h"
 
 namespace cylacc {
 namespace {

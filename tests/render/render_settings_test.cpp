@@ -1,12 +1,12 @@
-// Pins runtime/render_settings.*: the one check of the settings every renderer takes, naming
+// Pins runtime/render/render_settings.*: the one check of the settings every renderer takes, naming
 // cylacc-render's option, and the defaults a render resolves its zeros to.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <limits>
 
-#include "format/error.h"
-#include "runtime/render_settings.h"
+#include "format/common/error.h"
+#include "runtime/render/render_settings.h"
 
 namespace cylacc {
 namespace {

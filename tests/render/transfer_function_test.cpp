@@ -1,4 +1,4 @@
-// Pins runtime/transfer_function.h: the built-in maps against their published colours, the value
+// Pins runtime/render/transfer_function.h: the built-in maps against their published colours, the value
 // mapping, the GPU table and its lookup, and the file format's good and bad inputs.
 #include <catch2/catch.hpp>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "format/error.h"
-#include "runtime/transfer_function.h"
+#include "format/common/error.h"
+#include "runtime/render/transfer_function.h"
 
 namespace cylacc {
 namespace {

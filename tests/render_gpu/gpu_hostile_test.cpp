@@ -1,6 +1,6 @@
 // Hostile structure and mesh data (out-of-range indices, cycles, inverted ranges) must neither
 // hang nor crash the kernel: the render finishes, validation stays silent, the damage is counted
-// as invalid references, and the counts are exactly those of format/locate.h on the same data.
+// as invalid references, and the counts are exactly those of format/geometry/locate.h on the same data.
 #include <random>
 
 #include "gpu_scenes.h"

@@ -1,4 +1,4 @@
-// Pins the traversal of shaders/raycast.comp against format/locate.h at given points: the
+// Pins the traversal of shaders/raycast.comp against format/geometry/locate.h at given points: the
 // same cell, the same (u, v, w) bit for bit and the same work counters, for every structure.
 #include <iostream>
 #include <random>

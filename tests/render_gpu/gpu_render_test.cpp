@@ -1,4 +1,4 @@
-// Pins runtime/gpu_renderer.* and shaders/raycast.comp: every structure renders the same image,
+// Pins runtime/render/gpu_renderer.* and shaders/raycast.comp: every structure renders the same image,
 // the image is the CPU float renderer's, and the per-pixel work counters are the CPU's exactly.
 #include <iostream>
 

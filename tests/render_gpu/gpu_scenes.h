@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the GPU renderer tests: small pump parts with a field frame and all four structures,
-// the test views, the CPU reference sample function (format/locate.h + interpolation), and image
+// the test views, the CPU reference sample function (format/geometry/locate.h + interpolation), and image
 // comparisons.
 #include <catch2/catch.hpp>
 
@@ -13,17 +13,17 @@
 #include <string>
 #include <vector>
 
-#include "format/hex_predicate.h"
-#include "format/locate.h"
+#include "format/geometry/hex_predicate.h"
+#include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/structures/binned_sah_builder.h"
 #include "preprocess/structures/two_level_grid_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
-#include "runtime/camera.h"
-#include "runtime/cpu_renderer.h"
-#include "runtime/gpu_renderer.h"
-#include "runtime/transfer_function.h"
-#include "runtime/vulkan_context.h"
+#include "runtime/render/camera.h"
+#include "runtime/render/cpu_renderer.h"
+#include "runtime/render/gpu_renderer.h"
+#include "runtime/render/transfer_function.h"
+#include "runtime/vulkan/vulkan_context.h"
 #include "tests/runtime/validated_context.h"
 
 namespace cylacc::test {

@@ -1,4 +1,4 @@
-// Pins runtime/compute_kernel.*: tiling, specialization and push constants, timestamps.
+// Pins runtime/vulkan/compute_kernel.*: tiling, specialization and push constants, timestamps.
 #include <algorithm>
 #include <iostream>
 #include <numeric>

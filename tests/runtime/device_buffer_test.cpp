@@ -1,4 +1,4 @@
-// Pins runtime/device_buffer.*: which upload path a section takes, and that the kernel reads the
+// Pins runtime/vulkan/device_buffer.*: which upload path a section takes, and that the kernel reads the
 // same bytes through its device address whichever path, chunking or size.
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <iostream>
 #include <memory>
 
-#include "format/mapped_file.h"
+#include "format/common/mapped_file.h"
 #include "gather_harness.h"
 
 using namespace cylacc;

@@ -9,9 +9,9 @@
 #include <span>
 #include <vector>
 
-#include "runtime/compute_kernel.h"
-#include "runtime/device_buffer.h"
-#include "runtime/vulkan_context.h"
+#include "runtime/vulkan/compute_kernel.h"
+#include "runtime/vulkan/device_buffer.h"
+#include "runtime/vulkan/vulkan_context.h"
 #include "shaders/section_gather.h"
 #include "shaders/section_gather.spv.h"
 #include "tests/runtime/validated_context.h"

@@ -1,4 +1,4 @@
-// Pins format/gpu_shared.h and the structs built on it: the C++ layout against the row maps
+// Pins format/geometry/gpu_shared.h and the structs built on it: the C++ layout against the row maps
 // written in the headers, and the GLSL layout (as glslang laid it out in the embedded SPIR-V)
 // against the C++ one, for every struct the shaders read. When a layout changes on purpose, the
 // failure prints the new values.
@@ -12,13 +12,13 @@
 #include <type_traits>
 #include <vector>
 
-#include "format/bvh_layout.h"
-#include "format/gpu_mesh.h"
-#include "format/gpu_shared.h"
-#include "format/grid_layout.h"
-#include "format/hex.h"
-#include "format/render_params.h"
-#include "format/vec3.h"
+#include "format/geometry/bvh_layout.h"
+#include "format/geometry/gpu_mesh.h"
+#include "format/geometry/gpu_shared.h"
+#include "format/geometry/grid_layout.h"
+#include "format/geometry/hex.h"
+#include "format/geometry/render_params.h"
+#include "format/geometry/vec3.h"
 #include "shaders/raycast_reflection.spv.h"
 #include "shaders/section_gather.h"
 #include "shaders/section_gather.spv.h"
@@ -143,7 +143,7 @@ test::SpirvMember member(const char* name, std::size_t offset) {
 #define CYLACC_MEMBER(type, name) member<decltype(type::name)>(#name, offsetof(type, name))
 
 // Every struct the shaders read, as C++ declares it. MeshPosition and MeshHex are GLSL's view of
-// the archive's Vec3f and Hex (format/gpu_mesh.h), so their expected layout is those types'.
+// the archive's Vec3f and Hex (format/geometry/gpu_mesh.h), so their expected layout is those types'.
 std::vector<CppStruct> cpp_structs() {
     using namespace gpu;
     return {
@@ -199,7 +199,7 @@ std::string print(const std::string& name, std::size_t size, const std::vector<t
 
 }  // namespace
 
-TEST_CASE("gpu layout: the ray caster's structs match the row maps in format/render_params.h") {
+TEST_CASE("gpu layout: the ray caster's structs match the row maps in format/geometry/render_params.h") {
     using gpu::RaycastCounters;
     using gpu::RenderParams;
     const std::vector<test::SpirvMember> params = cpp_struct(cpp_structs(), "RenderParams").members;
@@ -214,7 +214,7 @@ TEST_CASE("gpu layout: the ray caster's structs match the row maps in format/ren
     CHECK(sizeof(gpu::TfTableEntries) == gpu::kTfTableSize * 16);
 }
 
-TEST_CASE("gpu layout: the archive records match the maps in format/grid_layout.h and bvh_layout.h") {
+TEST_CASE("gpu layout: the archive records match the maps in format/geometry/grid_layout.h and bvh_layout.h") {
     const std::vector<CppStruct> cpp = cpp_structs();
     const auto layout = [&](const std::string& name) {
         const CppStruct& c = cpp_struct(cpp, name);

@@ -1,9 +1,9 @@
-// Pins runtime/section_chunks.*: how a section too large for one allocation is split.
+// Pins runtime/vulkan/section_chunks.*: how a section too large for one allocation is split.
 #include <catch2/catch.hpp>
 
-#include "format/error.h"
-#include "format/gpu_shared.h"
-#include "runtime/section_chunks.h"
+#include "format/common/error.h"
+#include "format/geometry/gpu_shared.h"
+#include "runtime/vulkan/section_chunks.h"
 
 using namespace cylacc;
 

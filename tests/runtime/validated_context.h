@@ -4,7 +4,7 @@
 // names vkCreateInstance or vkEnumeratePhysicalDevices and the package to install), never skips.
 #include <catch2/catch.hpp>
 
-#include "runtime/vulkan_context.h"
+#include "runtime/vulkan/vulkan_context.h"
 
 namespace cylacc::test {
 

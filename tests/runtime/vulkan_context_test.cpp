@@ -1,10 +1,10 @@
-// Pins runtime/vulkan_context.* and runtime/vulkan_error.*.
+// Pins runtime/vulkan/vulkan_context.* and runtime/vulkan/vulkan_error.*.
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "gather_harness.h"
-#include "runtime/vulkan_error.h"
+#include "runtime/vulkan/vulkan_error.h"
 
 using namespace cylacc;
 

@@ -1,6 +1,6 @@
 // Structures by kind: build_structure builds what the space-generic builders build, bit for bit;
 // a BuiltStructure locates, counts and reports as its grid or BVH does; the table in
-// format/structure_kind.h gives every kind one row whose spellings parse back to it; and the
+// format/archive/structure_kind.h gives every kind one row whose spellings parse back to it; and the
 // structure parameters outside their ranges are refused.
 #include <cmath>
 #include <cstring>
@@ -12,7 +12,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/structures/binned_sah_builder.h"
 #include "preprocess/structures/structure_builder.h"
 #include "preprocess/structures/two_level_grid_builder.h"

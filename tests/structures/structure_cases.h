@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "format/locate.h"
+#include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/structures/structure_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "format/cell_mesh.h"
-#include "format/hex.h"
-#include "format/vec3.h"
+#include "format/geometry/cell_mesh.h"
+#include "format/geometry/hex.h"
+#include "format/geometry/vec3.h"
 
 namespace cylacc::test {
 

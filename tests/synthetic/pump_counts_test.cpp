@@ -1,7 +1,7 @@
 // Cell and vertex counts of the synthetic pump against the paper's Table 1, and how they scale.
 #include <catch2/catch.hpp>
 
-#include "format/error.h"
+#include "format/common/error.h"
 #include "preprocess/synthetic/synthetic_pump.h"
 #include "tests/synthetic/pump_meshes.h"
 

@@ -6,9 +6,9 @@
 
 #include <functional>
 
-#include "format/archive_reader.h"
-#include "format/error.h"
-#include "format/scene_archive.h"
+#include "format/archive/archive_reader.h"
+#include "format/common/error.h"
+#include "format/archive/scene_archive.h"
 #include "preprocess/validate/archive_validator.h"
 #include "tests/bake/bake_test_support.h"
 #include "tests/format/archive_samples.h"

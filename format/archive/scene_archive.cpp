@@ -1,0 +1,364 @@
+#include "format/archive/scene_archive.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "format/geometry/cylindrical.h"
+#include "format/common/error.h"
+
+// SceneArchive's opening and the indexing of everything but the acceleration structures (those
+// are in format/archive/scene_structures.cpp): the mesh, the metadata, the per-cell bounds, the fields
+// and the cold extras, each found, checked and only then given a view.
+
+namespace cylacc {
+namespace {
+
+std::string num(std::uint64_t v) { return std::to_string(v); }
+
+std::string label(const Archive& a, std::size_t index) { return section_label(index, a.sections()[index].kind); }
+
+std::optional<nlohmann::json> load_json(const Archive& a, std::size_t index, ValidationReport& report,
+                                        std::string_view code) {
+    try {
+        const std::vector<std::byte> bytes = a.load(index);
+        const auto* text = reinterpret_cast<const char*>(bytes.data());
+        nlohmann::json j = nlohmann::json::parse(text, text + bytes.size());
+        return j;
+    } catch (const nlohmann::json::exception& e) {
+        add_content_finding(report, code, label(a, index) + ": not valid JSON: " + e.what(), index);
+    } catch (const InputError& e) {
+        add_content_finding(report, code, label(a, index) + ": " + e.problem(), index);
+    }
+    return std::nullopt;
+}
+
+bool contains(const AabbF& b, Vec3f p) {
+    return p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y && p.y <= b.hi.y && p.z >= b.lo.z && p.z <= b.hi.z;
+}
+bool contains(const CylBoxF& b, const Cyl<float>& c) {
+    return c.r >= b.r_min && c.r <= b.r_max && c.theta >= b.theta_min && c.theta <= b.theta_max && c.h >= b.h_min &&
+           c.h <= b.h_max;
+}
+
+// The two sections every archive has (ids 0; duplicates are the container's S015).
+struct MeshSections {
+    std::size_t positions = 0;
+    std::size_t hexes = 0;
+};
+
+std::optional<MeshSections> find_mesh_sections(const Archive& a, ValidationReport& report) {
+    const auto positions = a.find(SectionKind::kPositions);
+    const auto hexes = a.find(SectionKind::kHexes);
+    if (!positions || !hexes) {
+        add_content_finding(report, "K003", std::string("the archive has no ") + (!positions ? "positions" : "hexes") +
+                                                " section");
+        return std::nullopt;
+    }
+    return MeshSections{*positions, *hexes};
+}
+
+// K010: every corner names an existing vertex.
+void check_connectivity(const Archive& a, const CellMeshView& mesh, std::size_t section, ValidationReport& report) {
+    const std::size_t vertices = mesh.positions.size();
+    FindingTally bad(report, "K010", section);
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+        for (int k = 0; k < 8; ++k) {
+            const std::uint32_t v = mesh.hexes[c][static_cast<std::size_t>(k)];
+            if (v >= vertices)
+                bad.fail([&] {
+                    return label(a, section) + ": cell " + num(c) + " corner " + num(std::uint64_t(k)) + " is vertex " +
+                           num(v) + ", but there are " + num(vertices) + " vertices";
+                });
+        }
+}
+
+// K011, K012: every position is finite and used by some cell. Reads the connectivity, so only
+// after check_connectivity passed.
+void check_vertices(const Archive& a, const CellMeshView& mesh, std::size_t section, ValidationReport& report) {
+    const std::size_t vertices = mesh.positions.size();
+    {
+        FindingTally bad(report, "K011", section);
+        for (std::size_t v = 0; v < vertices; ++v) {
+            const Vec3f p = mesh.positions[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                bad.fail([&] {
+                    return label(a, section) + ": vertex " + num(v) + " is (" + std::to_string(p.x) + ", " +
+                           std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
+                });
+        }
+    }
+    std::vector<bool> used(vertices, false);
+    for (const Hex& h : mesh.hexes)
+        for (std::uint32_t v : h) used[v] = true;
+    FindingTally bad(report, "K012", section);
+    for (std::size_t v = 0; v < vertices; ++v)
+        if (!used[v]) bad.fail([&] { return label(a, section) + ": vertex " + num(v) + " is used by no cell"; });
+}
+
+// K021 for the Cartesian boxes: each contains its cell's corners.
+void check_aabbs_contain_cells(const Archive& a, const CellMeshView& mesh, std::size_t section,
+                               std::span<const AabbF> boxes, ValidationReport& report) {
+    FindingTally bad(report, "K021", section);
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+        for (std::uint32_t v : mesh.hexes[c])
+            if (!contains(boxes[c], mesh.positions[v])) {
+                bad.fail([&] { return label(a, section) + ": the box of cell " + num(c) + " misses its vertex " + num(v); });
+                break;
+            }
+}
+
+// K020 for the cylindrical boxes: ascending cells, each once or twice, all of them (box i's cell
+// is the previous box's or the next one), and no reserved flag bit.
+void check_cyl_box_order(const Archive& a, std::size_t cells, std::size_t section,
+                         std::span<const CellCylBoxRecord> boxes, ValidationReport& report) {
+    FindingTally bad(report, "K020", section);
+    std::uint64_t expected = 0;  // the next cell that must appear
+    std::size_t run = 0;         // boxes of the current cell so far
+    for (std::size_t i = 0; i < boxes.size() && bad.count() == 0; ++i) {
+        const std::uint32_t cell = boxes[i].cell;
+        if (cell + std::uint64_t{1} == expected && run < 2) {
+            ++run;
+        } else if (cell == expected) {
+            ++expected;
+            run = 1;
+        } else {
+            bad.fail([&] {
+                return label(a, section) + ": box " + num(i) + " is of cell " + num(cell) +
+                       "; boxes must name every cell once or twice, in ascending order";
+            });
+        }
+        if ((boxes[i].flags & ~kKnownCellFlags) != 0)
+            bad.fail([&] { return label(a, section) + ": box " + num(i) + " has reserved flag bits set"; });
+    }
+    if (bad.count() == 0 && expected != cells)
+        bad.fail([&] { return label(a, section) + ": boxes name " + num(expected) + " of " + num(cells) + " cells"; });
+}
+
+// K021 for the cylindrical boxes: each corner of a cell, converted to (r, θ, h) as the shader
+// does, lies in one of the cell's boxes. Needs the order check_cyl_box_order establishes.
+void check_cyl_boxes_contain_cells(const Archive& a, const CellMeshView& mesh, std::size_t section,
+                                   std::span<const CellCylBoxRecord> boxes, ValidationReport& report) {
+    FindingTally bad(report, "K021", section);
+    for (std::size_t i = 0; i < boxes.size();) {
+        const std::uint32_t cell = boxes[i].cell;
+        const std::size_t n = i + 1 < boxes.size() && boxes[i + 1].cell == cell ? 2 : 1;
+        for (std::uint32_t v : mesh.hexes[cell]) {
+            const Cyl<float> c = to_cylindrical(mesh.positions[v]);
+            if (!contains(boxes[i].box, c) && !(n == 2 && contains(boxes[i + 1].box, c))) {
+                bad.fail([&] {
+                    return label(a, section) + ": the cylindrical box of cell " + num(cell) + " misses its vertex " +
+                           num(v) + " at (r, θ, h) = (" + std::to_string(c.r) + ", " + std::to_string(c.theta) +
+                           ", " + std::to_string(c.h) + ")";
+                });
+                break;
+            }
+        }
+        i += n;
+    }
+}
+
+}  // namespace
+
+SceneArchive SceneArchive::open(const std::filesystem::path& path, const SceneArchiveOptions& options) {
+    return make(Archive::open(path, options.limits), options);
+}
+
+SceneArchive SceneArchive::from_bytes(std::span<const std::byte> bytes, std::string subject,
+                                      const SceneArchiveOptions& options) {
+    return make(Archive::from_bytes(bytes, std::move(subject), options.limits), options);
+}
+
+SceneArchive SceneArchive::make(Archive archive, const SceneArchiveOptions& options) {
+    if (options.verify_checksums) archive.verify();
+    SceneArchive scene(std::move(archive));
+    ValidationReport report(scene.subject());
+    scene.index(report, {options.check_content, options.check_content && options.check_geometry});
+    if (const Finding* f = report.first_error()) throw InputError(scene.subject(), f->code + " " + f->message);
+    return scene;
+}
+
+std::optional<SceneArchive> SceneArchive::check(Archive archive, ValidationReport& report, bool check_geometry) {
+    SceneArchive scene(std::move(archive));
+    const std::size_t errors = report.count(Severity::kError);
+    scene.index(report, {true, check_geometry});
+    if (report.count(Severity::kError) != errors) return std::nullopt;
+    return scene;
+}
+
+void SceneArchive::index(ValidationReport& report, const ContentChecks& checks) {
+    mesh_.frame = archive_.frame();
+    const std::size_t errors_before = report.count(Severity::kError);
+    const auto mesh = find_mesh_sections(archive_, report);
+    if (!mesh) return;
+    mesh_.positions = archive_.view<Vec3f>(mesh->positions);
+    mesh_.hexes = archive_.view<Hex>(mesh->hexes);
+    index_metadata(report, checks);
+    if (checks.content) check_connectivity(archive_, mesh_, mesh->hexes, report);
+    if (report.count(Severity::kError) != errors_before) return;  // everything below reads corners through the connectivity
+    if (checks.geometry) check_vertices(archive_, mesh_, mesh->positions, report);
+    index_cell_bounds(report, checks);
+    index_fields(report);
+    index_structures(report, checks);
+    index_cold_extras(report, checks);
+}
+
+// K001, K002: the metadata is an object with the mesh sections' counts.
+void SceneArchive::index_metadata(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    const auto m = a.find(SectionKind::kMetadata);
+    if (!m) {
+        add_content_finding(report, "K001", "the archive has no metadata section");
+        return;
+    }
+    auto j = load_json(a, *m, report, "K001");
+    if (!j) return;
+    if (!j->is_object() || !(*j)["cells"].is_number_unsigned() || !(*j)["vertices"].is_number_unsigned()) {
+        add_content_finding(report, "K001", label(a, *m) + ": needs an object with \"cells\" and \"vertices\"", *m);
+        return;
+    }
+    metadata_ = *j;
+    const std::uint64_t cells = (*j)["cells"].get<std::uint64_t>(), vertices = (*j)["vertices"].get<std::uint64_t>();
+    if (checks.content && (cells != cell_count() || vertices != vertex_count()))
+        add_content_finding(report, "K002",
+                            label(a, *m) + ": says " + num(cells) + " cells and " + num(vertices) +
+                                " vertices, the mesh sections hold " + num(cell_count()) + " and " + num(vertex_count()),
+                            *m);
+}
+
+// K020, K021: one AABB per cell; one or two cylindrical boxes per cell in ascending order; each
+// containing its cell.
+void SceneArchive::index_cell_bounds(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    if (const auto s = a.find(SectionKind::kCellAabbs)) {
+        const auto boxes = a.view<AabbF>(*s);
+        if (boxes.size() != cell_count()) {
+            add_content_finding(report, "K020",
+                                label(a, *s) + ": " + num(boxes.size()) + " boxes for " + num(cell_count()) + " cells", *s);
+        } else {
+            if (checks.geometry) check_aabbs_contain_cells(a, mesh_, *s, boxes, report);
+            aabbs_ = boxes;
+        }
+    }
+    if (const auto s = a.find(SectionKind::kCellCylBoxes)) {
+        const auto boxes = a.view<CellCylBoxRecord>(*s);
+        const std::size_t errors = report.count(Severity::kError);
+        if (checks.content) check_cyl_box_order(a, cell_count(), *s, boxes, report);
+        if (checks.geometry && report.count(Severity::kError) == errors)
+            check_cyl_boxes_contain_cells(a, mesh_, *s, boxes, report);
+        if (report.count(Severity::kError) == errors) cyl_boxes_ = boxes;
+    }
+}
+
+// K030–K033: the field names parse, and they and the field_values sections list each other;
+// only a frame listed in both and of one value per vertex gets a section.
+void SceneArchive::index_fields(ValidationReport& report) {
+    const Archive& a = archive_;
+    const auto names = a.find(SectionKind::kFieldNames);
+    if (names) {
+        try {
+            const std::vector<std::byte> bytes = a.load(*names);
+            fields_ = parse_field_names(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                                        label(a, *names));
+        } catch (const InputError& e) {
+            add_content_finding(report, "K030", e.what(), *names);
+        }
+    }
+    for (std::size_t i = 0; i < a.sections().size(); ++i) {
+        const auto& e = a.sections()[i];
+        if (e.kind != static_cast<std::uint32_t>(SectionKind::kFieldValues)) continue;
+        const bool listed = e.field_id < fields_.size() &&
+                            std::any_of(fields_[e.field_id].frames.begin(), fields_[e.field_id].frames.end(),
+                                        [&](const FieldFrame& f) { return f.id == e.frame_id; });
+        if (!listed) {
+            add_content_finding(report, "K031",
+                                label(a, i) + ": field " + num(e.field_id) + " frame " + num(e.frame_id) +
+                                    (names ? " is not listed in field_names" : ", but the archive has no field_names"),
+                                i);
+            continue;
+        }
+        if (e.count != vertex_count()) {
+            add_content_finding(report, "K032",
+                                label(a, i) + ": " + num(e.count) + " values for " + num(vertex_count()) + " vertices", i);
+            continue;
+        }
+        field_sections_[{e.field_id, e.frame_id}] = i;
+    }
+    for (std::uint32_t f = 0; f < fields_.size(); ++f)
+        for (const FieldFrame& fr : fields_[f].frames)
+            if (!field_sections_.count({f, fr.id}) &&
+                !a.find(SectionKind::kFieldValues, fr.id, f))  // present but bad: reported above
+                add_content_finding(report, "K033",
+                                    "field '" + fields_[f].name + "' lists frame " + num(fr.id) + ", but no field_values section holds it",
+                                    names);
+}
+
+// K060, K061: the bake metadata and the boundary surface, cold extras checked when present.
+void SceneArchive::index_cold_extras(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    if (const auto s = a.find(SectionKind::kBakeMetadata)) {
+        if (auto j = load_json(a, *s, report, "K060")) {
+            if (!j->is_object()) add_content_finding(report, "K060", label(a, *s) + ": not a JSON object", *s);
+            else bake_metadata_ = *j;
+        }
+    }
+    const auto s = a.find(SectionKind::kBoundarySurface);
+    if (!s) return;
+    boundary_section_ = s;
+    if (!checks.content) return;
+    try {
+        const StoredBoundarySurface surface = boundary_surface();
+        FindingTally bad(report, "K061", *s);
+        for (std::uint32_t v : surface.mesh_vertex)
+            if (v >= vertex_count()) bad.fail([&] { return label(a, *s) + ": surface vertex names mesh vertex " + num(v); });
+        for (const auto& t : surface.triangles)
+            for (std::uint32_t v : t)
+                if (v >= surface.header.vertex_count)
+                    bad.fail([&] {
+                        return label(a, *s) + ": triangle corner " + num(v) + " of " + num(surface.header.vertex_count) +
+                               " surface vertices";
+                    });
+    } catch (const InputError& e) {
+        add_content_finding(report, "K061", e.what(), *s);
+        boundary_section_.reset();
+    }
+}
+
+std::optional<std::size_t> SceneArchive::field_section(std::string_view field, std::uint32_t frame) const {
+    for (std::uint32_t f = 0; f < fields_.size(); ++f)
+        if (fields_[f].name == field) {
+            auto it = field_sections_.find({f, frame});
+            if (it == field_sections_.end()) return std::nullopt;
+            return it->second;
+        }
+    return std::nullopt;
+}
+
+std::span<const float> SceneArchive::field_values(std::string_view field, std::uint32_t frame) const {
+    const auto it = std::find_if(fields_.begin(), fields_.end(), [&](const FieldNameEntry& f) { return f.name == field; });
+    if (it == fields_.end()) {
+        std::string names;
+        for (const FieldNameEntry& f : fields_) names += (names.empty() ? "" : ", ") + f.name;
+        throw InputError(subject(), "no field '" + std::string(field) + "'; the archive holds " +
+                                        (names.empty() ? std::string("no field") : names));
+    }
+    const auto index = field_section(field, frame);
+    if (!index) {
+        std::string frames;
+        for (const FieldFrame& f : it->frames) frames += (frames.empty() ? "" : ", ") + num(f.id);
+        throw InputError(subject(), "field '" + it->name + "' has no frame " + num(frame) + "; the archive holds frames " +
+                                        (frames.empty() ? std::string("none") : frames));
+    }
+    if (archive_.sections()[*index].codec == static_cast<std::uint8_t>(archive::Codec::kNone))
+        return archive_.view<float>(*index);
+    auto cached = loaded_.find(*index);
+    if (cached == loaded_.end()) cached = loaded_.emplace(*index, archive_.load(*index)).first;
+    return archive_.view<float>(*index, cached->second);
+}
+
+StoredBoundarySurface SceneArchive::boundary_surface() const {
+    if (!boundary_section_) throw InputError(subject(), "the archive has no boundary_surface section");
+    const std::size_t index = *boundary_section_;
+    return decode_boundary_surface(archive_.load(index), subject(), label(archive_, index));
+}
+
+}  // namespace cylacc

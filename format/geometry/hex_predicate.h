@@ -1,0 +1,253 @@
+#pragma once
+// Point in hexahedron: invert the trilinear map X(u,v,w) of a cell by damped Newton and accept
+// iff the iteration converged and (u,v,w) ∈ [−τ, 1+τ]³ (docs/DESIGN.md §1.2). Header-only and
+// templated so that T = float is the arithmetic of shaders/hex_predicate.glsl, line for line,
+// and T = double is the CPU reference. No recursion, no allocation, bounded loops.
+//
+// The algorithm, in the order both versions run it:
+//   1. Quick reject: p outside the corners' AABB grown by kRejectMargin · S, where S is the
+//      AABB's largest extent. Every point within τ (parametric) of the cell lies inside it.
+//   2. Work relative to corner 0 (q_i = c_i − c_0, d = p − c_0) so that a cell far from the
+//      origin keeps its relative precision.
+//   3. From (½,½,½): evaluate X by the nodal form Σ N_i q_i (the accurate form: its rounding
+//      error is ≲ 12 ULP of S, which format/geometry/error_model.h relies on), stop when
+//      ‖d − X‖∞ ≤ kConverge · S, else solve J δ = d − X by Cramer's rule, cap ‖δ‖∞ at
+//      kStepCap = ½ (a trust region of half a cell), step, clamp to [−½, 1½]³ (beyond that
+//      the trilinear extension folds over and Newton finds spurious roots or stalls: the 190°
+//      C-shaped corpus cells did, with a cap of 1 and a clamp of [−1, 2]³). Damping: when a step did not
+//      reduce ‖d − X‖₂, it is halved from the previous iterate instead (at most kMaxHalvings
+//      times in a row; each halving counts as an iteration). Strongly curved cells (the
+//      C-shaped corpus cells) need this; plain Newton cycles there.
+//      Polishing: once the residual passes, the Newton step there is computed; if it would move
+//      the iterate by more than kPolishStep = τ/4, it is taken (one iteration) and the verdict
+//      is that iterate's if its residual still passes, else the previous one's. The residual
+//      test bounds the error of u only by ε·S/t (t the cell's thickness in u): ≈ 2.5e-4 in the
+//      boundary-layer cells of the inlet (S/t ≈ 90–150), four times τ, so points inside by 2τ
+//      were rejected; the polished iterate is within the float floor (≈ 1e-6 there) instead.
+//      The verdict is always taken at an iterate whose residual passed, so error_model.h holds.
+//   4. A singular or non-finite step, or kMaxIterations steps without convergence, returns
+//      converged = false: "not inside", and the caller can count it.
+//
+// Tolerances. τ must exceed the parametric error with which the arithmetic locates a point on
+// a shared face, or the point would fall into a crack between neighbours; ε (kConverge) must
+// sit above the residual floor of the evaluation, or good points would not converge; and both
+// widen the bounds (error_model.h pads by ≈ τ·(L_u+L_v+L_w) + √3·ε·S), so neither is larger
+// than it needs to be.
+//   float:  the residual floor is ≈ 12·2^-24 ≈ 7e-7 of S, so ε = 2^-19 ≈ 1.9e-6 (2.7× above).
+//           A converged u is then off by ≤ ε·S/|∂X/∂u| plus the rounding of the solve, ≈ 1e-5
+//           for cells of aspect ratio up to ~5 (beyond, the polishing step takes over);
+//           τ = 2^-14 ≈ 6.1e-5 leaves a factor 6 and costs bounds of ≈ 2e-4 of the cell size.
+//           The rounding floor itself grows as 12u·S/t: ≲ 1e-4 at aspect 150.
+//   double: the same reasoning at 2^-53: ε = 2^-40 ≈ 9e-13, τ = 2^-30 ≈ 9.3e-10.
+// 24 (float) and 32 (double) iterations: from the centre, Newton on valid cells converges in
+// 2–5 (tests/bounds prints the histogram); the rest is room for curved cells and halvings.
+#include <array>
+#include <cmath>
+
+#include "format/geometry/cyl_atan2.h"
+#include "format/geometry/vec3.h"
+
+namespace cylacc {
+
+template <class T>
+struct HexPredicateTraits;
+
+template <>
+struct HexPredicateTraits<float> {
+    static constexpr float kTau = glsl::kHexTauF;
+    static constexpr float kConverge = glsl::kHexConvergeF;
+    static constexpr int kMaxIterations = glsl::kHexMaxIterationsF;
+    static constexpr int kMaxHalvings = glsl::kHexMaxHalvingsF;
+    static constexpr float kStepCap = glsl::kHexStepCapF;
+    static constexpr float kClampMargin = glsl::kHexClampMarginF;
+    static constexpr float kRejectMargin = glsl::kHexRejectMarginF;
+    static constexpr float kPolishStep = glsl::kHexPolishStepF;
+    static constexpr float kUnitRoundoff = 5.9604644775390625e-8f;  // 2^-24
+};
+
+template <>
+struct HexPredicateTraits<double> {
+    static constexpr double kTau = 9.313225746154785e-10;       // 2^-30
+    static constexpr double kConverge = 9.094947017729282e-13;  // 2^-40
+    static constexpr int kMaxIterations = 32;
+    static constexpr int kMaxHalvings = 4;
+    static constexpr double kStepCap = glsl::kHexStepCapF;
+    static constexpr double kClampMargin = glsl::kHexClampMarginF;
+    static constexpr double kRejectMargin = 6 * kTau + 2 * kConverge;
+    static constexpr double kPolishStep = kTau / 4;
+    static constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
+};
+
+// inside: the verdict. converged: the verdict is decided (Newton converged, or the point was
+// rejected by the box, in which case iterations = 0); false means Newton gave up and the point
+// is reported as not inside. uvw: the last iterate.
+template <class T>
+struct HexLocation {
+    bool inside = false;
+    bool converged = false;
+    int iterations = 0;
+    Vec3<T> uvw{};
+};
+
+namespace hex_detail {
+
+template <class T>
+constexpr std::array<T, 8> trilinear_weights(Vec3<T> uvw) {
+    const T u = uvw.x, v = uvw.y, w = uvw.z;
+    const T iu = T(1) - u, iv = T(1) - v, iw = T(1) - w;
+    return {iu * iv * iw, u * iv * iw, u * v * iw, iu * v * iw,
+            iu * iv * w,  u * iv * w,  u * v * w,  iu * v * w};
+}
+
+template <class T>
+T max_abs(Vec3<T> a) {
+    return std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+}
+
+template <class T>
+T clamp_unit(T v) {
+    constexpr T lo = -HexPredicateTraits<T>::kClampMargin, hi = T(1) + HexPredicateTraits<T>::kClampMargin;
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+template <class T>
+Vec3<T> clamp_uvw(Vec3<T> a) {
+    return {clamp_unit(a.x), clamp_unit(a.y), clamp_unit(a.z)};
+}
+
+// The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
+template <class T>
+Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
+    const T u = uvw.x, v = uvw.y, w = uvw.z;
+    const T iu = T(1) - u, iv = T(1) - v, iw = T(1) - w;
+    const Vec3<T> ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) +
+                       (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
+    const Vec3<T> jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) +
+                       (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
+    const Vec3<T> jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) +
+                       (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+    const Vec3<T> c_vw = cross(jv, jw);
+    const T det = dot(ju, c_vw);
+    const T inv = T(1) / det;
+    return {dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv};
+}
+
+}  // namespace hex_detail
+
+template <class T>
+HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p) {
+    using Traits = HexPredicateTraits<T>;
+    HexLocation<T> out;
+
+    // 1. Quick reject against the grown corner box.
+    Vec3<T> lo = corners[0], hi = corners[0];
+    for (int i = 1; i < 8; ++i) {
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::fmin(lo[k], corners[i][k]);
+            hi[k] = std::fmax(hi[k], corners[i][k]);
+        }
+    }
+    const Vec3<T> extent = hi - lo;
+    const T size = std::fmax(extent.x, std::fmax(extent.y, extent.z));
+    const T margin = Traits::kRejectMargin * size;
+    for (int k = 0; k < 3; ++k) {
+        if (!(p[k] >= lo[k] - margin && p[k] <= hi[k] + margin)) {
+            out.converged = true;  // decided: outside (also catches a NaN p)
+            return out;
+        }
+    }
+
+    // 2. Relative coordinates.
+    std::array<Vec3<T>, 8> q;
+    for (int i = 0; i < 8; ++i) q[i] = corners[i] - corners[0];
+    const Vec3<T> d = p - corners[0];
+    const T threshold = Traits::kConverge * size;
+
+    // 3. Damped Newton from the centre.
+    Vec3<T> uvw{T(0.5), T(0.5), T(0.5)};
+    Vec3<T> base_uvw = uvw, step{}, converged_uvw{};
+    T base_norm = T(-1);  // squared residual at base_uvw; negative before the first step
+    int halvings = 0;
+    bool polished = false;
+    const auto decide = [&](Vec3<T> at, int it) {
+        out.converged = true;
+        out.iterations = it;
+        out.uvw = at;
+        const T lo_t = -Traits::kTau, hi_t = T(1) + Traits::kTau;
+        out.inside = at.x >= lo_t && at.x <= hi_t && at.y >= lo_t && at.y <= hi_t && at.z >= lo_t && at.z <= hi_t;
+        return out;
+    };
+    for (int it = 0; it <= Traits::kMaxIterations; ++it) {
+        const std::array<T, 8> n = hex_detail::trilinear_weights(uvw);
+        Vec3<T> x{};
+        for (int i = 0; i < 8; ++i) x += n[i] * q[i];
+        const Vec3<T> res = d - x;
+        const bool small = hex_detail::max_abs(res) <= threshold;
+        // After the polishing step: its iterate if its residual still passes, else the one before.
+        if (polished || (small && it == Traits::kMaxIterations)) return decide(small ? uvw : converged_uvw, it);
+        if (it == Traits::kMaxIterations) break;
+        out.iterations = it + 1;
+
+        // Converged by the residual. In a thin cell that still leaves u off by up to ε·S/t (t the
+        // thickness), beyond τ once S/t > τ/ε = 32; one more Newton step removes it (quadratic
+        // convergence) when it would move the iterate by more than kPolishStep.
+        if (small) {
+            const Vec3<T> polish = hex_detail::newton_step(q, uvw, res);
+            if (!(hex_detail::max_abs(polish) > Traits::kPolishStep)) return decide(uvw, it);
+            polished = true;
+            converged_uvw = uvw;
+            uvw = hex_detail::clamp_uvw(uvw + polish);
+            continue;
+        }
+
+        // Backtracking: a step that did not reduce the residual is halved (up to
+        // kMaxHalvings times in a row) instead of taken.
+        const T norm = dot(res, res);
+        if (base_norm >= T(0) && !(norm < base_norm) && halvings < Traits::kMaxHalvings) {
+            ++halvings;
+            step = T(0.5) * step;
+            uvw = hex_detail::clamp_uvw(base_uvw + step);
+            continue;
+        }
+        halvings = 0;
+        base_norm = norm;
+        base_uvw = uvw;
+
+        step = hex_detail::newton_step(q, uvw, res);
+        const T len = hex_detail::max_abs(step);
+        if (!(len <= T(1e30))) {  // singular Jacobian or a non-finite value
+            out.uvw = uvw;
+            return out;
+        }
+        if (len > Traits::kStepCap) step = (Traits::kStepCap / len) * step;
+        uvw = hex_detail::clamp_uvw(uvw + step);
+    }
+    // 4. No convergence: reported, never silent.
+    out.uvw = uvw;
+    return out;
+}
+
+template <class T>
+T interpolate_trilinear(const std::array<T, 8>& values, Vec3<T> uvw) {
+    const std::array<T, 8> n = hex_detail::trilinear_weights(uvw);
+    T sum = 0;
+    for (int i = 0; i < 8; ++i) sum += n[i] * values[i];
+    return sum;
+}
+
+// The paper's interpolation: the corners' values weighted by the inverse of their distance to
+// p (Shepard weights of power one). A point on a corner takes that corner's value.
+template <class T>
+T interpolate_inverse_distance(const std::array<Vec3<T>, 8>& corners, const std::array<T, 8>& values, Vec3<T> p) {
+    T weight_sum = 0, sum = 0;
+    for (int i = 0; i < 8; ++i) {
+        const T dist = length(corners[i] - p);
+        if (dist == T(0)) return values[i];
+        const T wgt = T(1) / dist;
+        weight_sum += wgt;
+        sum += wgt * values[i];
+    }
+    return sum / weight_sum;
+}
+
+}  // namespace cylacc

@@ -1,0 +1,40 @@
+#include "runtime/render/render_context.h"
+
+#include <utility>
+
+#include "format/common/error.h"
+
+namespace cylacc {
+
+RenderContext::RenderContext(const SceneArchive& archive, const VulkanContext::Config& device)
+    : archive_(archive), vulkan_(device), renderer_(vulkan_) {}
+
+const GpuScene& RenderContext::scene(StructureKind structure, const std::string& field, std::uint32_t frame,
+                                     const AabbD& part_bounds) {
+    SceneKey key{structure, field, frame, part_bounds};
+    if (scene_ && scene_key_ == key) return *scene_;
+    scene_.reset();  // its device memory goes before the next scene's is allocated
+    scene_key_.reset();
+    const CellMeshView mesh = archive_.mesh();
+    const std::span<const float> values = archive_.field_values(field, frame);
+    GpuScene::Config config;
+    config.upload.enclosing = archive_.archive().bytes();  // sections import zero-copy where allowed
+    config.part_bounds = part_bounds;
+    const std::optional<GridView> grid = archive_.grid(structure);
+    const std::optional<BvhView> bvh = archive_.bvh(structure);
+    if (!grid && !bvh)
+        throw InputError(archive_.subject(), std::string("the archive holds no ") + structure_name(structure));
+    scene_ = grid ? GpuScene::upload(vulkan_, mesh, values, *grid, config)
+                  : GpuScene::upload(vulkan_, mesh, values, *bvh, config);
+    scene_key_ = std::move(key);
+    ++uploads_;
+    return *scene_;
+}
+
+RenderResult RenderContext::render(StructureKind structure, const std::string& field, std::uint32_t frame,
+                                   const AabbD& part_bounds, const Camera& camera, const TransferFunction& tf,
+                                   const GpuRenderConfig& config) {
+    return renderer_.render(scene(structure, field, frame, part_bounds), camera, tf, config);
+}
+
+}  // namespace cylacc

@@ -1,0 +1,265 @@
+#include "runtime/render/render_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <thread>
+
+#include "format/common/error.h"
+#include "format/geometry/hex_predicate.h"
+#include "format/geometry/locate.h"
+#include "runtime/vulkan/vulkan_context.h"
+
+namespace cylacc {
+namespace {
+
+const FieldNameEntry& choose_field(const SceneArchive& archive, const std::optional<std::string>& requested) {
+    const auto& fields = archive.fields();
+    if (fields.empty())
+        throw InputError(archive.subject(), "the archive holds no field to render (bake it with --fields)");
+    if (!requested) return fields.front();
+    std::string names;
+    for (const FieldNameEntry& f : fields) {
+        if (f.name == *requested) return f;
+        names += (names.empty() ? "" : ", ") + f.name;
+    }
+    throw InputError("--field", "the archive has no field '" + *requested + "'; it has " + names);
+}
+
+std::uint32_t choose_frame(const FieldNameEntry& field, const std::optional<std::uint32_t>& requested) {
+    if (field.frames.empty()) throw InputError("--field", "field '" + field.name + "' has no stored frame");
+    if (!requested) return field.frames.front().id;
+    for (const FieldFrame& f : field.frames)
+        if (f.id == *requested) return f.id;
+    // List the stored frames as ranges, "0-79" or "0,10,20-29".
+    std::string ids;
+    for (std::size_t i = 0; i < field.frames.size();) {
+        std::size_t j = i;
+        while (j + 1 < field.frames.size() && field.frames[j + 1].id == field.frames[j].id + 1) ++j;
+        ids += (ids.empty() ? "" : ",") + std::to_string(field.frames[i].id);
+        if (j > i) ids += "-" + std::to_string(field.frames[j].id);
+        i = j + 1;
+    }
+    throw InputError("--frame", "field '" + field.name + "' has no frame " + std::to_string(*requested) +
+                                    "; stored frames: " + ids);
+}
+
+std::pair<double, double> value_range(std::span<const float> values) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (float v : values)
+        if (std::isfinite(v)) lo = std::min(lo, double(v)), hi = std::max(hi, double(v));
+    if (!(lo <= hi)) return {0.0, 1.0};
+    return {lo, hi};
+}
+
+void check_request(const RenderRequest& r) {
+    check_render_settings(r.settings);
+    if (r.range && !(std::isfinite(r.range->first) && std::isfinite(r.range->second) && r.range->first < r.range->second))
+        throw InputError("--range", "expected two finite numbers lo < hi");
+}
+
+// The CPU reference path's sample: the structure finds the cell exactly as the GPU does (float32
+// positions and bounds, format/geometry/locate.h), then the parametric coordinates are recomputed in
+// double on that cell and the field interpolated in double.
+SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind kind, std::span<const float> values,
+                                   Interpolation interpolation) {
+    const CellMeshView mesh = archive.mesh();
+    const std::optional<GridView> grid = archive.grid(kind);
+    const std::optional<BvhView> bvh = archive.bvh(kind);
+    return [mesh, grid, bvh, values, interpolation](const Vec3d& p, SampleCounters& counters) -> std::optional<double> {
+        LocateCounters work;
+        const Vec3f pf{float(p.x), float(p.y), float(p.z)};
+        const std::uint32_t cell = grid ? locate(*grid, mesh, pf, work) : locate(*bvh, mesh, pf, work);
+        counters.add(work);
+        if (cell == kNoCell) return std::nullopt;
+        const Hex& hex = mesh.hexes[cell];
+        std::array<Vec3d, 8> corners;
+        std::array<double, 8> corner_values;
+        for (int k = 0; k < 8; ++k) {
+            const Vec3f& v = mesh.positions[hex[k]];
+            corners[k] = {v.x, v.y, v.z};
+            corner_values[k] = values[hex[k]];
+        }
+        if (interpolation == Interpolation::kInverseDistance)
+            return interpolate_inverse_distance(corners, corner_values, p);
+        HexLocation<double> loc = locate_in_hex(corners, p);
+        if (!loc.converged) {
+            // The float predicate accepted p; take its coordinates rather than drop the sample.
+            std::array<Vec3f, 8> cf;
+            for (int k = 0; k < 8; ++k) cf[k] = mesh.positions[hex[k]];
+            const HexLocation<float> lf = locate_in_hex(cf, pf);
+            loc.uvw = {lf.uvw.x, lf.uvw.y, lf.uvw.z};
+        }
+        for (int a = 0; a < 3; ++a) loc.uvw[a] = std::clamp(loc.uvw[a], 0.0, 1.0);
+        return interpolate_trilinear(corner_values, loc.uvw);
+    };
+}
+
+// A request with every default resolved: the outcome's what-was-rendered part, the field frame's
+// values and the transfer function with its range.
+struct ResolvedRender {
+    RenderOutcome outcome;
+    std::span<const float> values;
+    TransferFunction tf;
+};
+
+ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request) {
+    check_request(request);
+    ResolvedRender r;
+    RenderOutcome& out = r.outcome;
+    out.structure = choose_structure(archive, request.structure);
+    const FieldNameEntry& field = choose_field(archive, request.field);
+    out.field = field.name;
+    out.frame = choose_frame(field, request.frame);
+    r.values = archive.field_values(out.field, out.frame);
+    out.range = request.range ? *request.range : value_range(r.values);
+
+    r.tf = transfer_function_from_option(request.tf);
+    if (request.range || !r.tf.has_range) r.tf.set_range(out.range.first, out.range.second);
+    out.range = {r.tf.lo, r.tf.hi};
+
+    out.part_bounds = part_bounds(archive.mesh());
+    out.camera = resolve_camera(request.camera, out.part_bounds,
+                                double(request.settings.width) / double(request.settings.height));
+    return r;
+}
+
+RenderOutcome render_on_cpu(const SceneArchive& archive, const RenderRequest& request, ResolvedRender r) {
+    RenderOutcome& out = r.outcome;
+    const CpuRenderConfig config{request.settings, request.threads, RenderPrecision::kDouble};
+    const unsigned threads = request.threads ? request.threads : std::max(1u, std::thread::hardware_concurrency());
+    out.result.device = "cpu reference (double precision), " + std::to_string(threads) + " threads";
+    out.result.image = render_cpu(out.camera, out.part_bounds, r.tf,
+                                  cpu_sample_function(archive, out.structure, r.values, request.settings.interpolation),
+                                  config, &out.result.stats.frame);
+    out.result.wall_seconds = out.result.stats.frame.seconds;
+    return std::move(out);
+}
+
+RenderOutcome render_on_gpu(RenderContext& context, const RenderRequest& request, ResolvedRender r) {
+    RenderOutcome& out = r.outcome;
+    GpuRenderConfig config;
+    config.settings = request.settings;
+    out.result = context.render(out.structure, out.field, out.frame, out.part_bounds, out.camera, r.tf, config);
+    out.validation_messages = context.vulkan().validation_message_count();
+    return std::move(out);
+}
+
+}  // namespace
+
+StructureKind choose_structure(const SceneArchive& archive, std::optional<StructureKind> requested) {
+    const std::vector<StructureKind> stored = archive.structures();
+    if (requested) {
+        if (std::find(stored.begin(), stored.end(), *requested) != stored.end()) return *requested;
+        std::string names;
+        for (StructureKind k : stored) names += (names.empty() ? "" : ", ") + std::string(structure_name(k));
+        throw InputError(archive.subject(), std::string("the archive holds no ") + structure_name(*requested) +
+                                                (names.empty() ? "; it holds no structure at all"
+                                                               : "; it holds " + names) +
+                                                " (bake with --structures " + structure_name(*requested) + ")");
+    }
+    // The cylindrical structures do less work per sample on rotating-machinery meshes (the
+    // paper's Tables 2 and 3), and a BVH visits fewer cells than a grid.
+    for (StructureKind k : {StructureKind::cyl_bvh, StructureKind::cyl_grid, StructureKind::cart_bvh,
+                            StructureKind::cart_grid})
+        if (std::find(stored.begin(), stored.end(), k) != stored.end()) return k;
+    throw InputError(archive.subject(), "the archive holds no acceleration structure (bake with --structures)");
+}
+
+AabbD part_bounds(const CellMeshView& mesh) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    AabbD box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+    for (const Vec3f& p : mesh.positions)
+        for (int a = 0; a < 3; ++a) {
+            box.lo[a] = std::min(box.lo[a], double(p[a]));
+            box.hi[a] = std::max(box.hi[a], double(p[a]));
+        }
+    return box;
+}
+
+VulkanContext::Config vulkan_config(const RenderRequest& request) {
+    VulkanContext::Config config;
+    config.validation = request.validation;
+    config.device_name = request.gpu_name;
+    return config;
+}
+
+RenderOutcome render_archive(const SceneArchive& archive, const RenderRequest& request) {
+    ResolvedRender r = resolve(archive, request);
+    if (request.device == RenderDevice::cpu) return render_on_cpu(archive, request, std::move(r));
+    RenderContext context(archive, vulkan_config(request));
+    return render_on_gpu(context, request, std::move(r));
+}
+
+RenderOutcome render_archive(RenderContext& context, const RenderRequest& request) {
+    ResolvedRender r = resolve(context.archive(), request);
+    if (request.device == RenderDevice::cpu) return render_on_cpu(context.archive(), request, std::move(r));
+    return render_on_gpu(context, request, std::move(r));
+}
+
+nlohmann::json to_json(const RenderOutcome& o) {
+    const RenderResult& r = o.result;
+    const RenderStats& s = r.stats.frame;
+    const auto vec = [](const Vec3d& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    nlohmann::json j = {
+        {"structure", structure_name(o.structure)},
+        {"field", o.field},
+        {"frame", o.frame},
+        {"range", {o.range.first, o.range.second}},
+        {"size", {r.image.width(), r.image.height()}},
+        {"step", s.step},
+        {"reference_step", s.reference_step},
+        {"camera", {{"eye", vec(o.camera.eye)}, {"forward", vec(o.camera.forward)}, {"up", vec(o.camera.up)},
+                    {"vertical_fov_deg", o.camera.vertical_fov_deg}}},
+        {"device", r.device},
+        {"archive_open_seconds", o.archive_open_seconds},
+        {"load", r.load},
+        {"load_seconds", r.load_seconds},
+        {"wall_seconds", r.wall_seconds},
+        {"counters",
+         {{"rays", s.rays},
+          {"rays_hit", s.rays_hit},
+          {"rays_terminated", s.rays_terminated},
+          {"rays_truncated", s.rays_truncated},
+          {"rays_cut_short", r.stats.rays_cut_short},
+          {"samples", s.samples},
+          {"samples_found", s.samples_found},
+          {"cells_tested", s.cells_tested},
+          {"internal_nodes_visited", s.internal_nodes_visited},
+          {"leaf_nodes_visited", s.leaf_nodes_visited},
+          {"not_converged", r.stats.not_converged}}},
+        {"validation_messages", o.validation_messages},
+    };
+    j["gpu_seconds"] = r.gpu_seconds ? nlohmann::json(*r.gpu_seconds) : nlohmann::json(nullptr);
+    if (r.passes) j["gpu_passes"] = r.passes;
+    return j;
+}
+
+std::string to_text(const RenderOutcome& o) {
+    const RenderResult& r = o.result;
+    const RenderStats& s = r.stats.frame;
+    std::ostringstream out;
+    const double found = s.samples_found ? double(s.samples_found) : 1.0;
+    out << "device       " << r.device << "\n";
+    if (o.archive_open_seconds > 0) out << "archive      opened and checked in " << o.archive_open_seconds << " s\n";
+    if (!r.load.empty()) out << "load         " << r.load << " (" << r.load_seconds * 1e3 << " ms)\n";
+    out << "render       " << structure_name(o.structure) << ", field " << o.field << " frame " << o.frame << ", "
+        << r.image.width() << "x" << r.image.height() << ", step " << s.step << "\n"
+        << "time         wall " << r.wall_seconds << " s";
+    if (r.gpu_seconds) out << ", gpu " << *r.gpu_seconds << " s (timestamps)";
+    if (r.passes) out << ", " << r.passes << " passes";
+    out << "\nsamples      " << s.samples << " (" << s.samples_found << " in a cell) on " << s.rays_hit << " of "
+        << s.rays << " rays; " << s.rays_terminated << " rays saturated\n"
+        << "cells tested " << s.cells_tested << " (" << double(s.cells_tested) / found << " per located sample)\n";
+    if (s.internal_nodes_visited || s.leaf_nodes_visited)
+        out << "nodes        " << s.internal_nodes_visited << " internal, " << s.leaf_nodes_visited << " leaf ("
+            << double(s.internal_nodes_visited) / found << " and " << double(s.leaf_nodes_visited) / found
+            << " per located sample)\n";
+    if (r.stats.rays_cut_short)
+        out << "warning      " << r.stats.rays_cut_short << " rays cut short by the driver's loop limit\n";
+    return out.str();
+}
+
+}  // namespace cylacc
