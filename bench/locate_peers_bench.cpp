@@ -1,8 +1,10 @@
-// CPU point location: cylacc's four structures beside Embree's point query over the cells
-// (preprocess/oracles/cell_oracle.h) on the same view-ray samples, one thread and all threads,
-// with build time and memory per cell; and the inputs VTK's locators need to answer the same
-// queries (bench/peers/vtk_locators.py reads them). Throughput ratios are against the best
-// peer measured here and, once the VTK results exist, by bench/run_benchmarks.sh.
+// CPU point location: cylacc's four structures beside the Embree point queries a user would pick
+// (bench/peers/embree_point_query.h: first hit, and first hit after a per-thread last-cell hint)
+// and the validator's oracle (preprocess/oracles/cell_oracle.h) on the same view-ray samples, one
+// thread and all threads, with build time and memory per cell; and the inputs VTK's locators need
+// to answer the same queries (bench/peers/vtk_locators.py reads them). Throughput ratios are
+// against the best peer measured here (per thread count, the oracle left out) and, once the VTK
+// results exist, against the best of all by bench/make_report.py.
 //
 //   locate_peers_bench [--scale S] [--parts diffuser,inlet,rotor] [--mesh FILE]... [--points N]
 //                      [--threads N] [--repeats 3] [--work-dir DIR] [--json FILE]
@@ -17,13 +19,13 @@
 // cylacc.u32 (the two-level Cartesian grid's answer per point: the lowest-numbered containing
 // cell, 0xffffffff for none), and meta.json.
 //
-// The Embree peer tests each candidate with the double-precision predicate and finds the
-// lowest-numbered containing cell (it is the validator's oracle, written for exactness, not
-// speed); cylacc's structures use the float predicate the shaders use and stop at the first
-// containing cell. Memory of the Embree scene is the rise in resident memory over its build.
+// The Embree peers test each candidate with the float predicate the structures use and stop at
+// the first containing cell, as the structures do; their memory is what Embree's device reports
+// allocating, plus their copy of the boxes. The oracle tests each candidate with the
+// double-precision predicate and finds the lowest-numbered containing cell (written for
+// exactness, not speed); its memory is the rise in resident memory over its build.
 #include <embree3/rtcore.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +36,7 @@
 
 #include "bench/bench_options.h"
 #include "bench/bench_support.h"
+#include "bench/peers/embree_point_query.h"
 #include "preprocess/mesh/vtu_writer.h"
 #include "preprocess/oracles/cell_oracle.h"
 
@@ -62,7 +65,7 @@ struct Options : bench::PumpRun {
 const Options kDefaults;
 
 const ToolSpec kLocatePeersBench = bench::pump_program(
-    "locate_peers_bench", "CPU point location: cylacc's structures beside Embree's point query, and inputs for VTK's",
+    "locate_peers_bench", "CPU point location: cylacc's structures beside Embree's point queries, and inputs for VTK's",
     {
         option::text("--mesh", "FILE", "Also a mesh file cylacc-bake reads, named by its stem.").with_repeats(),
         option::integer("--points", "N", "Samples of the default view per input.", 1).with_default(kDefaults.points),
@@ -124,7 +127,7 @@ double agreement(const std::vector<std::uint32_t>& answers, const std::vector<st
 
 void print_row(const char* name, double build_s, double bytes_per_cell, const std::vector<Timing>& timings,
                double agree) {
-    std::printf("%-18s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", name, build_s, bytes_per_cell,
+    std::printf("%-20s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", name, build_s, bytes_per_cell,
                 static_cast<unsigned long long>(timings[0].found), timings[0].qps(), timings.back().qps(),
                 ratio(timings.back().qps(), timings[0].qps()), agree);
 }
@@ -155,9 +158,16 @@ std::vector<std::uint32_t> measure_structures(const Bench& b, nlohmann::json& pj
     return reference;
 }
 
-// Embree's point query over the cells, into pj["peers"]. Returns its throughput on one thread
-// and on all.
-std::array<double, 2> measure_embree(const Bench& b, const std::vector<std::uint32_t>& reference, nlohmann::json& pj) {
+// A peer's name and its timings per thread count: what the best peer is chosen from.
+struct PeerResult {
+    std::string name;
+    std::vector<Timing> timings;
+};
+
+// The validator's oracle (Embree's point query over the cells, double predicate, lowest
+// containing cell), into pj["peers"] with the role "oracle": it is timed and shown, and no
+// throughput ratio is taken against it.
+void measure_oracle(const Bench& b, const std::vector<std::uint32_t>& reference, nlohmann::json& pj) {
     const double cells = double(b.part.mesh.hexes.size());
     const double rss0 = resident_mib();
     const auto t = Clock::now();
@@ -165,15 +175,72 @@ std::array<double, 2> measure_embree(const Bench& b, const std::vector<std::uint
     const double build_s = seconds_since(t);
     const double mib = resident_mib() - rss0;
     std::vector<std::uint32_t> out(b.points.size());
-    nlohmann::json ej = {{"name", "embree_point_query"}, {"build_seconds", build_s},
+    nlohmann::json ej = {{"name", "embree_point_query"}, {"role", "oracle"}, {"build_seconds", build_s},
                          {"resident_rise_mib", mib}, {"bytes_per_cell", mib * 1048576.0 / cells},
                          {"predicate", "double"}};
     const std::vector<Timing> timings =
         best_timings(b, [&](unsigned th) { return oracle.query_batch(b.points, out, th); }, ej["runs"]);
     ej["agreement_with_cartesian_grid"] = agreement(out, reference);
-    print_row("embree (double)", build_s, mib * 1048576.0 / cells, timings, agreement(out, reference));
+    print_row("oracle (embree, dbl)", build_s, mib * 1048576.0 / cells, timings, agreement(out, reference));
     pj["peers"].push_back(ej);
-    return {timings[0].qps(), timings.back().qps()};
+}
+
+// The Embree point queries over the stored cell boxes with the float predicate and first-hit exit
+// (bench/peers/embree_point_query.h), without and with the per-thread last-cell hint, into
+// pj["peers"] with the role "peer". Returns their timings.
+std::vector<PeerResult> measure_embree_peers(const Bench& b, const std::vector<std::uint32_t>& reference,
+                                             nlohmann::json& pj) {
+    const double cells = double(b.part.mesh.hexes.size());
+    const double rss0 = resident_mib();
+    const auto t = Clock::now();
+    const EmbreePointQuery peer(b.part.mesh.view(), b.part.bounds);
+    const double build_s = seconds_since(t);
+    const double mib = resident_mib() - rss0;
+    const double bytes_per_cell = double(peer.bytes()) / cells;
+    std::vector<PeerResult> results;
+    for (const bool hinted : {false, true}) {
+        const std::string name = hinted ? "embree_first_hit_hint" : "embree_first_hit";
+        std::vector<std::uint32_t> out(b.points.size());
+        nlohmann::json ej = {{"name", name}, {"role", "peer"}, {"build_seconds", build_s},
+                             {"resident_rise_mib", mib}, {"embree_bytes", peer.bytes()},
+                             {"bytes_per_cell", bytes_per_cell}, {"predicate", "float"},
+                             {"build_quality", "high"}, {"last_cell_hint", hinted}};
+        const std::vector<Timing> timings = best_timings(b, [&](unsigned th) {
+            return peer.locate_batch(b.points, out, th, hinted);
+        }, ej["runs"]);
+        ej["agreement_with_cartesian_grid"] = agreement(out, reference);
+        print_row(hinted ? "embree + hint" : "embree first hit", build_s, bytes_per_cell, timings,
+                  agreement(out, reference));
+        pj["peers"].push_back(ej);
+        results.push_back({name, timings});
+    }
+    return results;
+}
+
+// Per thread count, the fastest of `peers`, into pj["best_peer"]; then each structure's
+// throughput over it, printed and into its "throughput_over_best_peer".
+void report_ratios(const Bench& b, const std::vector<PeerResult>& peers, nlohmann::json& pj) {
+    std::vector<double> best_qps;
+    std::printf("best peer:");
+    for (std::size_t k = 0; k < b.thread_counts.size(); ++k) {
+        const PeerResult* best = &peers.front();
+        for (const PeerResult& p : peers)
+            if (p.timings[k].qps() > best->timings[k].qps()) best = &p;
+        best_qps.push_back(best->timings[k].qps());
+        pj["best_peer"].push_back({{"threads", b.thread_counts[k]}, {"name", best->name},
+                                   {"queries_per_second", best_qps.back()}});
+        std::printf("  %u thread%s %s", b.thread_counts[k], b.thread_counts[k] == 1 ? "" : "s", best->name.c_str());
+    }
+    std::printf("\ncylacc / best peer throughput (1 thread, %u threads):", b.thread_counts.back());
+    for (auto& sj : pj["cylacc"]) {
+        std::printf("  %s", sj["name"].get<std::string>().c_str());
+        for (std::size_t k = 0; k < best_qps.size(); ++k) {
+            const double q = ratio(sj["runs"][k]["queries_per_second"].get<double>(), best_qps[k]);
+            sj["throughput_over_best_peer"].push_back(q);
+            std::printf(" %.2f", q);
+        }
+    }
+    std::printf("\n\n");
 }
 
 int run(const Options& opt) {
@@ -214,19 +281,14 @@ int run(const Options& opt) {
                              {"cells", part.mesh.hexes.size()},
                              {"vertices", part.mesh.positions.size()}, {"view", {{"step", view.step},
                              {"stride", view.stride}, {"samples", pts.size()}}}, {"vtu_seconds", vtu_seconds}};
-        std::printf("%-18s %9s %10s %9s %12s %12s %8s %9s\n", "locator", "build s", "bytes/cell", "found",
+        std::printf("%-20s %9s %10s %9s %12s %12s %8s %9s\n", "locator", "build s", "bytes/cell", "found",
                     "q/s 1 thread", "q/s threads", "scaling", "agree");
 
         const Bench bench{part, pts, thread_counts, opt.repeats};
         const std::vector<std::uint32_t> reference = measure_structures(bench, pj);
         write_raw(dir / "cylacc.u32", reference);
-        const std::array<double, 2> best_peer_qps = measure_embree(bench, reference, pj);
-        std::printf("cylacc / Embree throughput (1 thread, %u threads):", all);
-        for (const auto& sj : pj["cylacc"])
-            std::printf("  %s %.2f %.2f", sj["name"].get<std::string>().c_str(),
-                        ratio(sj["runs"].front()["queries_per_second"].get<double>(), best_peer_qps[0]),
-                        ratio(sj["runs"].back()["queries_per_second"].get<double>(), best_peer_qps[1]));
-        std::printf("\n\n");
+        measure_oracle(bench, reference, pj);
+        report_ratios(bench, measure_embree_peers(bench, reference, pj), pj);
 
         nlohmann::json meta = {{"part", part.name}, {"cells", part.mesh.hexes.size()}, {"points", pts.size()},
                                {"mesh", "mesh.vtu"}, {"points_file", "points.f32"}, {"cylacc_answers", "cylacc.u32"},
