@@ -137,6 +137,13 @@ PEER_RESULTS = (("the tables' parts", "locate_peers_full.json", "vtk_full.json")
                 ("a small part", "locate_peers_small.json", "vtk_small.json"),
                 ("the real-world mesh the tests use", "locate_peers_real.json", "vtk_real.json"))
 STRUCTURE_NAMES = ("cartesian_grid", "cylindrical_grid", "cartesian_bvh", "cylindrical_bvh")
+# locate_peers_bench's Embree entries by name: the report's name and the headline's short one. Results
+# written before the first-hit peers have only the oracle's entry, with no "role": it was the peer.
+EMBREE_PEERS = {"embree_first_hit": ("Embree point query, first hit", "Embree first hit"),
+                "embree_first_hit_hint": ("Embree point query, first hit, last-cell hint", "Embree + hint")}
+ORACLE_NAMES = {"peer": ("Embree point query (CellOracle)", "Embree"),
+                "oracle": ("oracle: Embree point query (CellOracle), double predicate", "oracle")}
+VTK_SHORT = {"vtkStaticCellLocator": "VTK static", "vtkCellTreeLocator": "VTK cell tree"}
 
 
 def f1(v):
@@ -390,6 +397,18 @@ def write_part(w, p, threads, frames, sweeps):
         write_frames(w, frames[p["part"]], p["paper"])
 
 
+def embree_description(lp):
+    """The Embree entries of the peers' introduction: the oracle alone, or the first-hit peers beside it."""
+    if not any(e.get("role") == "peer" for p in lp["parts"] for e in p["peers"]):
+        return ("Embree is `CellOracle` (Embree 3 `rtcPointQuery` over the cells' boxes, each candidate tested with "
+                "the double predicate, lowest containing cell). ")
+    return ("Embree: `rtcPointQuery` at radius 0 over the cells' stored float boxes (a high-quality BVH), each "
+            "candidate tested with cylacc's float predicate until the first containing cell, without and with a "
+            "per-thread last-cell hint (the previous point's cell tested first, as `vtkProbeFilter` does); memory "
+            "is what Embree's device reports plus the boxes. The validator's oracle, `CellOracle` (double "
+            "predicate, lowest containing cell), is shown as the oracle: no ratio is taken against it. ")
+
+
 def write_peers_intro(w, label, lp, vk, synthetic):
     """What the peer comparison on one set of parts ran and how to read it."""
     w(f"## Point location beside the peers: {label}" + (f" (scale {lp['scale']})" if synthetic else "") + "\n")
@@ -403,8 +422,7 @@ def write_peers_intro(w, label, lp, vk, synthetic):
       f"largest that leaves the number of points shown"
       + (" (where that number is the tables', these are the tables' very samples)" if synthetic else "")
       + f"; timings are the best of {lp.get('repeats', 1)} runs on 1 thread and on "
-      f"{lp['threads'][-1]} threads. Embree is `CellOracle` (Embree {'3'} `rtcPointQuery` over the cells' "
-      "boxes, each candidate tested with the double predicate, lowest containing cell). VTK: "
+      f"{lp['threads'][-1]} threads. " + embree_description(lp) + "VTK: "
       + (f"{vk['vtk_version']}, `vtkProbeFilter` with the prebuilt locator set by `SetCellLocator` (the query "
          f"loop in C++), vtkSMPTools backend {vk['smp_backend']}; memory is the rise in resident memory over "
          "the build, approximate (the allocator reuses freed pages, so small meshes can show nearly 0)." if vk else "not run.") + " Ratios are cylacc / the fastest peer on that "
@@ -413,23 +431,28 @@ def write_peers_intro(w, label, lp, vk, synthetic):
 
 
 def peer_entries(p, v):
-    """The peers on one part, Embree's then VTK's (v, absent where VTK did not run), in one shape."""
+    """The peers on one part, Embree's then VTK's (v, absent where VTK did not run), in one shape; the
+    oracle's entry, where it is marked as the oracle, has "oracle" set and is no peer."""
     peers = []
     for e in p["peers"]:
-        peers.append({"name": "Embree point query (CellOracle)", "build": e["build_seconds"],
+        role = e.get("role", "peer")
+        name, short = EMBREE_PEERS.get(e["name"], ORACLE_NAMES[role])
+        peers.append({"name": name, "short": short, "oracle": role == "oracle", "build": e["build_seconds"],
                       "bpc": e["bytes_per_cell"], "q1": e["runs"][0]["queries_per_second"],
                       "qn": e["runs"][-1]["queries_per_second"], "agree": e["agreement_with_cartesian_grid"],
                       "found": e["runs"][0]["found"]})
     for loc in (v or {}).get("locators", []):
         a, b = loc["runs"][0], loc["runs"][-1]
-        peers.append({"name": loc["name"], "build": a["build_seconds"], "bpc": a["bytes_per_cell"],
+        peers.append({"name": loc["name"], "short": VTK_SHORT.get(loc["name"], loc["name"]), "oracle": False,
+                      "build": a["build_seconds"], "bpc": a["bytes_per_cell"],
                       "q1": a["queries_per_second"], "qn": b["queries_per_second"], "agree": a["agreement"],
                       "found": a["found"], "exc": a.get("differing_parametric_excursion")})
     return peers
 
 
 def peer_headline_row(p, lp, peers, best1, bestn):
-    """One part's row of the peers' headline: each structure's throughput over the fastest peer's."""
+    """One part's row of the peers' headline: each structure's throughput over the fastest peer's
+    (`peers` without the oracle)."""
     best_name1 = max(peers, key=lambda x: x["q1"])["name"]
     best_namen = max(peers, key=lambda x: x["qn"])["name"]
     cy = {s["name"]: s for s in p["cylacc"]}
@@ -445,7 +468,8 @@ def peer_headline_row(p, lp, peers, best1, bestn):
 
 def write_peer_part(w, p, lp, v):
     """One part's locators, cylacc's and the peers', in one table; returns its headline row."""
-    peers = peer_entries(p, v)
+    entries = peer_entries(p, v)
+    peers = [x for x in entries if not x["oracle"]]
     best1 = max(x["q1"] for x in peers)
     bestn = max(x["qn"] for x in peers)
     rows = []
@@ -454,7 +478,7 @@ def write_peer_part(w, p, lp, v):
         rows.append([f"cylacc {s['name']}", f"{s['build_seconds']:.2f}", f"{s['bytes_per_cell']:.1f}",
                      g(s["runs"][0]["found"]), g(q1), g(qn), f"{r(q1, best1):.2f}", f"{r(qn, bestn):.2f}",
                      f"{s['agreement_with_cartesian_grid']:.4f}"])
-    for x in peers:
+    for x in entries:
         rows.append([x["name"], f"{x['build']:.2f}", f"{x['bpc']:.1f}", g(x["found"]), g(x["q1"]), g(x["qn"]),
                      "", "", f"{x['agree']:.4f}"])
     w(f"### {p['part']}: {g(p['cells'])} cells, {g(p['view']['samples'])} points\n")
@@ -469,12 +493,13 @@ def write_peer_part(w, p, lp, v):
               f"median excursion outside the cell {e['median']:.2e}, max {e['max']:.2e}: VTK's "
               "geometric tolerance admits points outside small cells.")
     w("")
-    return peer_headline_row(p, lp, peers, best1, bestn)
+    return peer_headline_row(p, lp, peers, best1, bestn), [x["short"] for x in peers]
 
 
 def write_peers(w):
-    """The peers' sections, one per set of results present; returns the headline's rows."""
-    headline = []
+    """The peers' sections, one per set of results present; returns the headline's rows and the peers' short
+    names, in order of first appearance."""
+    headline, names = [], []
     for label, cyl_name, vtk_name in PEER_RESULTS:
         lp, vk = load(cyl_name), load(vtk_name)
         if not lp:
@@ -483,22 +508,27 @@ def write_peers(w):
         write_peers_intro(w, label, lp, vk, synthetic)
         vparts = {p["part"]: p for p in (vk or {}).get("parts", [])}
         for p in lp["parts"]:
-            headline.append(write_peer_part(w, p, lp, vparts.get(p["part"])))
-    return headline
+            row, shorts = write_peer_part(w, p, lp, vparts.get(p["part"]))
+            headline.append(row)
+            names += [n for n in shorts if n not in names]
+    return headline, names
 
 
-def place_peers_headline(lines, rows):
+def place_peers_headline(lines, peers):
     """The peers' headline goes up front beside the paper's (at the end without paper tables), once
-    the peers' sections below have given its rows."""
+    the peers' sections below have given its rows and the peers' names."""
+    rows, names = peers
     if rows:
         at = lines.index(PEERS_HEADLINE) if PEERS_HEADLINE in lines else len(lines)
         lines[at:at + 1] = [
             "## Headline: cylacc beside the peers\n",
             table(["part", "points", "Cartesian grid ÷ best peer (1 / 2 threads)", "cylindrical grid", "Cartesian BVH",
                    "cylindrical BVH", "best peer (1 / 2 threads)", "cylacc bytes per cell (grids, BVHs)",
-                   "peer bytes per cell (Embree, VTK static, VTK cell tree)"], rows),
+                   f"peer bytes per cell ({', '.join(names)})"], rows),
             "Throughput ratios are queries/s of the cylacc structure over the fastest peer on the same points and "
-            "thread count; peer memory is the rise in resident memory over the build (approximate). Details, with "
+            "thread count; peer memory is " + ("what Embree's device reports, with the boxes, for Embree's peers, "
+                                               "and for VTK's " if "Embree first hit" in names else "")
+            + "the rise in resident memory over the build (approximate). Details, with "
             "build times and agreement, are in the sections below.\n",
         ]
     lines[:] = [x for x in lines if x != PEERS_HEADLINE]
