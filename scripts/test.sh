@@ -3,7 +3,8 @@
 # and runs every ctest case; then rebuilds the suites that feed hostile archives to the reader and
 # the validator (format, bake, validate) with AddressSanitizer and UndefinedBehaviorSanitizer in
 # build-asan/ and runs them again there. (Warnings are not errors there: with sanitizer
-# instrumentation GCC 12 reports false "maybe uninitialized" in CGAL and OpenMesh headers.)
+# instrumentation GCC 12 reports false "maybe uninitialized" in CGAL and OpenMesh headers. The
+# readers of the spec, label spec-readers, drive the tools and run in build/ only.)
 #   scripts/test.sh [extra ctest arguments]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,4 +17,4 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCYLACC_SAN
   -DCYLACC_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j "$(nproc)" --target format_tests bake_tests validate_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -R '^(format|bake|validate):' -E 'ksy' "$@"
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -R '^(format|bake|validate):' -LE spec-readers "$@"

@@ -82,7 +82,9 @@ if(CYLACC_NODE AND EXISTS ${cylacc_venv_python}
         --node ${CYLACC_NODE} --source-dir ${PROJECT_SOURCE_DIR}
         --dump-exe $<TARGET_FILE:archive_dump> --bake-exe $<TARGET_FILE:cylacc-bake>
         --work-dir ${CMAKE_CURRENT_BINARY_DIR}/${check})
-    set_tests_properties("${name_${check}}" PROPERTIES TIMEOUT 120)
+    # Labelled so that the sanitizer rerun of scripts/test.sh, which builds the suites alone and
+    # not the tools these drive, can leave them out.
+    set_tests_properties("${name_${check}}" PROPERTIES TIMEOUT 120 LABELS spec-readers)
   endforeach()
 else()
   message(STATUS "ksy parse and spec reader tests skipped: needs node, schemas/tools/node_modules and ${cylacc_venv_python}")
