@@ -14,6 +14,7 @@
 #include "format/common/progress.h"
 #include "format/archive/scene_archive.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/bounds/seam_placement.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/boundary_surface_mesh.h"
 #include "preprocess/structures/structure_builder.h"
@@ -390,14 +391,21 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         Step step(report, "mesh", options.progress);
         contents.mesh = store_mesh(input, config.axis);
     }
+    {  // 3: the stored cell bounds, after turning θ = 0 into the widest arc no cell covers.
+        Step step(report, "bounds", options.progress);
+        contents.bounds = compute_stored_bounds(contents.mesh.cells.view(), options.threads);
+        const SeamPlacement seam = place_seam(contents.bounds, contents.mesh.cells.frame);
+        if (seam.turn != 0) {
+            contents.mesh = store_mesh(input, seam.frame);
+            contents.bounds = compute_stored_bounds(contents.mesh.cells.view(), options.threads);
+        }
+        report.seam_turn = seam.turn;
+        report.seam_gap = seam.gap;
+    }
     const CellMeshView mesh = contents.mesh.cells.view();
     report.cells = mesh.hexes.size();
     report.vertices = mesh.positions.size();
     report.dropped_vertices = input.vertices.size() - mesh.positions.size();
-    {  // 3: the stored cell bounds.
-        Step step(report, "bounds", options.progress);
-        contents.bounds = compute_stored_bounds(mesh, options.threads);
-    }
     // 4: the requested structures.
     contents.structures = build_structures(config, contents.bounds, mesh, options, report);
     {  // 5: the requested (field, frame) pairs.

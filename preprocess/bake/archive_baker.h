@@ -49,6 +49,9 @@ struct BakeReport {
     std::string mesh_name;
     std::size_t cells = 0, vertices = 0;
     std::size_t dropped_vertices = 0;  // used by no cell
+    // θ = 0 of the stored frame: turned by seam_turn radians from the input frame's into the
+    // middle of an empty arc seam_gap radians wide (both 0 when the cells cover the circle).
+    double seam_turn = 0, seam_gap = 0;
     std::vector<BakedSection> sections;
     std::vector<StructureStats> stats;  // one per structure built, in kAllStructures order
     std::uint64_t file_size = 0;

@@ -2,6 +2,7 @@
 // or JSON.
 #include "preprocess/bake/archive_baker.h"
 
+#include <numbers>
 #include <sstream>
 
 #include "format/archive/section_kinds.h"
@@ -76,7 +77,9 @@ nlohmann::json BakeReport::to_json() const {
             {"cells", cells},                 {"vertices", vertices},
             {"dropped_vertices", dropped_vertices}, {"file_bytes", file_size},
             {"sections", sections_json(sections)}, {"structures", structures},
-            {"seconds", timings},             {"total_seconds", total_seconds}};
+            {"seconds", timings},             {"total_seconds", total_seconds},
+            {"seam", {{"turn_degrees", seam_turn * 180 / std::numbers::pi},
+                      {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}}};
 }
 
 std::string BakeReport::to_text() const {
@@ -86,6 +89,9 @@ std::string BakeReport::to_text() const {
     s << "wrote " << output.string() << ": " << cells << " cells, " << vertices << " vertices";
     if (dropped_vertices != 0) s << " (" << dropped_vertices << " unused vertices dropped)";
     s << "\n";
+    if (seam_turn != 0)
+        s << "  θ = 0 turned by " << seam_turn * 180 / std::numbers::pi << "° into the middle of an empty arc of "
+          << seam_gap * 180 / std::numbers::pi << "°: no cell crosses it\n";
     write_section_lines(s, sections);
     for (const StructureStats& st : stats) {
         const std::uint64_t bytes = structure_bytes(st.kind);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/bounds/seam_placement.h"
 
 namespace cylacc {
 
@@ -50,8 +52,11 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
         }
     }
 
-    const CellMesh cells = make_cell_mesh(mesh, frame);
-    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(cells.view());
+    // The frame the bake stores: θ = 0 turned into the widest empty arc, if the cells leave one.
+    std::vector<CellBounds<float>> bounds = compute_stored_bounds(make_cell_mesh(mesh, frame).view());
+    const SeamPlacement seam = place_seam(bounds, frame);
+    if (seam.turn != 0) bounds = compute_stored_bounds(make_cell_mesh(mesh, seam.frame).view());
+    s.seam_turn = seam.turn;
     s.cylindrical_extent = {kInf, -kInf, kInf, -kInf, kInf, -kInf};
     for (const CellBounds<float>& b : bounds) {
         s.axis_cells += (b.flags & kCellOnAxis) != 0;
@@ -94,6 +99,7 @@ nlohmann::json to_json(const MeshStatistics& s) {
         {"degenerate_cells", s.degenerate_cells},
         {"axis_cells", s.axis_cells},
         {"seam_cells", s.seam_cells},
+        {"seam_turn_degrees", s.seam_turn * 180 / std::numbers::pi},
         {"fields", fields},
         {"seconds", s.seconds},
     };
@@ -110,7 +116,9 @@ std::string to_text(const MeshStatistics& s) {
         << "], h [" << c.h_min << ", " << c.h_max << "]\n  cell types    ";
     for (const auto& [type, count] : s.input_cell_types) out << ' ' << vtk_cell_type_name(type) << ' ' << count;
     if (s.skipped_cells) out << " (" << s.skipped_cells << " skipped)";
-    out << "\n  axis cells     " << s.axis_cells << "\n  seam cells     " << s.seam_cells << "\n  inverted       "
+    out << "\n  axis cells     " << s.axis_cells << "\n  seam cells     " << s.seam_cells;
+    if (s.seam_turn != 0) out << " (θ = 0 turned by " << s.seam_turn * 180 / std::numbers::pi << "° into an empty arc)";
+    out << "\n  inverted       "
         << s.inverted_cells << "\n  degenerate     " << s.degenerate_cells << "\n  fields        ";
     if (s.fields.empty()) out << " none";
     for (const auto& f : s.fields) out << ' ' << f.name << " (" << f.frames << " frames)";

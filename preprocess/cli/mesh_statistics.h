@@ -27,7 +27,8 @@ struct MeshStatistics {
     std::size_t inverted_cells = 0;
     std::size_t degenerate_cells = 0;
     std::size_t axis_cells = 0;       // kCellOnAxis
-    std::size_t seam_cells = 0;       // kCellCrossesSeam
+    std::size_t seam_cells = 0;       // kCellCrossesSeam, once θ = 0 is placed as the bake places it
+    double seam_turn = 0;             // radians the bake turns θ = 0 by (preprocess/bounds/seam_placement.h)
     struct FieldInfo {
         std::string name;
         std::size_t frames = 0;

@@ -175,7 +175,10 @@ TEST_CASE("vertices no cell uses are dropped, with their field values, and the r
     const SceneArchive scene = SceneArchive::open(path);
     REQUIRE(scene.vertex_count() == 8);
     CHECK(scene.mesh().hexes[0] == Hex{0, 1, 2, 3, 4, 5, 6, 7});
-    CHECK(scene.mesh().positions[2] == Vec3f{2, 1, 0});
+    // Stored in the archive's frame, whose θ = 0 the bake turned into the empty arc beside the cube.
+    const Vec3f stored = scene.mesh().positions[2];
+    const Vec3d world = scene.mesh().frame.to_world({stored.x, stored.y, stored.z});
+    CHECK(length(world - Vec3d{2, 1, 0}) < 1e-6);
     const auto ids = scene.field_values("id", 0);
     CHECK(std::vector<float>(ids.begin(), ids.end()) == std::vector<float>{0, 1, 3, 4, 5, 6, 7, 8});
 }

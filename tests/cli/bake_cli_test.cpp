@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <numbers>
 
 #include "tests/cli/run_tool.h"
 
@@ -119,4 +120,23 @@ TEST_CASE("cylacc-bake --export-mesh writes a VTU that reads back with the same 
     CHECK(exported["vertices"] == synthetic["vertices"]);
     CHECK(exported["axis_cells"] == synthetic["axis_cells"]);
     CHECK(exported["seam_cells"] == synthetic["seam_cells"]);
+}
+
+TEST_CASE("cylacc-bake turns θ = 0 into the empty arc of a sector mesh: the OpenFOAM mixer has no seam cells") {
+    // A 90° sector about z that straddles the world's θ = 0 (tests/mesh/data/make_openfoam_mixer.sh).
+    const auto mesh = std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/mesh/data/openfoam_mixer.vtu";
+    const auto dry = run_tool_ok(kBake, shell_quote(mesh) + " --dry-run --json");
+    const auto j = nlohmann::json::parse(dry.out);
+    CHECK(j["seam_cells"] == 0);
+    CHECK(j["seam_turn_degrees"].get<double>() == Approx(225).margin(0.01));
+    const auto theta = j["cylindrical_extent"]["theta"];
+    CHECK(theta[1].get<double>() - theta[0].get<double>() == Approx(std::numbers::pi / 2).margin(1e-3));
+    // The bake stores what the dry run reports, and says so.
+    TempDir dir;
+    const auto bake = run_tool_ok(kBake, shell_quote(mesh) + " -o " + shell_quote(dir / "mixer.cylacc") + " --structures cyl-grid");
+    CHECK(bake.out.find("θ = 0 turned by 225.00°") != std::string::npos);
+    // A full annulus keeps the frame it was given.
+    const auto rotor = nlohmann::json::parse(run_tool_ok(kBake, "synthetic:rotor:0.002 --dry-run --json").out);
+    CHECK(rotor["seam_turn_degrees"] == 0.0);
+    CHECK(rotor["seam_cells"].get<int>() > 0);
 }
