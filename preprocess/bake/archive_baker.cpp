@@ -17,6 +17,7 @@
 #include "preprocess/bounds/seam_placement.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/boundary_surface_mesh.h"
+#include "preprocess/structures/space_choice.h"
 #include "preprocess/structures/structure_builder.h"
 
 namespace cylacc {
@@ -406,8 +407,15 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
     report.cells = mesh.hexes.size();
     report.vertices = mesh.positions.size();
     report.dropped_vertices = input.vertices.size() - mesh.positions.size();
-    // 4: the requested structures.
-    contents.structures = build_structures(config, contents.bounds, mesh, options, report);
+    // 4: the requested structures, or with --structures auto a grid and a BVH in the space chosen
+    // from the bounds.
+    BakeConfig built = config;
+    if (config.choose_space) {
+        report.space_choice = choose_structure_space(mesh, contents.bounds);
+        const StructureSpace space = report.space_choice->space;
+        built.structures = {structure_kind(space, StructureFamily::kGrid), structure_kind(space, StructureFamily::kBvh)};
+    }
+    contents.structures = build_structures(built, contents.bounds, mesh, options, report);
     {  // 5: the requested (field, frame) pairs.
         Step step(report, "fields", options.progress);
         contents.fields = gather_fields(input, selection, contents.mesh.kept, step);
@@ -417,8 +425,8 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         contents.boundary = boundary_section(mesh, config, options);
     }
     // 7: the sections, with metadata that records the steps before it.
-    const std::string metadata = archive_metadata(input, config, contents).dump();
-    const std::string bake = bake_metadata(input, config, options, report).dump();
+    const std::string metadata = archive_metadata(input, built, contents).dump();
+    const std::string bake = bake_metadata(input, built, options, report).dump();
     {
         Step step(report, "write", options.progress);
         report.sections = write_archive(contents, metadata, bake, output);

@@ -22,6 +22,7 @@
 
 #include "format/archive/archive_layout.h"
 #include "preprocess/cli/bake_config.h"
+#include "preprocess/structures/space_choice.h"
 #include "preprocess/mesh/hex_mesh.h"
 #include "preprocess/structures/structure_stats.h"
 
@@ -52,6 +53,7 @@ struct BakeReport {
     // θ = 0 of the stored frame: turned by seam_turn radians from the input frame's into the
     // middle of an empty arc seam_gap radians wide (both 0 when the cells cover the circle).
     double seam_turn = 0, seam_gap = 0;
+    std::optional<SpaceChoice> space_choice;  // --structures auto: the figures and the space chosen
     std::vector<BakedSection> sections;
     std::vector<StructureStats> stats;  // one per structure built, in kAllStructures order
     std::uint64_t file_size = 0;
@@ -62,6 +64,7 @@ struct BakeReport {
     // Stored bytes of the sections of one structure (its header, nodes and references).
     std::uint64_t structure_bytes(StructureKind kind) const;
     nlohmann::json to_json() const;
+    nlohmann::json space_choice_json() const;  // null unless the space was chosen
     // The sections one per line with sizes, the size per structure and the total.
     std::string to_text() const;
 };

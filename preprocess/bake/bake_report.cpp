@@ -79,7 +79,15 @@ nlohmann::json BakeReport::to_json() const {
             {"sections", sections_json(sections)}, {"structures", structures},
             {"seconds", timings},             {"total_seconds", total_seconds},
             {"seam", {{"turn_degrees", seam_turn * 180 / std::numbers::pi},
-                      {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}}};
+                      {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}},
+            {"space_choice", space_choice_json()}};
+}
+
+nlohmann::json BakeReport::space_choice_json() const {
+    if (!space_choice) return nullptr;
+    return {{"space", structure_space_name(space_choice->space)},
+            {"cartesian_boxes_per_point", space_choice->cartesian_boxes_per_point},
+            {"cylindrical_boxes_per_point", space_choice->cylindrical_boxes_per_point}};
 }
 
 std::string BakeReport::to_text() const {
@@ -90,8 +98,12 @@ std::string BakeReport::to_text() const {
     if (dropped_vertices != 0) s << " (" << dropped_vertices << " unused vertices dropped)";
     s << "\n";
     if (seam_turn != 0)
-        s << "  θ = 0 turned by " << seam_turn * 180 / std::numbers::pi << "° into the middle of an empty arc of "
+        s << "  θ = 0 turned by " << seam_turn * 180 / std::numbers::pi << "° into an empty arc of "
           << seam_gap * 180 / std::numbers::pi << "°: no cell crosses it\n";
+    if (space_choice)
+        s << "  structures auto: " << structure_space_name(space_choice->space) << " (a point lies in "
+          << space_choice->cartesian_boxes_per_point << " Cartesian and " << space_choice->cylindrical_boxes_per_point
+          << " cylindrical boxes on average)\n";
     write_section_lines(s, sections);
     for (const StructureStats& st : stats) {
         const std::uint64_t bytes = structure_bytes(st.kind);

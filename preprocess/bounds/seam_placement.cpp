@@ -9,7 +9,16 @@
 namespace cylacc {
 
 AxisFrame turn_about_axis(const AxisFrame& frame, double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
+    // Quarter turns exactly, so that e1 and e2 only trade places and signs: a mesh aligned with
+    // the frame's x and y stays aligned, and its Cartesian boxes stay tight.
+    constexpr double kQuarter = std::numbers::pi / 2;
+    const double quarters = angle / kQuarter;
+    double c = std::cos(angle), s = std::sin(angle);
+    if (quarters == std::round(quarters)) {
+        const int k = static_cast<int>(std::fmod(std::fmod(quarters, 4) + 4, 4));
+        c = k == 0 ? 1 : k == 2 ? -1 : 0;
+        s = k == 1 ? 1 : k == 3 ? -1 : 0;
+    }
     AxisFrame turned = frame;
     turned.e1 = c * frame.e1 + s * frame.e2;
     turned.e2 = c * frame.e2 - s * frame.e1;
@@ -44,7 +53,13 @@ SeamPlacement place_seam(std::span<const CellBounds<float>> bounds, const AxisFr
     }
     if (!(widest >= kMinSeamGap)) return out;
     out.gap = widest;
-    out.turn = std::fmod(widest_start + widest / 2, kTwoPi);
+    // The middle of the arc, or the quarter turn nearest to it where that still lies in the arc
+    // with room to spare: a quarter turn keeps a Cartesian-aligned mesh aligned.
+    constexpr double kQuarter = std::numbers::pi / 2;
+    const double middle = widest_start + widest / 2;
+    const double quarter = std::round(middle / kQuarter) * kQuarter;
+    const double room = std::min(quarter - widest_start, widest_start + widest - quarter);
+    out.turn = std::fmod(room >= kMinSeamGap / 2 ? quarter : middle, kTwoPi);
     out.frame = turn_about_axis(frame, out.turn);
     return out;
 }

@@ -22,11 +22,13 @@ struct SeamPlacement {
     double gap = 0;    // the widest arc no cell's stored box covers, radians (0: none)
 };
 
-// The frame `frame` turned by `angle` radians about its axis e3 (right-handed: e1 towards e2).
+// The frame `frame` turned by `angle` radians about its axis e3 (right-handed: e1 towards e2);
+// a whole number of quarter turns is exact.
 AxisFrame turn_about_axis(const AxisFrame& frame, double angle);
 
 // From the cells' stored bounds in `frame`: the widest arc of θ no cylindrical box covers and the
-// frame turned to put θ = 0 in its middle. A cell on the axis covers the whole circle; with one,
+// frame turned to put θ = 0 in it: at the quarter turn nearest its middle when that lies in the
+// arc by at least kMinSeamGap / 2 (so an axis-aligned mesh stays axis-aligned), else at its middle. A cell on the axis covers the whole circle; with one,
 // or with no empty arc of at least kMinSeamGap, the frame is returned as it is.
 SeamPlacement place_seam(std::span<const CellBounds<float>> bounds, const AxisFrame& frame);
 

@@ -35,11 +35,16 @@ std::vector<StructureKind> parse_structure_list(const std::string& text, const s
     for (const std::string& item : split_list(text)) {
         const auto kind = parse_structure_name(item);
         if (!kind)
-            throw InputError(option, "unknown structure '" + item + "'; expected " + structure_names(", ") + " or all");
+            throw InputError(option, "unknown structure '" + item + "'; expected " + structure_names(", ") + ", all or auto");
         if (std::find(kinds.begin(), kinds.end(), *kind) == kinds.end()) kinds.push_back(*kind);
     }
     if (kinds.empty()) throw InputError(option, "names no structure");
     return kinds;
+}
+
+void apply_structure_list(const std::string& text, const std::string& option, BakeConfig& config) {
+    config.choose_space = text == "auto";
+    if (!config.choose_space) config.structures = parse_structure_list(text, option);
 }
 
 std::optional<std::vector<std::string>> parse_field_list(const std::string& text, const std::string& option) {
@@ -103,7 +108,7 @@ void apply_scene_json(const nlohmann::json& scene, const std::string& subject, B
         if (!scene["input"].is_string()) throw InputError(subject, "'input' must be a string");
         c.input = scene["input"].get<std::string>();
     }
-    if (scene.contains("structures")) c.structures = parse_structure_list(list_text("structures"), where + " 'structures'");
+    if (scene.contains("structures")) apply_structure_list(list_text("structures"), where + " 'structures'", c);
     if (scene.contains("fields")) c.fields = parse_field_list(list_text("fields"), where + " 'fields'");
     if (scene.contains("frames")) c.frames = parse_frame_list(list_text("frames"), where + " 'frames'");
     if (scene.contains("lambda1")) c.structure_params.lambda1 = number("lambda1");
@@ -153,7 +158,7 @@ nlohmann::json to_json(const BakeConfig& c) {
     nlohmann::json structures = nlohmann::json::array();
     for (StructureKind k : c.structures) structures.push_back(structure_name(k));
     nlohmann::json j = {
-        {"structures", structures},
+        {"structures", c.choose_space ? nlohmann::json("auto") : structures},
         {"lambda1", c.structure_params.lambda1},
         {"lambda2", c.structure_params.lambda2},
         {"leaf_size", c.structure_params.bvh_leaf_size},

@@ -19,6 +19,9 @@ namespace cylacc {
 struct BakeConfig {
     std::optional<std::string> input;              // a scene file may name its mesh
     std::vector<StructureKind> structures{std::begin(kAllStructures), std::end(kAllStructures)};
+    // "auto": instead of `structures`, one grid and one BVH in the space whose boxes hold fewer
+    // points on average, measured at bake (preprocess/structures/space_choice.h).
+    bool choose_space = false;
     std::optional<std::vector<std::string>> fields;    // unset: every field of the mesh
     std::optional<std::vector<std::size_t>> frames;    // unset: every frame
     // λ1, λ2 and the BVH leaf size come from the scene file or the command line (JSON keys
@@ -34,6 +37,8 @@ struct BakeConfig {
 
 // "cart-grid,cyl-bvh" or "all". Throws InputError(option, ...) naming the bad item.
 std::vector<StructureKind> parse_structure_list(const std::string& text, const std::string& option);
+// The same, or "auto" (choose_space), into `config`.
+void apply_structure_list(const std::string& text, const std::string& option, BakeConfig& config);
 // "pressure,velocity" or "all" (nullopt).
 std::optional<std::vector<std::string>> parse_field_list(const std::string& text, const std::string& option);
 // "0,5,10-19" or "all" (nullopt); ranges inclusive, duplicates removed, sorted.

@@ -50,8 +50,11 @@ const ToolSpec kBake{
         {
             option::text("--output", "FILE.cylacc", "Write the archive to FILE.").with_alias("-o"),
             option::text("--scene", "FILE.json", "Read INPUT and options from a scene file (schemas/scene.schema.json)."),
-            option::choice_list("--structures", "LIST", "Structures to build.", choice_names(kAllStructures, structure_name))
-                .with_words({"all"})
+            option::choice_list("--structures", "LIST",
+                                "Structures to build; auto: one grid and one BVH, in the space whose boxes hold "
+                                "fewer points on average, measured on the mesh.",
+                                choice_names(kAllStructures, structure_name))
+                .with_words({"all", "auto"})
                 .with_default("all"),
             option::text_list("--fields", "LIST", "Point fields to store.").with_words({"all"}).with_default("all"),
             option::text("--frames", "LIST", "Frames to store, e.g. 0,5,10-19, or all.").with_default("all"),
@@ -82,7 +85,7 @@ BakeConfig make_config(const ParsedArgs& args) {
     BakeConfig config;
     if (args.has("--scene")) apply_scene_file(args.text("--scene"), config);
     if (!args.positionals().empty()) config.input = args.positionals()[0];
-    if (args.has("--structures")) config.structures = parse_structure_list(args.text("--structures"), "--structures");
+    if (args.has("--structures")) apply_structure_list(args.text("--structures"), "--structures", config);
     if (args.has("--fields")) config.fields = parse_field_list(args.text("--fields"), "--fields");
     if (args.has("--frames")) config.frames = parse_frame_list(args.text("--frames"), "--frames");
     if (args.has("--lambda1")) config.structure_params.lambda1 = args.number("--lambda1");

@@ -67,6 +67,9 @@ TEST_CASE("a sector across θ = 0 is turned so that no cell crosses the seam") {
     const SeamPlacement seam = place_seam(compute_stored_bounds(mesh.view()), mesh.frame);
     CHECK(seam.gap == Approx(2 * kPi - 1).margin(5e-4));  // less the stored boxes' padding
     CHECK(seam.turn == Approx(kPi).margin(5e-4));  // the middle of the empty arc [0.5, 2π − 0.5]
+    // A half turn, exactly: e1 and e2 change sign and nothing else.
+    CHECK(seam.frame.e1 == -1.0 * mesh.frame.e1);
+    CHECK(seam.frame.e2 == -1.0 * mesh.frame.e2);
     const SeamCount after = count_seam(in_frame(mesh, seam.frame));
     CHECK(after.seam_cells == 0);
     CHECK(after.theta_min == Approx(kPi - 0.5).margin(5e-4));
@@ -87,6 +90,17 @@ TEST_CASE("the turned frame is the input frame rotated about its axis") {
     CHECK(q.x == Approx(1));
     CHECK(q.y == Approx(0).margin(1e-15));
     CHECK(q.z == Approx(0.25));
+}
+
+TEST_CASE("the turn is the quarter turn nearest the empty arc's middle when the arc holds one, else its middle") {
+    // Empty arc [1.0, 2π − 0.2]: its middle, π + 0.4, is 0.4 from the half turn, which lies in it.
+    const CellMesh wide = sector(-0.2, 1.0, 12);
+    CHECK(place_seam(compute_stored_bounds(wide.view()), wide.frame).turn == kPi);
+    // Empty arc [0.3, 1.0] (the cells cover the rest): no quarter turn inside, so its middle.
+    const CellMesh ring_with_notch = sector(1.0, 2 * kPi + 0.3, 48);
+    const SeamPlacement notch = place_seam(compute_stored_bounds(ring_with_notch.view()), ring_with_notch.frame);
+    CHECK(notch.turn == Approx(0.65).margin(5e-4));
+    CHECK(notch.gap == Approx(0.7).margin(5e-4));
 }
 
 TEST_CASE("meshes that cover the circle keep their frame") {

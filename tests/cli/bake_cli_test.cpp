@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <numbers>
 
@@ -128,13 +129,15 @@ TEST_CASE("cylacc-bake turns θ = 0 into the empty arc of a sector mesh: the Ope
     const auto dry = run_tool_ok(kBake, shell_quote(mesh) + " --dry-run --json");
     const auto j = nlohmann::json::parse(dry.out);
     CHECK(j["seam_cells"] == 0);
-    CHECK(j["seam_turn_degrees"].get<double>() == Approx(225).margin(0.01));
+    // A quarter turn, the nearest to the empty arc's middle (225°) that leaves the cells axis-aligned.
+    const double turn = j["seam_turn_degrees"].get<double>();
+    CHECK((std::abs(turn - 180) < 1e-9 || std::abs(turn - 270) < 1e-9));
     const auto theta = j["cylindrical_extent"]["theta"];
     CHECK(theta[1].get<double>() - theta[0].get<double>() == Approx(std::numbers::pi / 2).margin(1e-3));
     // The bake stores what the dry run reports, and says so.
     TempDir dir;
     const auto bake = run_tool_ok(kBake, shell_quote(mesh) + " -o " + shell_quote(dir / "mixer.cylacc") + " --structures cyl-grid");
-    CHECK(bake.out.find("θ = 0 turned by 225.00°") != std::string::npos);
+    CHECK(bake.out.find("θ = 0 turned by " + std::to_string(std::lround(turn)) + ".00°") != std::string::npos);
     // A full annulus keeps the frame it was given.
     const auto rotor = nlohmann::json::parse(run_tool_ok(kBake, "synthetic:rotor:0.002 --dry-run --json").out);
     CHECK(rotor["seam_turn_degrees"] == 0.0);
