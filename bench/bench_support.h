@@ -31,6 +31,7 @@
 
 #include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/bounds/seam_placement.h"
 #include "preprocess/mesh/mesh_reader.h"
 #include "preprocess/structures/structure_builder.h"
 #include "preprocess/structures/structure_stats.h"
@@ -141,17 +142,24 @@ inline AabbD positions_box(const CellMesh& mesh) {
     return b;
 }
 
-// The cells of `make_mesh()` in the world frame (the pump's: axis z through the origin), with
+// The cells of `make_mesh()` as cylacc-bake stores them: in the world frame (the pump's: axis z
+// through the origin), turned about z when that puts θ = 0 in an empty arc
+// (preprocess/bounds/seam_placement.h; the pump covers the circle and is never turned), with
 // their stored bounds, each step timed.
 template <class MakeHexMesh>
 PreparedPart prepare(std::string name, MakeHexMesh make_mesh, unsigned threads) {
     PreparedPart p;
     p.name = std::move(name);
     auto t = Clock::now();
-    p.mesh = make_cell_mesh(make_mesh(), AxisFrame{});
+    const HexMesh input = make_mesh();
+    p.mesh = make_cell_mesh(input, AxisFrame{});
     p.mesh_seconds = seconds_since(t);
     t = Clock::now();
     p.bounds = compute_stored_bounds(p.mesh.view(), threads);
+    if (const SeamPlacement seam = place_seam(p.bounds, p.mesh.frame); seam.turn != 0) {
+        p.mesh = make_cell_mesh(input, seam.frame);
+        p.bounds = compute_stored_bounds(p.mesh.view(), threads);
+    }
     p.bounds_seconds = seconds_since(t);
     p.box = positions_box(p.mesh);
     return p;
