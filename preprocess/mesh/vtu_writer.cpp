@@ -11,6 +11,7 @@
 
 #include "format/common/atomic_file.h"
 #include "format/common/error.h"
+#include "format/common/xml_escape.h"
 
 namespace cylacc {
 namespace {
@@ -30,20 +31,6 @@ struct ArrayOut {
     std::uint64_t offset = 0;
     std::uint64_t encoded_size() const { return encoded.empty() ? 8 + bytes : encoded.size(); }
 };
-
-std::string xml_escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
 
 template <class T, class Value>
 void produce_converted(std::size_t count, const Value& value, const Sink& sink) {

@@ -7,27 +7,14 @@
 #include <limits>
 #include <sstream>
 
+#include "format/common/xml_escape.h"
+
 namespace cylacc {
 namespace {
 
 // Distinguishable on white and for the common colour-vision deficiencies (Okabe and Ito's palette).
 constexpr const char* kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                     "#E69F00", "#56B4E9", "#000000", "#F0E442"};
-
-std::string escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default: out += c;
-        }
-    }
-    return out;
-}
 
 std::string tick_label(double v) {
     char buf[32];
@@ -100,7 +87,7 @@ std::string render_svg(const LogLogPlot& plot) {
       << "\" viewBox=\"0 0 " << plot.width << " " << plot.height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect x=\"0\" y=\"0\" width=\"" << plot.width << "\" height=\"" << plot.height << "\" fill=\"white\"/>\n"
       << "<text x=\"" << num((x0 + x1) / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
-      << escape(plot.title) << "</text>\n";
+      << xml_escape(plot.title) << "</text>\n";
 
     // Grid lines and tick labels.
     s << "<g stroke=\"#dddddd\" stroke-width=\"1\">\n";
@@ -115,10 +102,10 @@ std::string render_svg(const LogLogPlot& plot) {
     s << "</g>\n"
       << "<rect x=\"" << num(x0) << "\" y=\"" << num(y1) << "\" width=\"" << num(x1 - x0) << "\" height=\"" << num(y0 - y1)
       << "\" fill=\"none\" stroke=\"#333333\"/>\n"
-      << "<text x=\"" << num((x0 + x1) / 2) << "\" y=\"" << num(h - 20) << "\" text-anchor=\"middle\">" << escape(plot.x_label)
+      << "<text x=\"" << num((x0 + x1) / 2) << "\" y=\"" << num(h - 20) << "\" text-anchor=\"middle\">" << xml_escape(plot.x_label)
       << "</text>\n"
       << "<text x=\"20\" y=\"" << num((y0 + y1) / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 20 "
-      << num((y0 + y1) / 2) << ")\">" << escape(plot.y_label) << "</text>\n";
+      << num((y0 + y1) / 2) << ")\">" << xml_escape(plot.y_label) << "</text>\n";
 
     // The front first, so the curves draw over it.
     std::vector<PlotPoint> front;
@@ -134,7 +121,7 @@ std::string render_svg(const LogLogPlot& plot) {
     for (std::size_t i = 0; i < plot.curves.size(); ++i) {
         const PlotCurve& c = plot.curves[i];
         const char* colour = kPalette[i % std::size(kPalette)];
-        s << "<g stroke=\"" << colour << "\" fill=\"" << colour << "\">\n<title>" << escape(c.name) << "</title>\n";
+        s << "<g stroke=\"" << colour << "\" fill=\"" << colour << "\">\n<title>" << xml_escape(c.name) << "</title>\n";
         s << "<polyline fill=\"none\" stroke-width=\"1.5\" points=\"";
         for (const PlotPoint& p : c.points)
             if (plottable(p)) s << num(ax.map(p.x)) << "," << num(ay.map(p.y)) << " ";
@@ -147,7 +134,7 @@ std::string render_svg(const LogLogPlot& plot) {
                 s << "<circle cx=\"" << num(px) << "\" cy=\"" << num(py) << "\" r=\"7\" fill=\"none\" stroke-width=\"1.5\"/>\n";
             if (!p.label.empty())
                 s << "<text x=\"" << num(px + 8) << "\" y=\"" << num(py - 6) << "\" stroke=\"none\" font-size=\"10\">"
-                  << escape(p.label) << "</text>\n";
+                  << xml_escape(p.label) << "</text>\n";
         }
         s << "</g>\n";
     }
@@ -160,11 +147,11 @@ std::string render_svg(const LogLogPlot& plot) {
         s << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 24) << "\" y2=\"" << num(ly)
           << "\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n"
           << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly) << "\" r=\"3\" fill=\"" << colour << "\"/>\n"
-          << "<text x=\"" << num(lx + 32) << "\" y=\"" << num(ly + 4) << "\">" << escape(plot.curves[i].name) << "</text>\n";
+          << "<text x=\"" << num(lx + 32) << "\" y=\"" << num(ly + 4) << "\">" << xml_escape(plot.curves[i].name) << "</text>\n";
     }
     if (!front.empty()) {
         s << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly) << "\" r=\"7\" fill=\"none\" stroke=\"#333333\" stroke-width=\"1.5\"/>\n"
-          << "<text x=\"" << num(lx + 32) << "\" y=\"" << num(ly + 4) << "\">" << escape(plot.front_name) << "</text>\n";
+          << "<text x=\"" << num(lx + 32) << "\" y=\"" << num(ly + 4) << "\">" << xml_escape(plot.front_name) << "</text>\n";
     }
     s << "</svg>\n";
     return s.str();
