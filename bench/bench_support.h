@@ -151,13 +151,14 @@ PreparedPart prepare(std::string name, MakeHexMesh make_mesh, unsigned threads) 
     PreparedPart p;
     p.name = std::move(name);
     auto t = Clock::now();
-    const HexMesh input = make_mesh();
-    p.mesh = make_cell_mesh(input, AxisFrame{});
+    p.mesh = make_cell_mesh(make_mesh(), AxisFrame{});
     p.mesh_seconds = seconds_since(t);
     t = Clock::now();
     p.bounds = compute_stored_bounds(p.mesh.view(), threads);
+    // A turned mesh (a sector) is made again rather than keeping every input mesh, the full-scale
+    // pump's included, alive through the bounds.
     if (const SeamPlacement seam = place_seam(p.bounds, p.mesh.frame); seam.turn != 0) {
-        p.mesh = make_cell_mesh(input, seam.frame);
+        p.mesh = make_cell_mesh(make_mesh(), seam.frame);
         p.bounds = compute_stored_bounds(p.mesh.view(), threads);
     }
     p.bounds_seconds = seconds_since(t);
