@@ -141,6 +141,7 @@ types:
             'section_kind::metadata': json_text
             'section_kind::positions': position_array
             'section_kind::hexes': hex_array
+            'section_kind::cell_neighbours': cell_neighbours_array
             'section_kind::cell_aabbs': cell_aabb_array
             'section_kind::cell_cyl_boxes': cell_cyl_box_array
             'section_kind::field_values': f32_array
@@ -182,6 +183,11 @@ types:
     seq:
       - id: records
         type: hex
+        repeat: eos
+  cell_neighbours_array:
+    seq:
+      - id: records
+        type: cell_neighbours
         repeat: eos
   cell_aabb_array:
     seq:
@@ -237,6 +243,13 @@ types:
         type: u4
         repeat: expr
         repeat-expr: 8
+  cell_neighbours:
+    doc: the cell across each of the six faces (2·a + s where coordinate a equals s), or 0xffffffff
+    seq:
+      - id: across
+        type: u4
+        repeat: expr
+        repeat-expr: 6
   cell_aabb:
     seq:
       - id: lo
@@ -377,6 +390,7 @@ enums:
     0x0001: metadata
     0x0010: positions
     0x0011: hexes
+    0x0012: cell_neighbours
     0x0020: cell_aabbs
     0x0021: cell_cyl_boxes
     0x0030: field_values

@@ -44,7 +44,8 @@ HexLocation hex_decide(vec3 at, int it) {
     return HexLocation(inside, true, it, at);
 }
 
-HexLocation locate_in_hex(vec3 c[8], vec3 p) {
+// box_reject false: hex_predicate.h's HexBoxTest::kSkip (the hinted walk's test).
+HexLocation locate_in_hex_box(vec3 c[8], vec3 p, bool box_reject) {
     HexLocation loc = HexLocation(false, false, 0, vec3(0.0f));
 
     // 1. Quick reject against the grown corner box.
@@ -57,7 +58,7 @@ HexLocation locate_in_hex(vec3 c[8], vec3 p) {
     vec3 extent = hi - lo;
     float size = max(extent.x, max(extent.y, extent.z));
     float margin = kHexRejectMarginF * size;
-    if (!(all(greaterThanEqual(p, lo - vec3(margin))) && all(lessThanEqual(p, hi + vec3(margin))))) {
+    if (box_reject && !(all(greaterThanEqual(p, lo - vec3(margin))) && all(lessThanEqual(p, hi + vec3(margin))))) {
         loc.converged = true;
         return loc;
     }
@@ -122,6 +123,8 @@ HexLocation locate_in_hex(vec3 c[8], vec3 p) {
     loc.uvw = uvw;
     return loc;
 }
+
+HexLocation locate_in_hex(vec3 c[8], vec3 p) { return locate_in_hex_box(c, p, true); }
 
 float interpolate_trilinear(float values[8], vec3 uvw) {
     float n[8] = hex_trilinear_weights(uvw);

@@ -24,6 +24,7 @@ layout(constant_id = 2) const uint kStructure = 0u;      // kStructure*
 layout(constant_id = 3) const uint kInterpolation = 0u;  // kInterpolation*
 layout(constant_id = 4) const uint kCounters = 1u;       // locate mode: write RaycastCounters
 layout(constant_id = 5) const uint kMode = 0u;           // kModeRender or kModeLocate
+layout(constant_id = 6) const uint kCoherent = 0u;       // 1: walk from the ray's hint first
 
 layout(push_constant) uniform Push {
     RaycastPush push;
@@ -56,6 +57,9 @@ struct RaycastWork {
     uint leaf_nodes;
     uint not_converged;
     uint invalid_references;
+    uint hint_hits;
+    uint walk_steps;
+    uint fallbacks;
     // Loop iterations of this invocation (samples, BVH steps, cells of a leaf, Newton steps),
     // against the pass's budget; not carried between passes.
     uint loop_iterations;
@@ -63,10 +67,13 @@ struct RaycastWork {
 
 RenderParams P;
 RaycastWork W;
+// The cell the ray's last sample was found in (kNoCell: none), where the next walk starts.
+uint g_hint = kNoCell;
 
 #include "shaders/raycast_mesh.glsl"
 #include "shaders/raycast_grid.glsl"
 #include "shaders/raycast_bvh.glsl"
+#include "shaders/raycast_walk.glsl"
 #include "shaders/raycast_sampling.glsl"
 
 const bool kIsGrid = kStructure == kStructureCartesianGrid || kStructure == kStructureCylindricalGrid;
@@ -80,9 +87,20 @@ vec3 structure_coordinates(vec3 p) {
     return p;
 }
 
+// locate, or with kCoherent locate_hinted, of format/geometry/locate.h; the answer becomes the hint.
 uint locate_cell(vec3 p) {
+    if (kCoherent != 0u && g_hint != kNoCell) {
+        uint cell = walk_locate(p, g_hint);
+        if (cell != kNoCell) {
+            g_hint = cell;
+            return cell;
+        }
+        ++W.fallbacks;
+    }
     vec3 q = structure_coordinates(p);
-    return kIsGrid ? grid_locate(p, q) : bvh_locate(p, q);
+    uint cell = kIsGrid ? grid_locate(p, q) : bvh_locate(p, q);
+    g_hint = cell;
+    return cell;
 }
 
 // The field at p, if some cell contains it.
@@ -102,7 +120,9 @@ bool sample_value(vec3 p, out float value) {
 uint saturating_add(uint a, uint b) { return a + b < a ? 0xffffffffu : a + b; }
 
 void locate_point(uint index) {
-    vec3 p = Vec4InRef(P.tables.y).v[index].xyz;
+    vec4 input_point = Vec4InRef(P.tables.y).v[index];
+    vec3 p = input_point.xyz;
+    g_hint = floatBitsToUint(input_point.w);
     float value = 0.0f;
     uint cell = locate_cell(p);
     if (cell != kNoCell) {
@@ -116,7 +136,8 @@ void locate_point(uint index) {
     if (kCounters != 0u) {
         CountersOutRef(P.outputs.y).v[index] = RaycastCounters(
             uvec4(cell, W.cells_tested, W.internal_nodes, W.leaf_nodes),
-            uvec4(cell == kNoCell ? 0u : 1u, W.invalid_references, W.not_converged, 0u));
+            uvec4(cell == kNoCell ? 0u : 1u, W.invalid_references, W.not_converged, 0u),
+            uvec4(g_hint, W.hint_hits, W.walk_steps, W.fallbacks));
     }
 }
 
@@ -125,7 +146,7 @@ void main() {
     // a member access of a reference constructed in the same expression.
     RenderParamsRef params_ref = RenderParamsRef(push.params.x);
     P = params_ref.params;
-    W = RaycastWork(0u, 0u, 0u, 0u, 0u, 0u);
+    W = RaycastWork(0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     // gl_GlobalInvocationID includes the tile's base workgroup (vkCmdDispatchBase), so it is the
     // pixel itself; edge tiles overhang the image.
     uvec2 pixel = gl_GlobalInvocationID.xy;
@@ -146,7 +167,10 @@ void main() {
     vec4 acc = rgba_ref.v[index];
     uint samples = state.work.x;
     uint found = state.misc.x;
-    W = RaycastWork(state.work.y, state.work.z, state.work.w, state.misc.z, state.misc.y, 0u);
+    W = RaycastWork(state.work.y, state.work.z, state.work.w, state.misc.z, state.misc.y, state.walk.y, state.walk.z,
+                    state.walk.w, 0u);
+    // Zero before the first pass means cell 0 only if a sample was taken.
+    g_hint = samples == 0u ? kNoCell : state.walk.x;
 
     // 1. The ray and its interval inside the part's box, recomputed each pass (the same floats).
     RaySetup ray = generate_ray(pixel.x, pixel.y);
@@ -206,5 +230,6 @@ void main() {
     }
     rgba_ref.v[index] = acc;
     counters_ref.v[index] = RaycastCounters(uvec4(samples, W.cells_tested, W.internal_nodes, W.leaf_nodes),
-                                            uvec4(found, W.invalid_references, W.not_converged, status));
+                                            uvec4(found, W.invalid_references, W.not_converged, status),
+                                            uvec4(g_hint, W.hint_hits, W.walk_steps, W.fallbacks));
 }

@@ -10,6 +10,7 @@
 
 #include "shaders/hex_predicate.glsl"
 #include "shaders/section_elements.glsl"
+#include "format/geometry/cell_neighbours.h"
 
 // The cell last tested by mesh_test_cell: its vertices and corners, which interpolation reads
 // once the containing cell is found (the last cell tested is the one found).
@@ -17,8 +18,11 @@ uint g_cell_vertices[8];
 vec3 g_cell_corners[8];
 vec3 g_cell_uvw;
 
-// One predicate call on mesh cell `cell`, counted as locate_test_cell counts it.
-bool mesh_test_cell(uint cell, vec3 p) {
+// One predicate call on mesh cell `cell`, counted as locate_test_cell_at counts it; false for a
+// bad index. box_reject false: the walk's test (HexBoxTest::kSkip), whose outside verdict keeps
+// Newton's iterate in g_cell_uvw.
+bool mesh_load_and_test_cell(uint cell, vec3 p, bool box_reject, out HexLocation loc) {
+    loc = HexLocation(false, false, 0, vec3(0.0f));
     if (!section_has(P.hexes, cell)) {
         ++W.invalid_references;
         return false;
@@ -35,13 +39,27 @@ bool mesh_test_cell(uint cell, vec3 p) {
         g_cell_corners[k] = vec3(c.x, c.y, c.z);
     }
     ++W.cells_tested;
-    HexLocation loc = locate_in_hex(g_cell_corners, p);
+    loc = locate_in_hex_box(g_cell_corners, p, box_reject);
     W.loop_iterations += uint(loc.iterations) + 1u;  // Newton steps, and the final residual check
     if (!loc.converged) {
         ++W.not_converged;
     }
     g_cell_uvw = loc.uvw;
-    return loc.inside;
+    return true;
+}
+
+// One predicate call, as locate_test_cell: whether `cell` contains p.
+bool mesh_test_cell(uint cell, vec3 p) {
+    HexLocation loc;
+    return mesh_load_and_test_cell(cell, p, true, loc) && loc.inside;
+}
+
+// The walk's test (HintedWalk::walk_test_cell of format/geometry/locate.h): kWalkInside, the face
+// p lies beyond, or kWalkLost.
+uint walk_test_cell(uint cell, vec3 p) {
+    HexLocation loc;
+    if (!mesh_load_and_test_cell(cell, p, false, loc)) return kWalkLost;
+    return loc.inside ? kWalkInside : hex_exit_face(loc.uvw);
 }
 
 // Corner values of the last tested cell; false when the field is shorter than a vertex index

@@ -38,6 +38,8 @@ std::span<const FindingCode> content_finding_codes() {
         FindingCode{"K053", Severity::kError, kContent, "grid leaf references not ascending"},
         FindingCode{"K060", Severity::kError, kContent, "bake metadata malformed"},                  // R
         FindingCode{"K061", Severity::kError, kContent, "boundary surface malformed"},               // R
+        FindingCode{"K062", Severity::kError, kContent, "cell neighbours malformed"},                // R
+        FindingCode{"K063", Severity::kError, kContent, "cell neighbours differ from the mesh's shared faces"},
     };
     return kCodes;
 }

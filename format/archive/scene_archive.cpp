@@ -197,6 +197,7 @@ void SceneArchive::index(ValidationReport& report, const ContentChecks& checks) 
     if (report.count(Severity::kError) != errors_before) return;  // everything below reads corners through the connectivity
     if (checks.geometry) check_vertices(archive_, mesh_, mesh->positions, report);
     index_cell_bounds(report, checks);
+    index_cell_neighbours(report, checks);
     index_fields(report);
     index_structures(report, checks);
     index_cold_extras(report, checks);
@@ -290,6 +291,34 @@ void SceneArchive::index_fields(ValidationReport& report) {
                 add_content_finding(report, "K033",
                                     "field '" + fields_[f].name + "' lists frame " + num(fr.id) + ", but no field_values section holds it",
                                     names);
+}
+
+// K062: one row of 6 entries per cell, each kNoCell or another cell. The walks only need the
+// indices in range (they check them anyway); a cell across its own face would make one step a
+// no-op, so it is refused as the sign of a broken writer.
+void SceneArchive::index_cell_neighbours(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    const auto s = a.find(SectionKind::kCellNeighbours);
+    if (!s) return;
+    const std::span<const CellNeighbourRow> rows = a.view<CellNeighbourRow>(*s);
+    if (rows.size() != cell_count()) {
+        add_content_finding(report, "K062", label(a, *s) + ": " + num(rows.size()) + " rows for " + num(cell_count()) + " cells", *s);
+        return;
+    }
+    const std::span<const std::uint32_t> n = flat_neighbours(rows);
+    if (checks.content) {
+        FindingTally bad(report, "K062", *s);
+        for (std::size_t i = 0; i < n.size(); ++i) {
+            const std::size_t cell = i / kHexFaceCount;
+            if (n[i] == gpu::kNoCell || (n[i] < cell_count() && n[i] != cell)) continue;
+            bad.fail([&] {
+                return label(a, *s) + ": cell " + num(cell) + " face " + num(i % kHexFaceCount) + " names cell " +
+                       num(n[i]) + (n[i] == cell ? ", itself" : " of " + num(cell_count()));
+            });
+        }
+        if (bad.count() != 0) return;
+    }
+    neighbours_ = n;
 }
 
 // K060, K061: the bake metadata and the boundary surface, cold extras checked when present.

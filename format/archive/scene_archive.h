@@ -41,6 +41,7 @@
 #include "format/geometry/bvh_layout.h"
 #include "format/geometry/cell_bounds.h"
 #include "format/geometry/cell_mesh.h"
+#include "format/geometry/cell_neighbours.h"
 #include "format/archive/content_findings.h"
 #include "format/archive/content_layout.h"
 #include "format/archive/field_names_section.h"
@@ -82,6 +83,9 @@ public:
     // schemas/ARCHIVE.md).
     std::span<const AabbF> cell_aabbs() const { return aabbs_; }
     std::span<const CellCylBoxRecord> cell_cyl_boxes() const { return cyl_boxes_; }
+    // The cell_neighbours section as 6 u32 per cell (format/geometry/cell_neighbours.h); empty when
+    // the archive does not store it. Every entry is kNoCell or another cell's index (K062).
+    std::span<const std::uint32_t> cell_neighbours() const { return neighbours_; }
 
     std::vector<StructureKind> structures() const;  // the ones stored, in kAllStructures order
     std::optional<GridView> grid(StructureKind kind) const;  // nullopt for a BVH kind or an absent grid
@@ -124,6 +128,7 @@ private:
     void index(ValidationReport& report, const ContentChecks& checks);
     void index_metadata(ValidationReport& report, const ContentChecks& checks);
     void index_cell_bounds(ValidationReport& report, const ContentChecks& checks);
+    void index_cell_neighbours(ValidationReport& report, const ContentChecks& checks);
     void index_fields(ValidationReport& report);
     void index_structures(ValidationReport& report, const ContentChecks& checks);
     void index_cold_extras(ValidationReport& report, const ContentChecks& checks);
@@ -132,6 +137,7 @@ private:
     CellMeshView mesh_;
     std::span<const AabbF> aabbs_;
     std::span<const CellCylBoxRecord> cyl_boxes_;
+    std::span<const std::uint32_t> neighbours_;
     std::optional<GridView> grids_[2];  // cart, cyl
     std::optional<BvhView> bvhs_[2];    // cart, cyl
     std::vector<FieldNameEntry> fields_;

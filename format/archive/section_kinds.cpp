@@ -24,6 +24,7 @@ constexpr std::array kKinds = {
     SectionKindInfo{K::kMetadata, "metadata", ElementType::kU8, 1, S::kCold, false, true, "JSON, schemas/ARCHIVE.md"},
     SectionKindInfo{K::kPositions, "positions", ElementType::kF32, 12, S::kGpu, false, true, "format/geometry/cell_mesh.h"},
     SectionKindInfo{K::kHexes, "hexes", ElementType::kU32, 32, S::kGpu, false, true, "format/geometry/hex.h"},
+    SectionKindInfo{K::kCellNeighbours, "cell_neighbours", ElementType::kU32, 24, S::kGpu, false, false, "format/geometry/cell_neighbours.h"},
     SectionKindInfo{K::kCellAabbs, "cell_aabbs", ElementType::kRecord, sizeof(AabbF), S::kGpu, false, true, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kCellCylBoxes, "cell_cyl_boxes", ElementType::kRecord, 32, S::kGpu, false, true, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kFieldValues, "field_values", ElementType::kF32, 4, S::kAny, true, false, "schemas/ARCHIVE.md"},

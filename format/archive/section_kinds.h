@@ -16,6 +16,7 @@ enum class SectionKind : std::uint32_t {
     kMetadata = 0x0001,         // axis frame and archive description, JSON
     kPositions = 0x0010,        // float32 x,y,z per vertex, in the axis frame
     kHexes = 0x0011,            // 8 u32 vertex indices per cell, VTK order
+    kCellNeighbours = 0x0012,   // 6 u32 per cell: the cell across each face (format/geometry/cell_neighbours.h)
     kCellAabbs = 0x0020,        // per cell: Cartesian box, float32 lo[3], hi[3]
     kCellCylBoxes = 0x0021,     // per box: cylindrical box, cell index, flags; seam cells twice
     kFieldValues = 0x0030,      // float32 per vertex of one (field, frame)

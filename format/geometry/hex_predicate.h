@@ -134,8 +134,14 @@ Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
 
 }  // namespace hex_detail
 
+// Whether locate_in_hex starts with the quick reject (step 1). The hinted walk
+// (format/geometry/hinted_walk.glsl) skips it: a point outside the box then still gets Newton's
+// iterate, which names the face the point lies beyond. The verdict is the same either way: an
+// iterate in [−τ, 1+τ]³ maps inside the grown box.
+enum class HexBoxTest { kReject, kSkip };
+
 template <class T>
-HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p) {
+HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, HexBoxTest box = HexBoxTest::kReject) {
     using Traits = HexPredicateTraits<T>;
     HexLocation<T> out;
 
@@ -150,7 +156,7 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p) {
     const Vec3<T> extent = hi - lo;
     const T size = std::fmax(extent.x, std::fmax(extent.y, extent.z));
     const T margin = Traits::kRejectMargin * size;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3 && box == HexBoxTest::kReject; ++k) {
         if (!(p[k] >= lo[k] - margin && p[k] <= hi[k] + margin)) {
             out.converged = true;  // decided: outside (also catches a NaN p)
             return out;

@@ -14,11 +14,13 @@
 // the node count. Such a query reports "no cell" and counts invalid_references.
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "format/geometry/bvh_layout.h"
+#include "format/geometry/cell_neighbours.h"
 #include "format/geometry/cell_mesh.h"
 #include "format/geometry/cylindrical.h"
 #include "format/geometry/grid_layout.h"
@@ -39,11 +41,18 @@ struct LocateCounters {
     std::uint64_t leaf_nodes_visited = 0;
     std::uint64_t not_converged = 0;       // predicate gave up: counted as "not inside"
     std::uint64_t invalid_references = 0;  // hostile input: index out of range, stack or loop bound hit
+    // Coherent location (locate_hinted): queries that began at a hint cell, those the hint cell
+    // itself contained, steps to a neighbour, and walks that gave up so that the structure answered.
+    std::uint64_t walks = 0;
+    std::uint64_t hint_hits = 0;
+    std::uint64_t walk_steps = 0;
+    std::uint64_t fallbacks = 0;
 
     static constexpr auto fields() {
         using C = LocateCounters;
-        return std::tuple{&C::queries, &C::found, &C::cells_tested, &C::internal_nodes_visited,
-                          &C::leaf_nodes_visited, &C::not_converged, &C::invalid_references};
+        return std::tuple{&C::queries,    &C::found,      &C::cells_tested, &C::internal_nodes_visited,
+                          &C::leaf_nodes_visited, &C::not_converged, &C::invalid_references,
+                          &C::walks,      &C::hint_hits,  &C::walk_steps,   &C::fallbacks};
     }
     LocateCounters& operator+=(const LocateCounters& o) { return add_counters(*this, o); }
     friend bool operator==(const LocateCounters&, const LocateCounters&) = default;
@@ -61,11 +70,12 @@ inline Vec3f structure_coordinates(std::uint32_t space, Vec3f p) {
     return structure_coordinates(static_cast<StructureSpace>(space), p);
 }
 
-// One predicate call on mesh cell `cell`, counted.
-inline bool locate_test_cell(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c) {
+// One predicate call on mesh cell `cell`, counted; nullopt for an index out of range.
+inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p,
+                                                             LocateCounters& c, HexBoxTest box = HexBoxTest::kReject) {
     if (cell >= mesh.hexes.size()) {
         ++c.invalid_references;
-        return false;
+        return std::nullopt;
     }
     const Hex& hex = mesh.hexes[cell];
     std::array<Vec3f, 8> corners;
@@ -73,14 +83,19 @@ inline bool locate_test_cell(const CellMeshView& mesh, std::uint32_t cell, Vec3f
         const std::uint32_t v = hex[static_cast<std::size_t>(k)];
         if (v >= mesh.positions.size()) {
             ++c.invalid_references;
-            return false;
+            return std::nullopt;
         }
         corners[static_cast<std::size_t>(k)] = mesh.positions[v];
     }
     ++c.cells_tested;
-    const HexLocation<float> loc = locate_in_hex(corners, p);
+    const HexLocation<float> loc = locate_in_hex(corners, p, box);
     if (!loc.converged) ++c.not_converged;
-    return loc.inside;
+    return loc;
+}
+
+inline bool locate_test_cell(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c) {
+    const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh, cell, p, c);
+    return loc && loc->inside;
 }
 
 // The reference answer: the lowest-numbered cell containing p, testing every cell.
@@ -160,6 +175,65 @@ inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f 
     return cell;
 }
 
+namespace locate_detail {
+
+// The CPU context of format/geometry/hinted_walk.glsl: the mesh, its cell_neighbours section and
+// the counters it adds to. The shaders run the same text over section bindings.
+class HintedWalk {
+    using uint = std::uint32_t;
+    using vec3 = Vec3f;
+
+  public:
+    HintedWalk(const CellMeshView& mesh, std::span<const std::uint32_t> neighbours, LocateCounters& counters)
+        : mesh_(mesh), neighbours_(neighbours), counters_(counters) {}
+
+#include "format/geometry/hinted_walk.glsl"
+
+  private:
+    uint walk_test_cell(uint cell, vec3 p) {
+        const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexBoxTest::kSkip);
+        if (!loc) return gpu::kWalkLost;
+        return loc->inside ? gpu::kWalkInside : gpu::hex_exit_face(loc->uvw);
+    }
+    uint cell_neighbour(uint cell, uint face) {
+        const std::uint64_t entry = std::uint64_t{cell} * kHexFaceCount + face;
+        if (entry >= neighbours_.size()) {
+            ++counters_.invalid_references;
+            return kNoCell;
+        }
+        return neighbours_[entry];
+    }
+    void count_step() {}  // the CPU has no per-pass loop budget
+    void count_hint_hit() { ++counters_.hint_hits; }
+    void count_walk_step() { ++counters_.walk_steps; }
+
+    const CellMeshView& mesh_;
+    std::span<const std::uint32_t> neighbours_;
+    LocateCounters& counters_;
+};
+
+}  // namespace locate_detail
+
+// Coherent location (format/geometry/hinted_walk.glsl): from `hint` (kNoCell: none) across the
+// faces of `neighbours` (a cell_neighbours section, format/geometry/cell_neighbours.h) towards p;
+// when the walk gives up, the structure answers. Counted as one query, its cells tested and
+// nodes visited included. View is a GridView or a BvhView.
+template <class View>
+std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::span<const std::uint32_t> neighbours,
+                            Vec3f p, std::uint32_t hint, LocateCounters& c) {
+    if (hint != kNoCell && !neighbours.empty()) {
+        ++c.walks;
+        const std::uint32_t cell = locate_detail::HintedWalk(mesh, neighbours, c).walk_locate(p, hint);
+        if (cell != kNoCell) {
+            ++c.queries;
+            ++c.found;
+            return cell;
+        }
+        ++c.fallbacks;
+    }
+    return locate(view, mesh, p, c);
+}
+
 // Locates points[i] into out[i] on `threads` threads (0: all hardware threads), adding the
 // work to `counters`. View is a GridView or a BvhView.
 //
@@ -167,16 +241,25 @@ inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f 
 // (outside the mesh a query ends at the top level), so fixed shares leave threads idle. Each
 // chunk counts into a copy on its thread's stack, added to the worker's total once per chunk:
 // adjacent counters in one array share a cache line, which per-query writes would contend for.
+//
+// With `neighbours` (a cell_neighbours section) consecutive points are located coherently: each
+// point's hint is the cell the point before it in the same chunk was found in.
 template <class View>
 void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Vec3f> points,
-                  std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0) {
+                  std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0,
+                  std::span<const std::uint32_t> neighbours = {}) {
     constexpr std::size_t kChunk = 1024;
     const std::size_t n = std::min(points.size(), out.size());
     const unsigned workers = resolve_thread_count(threads);
     std::vector<LocateCounters> per_worker(workers);
     parallel_chunks(n, workers, kChunk, [&](std::size_t begin, std::size_t end, unsigned worker) {
         LocateCounters local;
-        for (std::size_t i = begin; i < end; ++i) out[i] = locate(view, mesh, points[i], local);
+        std::uint32_t hint = kNoCell;
+        for (std::size_t i = begin; i < end; ++i) {
+            out[i] = neighbours.empty() ? locate(view, mesh, points[i], local)
+                                        : locate_hinted(view, mesh, neighbours, points[i], hint, local);
+            hint = out[i];
+        }
         per_worker[worker] += local;
     });
     for (const LocateCounters& c : per_worker) counters += c;

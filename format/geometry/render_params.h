@@ -3,7 +3,7 @@
 // device buffer; the push constant is only its address (RaycastPush), since the block is larger
 // than the 128 bytes of push constants Vulkan guarantees.
 //
-// RenderParams (432 B, 27 rows)
+// RenderParams (464 B, 29 rows)
 //   row 0   eye_step        eye.xyz (f32)            step (f32): sampling distance
 //   row 1   forward_sor     forward.xyz              step / reference step
 //   row 2   right_term      right_extent.xyz         termination alpha (≤ 2; > 1: never)
@@ -26,6 +26,8 @@
 //                           y: address of width × height RaycastCounters (render mode: always,
 //                           they are the ray's state between passes; locate mode: the counters)
 //   row 26  march (u32)     samples per pass, loop iterations per pass, reserved (×2)
+//   rows 27-28  neighbours  SectionBinding, u32: the cell_neighbours section as 6 entries per
+//                           cell (format/geometry/cell_neighbours.h); read only with kCoherent = 1
 //
 // Resumable marching. lavapipe (Mesa 22.3 gallivm) ends every loop of an invocation once all its
 // loops together have run 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter shared by
@@ -60,6 +62,9 @@ CYLACC_GPU_CONST(uint, kRaycastInterpolationId, 3u);  // kInterpolation*
 // the rays' state between passes), so the renderer always sets 1.
 CYLACC_GPU_CONST(uint, kRaycastCountersId, 4u);
 CYLACC_GPU_CONST(uint, kRaycastModeId, 5u);           // kMode*
+// 1: coherent location (format/geometry/hinted_walk.glsl): each sample walks from the cell the
+// ray's previous sample was found in, across the neighbours binding, before the structure is asked.
+CYLACC_GPU_CONST(uint, kRaycastCoherentId, 6u);
 
 CYLACC_GPU_CONST(uint, kStructureCartesianGrid, 0u);
 CYLACC_GPU_CONST(uint, kStructureCylindricalGrid, 1u);
@@ -70,9 +75,10 @@ CYLACC_GPU_CONST(uint, kInterpolationTrilinear, 0u);      // with the predicate'
 CYLACC_GPU_CONST(uint, kInterpolationInverseDistance, 1u);  // the paper's weighting
 
 // kModeRender: one ray per pixel. kModeLocate: invocation i (pixel index of a width × height
-// dispatch, i < point count) locates input point i alone, as one sample of the render would,
-// and writes (u, v, w, value) to the RGBA output and (cell, cells tested, internal nodes, leaf
-// nodes) to the counters' first row; it lets tests compare the traversal at given points.
+// dispatch, i < point count) locates input point i alone, as one sample of the render would
+// (with kCoherent, from the hint cell whose bits the point's w holds), and writes (u, v, w,
+// value) to the RGBA output and (cell, cells tested, internal nodes, leaf nodes) to the
+// counters' first row; it lets tests compare the traversal at given points.
 CYLACC_GPU_CONST(uint, kModeRender, 0u);
 CYLACC_GPU_CONST(uint, kModeLocate, 1u);
 
@@ -125,19 +131,25 @@ CYLACC_GPU_STRUCT(RenderParams) {
     u64vec2 tables;
     u64vec2 outputs;
     uvec4 march;
+    SectionBinding neighbours;
 }
-CYLACC_GPU_STRUCT_END(RenderParams, 27);
+CYLACC_GPU_STRUCT_END(RenderParams, 29);
 
 // Per pixel, with counters on (saturating at 2^32 − 1).
 //   row 0  work   samples taken, cells tested, internal nodes visited, leaf nodes visited
 //   row 1  misc   samples found in a cell, invalid references (hostile data: an index out of
 //                 range, the BVH stack or loop bound hit), predicate non-convergences, status
 //                 (kRay* bits)
+//   row 2  walk   the ray's hint: the cell its last sample was found in (kNoCell: none; carried
+//                 between passes, so a resumed ray walks as an uninterrupted one), samples whose
+//                 hint cell contained them, steps to a neighbour, walks that gave up (the
+//                 structure answered); zero with kCoherent = 0
 CYLACC_GPU_STRUCT(RaycastCounters) {
     uvec4 work;
     uvec4 misc;
+    uvec4 walk;
 }
-CYLACC_GPU_STRUCT_END(RaycastCounters, 2);
+CYLACC_GPU_STRUCT_END(RaycastCounters, 3);
 
 CYLACC_GPU_STRUCT(RaycastPush) {
     u64vec2 params;  // x: device address of the RenderParams; y: reserved, zero

@@ -15,6 +15,7 @@
 #include "format/archive/scene_archive.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/bounds/seam_placement.h"
+#include "preprocess/mesh/face_neighbours.h"
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/boundary_surface_mesh.h"
 #include "preprocess/structures/space_choice.h"
@@ -186,6 +187,7 @@ struct BakeContents {
     std::vector<BuiltStructure> structures;
     FieldSections fields;
     std::vector<std::byte> boundary;  // empty: not stored
+    std::vector<CellNeighbourRow> neighbours;  // empty: not stored
 
     bool has_space(StructureSpace space) const {
         return std::any_of(structures.begin(), structures.end(),
@@ -326,6 +328,8 @@ std::vector<BakedSection> write_archive(const BakeContents& contents, const std:
     writer.add_text(SectionKind::kMetadata, metadata, "metadata");
     writer.add(SectionKind::kPositions, std::span<const Vec3f>(mesh.positions), "positions");
     writer.add(SectionKind::kHexes, std::span<const Hex>(mesh.hexes), "hexes");
+    if (!contents.neighbours.empty())
+        writer.add(SectionKind::kCellNeighbours, std::span<const CellNeighbourRow>(contents.neighbours), "cell_neighbours");
     if (cartesian) writer.add(SectionKind::kCellAabbs, std::span<const AabbF>(aabbs), "cell_aabbs");
     if (cylindrical)
         writer.add(SectionKind::kCellCylBoxes, std::span<const CellCylBoxRecord>(cyl_boxes), "cell_cyl_boxes");
@@ -416,6 +420,11 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         built.structures = {structure_kind(space, StructureFamily::kGrid), structure_kind(space, StructureFamily::kBvh)};
     }
     contents.structures = build_structures(built, contents.bounds, mesh, options, report);
+    if (config.neighbours) {  // 4b: the faces cells share, for coherent location.
+        Step step(report, "neighbours", options.progress);
+        contents.neighbours = compute_face_neighbours(mesh);
+        report.linked_faces = count_linked_faces(contents.neighbours);
+    }
     {  // 5: the requested (field, frame) pairs.
         Step step(report, "fields", options.progress);
         contents.fields = gather_fields(input, selection, contents.mesh.kept, step);

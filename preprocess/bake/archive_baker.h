@@ -5,6 +5,7 @@
 //   2. positions in the axis frame, float32 (make_cell_mesh);
 //   3. stored cell bounds (compute_stored_bounds);
 //   4. the requested structures, and no others;
+//   4b. the cell_neighbours section, unless the config leaves it out;
 //   5. the requested (field, frame) pairs, one field_values section each, GPU-bindable;
 //   6. the boundary surface, when asked (stored cold, or exported for other tools);
 //   7. the sections, written atomically: a temporary beside the target renamed into place, so a
@@ -53,6 +54,7 @@ struct BakeReport {
     // θ = 0 of the stored frame: turned by seam_turn radians from the input frame's into the
     // middle of an empty arc seam_gap radians wide (both 0 when the cells cover the circle).
     double seam_turn = 0, seam_gap = 0;
+    std::uint64_t linked_faces = 0;  // cell faces with a neighbour in cell_neighbours (each side counted)
     std::optional<SpaceChoice> space_choice;  // --structures auto: the figures and the space chosen
     std::vector<BakedSection> sections;
     std::vector<StructureStats> stats;  // one per structure built, in kAllStructures order
@@ -64,7 +66,8 @@ struct BakeReport {
     // Stored bytes of the sections of one structure (its header, nodes and references).
     std::uint64_t structure_bytes(StructureKind kind) const;
     nlohmann::json to_json() const;
-    nlohmann::json space_choice_json() const;  // null unless the space was chosen
+    nlohmann::json space_choice_json() const;
+    bool stores_neighbours() const;  // the archive has a cell_neighbours section  // null unless the space was chosen
     // The sections one per line with sizes, the size per structure and the total.
     std::string to_text() const;
 };

@@ -2,6 +2,7 @@
 // or JSON.
 #include "preprocess/bake/archive_baker.h"
 
+#include <algorithm>
 #include <numbers>
 #include <sstream>
 
@@ -80,7 +81,15 @@ nlohmann::json BakeReport::to_json() const {
             {"seconds", timings},             {"total_seconds", total_seconds},
             {"seam", {{"turn_degrees", seam_turn * 180 / std::numbers::pi},
                       {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}},
-            {"space_choice", space_choice_json()}};
+            {"space_choice", space_choice_json()},
+            {"neighbours", stores_neighbours() ? nlohmann::json{{"linked_faces", linked_faces}, {"faces", cells * 6}}
+                                               : nlohmann::json(nullptr)}};
+}
+
+bool BakeReport::stores_neighbours() const {
+    return std::any_of(sections.begin(), sections.end(), [](const BakedSection& s) {
+        return s.kind == static_cast<std::uint32_t>(SectionKind::kCellNeighbours);
+    });
 }
 
 nlohmann::json BakeReport::space_choice_json() const {
@@ -104,6 +113,10 @@ std::string BakeReport::to_text() const {
         s << "  structures auto: " << structure_space_name(space_choice->space) << " (a point lies in "
           << space_choice->cartesian_boxes_per_point << " Cartesian and " << space_choice->cylindrical_boxes_per_point
           << " cylindrical boxes on average)\n";
+    if (stores_neighbours())
+        s << "  cell_neighbours: " << linked_faces << " of " << cells * 6 << " cell faces shared with a neighbour ("
+          << (cells == 0 ? 0.0 : 100.0 * double(linked_faces) / double(cells * 6))
+          << "%), walked by coherent location\n";
     write_section_lines(s, sections);
     for (const StructureStats& st : stats) {
         const std::uint64_t bytes = structure_bytes(st.kind);

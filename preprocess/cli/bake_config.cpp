@@ -83,7 +83,8 @@ void check_bake_config(const BakeConfig& c, const std::string& subject) {
 void apply_scene_json(const nlohmann::json& scene, const std::string& subject, BakeConfig& c) {
     if (!scene.is_object()) throw InputError(subject, "a scene file must hold a JSON object");
     static const std::set<std::string> kKeys = {"input",   "structures", "fields",   "frames", "lambda1",
-                                                "lambda2", "leaf_size",  "axis",     "boundary", "views", "$schema"};
+                                                "lambda2", "leaf_size",  "axis",     "boundary", "neighbours",
+                                                "views",   "$schema"};
     for (const auto& [key, value] : scene.items())
         if (!kKeys.count(key)) throw InputError(subject, "unknown key '" + key + "'");
     const auto list_text = [&](const char* key) {
@@ -135,6 +136,10 @@ void apply_scene_json(const nlohmann::json& scene, const std::string& subject, B
         if (!scene["boundary"].is_boolean()) throw InputError(subject, "'boundary' must be true or false");
         c.boundary = scene["boundary"].get<bool>();
     }
+    if (scene.contains("neighbours")) {
+        if (!scene["neighbours"].is_boolean()) throw InputError(subject, "'neighbours' must be true or false");
+        c.neighbours = scene["neighbours"].get<bool>();
+    }
     if (scene.contains("views")) {
         if (!scene["views"].is_array()) throw InputError(subject, "'views' must be a list of view objects");
         c.views = scene["views"];
@@ -165,6 +170,7 @@ nlohmann::json to_json(const BakeConfig& c) {
         {"axis", {{"origin", {c.axis.origin.x, c.axis.origin.y, c.axis.origin.z}},
                   {"direction", {c.axis.e3.x, c.axis.e3.y, c.axis.e3.z}}}},
         {"boundary", c.boundary},
+        {"neighbours", c.neighbours},
         {"views", c.views},
     };
     j["fields"] = c.fields ? nlohmann::json(*c.fields) : nlohmann::json("all");

@@ -29,6 +29,9 @@ struct BakeConfig {
     StructureParams structure_params;
     AxisFrame axis;              // default: world z through the origin
     bool boundary = false;       // store the boundary surface as a cold section
+    // Store the cell_neighbours section, which coherent location walks (format/geometry/hinted_walk.glsl):
+    // 24 bytes per cell that make consecutive samples cost about one predicate call each.
+    bool neighbours = true;
     // The scene file's views, a list kept as given and recorded in the archive's metadata
     // ("views") and bake metadata; no tool renders them yet: cylacc-render takes its view from
     // its own options.

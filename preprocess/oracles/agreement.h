@@ -25,6 +25,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -90,6 +91,21 @@ Locate structure_locator(View view, CellMeshView mesh) {
     return [view, mesh](Vec3f p) -> std::optional<std::uint32_t> {
         LocateCounters counters;
         const std::uint32_t c = locate(view, mesh, p, counters);
+        if (c == kNoCell) return std::nullopt;
+        return c;
+    };
+}
+
+// The same structure behind coherent location (format/geometry/locate.h's locate_hinted): each
+// point walks from the cell the previous point was answered with, across `neighbours` (a
+// cell_neighbours section that must outlive the locator), before the structure is asked.
+template <class View>
+Locate coherent_locator(View view, CellMeshView mesh, std::span<const std::uint32_t> neighbours) {
+    auto hint = std::make_shared<std::uint32_t>(kNoCell);
+    return [view, mesh, neighbours, hint](Vec3f p) -> std::optional<std::uint32_t> {
+        LocateCounters counters;
+        const std::uint32_t c = locate_hinted(view, mesh, neighbours, p, *hint, counters);
+        *hint = c;
         if (c == kNoCell) return std::nullopt;
         return c;
     };

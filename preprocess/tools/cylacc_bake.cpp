@@ -65,6 +65,9 @@ const ToolSpec kBake{
                 .with_default(kStructureDefaults.lambda2),
             option::integer("--leaf-size", "N", "Cells per BVH leaf.", 1, StructureParams::kMaxBvhLeafSize).with_default(kStructureDefaults.bvh_leaf_size),
             option::flag("--boundary", "Store the boundary surface in the archive (a cold zstd section)."),
+            option::flag("--no-neighbours",
+                         "Leave out the cell_neighbours section (24 bytes per cell) that coherent location walks: "
+                         "renders and batch location then ask the structure for every sample."),
             option::text("--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."),
             option::flag("--stats", "Print the paper's statistics per structure (Tables 2 and 3)."),
             option::threads("Threads for bounds and structures; 0 = all.", kStructureDefaults.threads),
@@ -93,6 +96,7 @@ BakeConfig make_config(const ParsedArgs& args) {
     if (args.has("--leaf-size")) config.structure_params.bvh_leaf_size = args.integer<std::uint32_t>("--leaf-size");
     if (args.has("--axis")) config.axis = parse_axis_option(args.text("--axis"));
     if (args.has("--boundary")) config.boundary = true;
+    if (args.has("--no-neighbours")) config.neighbours = false;
     check_bake_config(config, "command line");
     return config;
 }

@@ -4,6 +4,7 @@
 
 #include "format/common/error.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/mesh/face_neighbours.h"
 #include "preprocess/structures/structure_boxes.h"
 
 namespace cylacc {
@@ -137,6 +138,24 @@ std::vector<CellBounds<float>> stored_cell_bounds(const SceneArchive& scene,
     return out;
 }
 
+// K063: the stored neighbours are those the mesh's shared faces give (compute_face_neighbours is
+// deterministic, so equal means entry for entry).
+void check_neighbours(const SceneArchive& scene, ValidationReport& report) {
+    const std::span<const std::uint32_t> stored = scene.cell_neighbours();
+    if (stored.empty()) return;
+    const std::vector<CellNeighbourRow> rows = compute_face_neighbours(scene.mesh());
+    const std::span<const std::uint32_t> expected = flat_neighbours(rows);
+    std::size_t bad = 0, first = 0;
+    for (std::size_t i = 0; i < stored.size() && i < expected.size(); ++i)
+        if (stored[i] != expected[i] && bad++ == 0) first = i;
+    if (bad != 0)
+        add_content_finding(report, "K063",
+                            "cell_neighbours: " + num(bad) + " entries differ from the mesh's shared faces, the first at cell " +
+                                num(first / kHexFaceCount) + " face " + num(first % kHexFaceCount) + " (stored " +
+                                num(stored[first]) + ", the mesh gives " + num(expected[first]) + ")",
+                            scene.archive().find(SectionKind::kCellNeighbours));
+}
+
 std::vector<CellBounds<float>> check_content_deep(const SceneArchive& scene, ValidationReport& report, unsigned threads) {
     std::vector<CellBounds<float>> bounds;
     try {
@@ -172,6 +191,7 @@ std::vector<CellBounds<float>> check_content_deep(const SceneArchive& scene, Val
                                     num(first),
                                 cyl_section);
     }
+    check_neighbours(scene, report);
     for (StructureKind kind : scene.structures()) {
         if (const auto g = scene.grid(kind)) check_grid(scene, kind, *g, report);
         if (const auto b = scene.bvh(kind)) check_bvh(scene, kind, *b, bounds, report);

@@ -10,7 +10,8 @@
 //   K052  the BVH is a tree: every node is reached exactly once from the root;
 //   K049  the BVH's real depth is at most its header's and below the traversal limit;
 //   K053  a grid leaf's references are strictly ascending (the grids answer the lowest
-//         containing cell by stopping at the first hit).
+//         containing cell by stopping at the first hit);
+//   K063  the cell_neighbours section equals the one recomputed from the hexes.
 #include <vector>
 
 #include "format/archive/archive_report.h"

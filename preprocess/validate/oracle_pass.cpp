@@ -62,6 +62,14 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
         if (const auto g = scene.grid(k)) locators.push_back({structure_name(k), structure_locator(*g, mesh)});
         if (const auto b = scene.bvh(k)) locators.push_back({structure_name(k), structure_locator(*b, mesh)});
     }
+    // Coherent location over each structure, when the archive stores the neighbours it walks.
+    if (const std::span<const std::uint32_t> neighbours = scene.cell_neighbours(); !neighbours.empty()) {
+        for (StructureKind k : kinds) {
+            const std::string name = std::string(structure_name(k)) + "+walk";
+            if (const auto g = scene.grid(k)) locators.push_back({name, coherent_locator(*g, mesh, neighbours)});
+            if (const auto b = scene.bvh(k)) locators.push_back({name, coherent_locator(*b, mesh, neighbours)});
+        }
+    }
     AgreementConfig agreement;
     agreement.points = config.points;
     agreement.seed = config.seed;

@@ -32,7 +32,8 @@ std::uint32_t saturate32(std::uint64_t v) {
 constexpr std::uint64_t RenderStats::*kAdditiveTotals[] = {
     &RenderStats::rays,         &RenderStats::rays_hit,      &RenderStats::rays_terminated,
     &RenderStats::rays_truncated, &RenderStats::samples,     &RenderStats::samples_found,
-    &RenderStats::cells_tested, &RenderStats::internal_nodes_visited, &RenderStats::leaf_nodes_visited};
+    &RenderStats::cells_tested, &RenderStats::internal_nodes_visited, &RenderStats::leaf_nodes_visited,
+    &RenderStats::hint_hits,    &RenderStats::walk_steps,    &RenderStats::fallbacks};
 
 void add_totals(RenderStats& total, const RenderStats& part) {
     for (std::uint64_t RenderStats::*m : kAdditiveTotals) total.*m += part.*m;
@@ -77,7 +78,10 @@ void render_rows(const Frame<T>& frame, const TransferFunction& tf, const TfTabl
                                          .samples_found = found,
                                          .cells_tested = counters.cells_tested,
                                          .internal_nodes_visited = counters.internal_nodes_visited,
-                                         .leaf_nodes_visited = counters.leaf_nodes_visited};
+                                         .leaf_nodes_visited = counters.leaf_nodes_visited,
+                                         .hint_hits = counters.hint_hits,
+                                         .walk_steps = counters.walk_steps,
+                                         .fallbacks = counters.fallbacks};
             add_totals(stats, ray_totals);
             if (channels)
                 channels->set(image.index(x, y), r.samples, saturate32(counters.cells_tested),
@@ -99,6 +103,9 @@ void SampleCounters::add(const LocateCounters& work) {
     cells_tested += work.cells_tested;
     internal_nodes_visited += work.internal_nodes_visited;
     leaf_nodes_visited += work.leaf_nodes_visited;
+    hint_hits += work.hint_hits;
+    walk_steps += work.walk_steps;
+    fallbacks += work.fallbacks;
 }
 
 Image render_cpu(const Camera& camera, const AabbD& part_bounds, const TransferFunction& tf,

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "format/common/error.h"
+#include "format/geometry/cell_neighbours.h"
 #include "runtime/vulkan/vulkan_context.h"
 #include "shaders/raycast.spv.h"
 
@@ -31,9 +32,9 @@ static_assert(gpu::kStructureCartesianGrid == static_cast<std::uint32_t>(Structu
               gpu::kStructureCartesianBvh == static_cast<std::uint32_t>(StructureKind::cart_bvh) &&
               gpu::kStructureCylindricalBvh == static_cast<std::uint32_t>(StructureKind::cyl_bvh));
 
-std::uint32_t kernel_key(StructureKind s, Interpolation i, bool counters, std::uint32_t mode) {
+std::uint32_t kernel_key(StructureKind s, Interpolation i, bool counters, std::uint32_t mode, bool coherent) {
     return static_cast<std::uint32_t>(s) | static_cast<std::uint32_t>(i) << 4 | (counters ? 1u : 0u) << 8 |
-           mode << 12;
+           mode << 12 | (coherent ? 1u : 0u) << 16;
 }
 
 void check_config(const GpuRenderConfig& c, const TransferFunction& tf) {
@@ -86,6 +87,13 @@ GpuScene GpuScene::upload_scene(VulkanContext& context, const CellMeshView& mesh
     s.add(context, s.nodes_, sections[0], config);
     s.add(context, s.leaves_, sections[1], config);
     s.add(context, s.refs_, sections[2], config);
+    if (!config.neighbours.empty()) {
+        if (config.neighbours.size() != mesh.hexes.size() * kHexFaceCount)
+            throw InputError("scene", "the cell neighbours have " + std::to_string(config.neighbours.size()) +
+                                          " entries for " + std::to_string(mesh.hexes.size()) + " cells");
+        s.add(context, s.neighbours_, {"cell neighbours", bytes_of(config.neighbours), sizeof(std::uint32_t)}, config);
+        s.has_neighbours_ = true;
+    }
     return s;
 }
 
@@ -137,6 +145,8 @@ void GpuScene::fill(gpu::RenderParams& p) const {
     p.nodes = nodes_.binding();
     p.leaves = leaves_.binding();
     p.refs = refs_.binding();
+    // No section: a binding of no elements, which the walk never reads past.
+    p.neighbours = has_neighbours_ ? neighbours_.binding() : gpu::SectionBinding{};
 }
 
 // --- GpuRenderer ------------------------------------------------------------------------
@@ -207,6 +217,9 @@ void count_rays(const std::vector<gpu::RaycastCounters>& rays, bool counters, Re
     for (std::size_t i = 0; i < rays.size(); ++i) {
         const gpu::RaycastCounters& r = rays[i];
         channels.set(i, r.work[0], r.work[1], r.work[2], r.work[3]);
+        f.hint_hits += r.walk[1];
+        f.walk_steps += r.walk[2];
+        f.fallbacks += r.walk[3];
         f.samples += r.work[0];
         f.cells_tested += r.work[1];
         f.internal_nodes_visited += r.work[2];
@@ -235,8 +248,8 @@ GpuRenderer::GpuRenderer(VulkanContext& context) : context_(context) {}
 GpuRenderer::~GpuRenderer() = default;
 
 ComputeKernel& GpuRenderer::kernel(StructureKind structure, Interpolation interpolation, bool counters,
-                                   std::uint32_t mode) {
-    const std::uint32_t key = kernel_key(structure, interpolation, counters, mode);
+                                   std::uint32_t mode, bool coherent) {
+    const std::uint32_t key = kernel_key(structure, interpolation, counters, mode, coherent);
     auto it = kernels_.find(key);
     if (it == kernels_.end()) {
         ComputeKernel::Config config;
@@ -244,7 +257,8 @@ ComputeKernel& GpuRenderer::kernel(StructureKind structure, Interpolation interp
         config.spec_constants = {{gpu::kRaycastStructureId, static_cast<std::uint32_t>(structure)},
                                  {gpu::kRaycastInterpolationId, static_cast<std::uint32_t>(interpolation)},
                                  {gpu::kRaycastCountersId, counters ? 1u : 0u},
-                                 {gpu::kRaycastModeId, mode}};
+                                 {gpu::kRaycastModeId, mode},
+                                 {gpu::kRaycastCoherentId, coherent ? 1u : 0u}};
         config.push_constant_bytes = sizeof(gpu::RaycastPush);
         it = kernels_.emplace(key, std::make_unique<ComputeKernel>(context_, shaders::raycast(), config)).first;
     }
@@ -274,7 +288,8 @@ RenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera, co
 
     // 2. Every pass. The counters carry each ray's state, so one kernel serves counters on and off.
     RenderResult result;
-    ComputeKernel& k = kernel(scene.structure(), settings.interpolation, true, gpu::kModeRender);
+    const bool coherent = settings.coherent && scene.has_neighbours();
+    ComputeKernel& k = kernel(scene.structure(), settings.interpolation, true, gpu::kModeRender, coherent);
     const std::vector<gpu::RaycastCounters> rays =
         march_all_rays(k, gpu::RaycastPush{{params.address(), 0}}, counters, config, result);
 
@@ -282,6 +297,7 @@ RenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera, co
     result.image = read_image(rgba, settings.width, settings.height);
     count_rays(rays, settings.counters, result);
     RenderStats& f = result.stats.frame;
+    f.coherent = coherent;
     f.step = spacing.step;
     f.reference_step = spacing.reference_step;
     result.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
@@ -293,7 +309,7 @@ RenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera, co
 }
 
 std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::span<const Vec3f> points,
-                                                 Interpolation interpolation) {
+                                                 Interpolation interpolation, std::span<const std::uint32_t> hints) {
     std::vector<GpuLocateResult> out(points.size());
     if (points.empty()) return out;
     // Points as rows of a square-ish image, one invocation each.
@@ -301,7 +317,10 @@ std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::spa
     const std::uint32_t w = std::min<std::uint32_t>(n, 256), h = (n + w - 1) / w;
     const std::size_t slots = std::size_t{w} * h;
     std::vector<gpu::vec4> rows(slots, gpu::vec4{0, 0, 0, 0});
-    for (std::size_t i = 0; i < points.size(); ++i) rows[i] = row(points[i], 0);
+    // The hint travels in w, as its bits.
+    for (std::size_t i = 0; i < points.size(); ++i)
+        rows[i] = row(points[i], std::bit_cast<float>(i < hints.size() ? hints[i] : gpu::kNoCell));
+    const bool coherent = !hints.empty() && scene.has_neighbours();
     const DeviceBuffer input = filled_buffer(context_, "points", rows.data(), slots * 16);
     DeviceBuffer values = DeviceBuffer::output(context_, "locate values", slots * 16);
     DeviceBuffer counters = DeviceBuffer::output(context_, "locate counters", slots * sizeof(gpu::RaycastCounters));
@@ -313,7 +332,7 @@ std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::spa
     p.outputs = {values.address(), counters.address()};
     const DeviceBuffer params = filled_buffer(context_, "locate params", &p, sizeof(p));
     const gpu::RaycastPush push{{params.address(), 0}};
-    kernel(scene.structure(), interpolation, true, gpu::kModeLocate)
+    kernel(scene.structure(), interpolation, true, gpu::kModeLocate, coherent)
         .dispatch_image(w, h, push, ComputeKernel::DispatchConfig{.tile_width = 256, .tile_height = 64});
 
     std::vector<gpu::vec4> v(slots);
@@ -328,6 +347,9 @@ std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::spa
         r.leaf_nodes = c[i].work[3];
         r.invalid_references = c[i].misc[1];
         r.not_converged = c[i].misc[2];
+        r.hint_hits = c[i].walk[1];
+        r.walk_steps = c[i].walk[2];
+        r.fallbacks = c[i].walk[3];
         r.uvw = {v[i][0], v[i][1], v[i][2]};
         r.value = v[i][3];
     }

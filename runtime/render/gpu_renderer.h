@@ -50,6 +50,9 @@ public:
         DeviceBuffer::UploadConfig upload;  // the same policy for every section
         // The part's axis-frame box the rays are clipped to; empty: the positions' AABB.
         std::optional<AabbD> part_bounds;
+        // A cell_neighbours section (6 u32 per cell), for coherent location; empty: none, and
+        // renders ask the structure for every sample.
+        std::span<const std::uint32_t> neighbours;
     };
 
     // Throws InputError("scene", ...) when the field does not have one value per vertex, the
@@ -63,6 +66,7 @@ public:
     // The kind the structure's family and header space make it.
     StructureKind structure() const { return structure_; }
     const AabbD& part_bounds() const { return part_bounds_; }
+    bool has_neighbours() const { return has_neighbours_; }
     const std::vector<SectionLoad>& loads() const { return loads_; }
     double load_seconds() const;   // sum of the sections' upload times
     std::string load_summary() const;  // "positions imported 1.2 MB 0.3 ms, ..."
@@ -85,7 +89,8 @@ private:
     StructureKind structure_ = StructureKind::cart_grid;
     AabbD part_bounds_{};
     GridHeader grid_header_{};
-    DeviceBuffer positions_, hexes_, field_, nodes_, leaves_, refs_;
+    DeviceBuffer positions_, hexes_, field_, nodes_, leaves_, refs_, neighbours_;
+    bool has_neighbours_ = false;
     std::vector<SectionLoad> loads_;
 };
 
@@ -108,6 +113,7 @@ struct GpuRenderConfig {
 // One point located by the kernel as a sample of the render would locate it.
 struct GpuLocateResult {
     std::uint32_t cell = gpu::kNoCell;
+    std::uint32_t hint_hits = 0, walk_steps = 0, fallbacks = 0;  // with hints
     Vec3f uvw{};  // the predicate's parametric coordinates in `cell`
     float value = 0;
     std::uint32_t cells_tested = 0, internal_nodes = 0, leaf_nodes = 0;
@@ -127,12 +133,16 @@ public:
     RenderResult render(const GpuScene& scene, const Camera& camera, const TransferFunction& tf,
                         const GpuRenderConfig& config);
 
-    // Locates each point as one sample (tests and diagnostics).
+    // Locates each point as one sample (tests and diagnostics). With `hints` (one per point,
+    // kNoCell: none) and a scene with neighbours, point i walks from hints[i] first, as a sample
+    // of a coherent render walks from its ray's previous cell.
     std::vector<GpuLocateResult> locate(const GpuScene& scene, std::span<const Vec3f> points,
-                                        Interpolation interpolation = Interpolation::kTrilinear);
+                                        Interpolation interpolation = Interpolation::kTrilinear,
+                                        std::span<const std::uint32_t> hints = {});
 
 private:
-    ComputeKernel& kernel(StructureKind structure, Interpolation interpolation, bool counters, std::uint32_t mode);
+    ComputeKernel& kernel(StructureKind structure, Interpolation interpolation, bool counters, std::uint32_t mode,
+                          bool coherent);
 
     VulkanContext& context_;
     std::map<std::uint32_t, std::unique_ptr<ComputeKernel>> kernels_;  // by specialization

@@ -20,6 +20,7 @@ const GpuScene& RenderContext::scene(StructureKind structure, const std::string&
     GpuScene::Config config;
     config.upload.enclosing = archive_.archive().bytes();  // sections import zero-copy where allowed
     config.part_bounds = part_bounds;
+    config.neighbours = archive_.cell_neighbours();
     const std::optional<GridView> grid = archive_.grid(structure);
     const std::optional<BvhView> bvh = archive_.bvh(structure);
     if (!grid && !bvh)

@@ -63,15 +63,19 @@ void check_request(const RenderRequest& r) {
 // The CPU reference path's sample: the structure finds the cell exactly as the GPU does (float32
 // positions and bounds, format/geometry/locate.h), then the parametric coordinates are recomputed in
 // double on that cell and the field interpolated in double.
+// With `neighbours` (empty: none) each sample walks from the ray's hint first (locate_hinted).
 SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind kind, std::span<const float> values,
-                                   Interpolation interpolation) {
+                                   Interpolation interpolation, std::span<const std::uint32_t> neighbours) {
     const CellMeshView mesh = archive.mesh();
     const std::optional<GridView> grid = archive.grid(kind);
     const std::optional<BvhView> bvh = archive.bvh(kind);
-    return [mesh, grid, bvh, values, interpolation](const Vec3d& p, SampleCounters& counters) -> std::optional<double> {
+    return [mesh, grid, bvh, values, interpolation, neighbours](const Vec3d& p,
+                                                                SampleCounters& counters) -> std::optional<double> {
         LocateCounters work;
         const Vec3f pf{float(p.x), float(p.y), float(p.z)};
-        const std::uint32_t cell = grid ? locate(*grid, mesh, pf, work) : locate(*bvh, mesh, pf, work);
+        const std::uint32_t cell = grid ? locate_hinted(*grid, mesh, neighbours, pf, counters.hint, work)
+                                        : locate_hinted(*bvh, mesh, neighbours, pf, counters.hint, work);
+        counters.hint = cell;
         counters.add(work);
         if (cell == kNoCell) return std::nullopt;
         const Hex& hex = mesh.hexes[cell];
@@ -131,9 +135,13 @@ RenderOutcome render_on_cpu(const SceneArchive& archive, const RenderRequest& re
     const CpuRenderConfig config{request.settings, request.threads, RenderPrecision::kDouble};
     const unsigned threads = request.threads ? request.threads : std::max(1u, std::thread::hardware_concurrency());
     out.result.device = "cpu reference (double precision), " + std::to_string(threads) + " threads";
+    const std::span<const std::uint32_t> neighbours =
+        request.settings.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
     out.result.image = render_cpu(out.camera, out.part_bounds, r.tf,
-                                  cpu_sample_function(archive, out.structure, r.values, request.settings.interpolation),
+                                  cpu_sample_function(archive, out.structure, r.values, request.settings.interpolation,
+                                                      neighbours),
                                   config, &out.result.stats.frame);
+    out.result.stats.frame.coherent = !neighbours.empty();
     out.result.wall_seconds = out.result.stats.frame.seconds;
     return std::move(out);
 }
@@ -229,7 +237,11 @@ nlohmann::json to_json(const RenderOutcome& o) {
           {"cells_tested", s.cells_tested},
           {"internal_nodes_visited", s.internal_nodes_visited},
           {"leaf_nodes_visited", s.leaf_nodes_visited},
+          {"hint_hits", s.hint_hits},
+          {"walk_steps", s.walk_steps},
+          {"fallbacks", s.fallbacks},
           {"not_converged", r.stats.not_converged}}},
+        {"coherent", s.coherent},
         {"validation_messages", o.validation_messages},
     };
     j["gpu_seconds"] = r.gpu_seconds ? nlohmann::json(*r.gpu_seconds) : nlohmann::json(nullptr);
@@ -257,6 +269,10 @@ std::string to_text(const RenderOutcome& o) {
         out << "nodes        " << s.internal_nodes_visited << " internal, " << s.leaf_nodes_visited << " leaf ("
             << double(s.internal_nodes_visited) / found << " and " << double(s.leaf_nodes_visited) / found
             << " per located sample)\n";
+    if (s.coherent)
+        out << "coherence    " << s.hint_hits << " samples in their hint cell (" << 100.0 * double(s.hint_hits) / found
+            << "% of located), " << s.walk_steps << " steps to a neighbour, " << s.fallbacks
+            << " walks handed to the structure\n";
     if (r.stats.rays_cut_short)
         out << "warning      " << r.stats.rays_cut_short << " rays cut short by the driver's loop limit\n";
     return out.str();

@@ -40,6 +40,12 @@ struct RenderStats {
     std::uint64_t cells_tested = 0;
     std::uint64_t internal_nodes_visited = 0;
     std::uint64_t leaf_nodes_visited = 0;
+    // Coherent location: samples their hint cell contained, steps to a neighbour, walks that gave
+    // up (the structure answered). Zero when the render did not walk.
+    std::uint64_t hint_hits = 0;
+    std::uint64_t walk_steps = 0;
+    std::uint64_t fallbacks = 0;
+    bool coherent = false;              // the render walked (settings.coherent and a cell_neighbours section)
     double step = 0;                    // the step used (after defaults)
     double reference_step = 0;
     double seconds = 0;                 // wall clock of the render

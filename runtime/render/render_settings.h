@@ -40,6 +40,10 @@ struct RenderSettings {
     // Per-pixel counter channels (the kChannel* names of runtime/render/render_result.h); on the GPU
     // also the frame's work totals, which are zero with counters off.
     bool counters = true;
+    // Coherent location (format/geometry/hinted_walk.glsl): each sample first walks from the cell the
+    // ray's previous sample was found in, across the scene's cell_neighbours, and asks the
+    // structure only when that finds nothing. Scenes without cell_neighbours ignore it.
+    bool coherent = true;
 };
 
 // Throws InputError for settings no renderer can use, naming cylacc-render's option where it has

@@ -86,6 +86,9 @@ const ToolSpec kRender{
                 .with_default(interpolation_name(kDefaults.settings.interpolation)),
             option::flag("--no-early-termination", "March every ray to the end (counters then depend only on the view)."),
             option::flag("--no-counters", "Leave the per-pixel counter channels out of the EXR."),
+            option::flag("--no-coherence",
+                         "Ask the structure for every sample instead of walking from the ray's previous cell across the "
+                         "archive's cell_neighbours (same image, more work)."),
             option::flag("--validation", "Run with the Khronos validation layer and report its messages."),
             option::threads("Threads of the CPU renderer; 0 = all.", kDefaults.threads),
             option::flag("--stats", "Print the device, load path, timings and the paper's counters."),
@@ -151,6 +154,7 @@ RenderRequest make_request(const ParsedArgs& args) {
     r.settings.interpolation = named_value(args.text("--interpolation"), kInterpolations, interpolation_name);
     if (args.has("--no-early-termination")) r.settings.termination_alpha = 2.0;
     r.settings.counters = !args.has("--no-counters");
+    r.settings.coherent = !args.has("--no-coherence");
     r.validation = args.has("--validation");
     r.gpu_name = args.value("--gpu");
     r.threads = args.integer<unsigned>("--threads");

@@ -107,6 +107,7 @@ TEST_CASE("an archive baked with one structure, field and frame holds nothing el
     using K = SectionKind;
     const std::set<std::uint32_t> expected = {
         std::uint32_t(K::kMetadata),    std::uint32_t(K::kPositions),     std::uint32_t(K::kHexes),
+        std::uint32_t(K::kCellNeighbours),
         std::uint32_t(K::kCellCylBoxes), std::uint32_t(K::kFieldNames),   std::uint32_t(K::kFieldValues),
         std::uint32_t(K::kCylBvhHeader), std::uint32_t(K::kCylBvhNodes),  std::uint32_t(K::kCylBvhLeafRefs),
         std::uint32_t(K::kBakeMetadata)};

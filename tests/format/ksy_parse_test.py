@@ -28,7 +28,7 @@ check = result.check
 
 # The record table of each record section kind, by the .ksy's kind name; None: u32 or f32 values.
 RECORD_TABLES = {
-    "positions": "Position", "hexes": "Hex", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
+    "positions": "Position", "hexes": "Hex", "cell_neighbours": "CellNeighbours", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
     "field_values": None,
     "cart_grid_header": "GridHeader", "cart_grid_top_cells": "GridTopCell", "cart_grid_leaf_ranges": "GridLeaf",
     "cart_grid_refs": None,

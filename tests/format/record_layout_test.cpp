@@ -18,6 +18,7 @@
 #include "format/archive/content_layout.h"
 #include "format/geometry/cyl_atan2.h"
 #include "format/geometry/grid_layout.h"
+#include "format/geometry/cell_neighbours.h"
 #include "format/geometry/hex.h"
 #include "tests/format/spec_tables.h"
 
@@ -64,6 +65,8 @@ float spec_atan2(const std::map<std::string, float>& k, float y, float x) {
 TEST_CASE("position and hex records match the spec tables") {
     check_layout("Position", {FIELD(Vec3f, x), FIELD(Vec3f, y), FIELD(Vec3f, z)}, sizeof(Vec3f));
     check_layout("Hex", {{"vertices", {0, sizeof(Hex), SpecType<Hex>::name()}}}, sizeof(Hex));
+    check_layout("CellNeighbours", {{"across", {0, sizeof(CellNeighbourRow), SpecType<CellNeighbourRow>::name()}}},
+                 sizeof(CellNeighbourRow));
 }
 
 TEST_CASE("grid records match the spec tables") {

@@ -206,10 +206,11 @@ TEST_CASE("gpu layout: the ray caster's structs match the row maps in format/geo
     std::vector<std::size_t> rows;
     for (const test::SpirvMember& m : params) rows.push_back(m.offset / gpu::kRowBytes);
     INFO(print("RenderParams", sizeof(RenderParams), params));
-    CHECK(rows == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 14, 16, 18, 20, 22, 24, 25, 26});
-    CHECK(sizeof(RenderParams) == 27 * gpu::kRowBytes);
+    CHECK(rows == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 14, 16, 18, 20, 22, 24, 25, 26, 27});
+    CHECK(sizeof(RenderParams) == 29 * gpu::kRowBytes);
     CHECK(offsetof(RaycastCounters, misc) == 16);
-    CHECK(sizeof(RaycastCounters) == 32);
+    CHECK(offsetof(RaycastCounters, walk) == 32);
+    CHECK(sizeof(RaycastCounters) == 48);
     CHECK(sizeof(gpu::RaycastPush) == 16);
     CHECK(sizeof(gpu::TfTableEntries) == gpu::kTfTableSize * 16);
 }
