@@ -10,12 +10,14 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "format/geometry/hex_predicate.h"
 #include "format/geometry/locate.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/mesh/face_neighbours.h"
 #include "preprocess/structures/binned_sah_builder.h"
 #include "preprocess/structures/two_level_grid_builder.h"
 #include "preprocess/synthetic/synthetic_pump.h"
@@ -40,6 +42,9 @@ struct PartScene {
     std::vector<float> field;
     TwoLevelGrid cartesian_grid, cylindrical_grid;
     Bvh cartesian_bvh, cylindrical_bvh;
+    std::vector<CellNeighbourRow> neighbours;  // the cell_neighbours a bake stores
+
+    std::span<const std::uint32_t> neighbour_entries() const { return flat_neighbours(neighbours); }
     AabbD bounds;
     TransferFunction tf;
 
@@ -55,6 +60,13 @@ struct PartScene {
     std::uint32_t locate(StructureKind s, Vec3f p, LocateCounters& c) const {
         if (const TwoLevelGrid* g = grid(s)) return cylacc::locate(g->view(), mesh.view(), p, c);
         return cylacc::locate(bvh(s)->view(), mesh.view(), p, c);
+    }
+    // The same with coherent location from `hint` across `table` (default: the scene's neighbours).
+    std::uint32_t locate_hinted(StructureKind s, Vec3f p, std::uint32_t hint, LocateCounters& c,
+                                std::optional<std::span<const std::uint32_t>> table = std::nullopt) const {
+        const std::span<const std::uint32_t> n = table ? *table : neighbour_entries();
+        if (const TwoLevelGrid* g = grid(s)) return cylacc::locate_hinted(g->view(), mesh.view(), n, p, hint, c);
+        return cylacc::locate_hinted(bvh(s)->view(), mesh.view(), n, p, hint, c);
     }
 
     std::array<Vec3f, 8> corners(std::uint32_t cell) const {
@@ -77,11 +89,14 @@ struct PartScene {
 
     // The CPU reference sample function: locate through `s` in float, then interpolate in the
     // containing cell with the float predicate's (u, v, w) (or inverse distance).
-    SampleFunction sampler(StructureKind s, Interpolation interpolation = Interpolation::kTrilinear) const {
-        return [this, s, interpolation](const Vec3d& pd, SampleCounters& counters) -> std::optional<double> {
+    // With `coherent`, each sample walks from the ray's hint first, as a coherent render does.
+    SampleFunction sampler(StructureKind s, Interpolation interpolation = Interpolation::kTrilinear,
+                           bool coherent = false) const {
+        return [this, s, interpolation, coherent](const Vec3d& pd, SampleCounters& counters) -> std::optional<double> {
             const Vec3f p{static_cast<float>(pd.x), static_cast<float>(pd.y), static_cast<float>(pd.z)};
             LocateCounters c;
-            const std::uint32_t cell = locate(s, p, c);
+            const std::uint32_t cell = coherent ? locate_hinted(s, p, counters.hint, c) : locate(s, p, c);
+            counters.hint = cell;
             counters.add(c);
             if (cell == kNoCell) return std::nullopt;
             const std::array<Vec3f, 8> k = corners(cell);
@@ -104,6 +119,7 @@ inline std::unique_ptr<PartScene> make_part_scene(PumpPart part, double scale) {
     s->cylindrical_grid = build_two_level_grid(bounds, StructureSpace::kCylindrical, params);
     s->cartesian_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCartesian, params);
     s->cylindrical_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCylindrical, params);
+    s->neighbours = compute_face_neighbours(s->mesh.view());
     Vec3f lo = s->mesh.positions[0], hi = lo;
     for (const Vec3f& p : s->mesh.positions)
         for (int k = 0; k < 3; ++k) {
