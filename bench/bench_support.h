@@ -176,9 +176,11 @@ inline PreparedPart prepare_part(PumpPart part, double scale, unsigned threads) 
 }
 
 // A mesh file cylacc-bake reads (.vtk, .vtu, .pvd), prepared like a pump part and named by the
-// file's stem.
-inline PreparedPart prepare_mesh_file(const std::filesystem::path& path, unsigned threads) {
-    return prepare(path.stem().string(), [&] { return read_mesh(path, {.lazy_frames = true}); }, threads);
+// file's stem; with skip_non_hex its other cells are dropped, as cylacc-bake --skip-non-hex does.
+inline PreparedPart prepare_mesh_file(const std::filesystem::path& path, unsigned threads, bool skip_non_hex = false) {
+    return prepare(path.stem().string(), [&] {
+        return read_mesh(path, {.skip_non_hex = skip_non_hex, .lazy_frames = true});
+    }, threads);
 }
 
 // The stored mesh as a HexMesh whose vertices are the float32 positions taken exactly as

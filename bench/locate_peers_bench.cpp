@@ -6,14 +6,18 @@
 // against the best peer measured here (per thread count, the oracle left out) and, once the VTK
 // results exist, against the best of all by bench/make_report.py.
 //
-//   locate_peers_bench [--scale S] [--parts diffuser,inlet,rotor] [--mesh FILE]... [--points N]
+//   locate_peers_bench [--scale S] [--parts diffuser,inlet,rotor] [--mesh FILE]... [--skip-non-hex]
+//                      [--points N] [--distribution view-rays|uniform] [--seed K]
 //                      [--threads N] [--repeats 3] [--work-dir DIR] [--json FILE]
 //
 // --parts none leaves the pump out; each --mesh adds a mesh file cylacc-bake reads (a real-world
-// mesh: the tests' OpenFOAM mixer), in the world frame, named by its stem.
-// Points: the samples of the part's 768×768 default view at the paper's sampling distance
-// (bench/bench_support.h; for a mesh file, cylacc-render's default step, the diagonal / 512),
-// every K-th pixel with K the largest that still gives N samples.
+// mesh: the tests' OpenFOAM mixer, bench/meshes/), in the world frame, named by its stem;
+// --skip-non-hex drops a mesh file's other cells, as cylacc-bake's option does.
+// Points, the same for every locator: with view-rays (the default), the samples of the part's
+// 768×768 default view at the paper's sampling distance (bench/bench_support.h; for a mesh file,
+// cylacc-render's default step, the diagonal / 512), every K-th pixel with K the largest that
+// still gives N samples; with uniform, N points uniform in the box of the stored positions, drawn
+// from --seed (the same points for the same seed, part and N), where no two follow each other.
 // Written to DIR/PART/: mesh.vtu (the stored float32 positions, exact as Float64, in the axis
 // frame, which is the world frame for the pump), points.f32 (N×3 little-endian float32),
 // cylacc.u32 (the two-level Cartesian grid's answer per point: the lowest-numbered containing
@@ -29,6 +33,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -45,9 +51,19 @@ namespace {
 using namespace cylacc;
 using namespace cylacc::bench;
 
+// Where the points are drawn: along the default view's rays, or uniform in the bounding box.
+enum class PointDistribution { view_rays, uniform };
+constexpr PointDistribution kPointDistributions[] = {PointDistribution::view_rays, PointDistribution::uniform};
+constexpr const char* point_distribution_name(PointDistribution d) {
+    return d == PointDistribution::uniform ? "uniform" : "view-rays";
+}
+
 struct Options : bench::PumpRun {
     std::vector<std::string> meshes;
+    bool skip_non_hex = false;
     std::uint64_t points = 200000;
+    PointDistribution distribution = PointDistribution::view_rays;
+    std::uint64_t seed = 24301;  // cylacc-validate's default seed
     unsigned repeats = 3;  // each timing is the best of this many runs: the machine is shared
     std::string work_dir = "bench-work";
     std::string json_path;
@@ -56,7 +72,10 @@ struct Options : bench::PumpRun {
     explicit Options(const ParsedArgs& args)
         : PumpRun(args),
           meshes(args.all("--mesh")),
+          skip_non_hex(args.has("--skip-non-hex")),
           points(args.integer<std::uint64_t>("--points")),
+          distribution(named_value(args.text("--distribution"), kPointDistributions, point_distribution_name)),
+          seed(args.integer<std::uint64_t>("--seed")),
           repeats(args.integer<unsigned>("--repeats")),
           work_dir(args.text("--work-dir")),
           json_path(args.value("--json")) {}
@@ -68,7 +87,12 @@ const ToolSpec kLocatePeersBench = bench::pump_program(
     "locate_peers_bench", "CPU point location: cylacc's structures beside Embree's point queries, and inputs for VTK's",
     {
         option::text("--mesh", "FILE", "Also a mesh file cylacc-bake reads, named by its stem.").with_repeats(),
-        option::integer("--points", "N", "Samples of the default view per input.", 1).with_default(kDefaults.points),
+        option::flag("--skip-non-hex", "Drop a mesh file's cells that are not hexahedra instead of failing."),
+        option::integer("--points", "N", "Points per input.", 1).with_default(kDefaults.points),
+        option::choice("--distribution", "Points along the default view's rays, or uniform in the bounding box.",
+                       choice_names(kPointDistributions, point_distribution_name))
+            .with_default(point_distribution_name(kDefaults.distribution)),
+        option::integer("--seed", "K", "Seed of the uniform points.", 0).with_default(kDefaults.seed),
         option::integer("--repeats", "N", "Each timing is the best of N runs.", 1).with_default(kDefaults.repeats),
         option::text("--work-dir", "DIR", "Where the inputs of the VTK peer go.").with_default(kDefaults.work_dir),
         option::text("--json", "FILE", "Also write the results as JSON."),
@@ -243,18 +267,56 @@ void report_ratios(const Bench& b, const std::vector<PeerResult>& peers, nlohman
     std::printf("\n\n");
 }
 
+// The points every locator answers for one input, and what the report says of them.
+struct BenchPoints {
+    std::vector<Vec3f> points;
+    nlohmann::json description;  // into the part's JSON: "view" for view rays, "uniform" otherwise
+    std::string line;            // the printed summary
+};
+
+// `count` points uniform in `box`, from `seed`: the same points for the same box, count and seed.
+std::vector<Vec3f> uniform_points(const AabbD& box, std::uint64_t count, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<Vec3f> points(count);
+    for (Vec3f& p : points)
+        for (int a = 0; a < 3; ++a) p[a] = static_cast<float>(box.lo[a] + unit(rng) * (box.hi[a] - box.lo[a]));
+    return points;
+}
+
+BenchPoints draw_points(const Options& opt, const PreparedPart& part, std::optional<PumpPart> pump_part) {
+    if (opt.distribution == PointDistribution::uniform) {
+        char line[160];
+        std::snprintf(line, sizeof line, "%llu points uniform in the bounding box (seed %llu)",
+                      static_cast<unsigned long long>(opt.points), static_cast<unsigned long long>(opt.seed));
+        return {uniform_points(part.box, opt.points, opt.seed),
+                {{"uniform", {{"seed", opt.seed}, {"samples", opt.points}}}}, line};
+    }
+    ViewConfig view{.step = pump_part ? paper_step(*pump_part) : default_step_for(part.box)};
+    view.stride = stride_for(part.box, view, opt.points);
+    ViewSamples samples = make_view_samples(part.box, view);
+    char line[160];
+    std::snprintf(line, sizeof line, "%zu samples (stride %u, step %g)", samples.points.size(), view.stride, view.step);
+    nlohmann::json description = {{"view", {{"step", view.step}, {"stride", view.stride}, {"samples", samples.points.size()}}}};
+    return {std::move(samples.points), std::move(description), line};
+}
+
 int run(const Options& opt) {
     const MachineInfo machine = machine_info();
     const unsigned all = opt.threads ? opt.threads : std::max(1u, machine.hardware_threads);
     std::vector<unsigned> thread_counts{1};
     if (all > 1) thread_counts.push_back(all);
     std::printf("machine: %s\n", machine.line().c_str());
-    std::printf("input: synthetic pump, scale %g, and %zu mesh files; %llu+ samples of the 768x768 default view at the paper's step (a mesh file's: diagonal / 512); "
+    const bool uniform = opt.distribution == PointDistribution::uniform;
+    std::printf("input: synthetic pump, scale %g, and %zu mesh files; %llu%s; "
                 "threads 1 and %u, best of %u runs; Embree %d.%d.%d point query\n\n",
-                opt.scale, opt.meshes.size(), static_cast<unsigned long long>(opt.points), all, opt.repeats, RTC_VERSION_MAJOR, RTC_VERSION_MINOR,
-                RTC_VERSION_PATCH);
+                opt.scale, opt.meshes.size(), static_cast<unsigned long long>(opt.points),
+                uniform ? " points uniform in the bounding box"
+                        : "+ samples of the 768x768 default view at the paper's step (a mesh file's: diagonal / 512)",
+                all, opt.repeats, RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH);
     nlohmann::json report = {{"bench", "locate_peers"}, {"machine", machine.to_json()}, {"scale", opt.scale},
-                             {"threads", thread_counts}, {"repeats", opt.repeats}};
+                             {"threads", thread_counts}, {"repeats", opt.repeats},
+                             {"distribution", point_distribution_name(opt.distribution)}};
     report["command"] = opt.command;
 
     // The pump's parts, then the mesh files, one at a time.
@@ -262,13 +324,10 @@ int run(const Options& opt) {
     for (std::size_t input = 0; input < inputs; ++input) {
         const bool pump = input < opt.parts.size();
         const PreparedPart part = pump ? prepare_part(opt.parts[input], opt.scale, all)
-                                       : prepare_mesh_file(opt.meshes[input - opt.parts.size()], all);
-        ViewConfig view{.step = pump ? paper_step(opt.parts[input]) : default_step_for(part.box)};
-        view.stride = stride_for(part.box, view, opt.points);
-        const ViewSamples samples = make_view_samples(part.box, view);
-        const std::vector<Vec3f>& pts = samples.points;
-        std::printf("== %s: %zu cells; %zu samples (stride %u, step %g)\n", part.name.c_str(), part.mesh.hexes.size(),
-                    pts.size(), view.stride, view.step);
+                                       : prepare_mesh_file(opt.meshes[input - opt.parts.size()], all, opt.skip_non_hex);
+        const BenchPoints drawn = draw_points(opt, part, pump ? std::optional(opt.parts[input]) : std::nullopt);
+        const std::vector<Vec3f>& pts = drawn.points;
+        std::printf("== %s: %zu cells; %s\n", part.name.c_str(), part.mesh.hexes.size(), drawn.line.c_str());
 
         const std::filesystem::path dir = std::filesystem::path(opt.work_dir) / part.name;
         std::filesystem::create_directories(dir);
@@ -279,8 +338,8 @@ int run(const Options& opt) {
 
         nlohmann::json pj = {{"part", part.name}, {"source", pump ? "synthetic pump" : opt.meshes[input - opt.parts.size()]},
                              {"cells", part.mesh.hexes.size()},
-                             {"vertices", part.mesh.positions.size()}, {"view", {{"step", view.step},
-                             {"stride", view.stride}, {"samples", pts.size()}}}, {"vtu_seconds", vtu_seconds}};
+                             {"vertices", part.mesh.positions.size()}, {"vtu_seconds", vtu_seconds}};
+        pj.update(drawn.description);
         std::printf("%-20s %9s %10s %9s %12s %12s %8s %9s\n", "locator", "build s", "bytes/cell", "found",
                     "q/s 1 thread", "q/s threads", "scaling", "agree");
 
