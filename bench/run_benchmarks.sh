@@ -11,7 +11,7 @@
 #   PYTHON        a Python with numpy and vtk [.venv/bin/python]
 #   SCALE         pump scale of the tables and the full-size peers [1, QUICK: 0.02]
 #   PEER_POINTS   points per part for the peers [as many as the tables: the same samples]
-#   REAL_POINTS   points for the peers on the real-world mesh [500000, QUICK: 20000]
+#   REAL_POINTS   points for the peers on the real-world mesh and on each of bench/meshes/ [500000, QUICK: 20000]
 #   LAMBDA2       λ2 sweep [1,2,4,8,16; 1,2,4,8 when less than 14 GiB memory is available]
 #   STEPS         sampling-distance sweep, multiples of the paper's step [0.5,1,2,4]
 #   FRAME_SIZE    side of the Vulkan frames per part and structure [768, QUICK: 128]
@@ -91,23 +91,34 @@ tables() {
 timed paper_tables tables
 [[ "$LAMBDA2" == *16* ]] || note "λ2 = 16 was left out of the λ2 sweep: less than 14 GiB memory was available."
 
-# ---- Peers: the full-size parts (one at a time inside each program), a small part, and the
-# real-world mesh the tests use (OpenFOAM's mixer tutorial, tests/mesh/data/make_openfoam_mixer.sh).
+# ---- Peers: the full-size parts (one at a time inside each program), a small part, the
+# real-world mesh the tests use (OpenFOAM's mixer tutorial, tests/mesh/data/make_openfoam_mixer.sh)
+# and the third-party meshes of bench/meshes/ (README.md there), along the view's rays and, where
+# coherence does not help, uniform in the bounding box.
 REAL_MESH=$ROOT/tests/mesh/data/openfoam_mixer.vtu
-peers() {  # peers TAG SCALE PARTS POINTS [VTK_PARTS MESH_FILE]
-  local tag=$1 scale=$2 parts=$3 points=$4 vtk_parts=${5:-$3}
-  local mesh_args=()
-  if [[ -n "${6:-}" ]]; then mesh_args=(--mesh "$6"); fi
+BENCH_MESHES=(openfoam_rotor2d openfoam_pitzdaily3d openfoam_wind_buildings gmsh_annulus gmsh_blade_passage)
+bench_mesh_args=()
+for m in "${BENCH_MESHES[@]}"; do bench_mesh_args+=(--mesh "$ROOT/bench/meshes/$m.vtu"); done
+bench_mesh_names=$(IFS=,; echo "${BENCH_MESHES[*]}")
+peers() {  # peers TAG SCALE PARTS POINTS VTK_PARTS [locate_peers_bench options: --mesh FILE, ...]
+  local tag=$1 scale=$2 parts=$3 points=$4 vtk_parts=$5
+  shift 5
   rm -rf "$WORK_DIR/$tag"
-  "$BIN/locate_peers_bench" --scale "$scale" --parts "$parts" "${mesh_args[@]}" --points "$points" \
+  "$BIN/locate_peers_bench" --scale "$scale" --parts "$parts" "$@" --points "$points" \
     --work-dir "$WORK_DIR/$tag" --json "$RESULTS_DIR/locate_peers_$tag.json" | tee "$RESULTS_DIR/locate_peers_$tag.txt"
   "$PYTHON" -W ignore::DeprecationWarning "$ROOT/bench/peers/vtk_locators.py" --work-dir "$WORK_DIR/$tag" \
     --parts "$vtk_parts" --threads 1,2 --repeats 3 --json "$RESULTS_DIR/vtk_$tag.json" | tee "$RESULTS_DIR/vtk_$tag.txt"
   rm -rf "$WORK_DIR/$tag"
 }
-timed peers_full peers full "$SCALE" diffuser,inlet,rotor "$PEER_POINTS"
-timed peers_small peers small "$SMALL_SCALE" rotor 20000
-timed peers_real peers real "$SCALE" none "$REAL_POINTS" openfoam_mixer "$REAL_MESH"
+timed peers_full peers full "$SCALE" diffuser,inlet,rotor "$PEER_POINTS" diffuser,inlet,rotor
+timed peers_small peers small "$SMALL_SCALE" rotor 20000 rotor
+timed peers_real peers real "$SCALE" none "$REAL_POINTS" openfoam_mixer --mesh "$REAL_MESH"
+# openfoam_wind_buildings (snappyHexMesh) has prisms and polyhedra besides its hexahedra.
+timed peers_meshes peers meshes "$SCALE" none "$REAL_POINTS" "$bench_mesh_names" "${bench_mesh_args[@]}" --skip-non-hex
+timed peers_full_uniform peers full_uniform "$SCALE" diffuser,inlet,rotor "$PEER_POINTS" diffuser,inlet,rotor \
+  --distribution uniform
+timed peers_meshes_uniform peers meshes_uniform "$SCALE" none "$REAL_POINTS" "openfoam_mixer,$bench_mesh_names" \
+  --mesh "$REAL_MESH" "${bench_mesh_args[@]}" --skip-non-hex --distribution uniform
 
 # ---- Instruction counts of the query loop alone, per structure.
 callgrind() {
