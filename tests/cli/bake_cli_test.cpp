@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <set>
 
 #include "tests/cli/run_tool.h"
 
@@ -142,4 +143,31 @@ TEST_CASE("cylacc-bake turns θ = 0 into the empty arc of a sector mesh: the Ope
     const auto rotor = nlohmann::json::parse(run_tool_ok(kBake, "synthetic:rotor:0.002 --dry-run --json").out);
     CHECK(rotor["seam_turn_degrees"] == 0.0);
     CHECK(rotor["seam_cells"].get<int>() > 0);
+}
+
+TEST_CASE("cylacc-bake --structures auto picks Cartesian on an axis-aligned blockMesh cavity and cylindrical on the mixer") {
+    const auto data = std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/mesh/data";
+    TempDir dir;
+    // OpenFOAM's icoFoam cavity, a cube of 12³ axis-aligned hexahedra (make_openfoam_cavity.sh):
+    // its cells are their own boxes, and z, the default axis, runs along one edge of the cube.
+    const auto cavity = run_tool_ok(kBake, shell_quote(data / "openfoam_cavity.vtu") + " -o " +
+                                               shell_quote(dir / "cavity.cylacc") + " --structures auto --json");
+    const auto c = nlohmann::json::parse(cavity.out);
+    CHECK(c["cells"] == 1728);
+    CHECK(c["space_choice"]["space"] == "cartesian");
+    CHECK(c["space_choice"]["cartesian_boxes_per_point"].get<double>() < c["space_choice"]["cylindrical_boxes_per_point"].get<double>());
+    std::set<std::string> stored;
+    for (const auto& s : c["structures"]) stored.insert(s["structure"].get<std::string>());
+    CHECK(stored == std::set<std::string>{"cart-grid", "cart-bvh"});
+    // The text report names the choice and the figures behind it.
+    const auto text = run_tool_ok(kBake, shell_quote(data / "openfoam_cavity.vtu") + " -o " +
+                                             shell_quote(dir / "cavity.cylacc") + " --structures auto");
+    CHECK(text.out.find("structures auto: cartesian (a point lies in 1.00 Cartesian and") != std::string::npos);
+    // The SRFSimpleFoam mixer, a sector about z whose cells follow the axis.
+    const auto mixer = nlohmann::json::parse(run_tool_ok(kBake, shell_quote(data / "openfoam_mixer.vtu") + " -o " +
+                                                                    shell_quote(dir / "mixer.cylacc") + " --structures auto --json").out);
+    CHECK(mixer["space_choice"]["space"] == "cylindrical");
+    stored.clear();
+    for (const auto& s : mixer["structures"]) stored.insert(s["structure"].get<std::string>());
+    CHECK(stored == std::set<std::string>{"cyl-grid", "cyl-bvh"});
 }
