@@ -204,10 +204,11 @@ struct Structure {
 
     std::string name() const { return stats.name(); }  // "cartesian_grid", ...: the benchmarks' JSON keys
     std::uint64_t bytes() const { return built.bytes(); }
-    // Locates points[i] into out[i] on `threads` threads, adding the work to `counters`.
+    // Locates points[i] into out[i] on `threads` threads, adding the work to `counters`; with
+    // `neighbours`, coherently (each point walks from the previous one's cell).
     void locate(const CellMeshView& mesh, std::span<const Vec3f> points, std::span<std::uint32_t> out,
-                LocateCounters& counters, unsigned threads) const {
-        built.locate_batch(mesh, points, out, counters, threads);
+                LocateCounters& counters, unsigned threads, std::span<const std::uint32_t> neighbours = {}) const {
+        built.locate_batch(mesh, points, out, counters, threads, neighbours);
     }
 };
 

@@ -43,6 +43,7 @@
 #include "bench/bench_options.h"
 #include "bench/bench_support.h"
 #include "bench/peers/embree_point_query.h"
+#include "preprocess/mesh/face_neighbours.h"
 #include "preprocess/mesh/vtu_writer.h"
 #include "preprocess/oracles/cell_oracle.h"
 
@@ -149,35 +150,55 @@ double agreement(const std::vector<std::uint32_t>& answers, const std::vector<st
     return ratio(double(agree), double(answers.size()));
 }
 
+// cells_per_found: cylacc's cells tested per located point (0: not counted, as for the peers).
 void print_row(const char* name, double build_s, double bytes_per_cell, const std::vector<Timing>& timings,
-               double agree) {
-    std::printf("%-20s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f\n", name, build_s, bytes_per_cell,
+               double agree, double cells_per_found = 0.0) {
+    std::printf("%-26s %9.2f %10.1f %9llu %12.0f %12.0f %8.2f %9.4f", name, build_s, bytes_per_cell,
                 static_cast<unsigned long long>(timings[0].found), timings[0].qps(), timings.back().qps(),
                 ratio(timings.back().qps(), timings[0].qps()), agree);
+    if (cells_per_found > 0.0) std::printf(" %8.2f", cells_per_found);
+    std::printf("\n");
 }
 
-// cylacc's structures, in kAllStructures order, each into pj["cylacc"]. Returns the Cartesian
-// grid's answers: the reference every locator's agreement is measured against.
+// cylacc's structures, in kAllStructures order, each into pj["cylacc"], then each again with
+// coherent location over the mesh's cell_neighbours (name + "_coherent"; its bytes include the
+// neighbour table's, 24 per cell). Returns the Cartesian grid's answers: the reference every
+// locator's agreement is measured against.
 std::vector<std::uint32_t> measure_structures(const Bench& b, nlohmann::json& pj) {
     const CellMeshView mv = b.part.mesh.view();
     const double cells = double(b.part.mesh.hexes.size());
+    const auto neighbours_start = Clock::now();
+    const std::vector<CellNeighbourRow> rows = compute_face_neighbours(mv);
+    const double neighbours_seconds = seconds_since(neighbours_start);
     std::vector<std::uint32_t> reference(b.points.size());
-    for (StructureKind kind : kAllStructures) {
-        const Structure s = build_measured(kind, b.part, {.threads = b.thread_counts.back()});
-        std::vector<std::uint32_t> out(b.points.size());
-        nlohmann::json sj = {{"name", s.name()}, {"build_seconds", s.stats.build_seconds},
-                             {"bytes", s.bytes()}, {"bytes_per_cell", double(s.bytes()) / cells},
-                             {"build_peak_mib", s.build_peak_mib}};
-        const std::vector<Timing> timings = best_timings(b, [&](unsigned th) {
-            LocateCounters c;
-            s.locate(mv, b.points, out, c, th);
-            return c;
-        }, sj["runs"]);
-        if (kind == StructureKind::cart_grid) reference = out;
-        sj["agreement_with_cartesian_grid"] = agreement(out, reference);
-        print_row(s.name().c_str(), s.stats.build_seconds, double(s.bytes()) / cells, timings,
-                  agreement(out, reference));
-        pj["cylacc"].push_back(sj);
+    for (const bool coherent : {false, true}) {
+        for (StructureKind kind : kAllStructures) {
+            const Structure s = build_measured(kind, b.part, {.threads = b.thread_counts.back()});
+            const std::span<const std::uint32_t> neighbours = coherent ? flat_neighbours(rows) : std::span<const std::uint32_t>{};
+            const std::string name = s.name() + (coherent ? "_coherent" : "");
+            const double build_s = s.stats.build_seconds + (coherent ? neighbours_seconds : 0.0);
+            const std::uint64_t bytes = s.bytes() + (coherent ? rows.size() * sizeof(CellNeighbourRow) : 0);
+            std::vector<std::uint32_t> out(b.points.size());
+            nlohmann::json sj = {{"name", name}, {"structure", s.name()}, {"coherent", coherent},
+                                 {"build_seconds", build_s}, {"bytes", bytes}, {"bytes_per_cell", double(bytes) / cells},
+                                 {"build_peak_mib", s.build_peak_mib}};
+            LocateCounters work;
+            const std::vector<Timing> timings = best_timings(b, [&](unsigned th) {
+                LocateCounters c;
+                s.locate(mv, b.points, out, c, th, neighbours);
+                work = c;
+                return c;
+            }, sj["runs"]);
+            if (kind == StructureKind::cart_grid && !coherent) reference = out;
+            sj["agreement_with_cartesian_grid"] = agreement(out, reference);
+            sj["cells_tested_per_found"] = ratio(double(work.cells_tested), double(work.found));
+            sj["hint_hits"] = work.hint_hits;
+            sj["walk_steps"] = work.walk_steps;
+            sj["fallbacks"] = work.fallbacks;
+            print_row(name.c_str(), build_s, double(bytes) / cells, timings, agreement(out, reference),
+                      ratio(double(work.cells_tested), double(work.found)));
+            pj["cylacc"].push_back(sj);
+        }
     }
     return reference;
 }
@@ -340,8 +361,8 @@ int run(const Options& opt) {
                              {"cells", part.mesh.hexes.size()},
                              {"vertices", part.mesh.positions.size()}, {"vtu_seconds", vtu_seconds}};
         pj.update(drawn.description);
-        std::printf("%-20s %9s %10s %9s %12s %12s %8s %9s\n", "locator", "build s", "bytes/cell", "found",
-                    "q/s 1 thread", "q/s threads", "scaling", "agree");
+        std::printf("%-26s %9s %10s %9s %12s %12s %8s %9s %8s\n", "locator", "build s", "bytes/cell", "found",
+                    "q/s 1 thread", "q/s threads", "scaling", "agree", "cells/found");
 
         const Bench bench{part, pts, thread_counts, opt.repeats};
         const std::vector<std::uint32_t> reference = measure_structures(bench, pj);

@@ -30,8 +30,9 @@ std::uint32_t BuiltStructure::locate(const CellMeshView& mesh, Vec3f p, LocateCo
 }
 
 void BuiltStructure::locate_batch(const CellMeshView& mesh, std::span<const Vec3f> points,
-                                  std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads) const {
-    visit_view([&](const auto& view) { cylacc::locate_batch(view, mesh, points, out, counters, threads); });
+                                  std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads,
+                                  std::span<const std::uint32_t> neighbours) const {
+    visit_view([&](const auto& view) { cylacc::locate_batch(view, mesh, points, out, counters, threads, neighbours); });
 }
 
 StructureStats BuiltStructure::stats(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds) const {

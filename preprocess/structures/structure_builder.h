@@ -42,9 +42,11 @@ public:
     std::size_t bytes() const;
     double build_seconds() const;
     std::uint32_t locate(const CellMeshView& mesh, Vec3f p, LocateCounters& counters) const;
-    // Locates points[i] into out[i] on `threads` threads (format/geometry/locate.h), adding the work.
+    // Locates points[i] into out[i] on `threads` threads (format/geometry/locate.h), adding the work;
+    // with `neighbours` (a cell_neighbours section), consecutive points coherently.
     void locate_batch(const CellMeshView& mesh, std::span<const Vec3f> points, std::span<std::uint32_t> out,
-                      LocateCounters& counters, unsigned threads = 0) const;
+                      LocateCounters& counters, unsigned threads = 0,
+                      std::span<const std::uint32_t> neighbours = {}) const;
     // The paper's rows for this structure, built over `bounds` of `mesh`.
     StructureStats stats(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds) const;
 

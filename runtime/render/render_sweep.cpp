@@ -31,8 +31,12 @@ struct SweepPlan {
     std::vector<double> steps;
     std::vector<StructureKind> structures;
     std::vector<Interpolation> interpolations;
+    std::vector<bool> coherence;  // structure-only, then coherent where the archive allows
     double reference_step = 0;
 };
+
+// "cyl-grid", or "cyl-grid+walk" for a coherent render: the row's name in the table and the plot.
+std::string row_name(const SweepRow& r) { return std::string(structure_name(r.structure)) + (r.coherent ? "+walk" : ""); }
 
 SweepPlan plan_sweep(const SceneArchive& archive, const SweepConfig& config, double default_step) {
     SweepPlan plan;
@@ -54,6 +58,8 @@ SweepPlan plan_sweep(const SceneArchive& archive, const SweepConfig& config, dou
 
     plan.interpolations = config.interpolations;
     if (plan.interpolations.empty()) plan.interpolations = {Interpolation::kTrilinear};
+    plan.coherence = {false};
+    if (config.view.settings.coherent && !archive.cell_neighbours().empty()) plan.coherence.push_back(true);
 
     plan.reference_step = config.reference_step > 0 ? config.reference_step : plan.steps.back() / kReferenceRefinement;
     if (!(std::isfinite(config.reference_step) && config.reference_step >= 0))
@@ -116,7 +122,8 @@ SweepReport run_sweep(const SceneArchive& archive, const SweepConfig& config) {
     report.reference_step = plan.reference_step;
     report.reference_structure = choose_structure(archive, std::nullopt);
 
-    const std::size_t total = plan.interpolations.size() * (1 + plan.structures.size() * plan.steps.size());
+    const std::size_t total =
+        plan.interpolations.size() * (1 + plan.structures.size() * plan.coherence.size() * plan.steps.size());
     std::size_t done = 0;
     const auto advance = [&] {
         ++done;
@@ -159,9 +166,11 @@ SweepReport run_sweep(const SceneArchive& archive, const SweepConfig& config) {
     if (base.device == RenderDevice::gpu) gpu.emplace(archive, vulkan_config(base));
     const auto render = [&](const RenderRequest& r) { return gpu ? render_archive(*gpu, r) : render_archive(archive, r); };
     for (StructureKind kind : plan.structures)
+        for (const bool coherent : plan.coherence)
         for (std::size_t i = 0; i < plan.interpolations.size(); ++i) {
             RenderRequest r = base;
             r.structure = kind;
+            r.settings.coherent = coherent;
             r.settings.interpolation = plan.interpolations[i];
             r.settings.step = plan.steps.front();
             if (gpu) (void)render(r);  // the warm-up
@@ -171,6 +180,7 @@ SweepReport run_sweep(const SceneArchive& archive, const SweepConfig& config) {
                 report.device = o.result.device;
                 SweepRow row;
                 row.structure = kind;
+                row.coherent = coherent;
                 row.interpolation = plan.interpolations[i];
                 row.step = step;
                 row.gpu_seconds = o.result.gpu_seconds;
@@ -201,6 +211,7 @@ nlohmann::json to_json(const SweepReport& report) {
     nlohmann::json rows = nlohmann::json::array();
     for (const SweepRow& r : report.rows)
         rows.push_back({{"structure", structure_name(r.structure)},
+                        {"coherent", r.coherent},
                         {"interpolation", interpolation_name(r.interpolation)},
                         {"step", r.step},
                         {"gpu_seconds", optional(r.gpu_seconds)},
@@ -213,6 +224,9 @@ nlohmann::json to_json(const SweepReport& report) {
                         {"cells_tested", r.stats.cells_tested},
                         {"internal_nodes_visited", r.stats.internal_nodes_visited},
                         {"leaf_nodes_visited", r.stats.leaf_nodes_visited},
+                        {"hint_hits", r.stats.hint_hits},
+                        {"walk_steps", r.stats.walk_steps},
+                        {"fallbacks", r.stats.fallbacks},
                         {"rays_cut_short", r.rays_cut_short},
                         {"pareto", r.pareto}});
     return {
@@ -238,15 +252,16 @@ nlohmann::json to_json(const SweepReport& report) {
 
 std::string to_csv(const SweepReport& report) {
     std::ostringstream s;
-    s << "structure,interpolation,step,gpu_seconds,wall_seconds,rmse,max_error,psnr,samples,samples_found,"
-         "cells_tested,internal_nodes_visited,leaf_nodes_visited,rays_cut_short,pareto\n";
+    s << "structure,coherent,interpolation,step,gpu_seconds,wall_seconds,rmse,max_error,psnr,samples,samples_found,"
+         "cells_tested,internal_nodes_visited,leaf_nodes_visited,hint_hits,walk_steps,fallbacks,rays_cut_short,pareto\n";
     for (const SweepRow& r : report.rows) {
-        s << structure_name(r.structure) << "," << interpolation_name(r.interpolation) << "," << fixed(r.step, "%.9g")
+        s << structure_name(r.structure) << "," << (r.coherent ? "true" : "false") << "," << interpolation_name(r.interpolation) << "," << fixed(r.step, "%.9g")
           << "," << (r.gpu_seconds ? fixed(*r.gpu_seconds, "%.9g") : "") << "," << fixed(r.wall_seconds, "%.9g") << ","
           << fixed(r.error.rmse, "%.9g") << "," << fixed(r.error.max_error, "%.9g") << ","
           << (r.error.psnr ? fixed(*r.error.psnr, "%.9g") : "") << "," << r.stats.samples << ","
           << r.stats.samples_found << "," << r.stats.cells_tested << "," << r.stats.internal_nodes_visited << ","
-          << r.stats.leaf_nodes_visited << "," << r.rays_cut_short << "," << (r.pareto ? "true" : "false") << "\n";
+          << r.stats.leaf_nodes_visited << "," << r.stats.hint_hits << "," << r.stats.walk_steps << ","
+          << r.stats.fallbacks << "," << r.rays_cut_short << "," << (r.pareto ? "true" : "false") << "\n";
     }
     return s.str();
 }
@@ -263,13 +278,13 @@ std::string to_text(const SweepReport& report) {
     s << "\nopacity per  " << fixed(report.opacity_step) << " (the same for every render)\n"
       << "front        * marks the Pareto front over " << (report.uses_gpu_seconds ? "GPU" : "wall") << " time and RMSE\n\n";
     char line[256];
-    std::snprintf(line, sizeof line, "%-10s %-9s %10s %10s %10s %10s %10s %7s %12s %9s %s\n", "structure", "interp",
+    std::snprintf(line, sizeof line, "%-15s %-9s %10s %10s %10s %10s %10s %7s %12s %9s %s\n", "structure", "interp",
                   "step", "gpu ms", "wall ms", "rmse", "max err", "psnr", "samples", "cells/smp", "");
     s << line;
     for (const SweepRow& r : report.rows) {
         const double found = r.stats.samples_found ? double(r.stats.samples_found) : 1.0;
-        std::snprintf(line, sizeof line, "%-10s %-9s %10.4g %10s %10.2f %10.3e %10.3e %7s %12llu %9.2f %s\n",
-                      structure_name(r.structure), interpolation_name(r.interpolation), r.step,
+        std::snprintf(line, sizeof line, "%-15s %-9s %10.4g %10s %10.2f %10.3e %10.3e %7s %12llu %9.2f %s\n",
+                      row_name(r).c_str(), interpolation_name(r.interpolation), r.step,
                       r.gpu_seconds ? fixed(*r.gpu_seconds * 1e3, "%.2f").c_str() : "-", r.wall_seconds * 1e3,
                       r.error.rmse, r.error.max_error, r.error.psnr ? fixed(*r.error.psnr, "%.1f").c_str() : "inf",
                       static_cast<unsigned long long>(r.stats.samples), double(r.stats.cells_tested) / found,
@@ -278,7 +293,7 @@ std::string to_text(const SweepReport& report) {
     }
     for (const SweepRow& r : report.rows)
         if (r.rays_cut_short)
-            s << "warning      " << structure_name(r.structure) << " " << interpolation_name(r.interpolation) << " step "
+            s << "warning      " << row_name(r) << " " << interpolation_name(r.interpolation) << " step "
               << fixed(r.step) << ": " << r.rays_cut_short
               << " rays cut short by the driver's loop limit; their pixels are incomplete\n";
     return s.str();
@@ -299,7 +314,7 @@ std::string to_svg(const SweepReport& report) {
     }
     std::vector<const SweepRow*> front;
     for (const SweepRow& r : report.rows) {
-        const std::string name = std::string(structure_name(r.structure)) + " " + interpolation_name(r.interpolation);
+        const std::string name = row_name(r) + " " + interpolation_name(r.interpolation);
         if (plot.curves.empty() || plot.curves.back().name != name) plot.curves.push_back({name, {}});
         const bool labelled = fastest_of_step[{r.interpolation, r.step}] == &r;
         plot.curves.back().points.push_back(

@@ -47,6 +47,9 @@ ImageError compare_images(const Image& image, const Image& reference);
 
 struct SweepRow {
     StructureKind structure = StructureKind::cyl_bvh;
+    // Rendered with coherent location (RenderSettings::coherent): the sweep renders each structure
+    // both ways when the archive stores cell_neighbours and the view's settings ask for coherence.
+    bool coherent = false;
     Interpolation interpolation = Interpolation::kTrilinear;
     double step = 0;
     std::optional<double> gpu_seconds;  // timestamps; unset on the CPU path or without them

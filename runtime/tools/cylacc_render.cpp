@@ -88,7 +88,8 @@ const ToolSpec kRender{
             option::flag("--no-counters", "Leave the per-pixel counter channels out of the EXR."),
             option::flag("--no-coherence",
                          "Ask the structure for every sample instead of walking from the ray's previous cell across the "
-                         "archive's cell_neighbours (same image, more work)."),
+                         "archive's cell_neighbours (same image, more work). With --sweep: sweep only that way, "
+                         "instead of both."),
             option::flag("--validation", "Run with the Khronos validation layer and report its messages."),
             option::threads("Threads of the CPU renderer; 0 = all.", kDefaults.threads),
             option::flag("--stats", "Print the device, load path, timings and the paper's counters."),

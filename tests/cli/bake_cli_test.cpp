@@ -171,3 +171,40 @@ TEST_CASE("cylacc-bake --structures auto picks Cartesian on an axis-aligned bloc
     for (const auto& s : mixer["structures"]) stored.insert(s["structure"].get<std::string>());
     CHECK(stored == std::set<std::string>{"cyl-grid", "cyl-bvh"});
 }
+
+TEST_CASE("cylacc-bake stores the cell neighbours coherent location walks, unless --no-neighbours") {
+    const auto mesh = std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/mesh/data/openfoam_mixer.vtu";
+    TempDir dir;
+    const auto with = nlohmann::json::parse(
+        run_tool_ok(kBake, shell_quote(mesh) + " -o " + shell_quote(dir / "with.cylacc") + " --structures cyl-grid --json").out);
+    const auto without = nlohmann::json::parse(run_tool_ok(kBake, shell_quote(mesh) + " -o " + shell_quote(dir / "without.cylacc") +
+                                                                      " --structures cyl-grid --no-neighbours --json")
+                                                   .out);
+    const auto has_section = [](const nlohmann::json& report) {
+        for (const auto& s : report["sections"])
+            if (s["name"] == "cell_neighbours") return true;
+        return false;
+    };
+    CHECK(has_section(with));
+    CHECK(!has_section(without));
+    // A blockMesh sector: every face inside it is shared, the outside of the sector is not.
+    const auto faces = with["neighbours"]["faces"].get<std::uint64_t>();
+    const auto linked = with["neighbours"]["linked_faces"].get<std::uint64_t>();
+    CHECK(faces == 6 * with["cells"].get<std::uint64_t>());
+    CHECK(linked > faces * 8 / 10);
+    CHECK(linked < faces);
+    CHECK(without["neighbours"].is_null());
+    // 24 bytes per cell.
+    CHECK(with["file_bytes"].get<std::uint64_t>() - without["file_bytes"].get<std::uint64_t>() >=
+          24 * with["cells"].get<std::uint64_t>());
+    // The scene file says the same.
+    std::ofstream(dir / "scene.json") << R"({"neighbours": false, "structures": ["cyl-grid"]})";
+    const auto scene = nlohmann::json::parse(run_tool_ok(kBake, shell_quote(mesh) + " --scene " + shell_quote(dir / "scene.json") +
+                                                                    " -o " + shell_quote(dir / "scene.cylacc") + " --json")
+                                                 .out);
+    CHECK(!has_section(scene));
+    // And the validator recomputes them.
+    const auto valid = run_tool(kValidate, shell_quote(dir / "with.cylacc"));
+    INFO(valid.out << valid.err);
+    CHECK(valid.exit_code == 0);
+}

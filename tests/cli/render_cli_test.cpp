@@ -146,3 +146,25 @@ TEST_CASE("cylacc-render --json conforms to schemas/render-report.schema.json, o
     std::ofstream(dir / "broken.json") << broken.dump();
     CHECK(schema_check("render-report.schema.json", dir / "broken.json").exit_code != 0);
 }
+
+TEST_CASE("cylacc-render walks the archive's cell neighbours unless told not to, with the same image") {
+    TempDir dir;
+    for (const char* device : {"gpu", "cpu"}) {
+        INFO(device);
+        const std::string options = std::string("--size 32x32 --structure cyl-grid --device ") + device;
+        const auto walked = render_json(dir, options);
+        const auto plain = render_json(dir, options + " --no-coherence");
+        CHECK(walked["coherent"] == true);
+        CHECK(plain["coherent"] == false);
+        CHECK(walked["counters"]["hint_hits"].get<std::uint64_t>() > 0);
+        CHECK(plain["counters"]["hint_hits"] == 0);
+        CHECK(walked["counters"]["samples_found"] == plain["counters"]["samples_found"]);
+        CHECK(walked["counters"]["cells_tested"].get<std::uint64_t>() < plain["counters"]["cells_tested"].get<std::uint64_t>());
+    }
+    // --stats says what the walk did.
+    const auto run = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "s.exr") +
+                                           " --size 16x16 --stats");
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    CHECK(run.out.find("samples in their hint cell") != std::string::npos);
+}

@@ -72,7 +72,7 @@ double row_time(const nlohmann::json& report, const nlohmann::json& row) {
 TEST_CASE("cylacc-render --sweep writes a table, CSV, JSON and SVG that list the same renders") {
     const Sweep& s = small_sweep();
     const nlohmann::json& rows = s.report["rows"];
-    REQUIRE(rows.size() == 6);  // two structures × three steps × trilinear
+    REQUIRE(rows.size() == 12);  // two structures × with and without coherence × three steps × trilinear
     CHECK(s.report["size"] == nlohmann::json::array({24, 24}));
     CHECK(s.report["device"].get<std::string>().find("llvmpipe") != std::string::npos);
     CHECK(s.report["reference"]["device"].get<std::string>().rfind("cpu", 0) == 0);
@@ -100,14 +100,19 @@ TEST_CASE("cylacc-render --sweep writes a table, CSV, JSON and SVG that list the
         CHECK(s.run.out.find(rows[i]["structure"].get<std::string>()) != std::string::npos);
     }
     std::set<std::string> structures;
+    std::size_t coherent = 0;
     for (const auto& r : rows) {
         structures.insert(r["structure"].get<std::string>());
+        coherent += r["coherent"].get<bool>() ? 1 : 0;
+        CHECK((r["hint_hits"].get<std::uint64_t>() > 0) == r["coherent"].get<bool>());
         CHECK(r["gpu_seconds"].get<double>() > 0);
         CHECK(r["max_error"].get<double>() >= r["rmse"].get<double>());
         CHECK(r["psnr"].get<double>() == Approx(-20 * std::log10(r["rmse"].get<double>())));
         CHECK(r["samples"].get<std::uint64_t>() > 0);
     }
     CHECK(structures == std::set<std::string>{"cyl-bvh", "cart-grid"});
+    CHECK(coherent == 6);
+    CHECK(s.run.out.find("cyl-bvh+walk") != std::string::npos);
 }
 
 TEST_CASE("cylacc-render --sweep JSON conforms to schemas/sweep-report.schema.json") {
@@ -126,8 +131,12 @@ TEST_CASE("cylacc-render --sweep JSON conforms to schemas/sweep-report.schema.js
 
 TEST_CASE("cylacc-render --sweep error falls as the step shrinks, alike for every structure") {
     const nlohmann::json& rows = small_sweep().report["rows"];
-    std::map<std::string, std::vector<std::pair<double, double>>> curves;  // structure: (step, rmse)
-    for (const auto& r : rows) curves[r["structure"]].push_back({r["step"].get<double>(), r["rmse"].get<double>()});
+    // structure, "+walk" for the coherent renders: (step, rmse)
+    std::map<std::string, std::vector<std::pair<double, double>>> curves;
+    for (const auto& r : rows)
+        curves[r["structure"].get<std::string>() + (r["coherent"].get<bool>() ? "+walk" : "")].push_back(
+            {r["step"].get<double>(), r["rmse"].get<double>()});
+    CHECK(curves.size() == 4);
     for (auto& [structure, points] : curves) {
         INFO(structure);
         REQUIRE(points.size() == 3);
@@ -136,8 +145,10 @@ TEST_CASE("cylacc-render --sweep error falls as the step shrinks, alike for ever
     }
     // Point location is exact whatever the structure, so at one step the images, and hence their
     // errors against the one reference, are all but equal.
-    for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t i = 0; i < 3; ++i) {
         CHECK(curves["cart-grid"][i].second == Approx(curves["cyl-bvh"][i].second).epsilon(0.01));
+        CHECK(curves["cyl-bvh+walk"][i].second == Approx(curves["cyl-bvh"][i].second).epsilon(0.01));
+    }
 }
 
 TEST_CASE("cylacc-render --sweep marks exactly the non-dominated renders as the Pareto front") {
@@ -176,14 +187,15 @@ TEST_CASE("cylacc-render --sweep SVG is well-formed XML with one curve per struc
     const auto run = run_tool(python, "-c " + shell_quote(script) + " " + shell_quote(s.dir / "out/sweep.svg"));
     INFO(run.err);
     REQUIRE(run.exit_code == 0);
-    // Two curves and the front's line; one label per step (beside its fastest render).
-    CHECK(run.out == "3 3\n");
+    // Four curves (two structures, each with and without coherence) and the front's line; one
+    // label per step (beside its fastest render).
+    CHECK(run.out == "5 3\n");
 }
 
 TEST_CASE("cylacc-render --sweep on the CPU defaults to four steps around the default, timed by wall clock") {
     TempDir dir;
     const auto run = run_tool(kRender, shell_quote(small_archive()) + " --sweep --device cpu --size 8x8 --structures cyl-bvh"
-                                        " --json " + shell_quote(dir / "report.json") + " --out-dir " + shell_quote(dir / "out"));
+                                        " --no-coherence --json " + shell_quote(dir / "report.json") + " --out-dir " + shell_quote(dir / "out"));
     INFO(run.err);
     REQUIRE(run.exit_code == 0);
     CHECK(std::filesystem::exists(dir / "out/sweep.csv"));
@@ -193,9 +205,10 @@ TEST_CASE("cylacc-render --sweep on the CPU defaults to four steps around the de
     CHECK(j["time"] == "wall_seconds");
     const double base = j["opacity_step"].get<double>();  // the default step, a 512th of the diagonal
     const nlohmann::json& rows = j["rows"];
-    REQUIRE(rows.size() == 4);
+    REQUIRE(rows.size() == 4);  // --no-coherence: the structure alone
     const double factors[] = {4, 2, 1, 0.5};
     for (std::size_t i = 0; i < 4; ++i) {
+        CHECK(!rows[i]["coherent"].get<bool>());
         CHECK(rows[i]["step"].get<double>() == Approx(factors[i] * base));
         CHECK(rows[i]["gpu_seconds"].is_null());
     }

@@ -79,7 +79,8 @@ TEST_CASE("cylacc-validate --exact --oracle 2000 passes on the small synthetic p
             CHECK(s["cell_mismatches"] == 0);
             CHECK(s["surface_mismatches"] == 0);
         }
-        CHECK(j["details"]["oracle"]["structures"].size() == 4);
+        // The four structures, and coherent location over each (the bake stores cell_neighbours).
+        CHECK(j["details"]["oracle"]["structures"].size() == 8);
     }
 }
 
@@ -97,7 +98,7 @@ TEST_CASE("cylacc-bake and cylacc-validate --exact --oracle on a real OpenFOAM m
     const auto j = nlohmann::json::parse(run.out);
     CHECK(j["ok"] == true);
     CHECK(j["details"]["exact"]["violations"] == 0);
-    CHECK(j["details"]["oracle"]["structures"].size() == 4);
+    CHECK(j["details"]["oracle"]["structures"].size() == 8);
     for (const auto& s : j["details"]["oracle"]["structures"]) {
         CHECK(s["cell_mismatches"] == 0);
         CHECK(s["surface_mismatches"] == 0);

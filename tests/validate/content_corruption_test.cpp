@@ -259,3 +259,23 @@ TEST_CASE("a BVH subtree shared by two parents passes the reader, not the valida
         at<BvhNode>(f, SectionKind::kCartBvhNodes, 0).index = 1;
     }, false);
 }
+
+TEST_CASE("a neighbour out of range or a cell its own neighbour is refused by the reader: K062") {
+    check_damage("cell_neighbours[4][2] = cell count", "K062", [](auto& f) {
+        at<CellNeighbourRow>(f, SectionKind::kCellNeighbours, 4)[2] = static_cast<std::uint32_t>(cells());
+    });
+    check_damage("cell_neighbours[9][0] = 9", "K062",
+                 [](auto& f) { at<CellNeighbourRow>(f, SectionKind::kCellNeighbours, 9)[0] = 9u; });
+}
+
+TEST_CASE("neighbours that name the wrong cell pass the reader, not the validator: K063") {
+    check_damage("one shared face pointed at another cell", "K063", [](auto& f) {
+        CellNeighbourRow* rows = &at<CellNeighbourRow>(f, SectionKind::kCellNeighbours, 0);
+        for (std::uint64_t c = 0, n = cells(); c < n; ++c)
+            for (std::uint32_t& across : rows[c])
+                if (across != kNoCell && across != (c + 1) % n) {
+                    across = static_cast<std::uint32_t>((c + 1) % n);
+                    return;
+                }
+    }, false);
+}

@@ -39,7 +39,9 @@ TEST_CASE("the oracle pass agrees with every stored structure and times them") {
     const ValidateResult r = validate_scene_archive(baked("full"), config);
     INFO(r.to_text());
     CHECK(r.ok());
-    REQUIRE(r.details["oracle"]["structures"].size() == 4);
+    // The four structures, then coherent location over each (the bake stores cell_neighbours).
+    REQUIRE(r.details["oracle"]["structures"].size() == 8);
+    CHECK(r.details["oracle"]["structures"][7]["structure"] == "cyl-bvh+walk");
     for (const auto& s : r.details["oracle"]["structures"]) {
         INFO(s["structure"]);
         CHECK(s["cell_mismatches"] == 0);
@@ -48,7 +50,8 @@ TEST_CASE("the oracle pass agrees with every stored structure and times them") {
     }
     config.structure = StructureKind::cyl_bvh;
     const ValidateResult one = validate_scene_archive(baked("full"), config);
-    CHECK(one.details["oracle"]["structures"].size() == 1);
+    REQUIRE(one.details["oracle"]["structures"].size() == 2);
+    CHECK(one.details["oracle"]["structures"][1]["structure"] == "cyl-bvh+walk");
 }
 
 TEST_CASE("the oracle pass refuses a structure the archive lacks: O006") {
