@@ -2,7 +2,8 @@
 // (SceneArchive, which the renderer trusts after it opens). Each input is taken as a whole
 // .cylacc file. Beyond "no crash, no sanitizer report, no unbounded allocation" it
 // checks one property: Archive::from_bytes accepts an input exactly when the container pass
-// finds no error, and a section the reader loads has exactly its declared size.
+// finds no error, and a section the reader loads has exactly its declared size. An archive the
+// content reader opens is then located through, coherently, as a render would.
 //
 // Random mutations almost never keep the checksums right, so each input is also checked after
 // recomputing them (tests/format/archive_samples.h, reseal): that copy reaches the checks behind
@@ -15,12 +16,30 @@
 #include "format/archive/archive_reader.h"
 #include "format/archive/archive_validate.h"
 #include "format/common/error.h"
+#include "format/geometry/locate.h"
 #include "format/archive/scene_archive.h"
 #include "tests/format/archive_samples.h"
 
 using namespace cylacc;
 
 namespace {
+
+// What the renderer does with an archive it opened: coherent location through every stored
+// structure, from hints across whatever cell_neighbours the file holds. A few points (corners
+// of the first cells, chained as a ray chains its samples) keep each execution fast.
+void walk_every_structure(const SceneArchive& scene) {
+    const CellMeshView mesh = scene.mesh();
+    const std::span<const std::uint32_t> neighbours = scene.cell_neighbours();
+    for (StructureKind kind : scene.structures()) {
+        LocateCounters counters;
+        std::uint32_t hint = 0;
+        for (std::size_t c = 0; c < mesh.hexes.size() && c < 8; ++c) {
+            const Vec3f p = mesh.positions[mesh.hexes[c][c % 8]];
+            if (const auto g = scene.grid(kind)) hint = locate_hinted(*g, mesh, neighbours, p, hint, counters);
+            if (const auto b = scene.bvh(kind)) hint = locate_hinted(*b, mesh, neighbours, p, hint, counters);
+        }
+    }
+}
 
 void check_one(std::span<const std::byte> bytes) {
     // A low cap keeps each execution fast; the cap logic itself is what is being fuzzed.
@@ -58,7 +77,7 @@ void check_one(std::span<const std::byte> bytes) {
         options.limits = limits;
         try {
             const SceneArchive scene = SceneArchive::from_bytes(bytes, "fuzz", options);
-            (void)scene.structures();
+            walk_every_structure(scene);
         } catch (const InputError&) {
         }
     }
