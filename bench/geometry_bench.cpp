@@ -1,8 +1,10 @@
 // The geometry layer at full scale: time to compute the stored cylindrical bounds of every
 // cell, the CGAL exact cross-check of those bounds (violations, worst r_min slack, time), and
-// the Newton inversion's iteration histogram and non-convergence count over the predicate
-// calls a real point-location workload makes (every candidate cell of the cylindrical grid
-// leaf that holds a sample point), in float (the GPU's arithmetic) and double (the CPU path).
+// the predicate's outcomes (inside, outside by the box, outside by Newton converged or stopped
+// early, not converged) and Newton's iterations per outcome over the predicate calls a real
+// point-location workload makes (every candidate cell of the cylindrical grid leaf that holds
+// a sample point), in float (the GPU's arithmetic) and double (the CPU path), each with the
+// early exits and without them (HexMode::kFullIterations), and the verdicts they change.
 //
 //   geometry_bench [--scale S] [--parts diffuser,inlet,rotor] [--points N] [--exact-cells N]
 //                  [--threads N]
@@ -94,17 +96,24 @@ ExactCheckReport exact_check_parallel(const CellMeshView& mesh, std::span<const 
 }
 
 constexpr int kHistogramBins = 34;  // iterations 0..32, and one bin for "more"
+constexpr int kOutcomes = 5;        // HexOutcome
+constexpr std::array<const char*, kOutcomes> kOutcomeNames = {"inside", "outside-box", "outside-converged",
+                                                               "outside-early", "not-converged"};
 
-template <class T>
 struct NewtonStats {
-    std::array<std::uint64_t, kHistogramBins> accepted{};  // iterations of calls that accepted the point
-    std::array<std::uint64_t, kHistogramBins> all{};
-    std::uint64_t calls = 0, not_converged = 0, inside = 0, quick_rejects = 0;
+    std::array<std::array<std::uint64_t, kHistogramBins>, kOutcomes> histogram{};  // [outcome][iterations]
+    std::array<std::uint64_t, kOutcomes> calls{}, iterations{};
+    std::uint64_t verdict_changes = 0;  // calls the full iterations decided otherwise (early exits only)
+    double seconds = 0;
 };
 
+// Every candidate cell of the cylindrical grid leaf that holds each point, in `mode`; with
+// `compare`, also the calls on which kFullIterations, having converged, gives another verdict.
 template <class T>
-void newton_workload(const CellMeshView& mesh, const GridView& grid, std::span<const Vec3f> points,
-                     NewtonStats<T>& stats) {
+NewtonStats newton_workload(const CellMeshView& mesh, const GridView& grid, std::span<const Vec3f> points,
+                            HexMode mode, bool compare) {
+    NewtonStats stats;
+    const auto t = Clock::now();
     for (const Vec3f& p : points) {
         const std::uint32_t leaf = grid_find_leaf(grid, structure_coordinates(grid.header.space, p));
         if (leaf == kNoGridLeaf) continue;
@@ -115,28 +124,53 @@ void newton_workload(const CellMeshView& mesh, const GridView& grid, std::span<c
                 const Vec3f& v = mesh.positions[hex[k]];
                 corners[k] = {T(v.x), T(v.y), T(v.z)};
             }
-            const HexLocation<T> loc = locate_in_hex(corners, Vec3<T>{T(p.x), T(p.y), T(p.z)});
-            const int bin = std::min(loc.iterations, kHistogramBins - 1);
-            ++stats.calls;
-            ++stats.all[bin];
-            if (loc.converged && loc.iterations == 0 && !loc.inside) ++stats.quick_rejects;
-            if (!loc.converged) ++stats.not_converged;
-            if (loc.inside) ++stats.inside, ++stats.accepted[bin];
+            const Vec3<T> pt{T(p.x), T(p.y), T(p.z)};
+            const HexLocation<T> loc = locate_in_hex(corners, pt, mode);
+            const auto outcome = static_cast<std::size_t>(loc.outcome);
+            ++stats.calls[outcome];
+            stats.iterations[outcome] += static_cast<std::uint64_t>(loc.iterations);
+            ++stats.histogram[outcome][static_cast<std::size_t>(std::min(loc.iterations, kHistogramBins - 1))];
+            if (!compare) continue;
+            const HexLocation<T> full = locate_in_hex(corners, pt, HexMode::kFullIterations);
+            if (full.converged && full.inside != loc.inside) ++stats.verdict_changes;
         }
+    }
+    stats.seconds = seconds_since(t);
+    return stats;
+}
+
+void print_newton(const char* what, const NewtonStats& s) {
+    std::uint64_t calls = 0, iterations = 0;
+    for (int o = 0; o < kOutcomes; ++o) calls += s.calls[o], iterations += s.iterations[o];
+    std::printf("    Newton (%s): %llu predicate calls in %.2f s, %.3f iterations per call, %llu verdict changes\n", what,
+                static_cast<unsigned long long>(calls), s.seconds, calls ? double(iterations) / double(calls) : 0.0,
+                static_cast<unsigned long long>(s.verdict_changes));
+    std::printf("      %-18s %10s %8s %14s\n", "outcome", "calls", "share", "iterations/call");
+    for (int o = 0; o < kOutcomes; ++o)
+        std::printf("      %-18s %10llu %7.3f%% %14.3f\n", kOutcomeNames[o], static_cast<unsigned long long>(s.calls[o]),
+                    calls ? 100.0 * double(s.calls[o]) / double(calls) : 0.0,
+                    s.calls[o] ? double(s.iterations[o]) / double(s.calls[o]) : 0.0);
+    std::printf("      iterations");
+    for (int o = 0; o < kOutcomes; ++o) std::printf(" %17s", kOutcomeNames[o]);
+    std::printf("\n");
+    for (int b = 0; b < kHistogramBins; ++b) {
+        std::uint64_t row = 0;
+        for (int o = 0; o < kOutcomes; ++o) row += s.histogram[o][b];
+        if (!row) continue;
+        std::printf("      %3d%s      ", b, b == kHistogramBins - 1 ? "+" : " ");
+        for (int o = 0; o < kOutcomes; ++o) std::printf(" %17llu", static_cast<unsigned long long>(s.histogram[o][b]));
+        std::printf("\n");
     }
 }
 
+// The workload in float and double, with the early exits (the default) and without them.
 template <class T>
-void print_newton(const char* precision, const NewtonStats<T>& s) {
-    std::printf("    Newton (%s): %llu predicate calls, %llu accepted, %llu quick rejects, %llu not converged (%.3f%%)\n",
-                precision, static_cast<unsigned long long>(s.calls), static_cast<unsigned long long>(s.inside),
-                static_cast<unsigned long long>(s.quick_rejects), static_cast<unsigned long long>(s.not_converged),
-                s.calls ? 100.0 * double(s.not_converged) / double(s.calls) : 0.0);
-    std::printf("      iterations  accepted-calls  all-calls\n");
-    for (int b = 0; b < kHistogramBins; ++b)
-        if (s.all[b] || s.accepted[b])
-            std::printf("      %3d%s %14llu %10llu\n", b, b == kHistogramBins - 1 ? "+" : " ",
-                        static_cast<unsigned long long>(s.accepted[b]), static_cast<unsigned long long>(s.all[b]));
+void newton_report(const char* precision, const CellMeshView& mesh, const GridView& grid, std::span<const Vec3f> points) {
+    const NewtonStats full = newton_workload<T>(mesh, grid, points, HexMode::kFullIterations, false);
+    NewtonStats early = newton_workload<T>(mesh, grid, points, HexMode::kBoxReject, false);
+    early.verdict_changes = newton_workload<T>(mesh, grid, points, HexMode::kBoxReject, true).verdict_changes;
+    print_newton((std::string(precision) + ", full iterations").c_str(), full);
+    print_newton((std::string(precision) + ", early exits").c_str(), early);
 }
 
 int run(const Options& o) {
@@ -193,18 +227,10 @@ int run(const Options& o) {
                              float(box.lo.z + unit(rng) * (box.hi.z - box.lo.z))};
             }
         }
-        NewtonStats<float> float_stats;
-        NewtonStats<double> double_stats;
-        t = Clock::now();
-        newton_workload(cells.view(), grid.view(), points, float_stats);
-        const double float_seconds = seconds_since(t);
-        t = Clock::now();
-        newton_workload(cells.view(), grid.view(), points, double_stats);
-        const double double_seconds = seconds_since(t);
-        std::printf("    predicate workload: candidates of the cylindrical grid leaf of %zu points; float %.2f s, double %.2f s (one thread)\n",
-                    points.size(), float_seconds, double_seconds);
-        print_newton("float", float_stats);
-        print_newton("double", double_stats);
+        std::printf("    predicate workload: candidates of the cylindrical grid leaf of %zu points (one thread)\n",
+                    points.size());
+        newton_report<float>("float", cells.view(), grid.view(), points);
+        newton_report<double>("double", cells.view(), grid.view(), points);
     }
     return 0;
 }

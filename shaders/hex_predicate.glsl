@@ -1,18 +1,22 @@
-// Point in hexahedron, float: the GLSL transcription of format/geometry/hex_predicate.h, step for step
-// (quick reject, relative coordinates, damped Newton from the centre with the nodal residual,
-// Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³, backtracking by
-// halving, one polishing step after convergence when it would move the iterate by more than
-// kHexPolishStepF). Tolerances come from format/geometry/cyl_math.glsl, the single definition the C++
-// side also compiles. Keep the two in lockstep: the stored bounds (format/geometry/error_model.h) are only
-// valid for exactly this arithmetic.
+// Point in hexahedron, float: the GLSL transcription of format/geometry/hex_predicate.h, step
+// for step (quick reject, relative coordinates, damped Newton from the centre with the nodal
+// residual, Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³,
+// backtracking by halving, one polishing step after convergence when it would move the iterate
+// by more than kHexPolishStepF, the early "outside" exits A and B). Tolerances come from
+// format/geometry/cyl_math.glsl, the single definition the C++ side also compiles. Keep the two
+// in lockstep: the stored bounds (format/geometry/error_model.h) are only valid for exactly this
+// arithmetic, and the GPU tests compare verdicts, (u, v, w) and counters bit for bit.
 #ifndef CYLACC_HEX_PREDICATE_GLSL
 #define CYLACC_HEX_PREDICATE_GLSL
 
 #include "format/geometry/cyl_math.glsl"
 
+// outcome: a kHexOutcome* of format/geometry/cyl_math.glsl (HexOutcome); uvw: the last iterate,
+// beyond the face the point lies past on an outside verdict from Newton (hex_exit_face).
 struct HexLocation {
     bool inside;
-    bool converged;  // decided: Newton converged, or rejected by the box (iterations = 0)
+    bool converged;  // decided: any outcome but kHexOutcomeNotConverged
+    int outcome;
     int iterations;
     vec3 uvw;
 };
@@ -24,6 +28,16 @@ float[8] hex_trilinear_weights(vec3 uvw) {
     float u = uvw.x, v = uvw.y, w = uvw.z;
     float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
     return float[8](iu * iv * iw, u * iv * iw, u * v * iw, iu * v * iw, iu * iv * w, u * iv * w, u * v * w, iu * v * w);
+}
+
+// How far a lies outside the unit cube, on its worst coordinate (negative inside).
+float hex_cube_excess(vec3 a) { return hex_max_abs(a - vec3(0.5f)) - 0.5f; }
+
+// Exit A's test: a coordinate on the clamp bound that the step pushes further out.
+bool hex_pushes_past_clamp(vec3 uvw, vec3 step) {
+    float lo = -kHexClampMarginF, hi = 1.0f + kHexClampMarginF;
+    return (uvw.x == lo && step.x < 0.0f) || (uvw.x == hi && step.x > 0.0f) || (uvw.y == lo && step.y < 0.0f) ||
+           (uvw.y == hi && step.y > 0.0f) || (uvw.z == lo && step.z < 0.0f) || (uvw.z == hi && step.z > 0.0f);
 }
 
 // The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
@@ -39,14 +53,24 @@ vec3 hex_newton_step(vec3 q[8], vec3 uvw, vec3 res) {
     return vec3(dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv);
 }
 
-HexLocation hex_decide(vec3 at, int it) {
-    bool inside = all(greaterThanEqual(at, vec3(-kHexTauF))) && all(lessThanEqual(at, vec3(1.0f + kHexTauF)));
-    return HexLocation(inside, true, it, at);
+// The face (an index into kHexFaces of format/geometry/hex.h) an outside verdict's uvw lies
+// beyond, exit_face: the coordinate furthest outside [0, 1] and its side; ties go to u, then v.
+int hex_exit_face(vec3 uvw) {
+    float du = abs(uvw.x - 0.5f), dv = abs(uvw.y - 0.5f), dw = abs(uvw.z - 0.5f);
+    if (du >= dv && du >= dw) return uvw.x > 0.5f ? 5 : 4;
+    if (dv >= dw) return uvw.y > 0.5f ? 3 : 2;
+    return uvw.z > 0.5f ? 1 : 0;
 }
 
-// box_reject false: hex_predicate.h's HexBoxTest::kSkip (the hinted walk's test).
-HexLocation locate_in_hex_box(vec3 c[8], vec3 p, bool box_reject) {
-    HexLocation loc = HexLocation(false, false, 0, vec3(0.0f));
+HexLocation hex_decide(vec3 at, int it) {
+    bool inside = all(greaterThanEqual(at, vec3(-kHexTauF))) && all(lessThanEqual(at, vec3(1.0f + kHexTauF)));
+    return HexLocation(inside, true, inside ? kHexOutcomeInside : kHexOutcomeOutsideConverged, it, at);
+}
+
+// locate_in_hex of hex_predicate.h in HexMode::kBoxReject (box_reject) or kNewtonOnly; the C++
+// side's kFullIterations, a yardstick for the early exits, has no GLSL counterpart.
+HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject) {
+    HexLocation loc = HexLocation(false, false, kHexOutcomeNotConverged, 0, vec3(0.0f));
 
     // 1. Quick reject against the grown corner box.
     vec3 lo = c[0];
@@ -60,6 +84,7 @@ HexLocation locate_in_hex_box(vec3 c[8], vec3 p, bool box_reject) {
     float margin = kHexRejectMarginF * size;
     if (box_reject && !(all(greaterThanEqual(p, lo - vec3(margin))) && all(lessThanEqual(p, hi + vec3(margin))))) {
         loc.converged = true;
+        loc.outcome = kHexOutcomeOutsideBox;
         return loc;
     }
 
@@ -75,7 +100,9 @@ HexLocation locate_in_hex_box(vec3 c[8], vec3 p, bool box_reject) {
     vec3 step = vec3(0.0f);
     vec3 converged_uvw = vec3(0.0f);
     float base_norm = -1.0f;  // squared residual at base_uvw; negative before the first step
+    float last_len = -1.0f;   // ‖δ‖∞ of the last full Newton step; negative before the first
     int halvings = 0;
+    int pinned = 0;
     bool polished = false;
     for (int it = 0; it <= kHexMaxIterationsF; ++it) {
         float n[8] = hex_trilinear_weights(uvw);
@@ -117,14 +144,25 @@ HexLocation locate_in_hex_box(vec3 c[8], vec3 p, bool box_reject) {
             return loc;
         }
         if (len > kHexStepCapF) step = (kHexStepCapF / len) * step;
-        uvw = clamp(uvw + step, vec3(-kHexClampMarginF), vec3(1.0f + kHexClampMarginF));
+        vec3 next = clamp(uvw + step, vec3(-kHexClampMarginF), vec3(1.0f + kHexClampMarginF));
+        // Early exits (hex_predicate.h says why each is safe). A: pinned on the clamp bound.
+        pinned = hex_pushes_past_clamp(uvw, step) ? pinned + 1 : 0;
+        if (pinned >= kHexPinnedStepsF) return HexLocation(false, true, kHexOutcomeOutsideEarly, loc.iterations, uvw);
+        // B: contracting, and outside the cube by more than the remaining steps can cover.
+        if (len <= kHexContractionF * last_len && hex_cube_excess(next) > 2.0f * len + kHexTauF)
+            return HexLocation(false, true, kHexOutcomeOutsideEarly, loc.iterations, next);
+        last_len = len;
+        uvw = next;
     }
     // 4. No convergence: reported, never silent.
     loc.uvw = uvw;
     return loc;
 }
 
-HexLocation locate_in_hex(vec3 c[8], vec3 p) { return locate_in_hex_box(c, p, true); }
+HexLocation locate_in_hex(vec3 c[8], vec3 p) { return hex_locate(c, p, true); }
+
+// No box reject: every outside verdict comes from Newton, so uvw names the face to walk across.
+HexLocation locate_in_hex_newton_only(vec3 c[8], vec3 p) { return hex_locate(c, p, false); }
 
 float interpolate_trilinear(float values[8], vec3 uvw) {
     float n[8] = hex_trilinear_weights(uvw);

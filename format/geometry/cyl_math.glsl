@@ -46,6 +46,18 @@ CYL_CONST float kHexStepCapF = 0.5f;
 CYL_CONST float kHexClampMarginF = 0.5f;
 CYL_CONST float kHexRejectMarginF = 6.0f * kHexTauF + 2.0f * kHexConvergeF;  // of the cell's extent
 CYL_CONST float kHexPolishStepF = 0.25f * kHexTauF;
+// Early "outside" (format/geometry/hex_predicate.h, exits A and B): Newton steps in a row that
+// push a coordinate pinned on the clamp bound further out, and the ratio of one step's length
+// to the one before below which Newton counts as contracting.
+CYL_CONST int kHexPinnedStepsF = 2;
+CYL_CONST float kHexContractionF = 0.5f;
+
+// How a predicate call ended (HexOutcome in hex_predicate.h; the shaders' HexLocation.outcome).
+CYL_CONST int kHexOutcomeInside = 0;
+CYL_CONST int kHexOutcomeOutsideBox = 1;        // outside the grown corner box, no iteration
+CYL_CONST int kHexOutcomeOutsideConverged = 2;  // Newton converged outside [−τ, 1+τ]³
+CYL_CONST int kHexOutcomeOutsideEarly = 3;      // Newton stopped early, outside for certain
+CYL_CONST int kHexOutcomeNotConverged = 4;      // singular step or iteration limit: "not inside"
 
 // atan on [0, 1]: t · P(t²).
 CYL_INLINE float cyl_atan_unit(float t) {

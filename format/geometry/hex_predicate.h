@@ -62,6 +62,8 @@ struct HexPredicateTraits<float> {
     static constexpr float kClampMargin = glsl::kHexClampMarginF;
     static constexpr float kRejectMargin = glsl::kHexRejectMarginF;
     static constexpr float kPolishStep = glsl::kHexPolishStepF;
+    static constexpr int kPinnedSteps = glsl::kHexPinnedStepsF;
+    static constexpr float kContraction = glsl::kHexContractionF;
     static constexpr float kUnitRoundoff = 5.9604644775390625e-8f;  // 2^-24
 };
 
@@ -75,16 +77,38 @@ struct HexPredicateTraits<double> {
     static constexpr double kClampMargin = glsl::kHexClampMarginF;
     static constexpr double kRejectMargin = 6 * kTau + 2 * kConverge;
     static constexpr double kPolishStep = kTau / 4;
+    static constexpr int kPinnedSteps = glsl::kHexPinnedStepsF;
+    static constexpr double kContraction = glsl::kHexContractionF;
     static constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
 };
 
-// inside: the verdict. converged: the verdict is decided (Newton converged, or the point was
-// rejected by the box, in which case iterations = 0); false means Newton gave up and the point
-// is reported as not inside. uvw: the last iterate.
+// How a call ended. Values shared with the shaders (format/geometry/cyl_math.glsl).
+enum class HexOutcome : int {
+    kInside = glsl::kHexOutcomeInside,
+    kOutsideBox = glsl::kHexOutcomeOutsideBox,              // grown corner box, no iteration
+    kOutsideConverged = glsl::kHexOutcomeOutsideConverged,  // converged outside [−τ, 1+τ]³
+    kOutsideEarly = glsl::kHexOutcomeOutsideEarly,          // exit A or B: outside for certain
+    kNotConverged = glsl::kHexOutcomeNotConverged,          // singular step or iteration limit
+};
+
+// What a caller asks of the predicate.
+enum class HexMode {
+    kBoxReject,   // the quick box reject, then Newton with its early exits
+    kNewtonOnly,  // no box reject: every outside verdict comes from Newton, so uvw names its face
+    // Box reject, then Newton without early exits: the algorithm before them, which the tests
+    // and bench/geometry_bench hold the early exits against.
+    kFullIterations,
+};
+
+// inside: the verdict (outcome kInside). converged: the verdict is decided (any outcome but
+// kNotConverged, which the caller reports as not inside). iterations: Newton steps taken, 0
+// for kOutsideBox. uvw: the last iterate; on an outside verdict from Newton it lies beyond the
+// face the point lies past (exit_face), on kOutsideBox it is (0, 0, 0).
 template <class T>
 struct HexLocation {
     bool inside = false;
     bool converged = false;
+    HexOutcome outcome = HexOutcome::kNotConverged;
     int iterations = 0;
     Vec3<T> uvw{};
 };
@@ -115,6 +139,21 @@ Vec3<T> clamp_uvw(Vec3<T> a) {
     return {clamp_unit(a.x), clamp_unit(a.y), clamp_unit(a.z)};
 }
 
+// How far a lies outside the unit cube, on its worst coordinate (negative inside).
+template <class T>
+T cube_excess(Vec3<T> a) {
+    return max_abs(a - Vec3<T>{T(0.5), T(0.5), T(0.5)}) - T(0.5);
+}
+
+// Exit A's test: some coordinate of uvw sits on the clamp bound and the step pushes it further
+// out, so that the clamp leaves it there.
+template <class T>
+bool pushes_past_clamp(Vec3<T> uvw, Vec3<T> step) {
+    constexpr T lo = -HexPredicateTraits<T>::kClampMargin, hi = T(1) + HexPredicateTraits<T>::kClampMargin;
+    return (uvw.x == lo && step.x < T(0)) || (uvw.x == hi && step.x > T(0)) || (uvw.y == lo && step.y < T(0)) ||
+           (uvw.y == hi && step.y > T(0)) || (uvw.z == lo && step.z < T(0)) || (uvw.z == hi && step.z > T(0));
+}
+
 // The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
 template <class T>
 Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
@@ -134,14 +173,18 @@ Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
 
 }  // namespace hex_detail
 
-// Whether locate_in_hex starts with the quick reject (step 1). The hinted walk
-// (format/geometry/hinted_walk.glsl) skips it: a point outside the box then still gets Newton's
-// iterate, which names the face the point lies beyond. The verdict is the same either way: an
-// iterate in [−τ, 1+τ]³ maps inside the grown box.
-enum class HexBoxTest { kReject, kSkip };
+// The face (an index into kHexFaces) that an outside verdict's uvw lies beyond: the coordinate
+// furthest outside [0, 1] and its side. Ties go to u, then v.
+template <class T>
+int exit_face(Vec3<T> uvw) {
+    const T du = std::fabs(uvw.x - T(0.5)), dv = std::fabs(uvw.y - T(0.5)), dw = std::fabs(uvw.z - T(0.5));
+    if (du >= dv && du >= dw) return uvw.x > T(0.5) ? 5 : 4;
+    if (dv >= dw) return uvw.y > T(0.5) ? 3 : 2;
+    return uvw.z > T(0.5) ? 1 : 0;
+}
 
 template <class T>
-HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, HexBoxTest box = HexBoxTest::kReject) {
+HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, HexMode mode = HexMode::kBoxReject) {
     using Traits = HexPredicateTraits<T>;
     HexLocation<T> out;
 
@@ -156,9 +199,10 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, H
     const Vec3<T> extent = hi - lo;
     const T size = std::fmax(extent.x, std::fmax(extent.y, extent.z));
     const T margin = Traits::kRejectMargin * size;
-    for (int k = 0; k < 3 && box == HexBoxTest::kReject; ++k) {
+    for (int k = 0; k < 3 && mode != HexMode::kNewtonOnly; ++k) {
         if (!(p[k] >= lo[k] - margin && p[k] <= hi[k] + margin)) {
             out.converged = true;  // decided: outside (also catches a NaN p)
+            out.outcome = HexOutcome::kOutsideBox;
             return out;
         }
     }
@@ -173,14 +217,23 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, H
     Vec3<T> uvw{T(0.5), T(0.5), T(0.5)};
     Vec3<T> base_uvw = uvw, step{}, converged_uvw{};
     T base_norm = T(-1);  // squared residual at base_uvw; negative before the first step
-    int halvings = 0;
+    T last_len = T(-1);   // ‖δ‖∞ of the last full Newton step; negative before the first
+    int halvings = 0, pinned = 0;
     bool polished = false;
+    const bool early_exit = mode != HexMode::kFullIterations;
     const auto decide = [&](Vec3<T> at, int it) {
         out.converged = true;
         out.iterations = it;
         out.uvw = at;
         const T lo_t = -Traits::kTau, hi_t = T(1) + Traits::kTau;
         out.inside = at.x >= lo_t && at.x <= hi_t && at.y >= lo_t && at.y <= hi_t && at.z >= lo_t && at.z <= hi_t;
+        out.outcome = out.inside ? HexOutcome::kInside : HexOutcome::kOutsideConverged;
+        return out;
+    };
+    const auto outside_early = [&](Vec3<T> at) {
+        out.converged = true;
+        out.outcome = HexOutcome::kOutsideEarly;
+        out.uvw = at;
         return out;
     };
     for (int it = 0; it <= Traits::kMaxIterations; ++it) {
@@ -226,7 +279,16 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, H
             return out;
         }
         if (len > Traits::kStepCap) step = (Traits::kStepCap / len) * step;
-        uvw = hex_detail::clamp_uvw(uvw + step);
+        const Vec3<T> next = hex_detail::clamp_uvw(uvw + step);
+        // Early exits (the header explains why each is safe). A: pinned on the clamp bound.
+        pinned = hex_detail::pushes_past_clamp(uvw, step) ? pinned + 1 : 0;
+        if (early_exit && pinned >= Traits::kPinnedSteps) return outside_early(uvw);
+        // B: contracting, and outside the cube by more than the remaining steps can cover.
+        if (early_exit && len <= Traits::kContraction * last_len &&
+            hex_detail::cube_excess(next) > T(2) * len + Traits::kTau)
+            return outside_early(next);
+        last_len = len;
+        uvw = next;
     }
     // 4. No convergence: reported, never silent.
     out.uvw = uvw;

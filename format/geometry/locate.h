@@ -41,6 +41,10 @@ struct LocateCounters {
     std::uint64_t leaf_nodes_visited = 0;
     std::uint64_t not_converged = 0;       // predicate gave up: counted as "not inside"
     std::uint64_t invalid_references = 0;  // hostile input: index out of range, stack or loop bound hit
+    // The other outcomes of the cells tested (with not_converged they sum to cells_tested).
+    std::uint64_t cells_inside = 0;
+    std::uint64_t cells_outside_box = 0;     // the predicate's quick box reject, no iteration
+    std::uint64_t cells_outside_newton = 0;  // Newton converged outside the cell, or stopped early
     // Coherent location (locate_hinted): queries that began at a hint cell, those the hint cell
     // itself contained, steps to a neighbour, and walks that gave up so that the structure answered.
     std::uint64_t walks = 0;
@@ -50,9 +54,10 @@ struct LocateCounters {
 
     static constexpr auto fields() {
         using C = LocateCounters;
-        return std::tuple{&C::queries,    &C::found,      &C::cells_tested, &C::internal_nodes_visited,
+        return std::tuple{&C::queries,      &C::found,          &C::cells_tested,         &C::internal_nodes_visited,
                           &C::leaf_nodes_visited, &C::not_converged, &C::invalid_references,
-                          &C::walks,      &C::hint_hits,  &C::walk_steps,   &C::fallbacks};
+                          &C::cells_inside, &C::cells_outside_box, &C::cells_outside_newton,
+                          &C::walks,        &C::hint_hits,      &C::walk_steps,           &C::fallbacks};
     }
     LocateCounters& operator+=(const LocateCounters& o) { return add_counters(*this, o); }
     friend bool operator==(const LocateCounters&, const LocateCounters&) = default;
@@ -72,7 +77,7 @@ inline Vec3f structure_coordinates(std::uint32_t space, Vec3f p) {
 
 // One predicate call on mesh cell `cell`, counted; nullopt for an index out of range.
 inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p,
-                                                             LocateCounters& c, HexBoxTest box = HexBoxTest::kReject) {
+                                                             LocateCounters& c, HexMode mode = HexMode::kBoxReject) {
     if (cell >= mesh.hexes.size()) {
         ++c.invalid_references;
         return std::nullopt;
@@ -88,8 +93,14 @@ inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView&
         corners[static_cast<std::size_t>(k)] = mesh.positions[v];
     }
     ++c.cells_tested;
-    const HexLocation<float> loc = locate_in_hex(corners, p, box);
-    if (!loc.converged) ++c.not_converged;
+    const HexLocation<float> loc = locate_in_hex(corners, p, mode);
+    switch (loc.outcome) {
+        case HexOutcome::kInside: ++c.cells_inside; break;
+        case HexOutcome::kOutsideBox: ++c.cells_outside_box; break;
+        case HexOutcome::kOutsideConverged:
+        case HexOutcome::kOutsideEarly: ++c.cells_outside_newton; break;
+        case HexOutcome::kNotConverged: ++c.not_converged; break;
+    }
     return loc;
 }
 
@@ -191,7 +202,7 @@ class HintedWalk {
 
   private:
     uint walk_test_cell(uint cell, vec3 p) {
-        const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexBoxTest::kSkip);
+        const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexMode::kNewtonOnly);
         if (!loc) return gpu::kWalkLost;
         return loc->inside ? gpu::kWalkInside : gpu::hex_exit_face(loc->uvw);
     }
