@@ -2,7 +2,7 @@
 // for step (quick reject, relative coordinates, damped Newton from the centre with the nodal
 // residual, Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³,
 // backtracking by halving, one polishing step after convergence when it would move the iterate
-// by more than kHexPolishStepF, the early "outside" exits A and B). Tolerances come from
+// by more than kHexPolishStepF, the early "outside" exits A, B and C). Tolerances come from
 // format/geometry/cyl_math.glsl, the single definition the C++ side also compiles. Keep the two
 // in lockstep: the stored bounds (format/geometry/error_model.h) are only valid for exactly this
 // arithmetic, and the GPU tests compare verdicts, (u, v, w) and counters bit for bit.
@@ -38,6 +38,27 @@ bool hex_pushes_past_clamp(vec3 uvw, vec3 step) {
     float lo = -kHexClampMarginF, hi = 1.0f + kHexClampMarginF;
     return (uvw.x == lo && step.x < 0.0f) || (uvw.x == hi && step.x > 0.0f) || (uvw.y == lo && step.y < 0.0f) ||
            (uvw.y == hi && step.y > 0.0f) || (uvw.z == lo && step.z < 0.0f) || (uvw.z == hi && step.z > 0.0f);
+}
+
+// Exit C's test: d beyond a slab of the corners' hull, grown by margin (hex_detail::outside_corner_hull).
+bool hex_outside_corner_hull(vec3 q[8], vec3 d, float margin) {
+    vec3 au = 0.25f * ((q[1] - q[0]) + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]));
+    vec3 av = 0.25f * ((q[3] - q[0]) + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]));
+    vec3 aw = 0.25f * ((q[4] - q[0]) + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]));
+    vec3 normals[3] = vec3[3](cross(av, aw), cross(aw, au), cross(au, av));
+    for (int k = 0; k < 3; ++k) {
+        vec3 n = normals[k];
+        float lo = 0.0f;  // n · q[0], q[0] = 0
+        float hi = 0.0f;
+        for (int i = 1; i < 8; ++i) {
+            lo = min(lo, dot(n, q[i]));
+            hi = max(hi, dot(n, q[i]));
+        }
+        float grow = margin * (abs(n.x) + abs(n.y) + abs(n.z));
+        float t = dot(n, d);
+        if (t > hi + grow || t < lo - grow) return true;
+    }
+    return false;
 }
 
 // The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
@@ -105,6 +126,9 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject) {
     int pinned = 0;
     bool polished = false;
     for (int it = 0; it <= kHexMaxIterationsF; ++it) {
+        // Exit C: not decided yet, and outside the corners' hull.
+        if (it == kHexHullIterationF && hex_outside_corner_hull(q, d, margin))
+            return HexLocation(false, true, kHexOutcomeOutsideEarly, loc.iterations, uvw);
         float n[8] = hex_trilinear_weights(uvw);
         vec3 x = vec3(0.0f);
         for (int i = 0; i < 8; ++i) x += n[i] * q[i];
@@ -154,7 +178,7 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject) {
         last_len = len;
         uvw = next;
     }
-    // 4. No convergence: reported, never silent.
+    // 5. No convergence: reported, never silent.
     loc.uvw = uvw;
     return loc;
 }

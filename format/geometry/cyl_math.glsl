@@ -46,11 +46,13 @@ CYL_CONST float kHexStepCapF = 0.5f;
 CYL_CONST float kHexClampMarginF = 0.5f;
 CYL_CONST float kHexRejectMarginF = 6.0f * kHexTauF + 2.0f * kHexConvergeF;  // of the cell's extent
 CYL_CONST float kHexPolishStepF = 0.25f * kHexTauF;
-// Early "outside" (format/geometry/hex_predicate.h, exits A and B): Newton steps in a row that
-// push a coordinate pinned on the clamp bound further out, and the ratio of one step's length
-// to the one before below which Newton counts as contracting.
+// Early "outside" (format/geometry/hex_predicate.h, exits A, B and C): Newton steps in a row
+// that push a coordinate pinned on the clamp bound further out; the ratio of one step's length
+// to the one before below which Newton counts as contracting; the iteration at which a point
+// not yet decided is tested against the corners' hull.
 CYL_CONST int kHexPinnedStepsF = 2;
 CYL_CONST float kHexContractionF = 0.5f;
+CYL_CONST int kHexHullIterationF = 6;
 
 // How a predicate call ended (HexOutcome in hex_predicate.h; the shaders' HexLocation.outcome).
 CYL_CONST int kHexOutcomeInside = 0;

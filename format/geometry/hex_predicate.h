@@ -25,8 +25,34 @@
 //      boundary-layer cells of the inlet (S/t ≈ 90–150), four times τ, so points inside by 2τ
 //      were rejected; the polished iterate is within the float floor (≈ 1e-6 there) instead.
 //      The verdict is always taken at an iterate whose residual passed, so error_model.h holds.
-//   4. A singular or non-finite step, or kMaxIterations steps without convergence, returns
-//      converged = false: "not inside", and the caller can count it.
+//   4. Early "outside" (not in HexMode::kFullIterations). A point outside the cell but inside
+//      its grown box has its preimage beyond the clamp box, or none: Newton then runs to the
+//      limit (11–22% of the calls a point-location workload makes on the pump did). Three exits
+//      end such calls with kOutsideEarly:
+//      A. Pinned: kPinnedSteps = 2 full Newton steps in a row each push a coordinate that sits
+//         on the clamp bound further out. The linearisation at two different iterates puts the
+//         preimage beyond a face by more than the clamp's ½; the returned uvw (on the bound)
+//         names that face. One step was not enough on the C-shaped cells.
+//      B. Contracting: a full step δ with ‖δ‖∞ ≤ kContraction·(the last one) = ½ of it leads to
+//         an iterate outside the unit cube by more than 2‖δ‖∞ + τ. While Newton contracts by
+//         ½ or better, the steps still to come sum to at most ‖δ‖∞, so the limit, and the
+//         iterate the residual test would take, lies outside [−τ, 1+τ]³ with room to spare.
+//      C. Outside the corner hull: once, at iteration kHullIteration = 6 (later than valid cells
+//         converge), d is tested against the 6 slabs of the corners' convex hull normal to the
+//         cell's mean face directions, grown by the box reject's margin. The cell lies in its
+//         corners' hull (its points are convex combinations of them), and a point the residual
+//         test accepts at ψ ∈ [−τ, 1+τ]³ lies within (5.2τ + √3(ε + 32u))·S of it
+//         (error_model.h, steps 1 and 2): under kRejectMargin·S = (6τ + 2ε)·S, with room for
+//         the rounding of the slabs' dot products (≈ 4u of their size).
+//      C is a bound; A and B rest on how Newton behaves. None of them can accept: acceptance
+//      comes only from the residual test, at the very iterate the iteration without exits
+//      reaches, so the stored bounds stand; an exit could only reject what the full iteration
+//      would accept, and tests/bounds (hex_early_exit_test) finds no such call on the corpus
+//      and the pump, nor a changed (u, v, w). A walk to a neighbour reads the exit face from
+//      uvw (exit_face); kNewtonOnly skips step 1 so that every outside verdict carries it.
+//   5. A singular or non-finite step, or kMaxIterations steps without convergence, returns
+//      kNotConverged: "not inside", and the caller can count it. With the exits it is rare:
+//      collapsed cells, and points inside the corner hull that Newton cannot settle.
 //
 // Tolerances. τ must exceed the parametric error with which the arithmetic locates a point on
 // a shared face, or the point would fall into a crack between neighbours; ε (kConverge) must
@@ -64,6 +90,7 @@ struct HexPredicateTraits<float> {
     static constexpr float kPolishStep = glsl::kHexPolishStepF;
     static constexpr int kPinnedSteps = glsl::kHexPinnedStepsF;
     static constexpr float kContraction = glsl::kHexContractionF;
+    static constexpr int kHullIteration = glsl::kHexHullIterationF;
     static constexpr float kUnitRoundoff = 5.9604644775390625e-8f;  // 2^-24
 };
 
@@ -79,6 +106,7 @@ struct HexPredicateTraits<double> {
     static constexpr double kPolishStep = kTau / 4;
     static constexpr int kPinnedSteps = glsl::kHexPinnedStepsF;
     static constexpr double kContraction = glsl::kHexContractionF;
+    static constexpr int kHullIteration = glsl::kHexHullIterationF;
     static constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
 };
 
@@ -152,6 +180,29 @@ bool pushes_past_clamp(Vec3<T> uvw, Vec3<T> step) {
     constexpr T lo = -HexPredicateTraits<T>::kClampMargin, hi = T(1) + HexPredicateTraits<T>::kClampMargin;
     return (uvw.x == lo && step.x < T(0)) || (uvw.x == hi && step.x > T(0)) || (uvw.y == lo && step.y < T(0)) ||
            (uvw.y == hi && step.y > T(0)) || (uvw.z == lo && step.z < T(0)) || (uvw.z == hi && step.z > T(0));
+}
+
+// Exit C's test: d beyond one of the 6 slabs of the corners' convex hull normal to the cell's
+// mean face directions (n_u = ā_v × ā_w, ā_u the mean of the four u edges, ...), grown by
+// `margin` in the ∞-norm's dual (‖n‖₁ ≥ ‖n‖₂). A non-finite value makes every comparison false.
+template <class T>
+bool outside_corner_hull(const std::array<Vec3<T>, 8>& q, Vec3<T> d, T margin) {
+    const Vec3<T> au = T(0.25) * ((q[1] - q[0]) + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]));
+    const Vec3<T> av = T(0.25) * ((q[3] - q[0]) + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]));
+    const Vec3<T> aw = T(0.25) * ((q[4] - q[0]) + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]));
+    const std::array<Vec3<T>, 3> normals = {cross(av, aw), cross(aw, au), cross(au, av)};
+    for (int k = 0; k < 3; ++k) {
+        const Vec3<T> n = normals[k];
+        T lo = T(0), hi = T(0);  // n · q[0], q[0] = 0
+        for (int i = 1; i < 8; ++i) {
+            lo = std::fmin(lo, dot(n, q[i]));
+            hi = std::fmax(hi, dot(n, q[i]));
+        }
+        const T grow = margin * (std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z));
+        const T t = dot(n, d);
+        if (t > hi + grow || t < lo - grow) return true;
+    }
+    return false;
 }
 
 // The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
@@ -237,6 +288,9 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, H
         return out;
     };
     for (int it = 0; it <= Traits::kMaxIterations; ++it) {
+        // Exit C: not decided yet, and outside the corners' hull.
+        if (early_exit && it == Traits::kHullIteration && hex_detail::outside_corner_hull(q, d, margin))
+            return outside_early(uvw);
         const std::array<T, 8> n = hex_detail::trilinear_weights(uvw);
         Vec3<T> x{};
         for (int i = 0; i < 8; ++i) x += n[i] * q[i];
@@ -280,7 +334,7 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, H
         }
         if (len > Traits::kStepCap) step = (Traits::kStepCap / len) * step;
         const Vec3<T> next = hex_detail::clamp_uvw(uvw + step);
-        // Early exits (the header explains why each is safe). A: pinned on the clamp bound.
+        // Early exits (the header's step 4 says why each is safe). A: pinned on the clamp bound.
         pinned = hex_detail::pushes_past_clamp(uvw, step) ? pinned + 1 : 0;
         if (early_exit && pinned >= Traits::kPinnedSteps) return outside_early(uvw);
         // B: contracting, and outside the cube by more than the remaining steps can cover.
@@ -290,7 +344,7 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, H
         last_len = len;
         uvw = next;
     }
-    // 4. No convergence: reported, never silent.
+    // 5. No convergence: reported, never silent.
     out.uvw = uvw;
     return out;
 }

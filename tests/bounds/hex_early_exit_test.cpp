@@ -144,7 +144,7 @@ TEST_CASE("predicate early exits: curved corpus cells keep every verdict and agr
                                      std::pair{"seam_hair", corpus::seam_hair_cells()}}) {
         const ExitStats s = check_mesh(name, mesh, 1, 3000);
         CHECK(s.decided_where_full_gave_up > 0);
-        CHECK(s.not_converged * 4 <= s.full_not_converged);
+        CHECK(s.not_converged * 10 <= s.full_not_converged);
     }
 }
 
@@ -161,7 +161,7 @@ TEST_CASE("predicate early exits: pump cells keep every verdict, and not converg
         const CellMesh mesh = pump_cells(part);
         const ExitStats s = check_mesh(std::string(pump_part_name(part)), mesh, 7, 200);
         CHECK(s.full_not_converged > s.calls / 50);
-        CHECK(s.not_converged * 200 <= s.calls);
+        CHECK(s.not_converged * 2000 <= s.calls);
     }
 }
 
