@@ -3,14 +3,17 @@
 // the predicate's outcomes (inside, outside by the box, outside by Newton converged or stopped
 // early, not converged) and Newton's iterations per outcome over the predicate calls a real
 // point-location workload makes (every candidate cell of the cylindrical grid leaf that holds
-// a sample point), in float (the GPU's arithmetic) and double (the CPU path), each with the
-// early exits and without them (HexMode::kFullIterations), and the verdicts they change.
+// a sample point), each with the early exits and without them (HexMode::kFullIterations), and
+// the verdicts they change. Two workloads: points half in random cells and half uniform in the
+// part's box, in float (the GPU's arithmetic) and double (the CPU path); and the samples of the
+// default 768×768 view along its rays (bench/bench_support.h), in float.
 //
-//   geometry_bench [--scale S] [--parts diffuser,inlet,rotor] [--points N] [--exact-cells N]
-//                  [--threads N]
+//   geometry_bench [--scale S] [--parts diffuser,inlet,rotor|none] [--mesh FILE]... [--points N]
+//                  [--exact-cells N] [--threads N]
 //
 // --exact-cells 0 (the default) checks every cell; the check runs over all threads, each on
-// its own slice of the cells.
+// its own slice of the cells. A mesh file is prepared as cylacc-bake stores it (the seam turn
+// included) and sampled at cylacc-render's default step, the pump at the paper's.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -38,23 +41,29 @@ using namespace cylacc;
 using bench::Clock;
 using bench::seconds_since;
 struct Options : bench::PumpRun {
+    std::vector<std::string> meshes;
     std::size_t points = 1'000'000;
     std::size_t exact_cells = 0;  // 0: every cell
 
     Options() = default;
     explicit Options(const ParsedArgs& args)
-        : PumpRun(args), points(args.integer<std::size_t>("--points")), exact_cells(args.integer<std::size_t>("--exact-cells")) {}
+        : PumpRun(args),
+          meshes(args.all("--mesh")),
+          points(args.integer<std::size_t>("--points")),
+          exact_cells(args.integer<std::size_t>("--exact-cells")) {}
 };
 
 const Options kDefaults;
 
 const ToolSpec kGeometryBench = bench::pump_program(
-    "geometry_bench", "stored bounds, the CGAL exact check and Newton's iterations on the synthetic pump",
+    "geometry_bench", "stored bounds, the CGAL exact check and the predicate's outcomes on the synthetic pump",
     {
-        option::integer("--points", "N", "Sample points of the Newton workload.", 1).with_default(kDefaults.points),
+        option::text("--mesh", "FILE", "Also a mesh file cylacc-bake reads, named by its stem.").with_repeats(),
+        option::integer("--points", "N", "Sample points of each predicate workload.", 1).with_default(kDefaults.points),
         option::integer("--exact-cells", "N", "Cells the exact check covers, an evenly strided sample beyond; 0 = all.", 0)
             .with_default(kDefaults.exact_cells),
-    });
+    },
+    bench::parts_option().with_words({"none"}));
 
 // The exact check over `threads` slices of the cells, merged.
 ExactCheckReport exact_check_parallel(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds,
@@ -97,6 +106,7 @@ ExactCheckReport exact_check_parallel(const CellMeshView& mesh, std::span<const 
 
 constexpr int kHistogramBins = 34;  // iterations 0..32, and one bin for "more"
 constexpr int kOutcomes = 5;        // HexOutcome
+constexpr int kTimingRuns = 3;      // the machine is shared
 constexpr std::array<const char*, kOutcomes> kOutcomeNames = {"inside", "outside-box", "outside-converged",
                                                                "outside-early", "not-converged"};
 
@@ -166,71 +176,86 @@ void print_newton(const char* what, const NewtonStats& s) {
 // The workload in float and double, with the early exits (the default) and without them.
 template <class T>
 void newton_report(const char* precision, const CellMeshView& mesh, const GridView& grid, std::span<const Vec3f> points) {
-    const NewtonStats full = newton_workload<T>(mesh, grid, points, HexMode::kFullIterations, false);
-    NewtonStats early = newton_workload<T>(mesh, grid, points, HexMode::kBoxReject, false);
+    // Timed without the comparison, the two modes in turn, each the best of kTimingRuns runs.
+    NewtonStats full, early;
+    for (int run = 0; run < kTimingRuns; ++run) {
+        const NewtonStats f = newton_workload<T>(mesh, grid, points, HexMode::kFullIterations, false);
+        const NewtonStats e = newton_workload<T>(mesh, grid, points, HexMode::kBoxReject, false);
+        if (run == 0 || f.seconds < full.seconds) full = f;
+        if (run == 0 || e.seconds < early.seconds) early = e;
+    }
     early.verdict_changes = newton_workload<T>(mesh, grid, points, HexMode::kBoxReject, true).verdict_changes;
     print_newton((std::string(precision) + ", full iterations").c_str(), full);
     print_newton((std::string(precision) + ", early exits").c_str(), early);
+}
+
+// Half inside random cells (random parametric coordinates mapped through the trilinear map),
+// half uniform in the part's box, so both accepting and rejecting calls are counted.
+std::vector<Vec3f> mixed_points(const bench::PreparedPart& part, std::size_t count) {
+    const CellMeshView cells = part.mesh.view();
+    std::mt19937_64 rng(12345);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const AabbD& box = part.box;
+    std::vector<Vec3f> points(count);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (i % 2 == 0) {
+            const std::size_t c = std::min(cells.hexes.size() - 1, std::size_t(unit(rng) * double(cells.hexes.size())));
+            const auto corners = cell_corners(cells, c);
+            const double u = unit(rng), v = unit(rng), w = unit(rng);
+            Vec3d p{};
+            for (int k = 0; k < 8; ++k) {
+                const double wk = (kHexCornerUvw[k][0] ? u : 1 - u) * (kHexCornerUvw[k][1] ? v : 1 - v) *
+                                  (kHexCornerUvw[k][2] ? w : 1 - w);
+                p += wk * corners[k];
+            }
+            points[i] = {float(p.x), float(p.y), float(p.z)};
+        } else {
+            points[i] = {float(box.lo.x + unit(rng) * (box.hi.x - box.lo.x)),
+                         float(box.lo.y + unit(rng) * (box.hi.y - box.lo.y)),
+                         float(box.lo.z + unit(rng) * (box.hi.z - box.lo.z))};
+        }
+    }
+    return points;
+}
+
+void run_part(const Options& o, const bench::PreparedPart& part, double view_step, unsigned threads) {
+    const CellMeshView cells = part.mesh.view();
+    std::printf("\n%s: %zu cells; stored bounds in %.2f s (%.0f cells/s)\n", part.name.c_str(), cells.hexes.size(),
+                part.bounds_seconds, double(cells.hexes.size()) / part.bounds_seconds);
+
+    auto t = Clock::now();
+    const ExactCheckReport exact = exact_check_parallel(cells, part.bounds, o.exact_cells, threads);
+    std::printf("    CGAL exact check: %zu cells in %.1f s wall (%.1f us per cell per thread), %zu violations "
+                "(r_min %zu, theta %zu, axis %zu), %zu theta undecided, %zu axis cells, %zu inverted\n",
+                exact.cells_checked, seconds_since(t), 1e6 * exact.seconds * threads / double(exact.cells_checked),
+                exact.violations, exact.r_min_violations, exact.theta_violations, exact.axis_violations,
+                exact.theta_undecided, exact.axis_cells, exact.inverted_cells);
+    std::printf("    r_min slack (exact - stored) / exact: worst %.3g (cell %zu), mean %.3g\n", exact.worst_r_min_slack,
+                exact.worst_r_min_cell, exact.mean_r_min_slack);
+
+    const TwoLevelGrid grid = build_two_level_grid(part.bounds, StructureSpace::kCylindrical);
+    const std::vector<Vec3f> mixed = mixed_points(part, o.points);
+    std::printf("    predicate workload: candidates of the cylindrical grid leaf of %zu points, half in random cells, "
+                "half uniform in the box (one thread)\n", mixed.size());
+    newton_report<float>("float", cells, grid.view(), mixed);
+    newton_report<double>("double", cells, grid.view(), mixed);
+
+    bench::ViewConfig view{.step = view_step};
+    view.stride = bench::stride_for(part.box, view, o.points);
+    const bench::ViewSamples samples = bench::make_view_samples(part.box, view);
+    std::printf("    predicate workload: candidates of the cylindrical grid leaf of %zu view-ray samples (768x768 default "
+                "view, stride %u, step %g; one thread)\n", samples.points.size(), view.stride, view.step);
+    newton_report<float>("float", cells, grid.view(), samples.points);
 }
 
 int run(const Options& o) {
     const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     std::printf("machine: %s\nscale %g, %zu sample points, threads %u\n", bench::machine_info().line().c_str(), o.scale,
                 o.points, threads);
-    for (PumpPart part : o.parts) {
-        PumpConfig config;
-        config.scale = o.scale;
-        config.fields = false;
-        const HexMesh mesh = make_pump_part(part, config);
-        auto t = Clock::now();
-        const CellMesh cells = make_cell_mesh(mesh, AxisFrame{});
-        const std::vector<CellBounds<float>> bounds = compute_stored_bounds(cells.view(), threads);
-        const double bounds_seconds = seconds_since(t);
-        std::printf("\n%s: %zu cells; stored bounds in %.2f s (%.0f cells/s)\n", std::string(pump_part_name(part)).c_str(),
-                    cells.hexes.size(), bounds_seconds, double(cells.hexes.size()) / bounds_seconds);
-
-        t = Clock::now();
-        const ExactCheckReport exact = exact_check_parallel(cells.view(), bounds, o.exact_cells, threads);
-        std::printf("    CGAL exact check: %zu cells in %.1f s wall (%.1f us per cell per thread), %zu violations "
-                    "(r_min %zu, theta %zu, axis %zu), %zu theta undecided, %zu axis cells, %zu inverted\n",
-                    exact.cells_checked, seconds_since(t), 1e6 * exact.seconds * threads / double(exact.cells_checked),
-                    exact.violations, exact.r_min_violations, exact.theta_violations, exact.axis_violations,
-                    exact.theta_undecided, exact.axis_cells, exact.inverted_cells);
-        std::printf("    r_min slack (exact - stored) / exact: worst %.3g (cell %zu), mean %.3g\n", exact.worst_r_min_slack,
-                    exact.worst_r_min_cell, exact.mean_r_min_slack);
-
-        // Sample points: half inside random cells (random parametric coordinates mapped through
-        // the trilinear map), half uniform in the part's box, so both accepting and rejecting
-        // calls are counted.
-        const TwoLevelGrid grid = build_two_level_grid(bounds, StructureSpace::kCylindrical);
-        std::mt19937_64 rng(12345);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
-        AabbD box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
-        for (const Vec3f& p : cells.positions)
-            for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], double(p[a])), box.hi[a] = std::max(box.hi[a], double(p[a]));
-        std::vector<Vec3f> points(o.points);
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            if (i % 2 == 0) {
-                const std::size_t c = std::min(cells.hexes.size() - 1, std::size_t(unit(rng) * double(cells.hexes.size())));
-                const auto corners = cell_corners(cells.view(), c);
-                const double u = unit(rng), v = unit(rng), w = unit(rng);
-                Vec3d p{};
-                for (int k = 0; k < 8; ++k) {
-                    const double wk = (kHexCornerUvw[k][0] ? u : 1 - u) * (kHexCornerUvw[k][1] ? v : 1 - v) *
-                                      (kHexCornerUvw[k][2] ? w : 1 - w);
-                    p += wk * corners[k];
-                }
-                points[i] = {float(p.x), float(p.y), float(p.z)};
-            } else {
-                points[i] = {float(box.lo.x + unit(rng) * (box.hi.x - box.lo.x)),
-                             float(box.lo.y + unit(rng) * (box.hi.y - box.lo.y)),
-                             float(box.lo.z + unit(rng) * (box.hi.z - box.lo.z))};
-            }
-        }
-        std::printf("    predicate workload: candidates of the cylindrical grid leaf of %zu points (one thread)\n",
-                    points.size());
-        newton_report<float>("float", cells.view(), grid.view(), points);
-        newton_report<double>("double", cells.view(), grid.view(), points);
+    for (PumpPart part : o.parts) run_part(o, bench::prepare_part(part, o.scale, threads), bench::paper_step(part), threads);
+    for (const std::string& path : o.meshes) {
+        const bench::PreparedPart part = bench::prepare_mesh_file(path, threads);
+        run_part(o, part, default_step_for(part.box), threads);
     }
     return 0;
 }
