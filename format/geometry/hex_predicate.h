@@ -33,17 +33,19 @@
 //         on the clamp bound further out. The linearisation at two different iterates puts the
 //         preimage beyond a face by more than the clamp's ½; the returned uvw (on the bound)
 //         names that face. One step was not enough on the C-shaped cells.
-//      B. Contracting: a full step δ with ‖δ‖∞ ≤ kContraction·(the last one) = ½ of it leads to
-//         an iterate outside the unit cube by more than 2‖δ‖∞ + τ. While Newton contracts by
-//         ½ or better, the steps still to come sum to at most ‖δ‖∞, so the limit, and the
-//         iterate the residual test would take, lies outside [−τ, 1+τ]³ with room to spare.
+//      B. Contracting: a full step δ at most kContraction = ½ as long (∞-norm) as the full step
+//         before it leads to an iterate outside the unit cube by more than 2‖δ‖∞ + τ. While
+//         Newton contracts by ½ or better, the steps still to come sum to at most ‖δ‖∞, so the
+//         limit, and the iterate the residual test would take, lies outside [−τ, 1+τ]³ with
+//         room to spare; uvw is that iterate.
 //      C. Outside the corner hull: once, at iteration kHullIteration = 6 (later than valid cells
 //         converge), d is tested against the 6 slabs of the corners' convex hull normal to the
 //         cell's mean face directions, grown by the box reject's margin. The cell lies in its
 //         corners' hull (its points are convex combinations of them), and a point the residual
 //         test accepts at ψ ∈ [−τ, 1+τ]³ lies within (5.2τ + √3(ε + 32u))·S of it
 //         (error_model.h, steps 1 and 2): under kRejectMargin·S = (6τ + 2ε)·S, with room for
-//         the rounding of the slabs' dot products (≈ 4u of their size).
+//         the rounding of the slabs' dot products (≈ 6u of their size). uvw is where Newton
+//         stood, a direction rather than a certain face.
 //      C is a bound; A and B rest on how Newton behaves. None of them can accept: acceptance
 //      comes only from the residual test, at the very iterate the iteration without exits
 //      reaches, so the stored bounds stand; an exit could only reject what the full iteration
@@ -115,7 +117,7 @@ enum class HexOutcome : int {
     kInside = glsl::kHexOutcomeInside,
     kOutsideBox = glsl::kHexOutcomeOutsideBox,              // grown corner box, no iteration
     kOutsideConverged = glsl::kHexOutcomeOutsideConverged,  // converged outside [−τ, 1+τ]³
-    kOutsideEarly = glsl::kHexOutcomeOutsideEarly,          // exit A or B: outside for certain
+    kOutsideEarly = glsl::kHexOutcomeOutsideEarly,          // exit A, B or C: outside for certain
     kNotConverged = glsl::kHexOutcomeNotConverged,          // singular step or iteration limit
 };
 
@@ -131,7 +133,7 @@ enum class HexMode {
 // inside: the verdict (outcome kInside). converged: the verdict is decided (any outcome but
 // kNotConverged, which the caller reports as not inside). iterations: Newton steps taken, 0
 // for kOutsideBox. uvw: the last iterate; on an outside verdict from Newton it lies beyond the
-// face the point lies past (exit_face), on kOutsideBox it is (0, 0, 0).
+// face the point lies past (exit_face; after exit C only roughly), on kOutsideBox it is 0.
 template <class T>
 struct HexLocation {
     bool inside = false;
