@@ -244,7 +244,7 @@ types:
         repeat: expr
         repeat-expr: 8
   cell_neighbours:
-    doc: the cell across each of the six faces (2·a + s where coordinate a equals s), or 0xffffffff
+    doc: the cell across faces w = 0, w = 1, v = 0, v = 1, u = 0, u = 1, or 0xffffffff
     seq:
       - id: across
         type: u4

@@ -12,7 +12,7 @@
 #include "format/geometry/cyl_math.glsl"
 
 // outcome: a kHexOutcome* of format/geometry/cyl_math.glsl (HexOutcome); uvw: the last iterate,
-// beyond the face the point lies past on an outside verdict from Newton (hex_exit_face).
+// beyond the face the point lies past on an outside verdict from Newton (hex_exit_face, format/geometry/cell_neighbours.h).
 struct HexLocation {
     bool inside;
     bool converged;  // decided: any outcome but kHexOutcomeNotConverged
@@ -72,15 +72,6 @@ vec3 hex_newton_step(vec3 q[8], vec3 uvw, vec3 res) {
     float det = dot(ju, c_vw);
     float inv = 1.0f / det;
     return vec3(dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv);
-}
-
-// The face (an index into kHexFaces of format/geometry/hex.h) an outside verdict's uvw lies
-// beyond, exit_face: the coordinate furthest outside [0, 1] and its side; ties go to u, then v.
-int hex_exit_face(vec3 uvw) {
-    float du = abs(uvw.x - 0.5f), dv = abs(uvw.y - 0.5f), dw = abs(uvw.z - 0.5f);
-    if (du >= dv && du >= dw) return uvw.x > 0.5f ? 5 : 4;
-    if (dv >= dw) return uvw.y > 0.5f ? 3 : 2;
-    return uvw.z > 0.5f ? 1 : 0;
 }
 
 HexLocation hex_decide(vec3 at, int it) {

@@ -19,10 +19,10 @@ vec3 g_cell_corners[8];
 vec3 g_cell_uvw;
 
 // One predicate call on mesh cell `cell`, counted as locate_test_cell_at counts it; false for a
-// bad index. box_reject false: the walk's test (HexBoxTest::kSkip), whose outside verdict keeps
+// bad index. box_reject false: the walk's test (HexMode::kNewtonOnly), whose outside verdict keeps
 // Newton's iterate in g_cell_uvw.
 bool mesh_load_and_test_cell(uint cell, vec3 p, bool box_reject, out HexLocation loc) {
-    loc = HexLocation(false, false, 0, vec3(0.0f));
+    loc = HexLocation(false, false, kHexOutcomeNotConverged, 0, vec3(0.0f));
     if (!section_has(P.hexes, cell)) {
         ++W.invalid_references;
         return false;
@@ -39,7 +39,7 @@ bool mesh_load_and_test_cell(uint cell, vec3 p, bool box_reject, out HexLocation
         g_cell_corners[k] = vec3(c.x, c.y, c.z);
     }
     ++W.cells_tested;
-    loc = locate_in_hex_box(g_cell_corners, p, box_reject);
+    loc = box_reject ? locate_in_hex(g_cell_corners, p) : locate_in_hex_newton_only(g_cell_corners, p);
     W.loop_iterations += uint(loc.iterations) + 1u;  // Newton steps, and the final residual check
     if (!loc.converged) {
         ++W.not_converged;

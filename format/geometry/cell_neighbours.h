@@ -5,12 +5,9 @@
 //                    kNoCell where no single cell shares that face (the boundary, a face split by
 //                    hanging nodes, an interface between non-conforming blocks)
 //
-// Faces are numbered by the parametric coordinate that leaves the cell through them: face
-// 2·a + s is the face where coordinate a (0: u, 1: v, 2: w) equals s (0 or 1). In VTK corner
-// order (format/geometry/hex.h) their corners are
-//   0: u = 0  {0, 3, 7, 4}     1: u = 1  {1, 2, 6, 5}
-//   2: v = 0  {0, 1, 5, 4}     3: v = 1  {3, 2, 6, 7}
-//   4: w = 0  {0, 1, 2, 3}     5: w = 1  {4, 5, 6, 7}
+// Faces are numbered as kHexFaces of format/geometry/hex.h numbers them, by the parametric
+// coordinate that leaves the cell through them:
+//   0: w = 0   1: w = 1   2: v = 0   3: v = 1   4: u = 0   5: u = 1
 // Two cells are neighbours across a face when the face's four vertex indices are the same set
 // in both and in no third cell (preprocess/mesh/face_neighbours.h builds the section).
 #ifndef CYLACC_FORMAT_CELL_NEIGHBOURS_H
@@ -35,7 +32,7 @@ CYLACC_GPU_CONST(uint, kWalkMaxCells, 4u);
 CYLACC_GPU_FN uint hex_exit_face(vec3 uvw) {
     float worst = 0.0f;
     uint face = kWalkLost;
-    float beyond[6] = {-uvw.x, uvw.x - 1.0f, -uvw.y, uvw.y - 1.0f, -uvw.z, uvw.z - 1.0f};
+    float beyond[6] = {-uvw.z, uvw.z - 1.0f, -uvw.y, uvw.y - 1.0f, -uvw.x, uvw.x - 1.0f};
     for (uint f = 0u; f < kHexFaceCount; ++f) {
         if (beyond[f] > worst) {
             worst = beyond[f];
@@ -68,10 +65,6 @@ static_assert(sizeof(CellNeighbourRow) == 24);
 inline std::span<const std::uint32_t> flat_neighbours(std::span<const CellNeighbourRow> rows) {
     return {rows.empty() ? nullptr : rows.front().data(), rows.size() * kHexFaceCount};
 }
-
-// The corners of each face, in the order of the table above.
-inline constexpr std::array<std::array<std::uint8_t, 4>, 6> kHexFaceCorners{{
-    {0, 3, 7, 4}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 2, 6, 7}, {0, 1, 2, 3}, {4, 5, 6, 7}}};
 
 }  // namespace cylacc
 #endif

@@ -51,7 +51,7 @@
 //      reaches, so the stored bounds stand; an exit could only reject what the full iteration
 //      would accept, and tests/bounds (hex_early_exit_test) finds no such call on the corpus
 //      and the pump, nor a changed (u, v, w). A walk to a neighbour reads the exit face from
-//      uvw (exit_face); kNewtonOnly skips step 1 so that every outside verdict carries it.
+//      uvw (hex_exit_face, format/geometry/cell_neighbours.h); kNewtonOnly skips step 1 so that every outside verdict carries it.
 //   5. A singular or non-finite step, or kMaxIterations steps without convergence, returns
 //      kNotConverged: "not inside", and the caller can count it. With the exits it is rare:
 //      collapsed cells, and points inside the corner hull that Newton cannot settle.
@@ -133,7 +133,7 @@ enum class HexMode {
 // inside: the verdict (outcome kInside). converged: the verdict is decided (any outcome but
 // kNotConverged, which the caller reports as not inside). iterations: Newton steps taken, 0
 // for kOutsideBox. uvw: the last iterate; on an outside verdict from Newton it lies beyond the
-// face the point lies past (exit_face; after exit C only roughly), on kOutsideBox it is 0.
+// face the point lies past (hex_exit_face of format/geometry/cell_neighbours.h; after exit C only roughly), on kOutsideBox it is 0.
 template <class T>
 struct HexLocation {
     bool inside = false;
@@ -225,16 +225,6 @@ Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
 }
 
 }  // namespace hex_detail
-
-// The face (an index into kHexFaces) that an outside verdict's uvw lies beyond: the coordinate
-// furthest outside [0, 1] and its side. Ties go to u, then v.
-template <class T>
-int exit_face(Vec3<T> uvw) {
-    const T du = std::fabs(uvw.x - T(0.5)), dv = std::fabs(uvw.y - T(0.5)), dw = std::fabs(uvw.z - T(0.5));
-    if (du >= dv && du >= dw) return uvw.x > T(0.5) ? 5 : 4;
-    if (dv >= dw) return uvw.y > T(0.5) ? 3 : 2;
-    return uvw.z > T(0.5) ? 1 : 0;
-}
 
 template <class T>
 HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, HexMode mode = HexMode::kBoxReject) {

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "format/geometry/cell_neighbours.h"
+#include "format/geometry/hex.h"
 
 namespace cylacc {
 namespace {
@@ -28,7 +29,7 @@ std::vector<CellNeighbourRow> compute_face_neighbours(const CellMeshView& mesh) 
     for (std::size_t c = 0; c < cells; ++c) {
         for (std::uint32_t f = 0; f < kHexFaceCount; ++f) {
             FaceKey key{{}, static_cast<std::uint32_t>(c), f};
-            for (int k = 0; k < 4; ++k) key.vertices[k] = mesh.hexes[c][kHexFaceCorners[f][k]];
+            for (int k = 0; k < 4; ++k) key.vertices[k] = mesh.hexes[c][static_cast<std::size_t>(kHexFaces[f][k])];
             std::sort(key.vertices.begin(), key.vertices.end());
             // A repeated vertex: the face is collapsed (an axis cell's), and matching it by its
             // vertex set could pair it with an unrelated collapsed face.

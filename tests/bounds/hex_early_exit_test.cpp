@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "format/geometry/cell_neighbours.h"
 #include "format/geometry/hex_predicate.h"
 #include "format/geometry/locate.h"
 #include "preprocess/synthetic/synthetic_pump.h"
@@ -193,13 +194,13 @@ TEST_CASE("predicate early exits: an outside verdict's uvw names the face the po
                 const HexLocation<float> loc = locate_in_hex(cf, p, HexMode::kNewtonOnly);
                 INFO("cell " << i << " face " << face << " depth " << depth);
                 REQUIRE((loc.outcome == HexOutcome::kOutsideConverged || loc.outcome == HexOutcome::kOutsideEarly));
-                CHECK(exit_face(loc.uvw) == face);
+                CHECK(gpu::hex_exit_face(loc.uvw) == static_cast<std::uint32_t>(face));
                 early += loc.outcome == HexOutcome::kOutsideEarly;
                 ++checked;
                 // The default mode may stop at the box instead; when Newton decides, it agrees.
                 const HexLocation<float> boxed = locate_in_hex(cf, p);
                 CHECK(!boxed.inside);
-                if (boxed.outcome != HexOutcome::kOutsideBox) CHECK(exit_face(boxed.uvw) == face);
+                if (boxed.outcome != HexOutcome::kOutsideBox) CHECK(gpu::hex_exit_face(boxed.uvw) == static_cast<std::uint32_t>(face));
             }
         }
     }

@@ -29,7 +29,7 @@ std::vector<CellNeighbourRow> pairwise_neighbours(const CellMesh& m) {
     const std::size_t n = m.hexes.size();
     const auto face_set = [&](std::size_t c, std::size_t f) {
         std::set<std::uint32_t> s;
-        for (std::uint8_t k : kHexFaceCorners[f]) s.insert(m.hexes[c][k]);
+        for (int k : kHexFaces[f]) s.insert(m.hexes[c][static_cast<std::size_t>(k)]);
         return s;
     };
     CellNeighbourRow none;
@@ -156,12 +156,13 @@ TEST_CASE("faces split by hanging nodes, collapsed faces and faces of three cell
         return Hex{v(x, 0, 0), v(x + 1, 0, 0), v(x + 1, 1, 0), v(x, 1, 0), v(x, 0, 1), v(x + 1, 0, 1), v(x + 1, 1, 1), v(x, 1, 1)};
     };
     m.hexes = {cube(0), cube(1), cube(2)};
+    // Faces 4 and 5 are u = 0 and u = 1 (kHexFaces).
     std::vector<CellNeighbourRow> n = compute_face_neighbours(m.view());
-    CHECK(n[0][1] == 1u);
-    CHECK(n[1][0] == 0u);
-    CHECK(n[1][1] == 2u);
-    CHECK(n[2][0] == 1u);
-    CHECK(n[0][0] == kNoCell);  // the boundary
+    CHECK(n[0][5] == 1u);
+    CHECK(n[1][4] == 0u);
+    CHECK(n[1][5] == 2u);
+    CHECK(n[2][4] == 1u);
+    CHECK(n[0][4] == kNoCell);  // the boundary
     CHECK(count_linked_faces(n) == 4);
 
     Hex hanging = cube(2);
@@ -169,32 +170,34 @@ TEST_CASE("faces split by hanging nodes, collapsed faces and faces of three cell
     hanging[0] = static_cast<std::uint32_t>(m.positions.size() - 1);  // its -x face no longer matches
     m.hexes[2] = hanging;
     n = compute_face_neighbours(m.view());
-    CHECK(n[1][1] == kNoCell);
-    CHECK(n[2][0] == kNoCell);
-    CHECK(n[0][1] == 1u);
+    CHECK(n[1][5] == kNoCell);
+    CHECK(n[2][4] == kNoCell);
+    CHECK(n[0][5] == 1u);
 
     // A third cell on the face between 0 and 1 (a duplicate of cell 1): the face is not one
     // cell's neighbour any more.
     m.hexes[2] = cube(1);
     n = compute_face_neighbours(m.view());
-    CHECK(n[0][1] == kNoCell);
-    CHECK(n[1][0] == kNoCell);
+    CHECK(n[0][5] == kNoCell);
+    CHECK(n[1][4] == kNoCell);
 
-    // A collapsed face (corners 1 and 2 merged): no neighbour even where another cell repeats it.
+    // A collapsed face (corners 1 and 2 merged, so the u = 1 face has three vertices): no
+    // neighbour even where another cell repeats it.
     Hex wedge = cube(0);
     wedge[2] = wedge[1];
     m.hexes = {wedge, wedge};
     n = compute_face_neighbours(m.view());
-    CHECK(n[0][1] == kNoCell);
+    CHECK(n[0][5] == kNoCell);
 }
 
 TEST_CASE("the exit face is the coordinate furthest outside the unit cube") {
-    CHECK(gpu::hex_exit_face({-0.2f, 0.5f, 0.5f}) == 0u);
-    CHECK(gpu::hex_exit_face({1.3f, 0.5f, 0.5f}) == 1u);
+    // Faces as kHexFaces numbers them: w = 0, w = 1, v = 0, v = 1, u = 0, u = 1.
+    CHECK(gpu::hex_exit_face({-0.2f, 0.5f, 0.5f}) == 4u);
+    CHECK(gpu::hex_exit_face({1.3f, 0.5f, 0.5f}) == 5u);
     CHECK(gpu::hex_exit_face({0.5f, -0.01f, 0.5f}) == 2u);
     CHECK(gpu::hex_exit_face({0.5f, 1.01f, 1.005f}) == 3u);
-    CHECK(gpu::hex_exit_face({0.5f, 0.5f, -0.5f}) == 4u);
-    CHECK(gpu::hex_exit_face({1.2f, 0.5f, 1.4f}) == 5u);
+    CHECK(gpu::hex_exit_face({0.5f, 0.5f, -0.5f}) == 0u);
+    CHECK(gpu::hex_exit_face({1.2f, 0.5f, 1.4f}) == 1u);
     CHECK(gpu::hex_exit_face({0.5f, 0.5f, 0.5f}) == gpu::kWalkLost);
     CHECK(gpu::hex_exit_face({1.0f, 0.0f, 1.0f}) == gpu::kWalkLost);  // on the cube: no face is beyond
 }
