@@ -55,6 +55,11 @@ def frame_time_ratio(part_frames, cartesian, cylindrical, paper_fps):
     return f"{ours:.2f} ({r(paper_fps['cartesian'], paper_fps['cylindrical']):.2f})"
 
 
+def render_key(row):
+    """A sweep row's or frame's name: the structure's, with "_coherent" for a coherent render."""
+    return RENDER_NAME[row["structure"]] + ("_coherent" if row.get("coherent") else "")
+
+
 def write_sweep(w, sw):
     """Figure 10's frame time and error: the Vulkan sweep's rows, one line per step."""
     ref = sw["reference"]
@@ -64,8 +69,8 @@ def write_sweep(w, sw):
       "Raw: `sweep/PART/sweep.{csv,json,svg,txt}`.\n")
     by_step = {}
     for row in sw["rows"]:
-        by_step.setdefault(row["step"], {})[RENDER_NAME[row["structure"]]] = row
-    names = [n for n in RENDER_NAME.values() if any(n in v for v in by_step.values())]
+        by_step.setdefault(row["step"], {})[render_key(row)] = row
+    names = [n + c for c in ("", "_coherent") for n in RENDER_NAME.values() if any(n + c in v for v in by_step.values())]
     rows = []
     for step in sorted(by_step):
         e = by_step[step]
@@ -83,7 +88,9 @@ def write_sweep(w, sw):
     spread = max((abs(x["rmse"] - y["rmse"]) for v in by_step.values() for x in v.values() for y in v.values()),
                  default=0.0)
     w(f"RMSE and PSNR are those of every structure at that step (they differ by at most {spread:.1e}: "
-      "each structure finds the same cells), so the structure sets the time and the step sets the error.\n")
+      "each structure finds the same cells), so the structure sets the time and the step sets the error. "
+      "`_coherent`: the same structure behind coherent location (each sample walks from the ray's previous "
+      "cell first).\n")
 
 
 def write_frames(w, part_frames, paper):
@@ -91,8 +98,9 @@ def write_frames(w, part_frames, paper):
     any_frame = next(iter(part_frames.values()))
     w(f"### Vulkan frames, {any_frame['size'][0]}×{any_frame['size'][1]} at the paper's step ({any_frame['step']:.3g} m)\n")
     w(f"`cylacc-render PART.cylacc --structure S --size {any_frame['size'][0]}x{any_frame['size'][1]} --step "
-      f"{any_frame['step']:.3g}` on {any_frame['device']} (early termination on, as in the paper; raw: "
-      "`frames/PART.S.json`).\n")
+      f"{any_frame['step']:.3g} --no-coherence` on {any_frame['device']} (early termination on, as in the paper; raw: "
+      "`frames/PART.S.json`), and without `--no-coherence` (`_coherent`: each sample walks from the ray's "
+      "previous cell first; raw: `frames/PART.S.coherent.json`).\n")
     rows = []
     for name, f in part_frames.items():
         c = f["counters"]
@@ -107,6 +115,10 @@ def write_frames(w, part_frames, paper):
         if a in part_frames and b in part_frames:
             cells.append(f"{'grids' if t == 'table2' else 'BVHs'} {frame_time_ratio(part_frames, a, b, paper[t]['fps'])}")
     w("Cylindrical / Cartesian frame time (the paper's, from its frames per second): " + "; ".join(cells) + ".\n")
+    if "cylindrical_grid" in part_frames:
+        base = part_frames["cylindrical_grid"]["gpu_seconds"]
+        best = min(part_frames.items(), key=lambda kv: kv[1]["gpu_seconds"])
+        w(f"Fastest frame: {best[0]}, {r(base, best[1]['gpu_seconds']):.2f}× the cylindrical grid's.\n")
 
 
 def structures(part):
@@ -121,10 +133,11 @@ def vulkan_results(part_names):
     """The Vulkan frames (frames/PART.STRUCTURE.json) and sweeps (sweep/PART/sweep.json) by part."""
     frames, sweeps = {}, {}
     for part in part_names:
-        for render_name, name in RENDER_NAME.items():
-            f = load(os.path.join("frames", f"{part}.{render_name}.json"))
-            if f:
-                frames.setdefault(part, {})[name] = f
+        for suffix in ("", ".coherent"):
+            for render_name, name in RENDER_NAME.items():
+                f = load(os.path.join("frames", f"{part}.{render_name}{suffix}.json"))
+                if f:
+                    frames.setdefault(part, {})[name + suffix.replace(".", "_")] = f
         sw = load(os.path.join("sweep", part, "sweep.json"))
         if sw:
             sweeps[part] = sw
@@ -135,8 +148,13 @@ PAPER_COLUMNS = ["", "Cartesian", "cylindrical", "ratio", "paper Cartesian", "pa
 PEERS_HEADLINE = "@@PEERS_HEADLINE@@"  # where the peers' headline goes once the peers' sections have filled it
 PEER_RESULTS = (("the tables' parts", "locate_peers_full.json", "vtk_full.json"),
                 ("a small part", "locate_peers_small.json", "vtk_small.json"),
-                ("the real-world mesh the tests use", "locate_peers_real.json", "vtk_real.json"))
+                ("the real-world mesh the tests use", "locate_peers_real.json", "vtk_real.json"),
+                ("meshes other tools made", "locate_peers_meshes.json", "vtk_meshes.json"),
+                ("the tables' parts, uniform points", "locate_peers_full_uniform.json", "vtk_full_uniform.json"),
+                ("meshes other tools made, uniform points", "locate_peers_meshes_uniform.json",
+                 "vtk_meshes_uniform.json"))
 STRUCTURE_NAMES = ("cartesian_grid", "cylindrical_grid", "cartesian_bvh", "cylindrical_bvh")
+COHERENT_NAMES = tuple(n + "_coherent" for n in STRUCTURE_NAMES)
 # locate_peers_bench's Embree entries by name: the report's name and the headline's short one. Results
 # written before the first-hit peers have only the oracle's entry, with no "role": it was the peer.
 EMBREE_PEERS = {"embree_first_hit": ("Embree point query, first hit", "Embree first hit"),
@@ -412,21 +430,30 @@ def embree_description(lp):
 def write_peers_intro(w, label, lp, vk, synthetic):
     """What the peer comparison on one set of parts ran and how to read it."""
     w(f"## Point location beside the peers: {label}" + (f" (scale {lp['scale']})" if synthetic else "") + "\n")
-    if not synthetic:
-        w("`tests/mesh/data/openfoam_mixer.vtu`: OpenFOAM's SRFSimpleFoam mixer tutorial (a 90° sector of a "
-          "stirred mixer about the z axis, 33,600 hexahedra from blockMesh, solved for 200 iterations), as "
-          "OpenFOAM's foamToVTK wrote it (`tests/mesh/data/make_openfoam_mixer.sh`); the view samples use "
-          "cylacc-render's default step, the box diagonal / 512.\n")
-    w(f"Same points for every locator: the view samples at "
-      + ("the paper's step" if synthetic else "the default step") + ", every K-th pixel with K the "
-      f"largest that leaves the number of points shown"
-      + (" (where that number is the tables', these are the tables' very samples)" if synthetic else "")
+    names = [p["part"] for p in lp["parts"]]
+    if "openfoam_mixer" in names:
+        w("`openfoam_mixer` is `tests/mesh/data/openfoam_mixer.vtu`: OpenFOAM's SRFSimpleFoam mixer tutorial (a "
+          "90° sector of a stirred mixer about the z axis, 33,600 hexahedra from blockMesh, solved for 200 "
+          "iterations), as OpenFOAM's foamToVTK wrote it (`tests/mesh/data/make_openfoam_mixer.sh`).\n")
+    if any(n != "openfoam_mixer" for n in names) and not synthetic:
+        w("The other meshes are `bench/meshes/NAME.vtu`, made by OpenFOAM (blockMesh, snappyHexMesh) and gmsh; "
+          "`bench/meshes/README.md` gives each one's provenance; the snappyHexMesh one is read with "
+          "`--skip-non-hex`.\n")
+    uniform = all("uniform" in p for p in lp["parts"])
+    drawn = ("points uniform in each mesh's bounding box (coherence does not help there)" if uniform else
+             "the view samples at " + ("the paper's step" if synthetic else "the default step, the box diagonal / "
+                                       "512") + ", every K-th pixel with K the largest that leaves the number "
+             "of points shown")
+    w(f"Same points for every locator: {drawn}"
+      + (" (where that number is the tables', these are the tables' very samples)" if synthetic and not uniform else "")
       + f"; timings are the best of {lp.get('repeats', 1)} runs on 1 thread and on "
       f"{lp['threads'][-1]} threads. " + embree_description(lp) + "VTK: "
       + (f"{vk['vtk_version']}, `vtkProbeFilter` with the prebuilt locator set by `SetCellLocator` (the query "
          f"loop in C++), vtkSMPTools backend {vk['smp_backend']}; memory is the rise in resident memory over "
          "the build, approximate (the allocator reuses freed pages, so small meshes can show nearly 0)." if vk else "not run.") + " Ratios are cylacc / the fastest peer on that "
-      "thread count. Agreement: fraction of points where the locator's cell equals the two-level Cartesian "
+      "thread count; `_coherent` is the structure behind coherent location (each point walks from the "
+      "previous point's cell across the cell neighbours first; +24 bytes per cell). Agreement: fraction of "
+      "points where the locator's cell equals the two-level Cartesian "
       "grid's (the lowest-numbered containing cell by cylacc's float predicate) or neither finds one.\n")
 
 
@@ -450,20 +477,39 @@ def peer_entries(p, v):
     return peers
 
 
+def point_count(p):
+    """How many points one part's locators answered, and how they were drawn."""
+    if "uniform" in p:
+        return g(p["uniform"]["samples"]), "uniform"
+    return g(p["view"]["samples"]), "view rays"
+
+
+def best_of(cy, names, best1, bestn):
+    """The fastest of cylacc's `names` on one thread, as "ratio 1 thread / ratio n threads (name)"."""
+    present = [n for n in names if n in cy]
+    if not present:
+        return ""
+    n = max(present, key=lambda k: cy[k]["runs"][0]["queries_per_second"])
+    return (f"{r(cy[n]['runs'][0]['queries_per_second'], best1):.2f} / "
+            f"{r(cy[n]['runs'][-1]['queries_per_second'], bestn):.2f} ({n.replace('_coherent', '')})")
+
+
 def peer_headline_row(p, lp, peers, best1, bestn):
-    """One part's row of the peers' headline: each structure's throughput over the fastest peer's
-    (`peers` without the oracle)."""
+    """One part's row of the peers' headline: cylacc's fastest structure, alone and behind coherent
+    location, over the fastest peer (`peers` without the oracle)."""
     best_name1 = max(peers, key=lambda x: x["q1"])["name"]
     best_namen = max(peers, key=lambda x: x["qn"])["name"]
     cy = {s["name"]: s for s in p["cylacc"]}
     source = p.get("source", "synthetic pump")
-    label = f"{p['part']} (scale {lp['scale']})" if source == "synthetic pump" else f"{p['part']} (OpenFOAM, real)"
-    return [label, g(p["view"]["samples"])] + [
-        f"{r(cy[n]['runs'][0]['queries_per_second'], best1):.2f} / {r(cy[n]['runs'][-1]['queries_per_second'], bestn):.2f}"
-        for n in STRUCTURE_NAMES] + [
-        best_name1 if best_name1 == best_namen else f"{best_name1} / {best_namen}",
-        " / ".join(f"{cy[n]['bytes_per_cell']:.0f}" for n in cy),
-        " / ".join(f"{x['bpc']:.0f}" for x in peers)]
+    label = f"{p['part']} (scale {lp['scale']})" if source == "synthetic pump" else p["part"]
+    count, drawn = point_count(p)
+    coherent = [cy[n] for n in COHERENT_NAMES if n in cy]
+    cells = min((s["cells_tested_per_found"] for s in coherent), default=None)
+    return [label, f"{count} ({drawn})", best_of(cy, STRUCTURE_NAMES, best1, bestn),
+            best_of(cy, COHERENT_NAMES, best1, bestn), f"{cells:.2f}" if cells is not None else "",
+            best_name1 if best_name1 == best_namen else f"{best_name1} / {best_namen}",
+            " / ".join(f"{cy[n]['bytes_per_cell']:.0f}" for n in STRUCTURE_NAMES if n in cy),
+            " / ".join(f"{x['bpc']:.0f}" for x in peers)]
 
 
 def write_peer_part(w, p, lp, v):
@@ -481,7 +527,8 @@ def write_peer_part(w, p, lp, v):
     for x in entries:
         rows.append([x["name"], f"{x['build']:.2f}", f"{x['bpc']:.1f}", g(x["found"]), g(x["q1"]), g(x["qn"]),
                      "", "", f"{x['agree']:.4f}"])
-    w(f"### {p['part']}: {g(p['cells'])} cells, {g(p['view']['samples'])} points\n")
+    count, drawn = point_count(p)
+    w(f"### {p['part']}: {g(p['cells'])} cells, {count} points ({drawn})\n")
     w(table(["locator", "build s", "bytes per cell", "found", "queries/s, 1 thread",
              f"queries/s, {lp['threads'][-1]} threads", "÷ best peer, 1 thread",
              f"÷ best peer, {lp['threads'][-1]} threads", "agreement"], rows))
@@ -522,8 +569,9 @@ def place_peers_headline(lines, peers):
         at = lines.index(PEERS_HEADLINE) if PEERS_HEADLINE in lines else len(lines)
         lines[at:at + 1] = [
             "## Headline: cylacc beside the peers\n",
-            table(["part", "points", "Cartesian grid ÷ best peer (1 / 2 threads)", "cylindrical grid", "Cartesian BVH",
-                   "cylindrical BVH", "best peer (1 / 2 threads)", "cylacc bytes per cell (grids, BVHs)",
+            table(["part", "points", "cylacc's fastest structure ÷ best peer (1 / 2 threads)",
+                   "the fastest with coherent location", "cells tested per located point, coherent",
+                   "best peer (1 / 2 threads)", "cylacc bytes per cell (grids, BVHs; +24 with coherence)",
                    f"peer bytes per cell ({', '.join(names)})"], rows),
             "Throughput ratios are queries/s of the cylacc structure over the fastest peer on the same points and "
             "thread count; peer memory is " + ("what Embree's device reports, with the boxes, for Embree's peers, "

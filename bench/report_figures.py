@@ -75,7 +75,8 @@ def figure10(path, parts, sweeps, sweep_size):
         if sweep:
             by = {}
             for row in sweep["rows"]:
-                by.setdefault(RENDER_NAME[row["structure"]], []).append(row)
+                if not row.get("coherent"):  # the paper's figure: each structure alone
+                    by.setdefault(RENDER_NAME[row["structure"]], []).append(row)
             time = [Series(LABEL[s], [r["step"] for r in rows], [r["gpu_seconds"] for r in rows], STYLE[s])
                     for s, rows in by.items()]
             error = [Series(LABEL[s], [r["gpu_seconds"] for r in rows], [r["rmse"] for r in rows], STYLE[s])

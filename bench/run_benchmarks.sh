@@ -187,10 +187,13 @@ vulkan() {
     local archive="$archives/$part.cylacc" step=${PAPER_STEP[$part]}
     "$BUILD_DIR/preprocess/cylacc-bake" "synthetic:$part:$SCALE" --fields pressure --frames 0 -o "$archive" \
       > "$WORK_DIR/bake.$part.txt"
+    # Each structure alone (the paper's frames), then behind coherent location, alternating.
     for s in cart-grid cyl-grid cart-bvh cyl-bvh; do
       echo "   $part $s: ${FRAME_SIZE}x$FRAME_SIZE at step $step" >&2
       "$BUILD_DIR/runtime/cylacc-render" "$archive" --structure "$s" --size "${FRAME_SIZE}x$FRAME_SIZE" \
-        --step "$step" -o "$WORK_DIR/frame.exr" --json "$RESULTS_DIR/frames/$part.$s.json"
+        --step "$step" --no-coherence -o "$WORK_DIR/frame.exr" --json "$RESULTS_DIR/frames/$part.$s.json"
+      "$BUILD_DIR/runtime/cylacc-render" "$archive" --structure "$s" --size "${FRAME_SIZE}x$FRAME_SIZE" \
+        --step "$step" -o "$WORK_DIR/frame.exr" --json "$RESULTS_DIR/frames/$part.$s.coherent.json"
     done
     local steps
     steps=$(awk -v s="$step" -v m="$STEPS" 'BEGIN { n = split(m, k, ","); for (i = 1; i <= n; ++i) printf "%s%g", (i > 1 ? "," : ""), s * k[i] }')

@@ -81,7 +81,19 @@ HexLocation hex_decide(vec3 at, int it) {
 
 // locate_in_hex of hex_predicate.h in HexMode::kBoxReject (box_reject) or kNewtonOnly; the C++
 // side's kFullIterations, a yardstick for the early exits, has no GLSL counterpart.
-HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject) {
+// hex_detail::direction_estimate: ½ + J(½)⁻¹ (p − X(½)), the walk's face choice where the box decided.
+vec3 hex_direction_estimate(vec3 c[8], vec3 p) {
+    vec3 q[8];
+    for (int i = 0; i < 8; ++i) q[i] = c[i] - c[0];
+    vec3 half_uvw = vec3(0.5f);
+    float n[8] = hex_trilinear_weights(half_uvw);
+    vec3 x = vec3(0.0f);
+    for (int i = 0; i < 8; ++i) x += n[i] * q[i];
+    return half_uvw + hex_newton_step(q, half_uvw, (p - c[0]) - x);
+}
+
+// estimate_direction: HexMode::kWalk (only with box_reject).
+HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject, bool estimate_direction) {
     HexLocation loc = HexLocation(false, false, kHexOutcomeNotConverged, 0, vec3(0.0f));
 
     // 1. Quick reject against the grown corner box.
@@ -97,6 +109,7 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject) {
     if (box_reject && !(all(greaterThanEqual(p, lo - vec3(margin))) && all(lessThanEqual(p, hi + vec3(margin))))) {
         loc.converged = true;
         loc.outcome = kHexOutcomeOutsideBox;
+        if (estimate_direction) loc.uvw = hex_direction_estimate(c, p);
         return loc;
     }
 
@@ -174,10 +187,13 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject) {
     return loc;
 }
 
-HexLocation locate_in_hex(vec3 c[8], vec3 p) { return hex_locate(c, p, true); }
+HexLocation locate_in_hex(vec3 c[8], vec3 p) { return hex_locate(c, p, true, false); }
 
 // No box reject: every outside verdict comes from Newton, so uvw names the face to walk across.
-HexLocation locate_in_hex_newton_only(vec3 c[8], vec3 p) { return hex_locate(c, p, false); }
+HexLocation locate_in_hex_newton_only(vec3 c[8], vec3 p) { return hex_locate(c, p, false, false); }
+
+// HexMode::kWalk: the box reject, and there uvw from hex_direction_estimate.
+HexLocation locate_in_hex_walk(vec3 c[8], vec3 p) { return hex_locate(c, p, true, true); }
 
 float interpolate_trilinear(float values[8], vec3 uvw) {
     float n[8] = hex_trilinear_weights(uvw);

@@ -19,9 +19,9 @@ vec3 g_cell_corners[8];
 vec3 g_cell_uvw;
 
 // One predicate call on mesh cell `cell`, counted as locate_test_cell_at counts it; false for a
-// bad index. box_reject false: the walk's test (HexMode::kNewtonOnly), whose outside verdict keeps
-// Newton's iterate in g_cell_uvw.
-bool mesh_load_and_test_cell(uint cell, vec3 p, bool box_reject, out HexLocation loc) {
+// bad index. walk: the walk's test (HexMode::kWalk), whose outside verdict leaves in g_cell_uvw a
+// (u, v, w) that names the face to walk across.
+bool mesh_load_and_test_cell(uint cell, vec3 p, bool walk, out HexLocation loc) {
     loc = HexLocation(false, false, kHexOutcomeNotConverged, 0, vec3(0.0f));
     if (!section_has(P.hexes, cell)) {
         ++W.invalid_references;
@@ -39,7 +39,7 @@ bool mesh_load_and_test_cell(uint cell, vec3 p, bool box_reject, out HexLocation
         g_cell_corners[k] = vec3(c.x, c.y, c.z);
     }
     ++W.cells_tested;
-    loc = box_reject ? locate_in_hex(g_cell_corners, p) : locate_in_hex_newton_only(g_cell_corners, p);
+    loc = walk ? locate_in_hex_walk(g_cell_corners, p) : locate_in_hex(g_cell_corners, p);
     W.loop_iterations += uint(loc.iterations) + 1u;  // Newton steps, and the final residual check
     if (!loc.converged) {
         ++W.not_converged;
@@ -51,14 +51,14 @@ bool mesh_load_and_test_cell(uint cell, vec3 p, bool box_reject, out HexLocation
 // One predicate call, as locate_test_cell: whether `cell` contains p.
 bool mesh_test_cell(uint cell, vec3 p) {
     HexLocation loc;
-    return mesh_load_and_test_cell(cell, p, true, loc) && loc.inside;
+    return mesh_load_and_test_cell(cell, p, false, loc) && loc.inside;
 }
 
 // The walk's test (HintedWalk::walk_test_cell of format/geometry/locate.h): kWalkInside, the face
 // p lies beyond, or kWalkLost.
 uint walk_test_cell(uint cell, vec3 p) {
     HexLocation loc;
-    if (!mesh_load_and_test_cell(cell, p, false, loc)) return kWalkLost;
+    if (!mesh_load_and_test_cell(cell, p, true, loc)) return kWalkLost;
     return loc.inside ? kWalkInside : hex_exit_face(loc.uvw);
 }
 

@@ -125,6 +125,10 @@ enum class HexOutcome : int {
 enum class HexMode {
     kBoxReject,   // the quick box reject, then Newton with its early exits
     kNewtonOnly,  // no box reject: every outside verdict comes from Newton, so uvw names its face
+    // The hinted walk's test: the box reject, and on it uvw estimated by one Newton step from the
+    // centre (hex_detail::direction_estimate), so every outside verdict names a face to walk
+    // across at the cost of one linear solve where the box decided. The verdict is kBoxReject's.
+    kWalk,
     // Box reject, then Newton without early exits: the algorithm before them, which the tests
     // and bench/geometry_bench hold the early exits against.
     kFullIterations,
@@ -224,6 +228,20 @@ Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
     return {dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv};
 }
 
+// Where p lies relative to the cell without iterating: ½ + J(½)⁻¹ (p − X(½)), one Newton step
+// from the centre in the corner-0-relative coordinates locate_in_hex works in. Exact for a
+// parallelepiped; for other cells a direction, which only the walk's face choice reads.
+template <class T>
+Vec3<T> direction_estimate(const std::array<Vec3<T>, 8>& corners, Vec3<T> p) {
+    std::array<Vec3<T>, 8> q;
+    for (int i = 0; i < 8; ++i) q[i] = corners[i] - corners[0];
+    const Vec3<T> half{T(0.5), T(0.5), T(0.5)};
+    const std::array<T, 8> n = trilinear_weights(half);
+    Vec3<T> x{};
+    for (int i = 0; i < 8; ++i) x += n[i] * q[i];
+    return half + newton_step(q, half, (p - corners[0]) - x);
+}
+
 }  // namespace hex_detail
 
 template <class T>
@@ -246,6 +264,7 @@ HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, H
         if (!(p[k] >= lo[k] - margin && p[k] <= hi[k] + margin)) {
             out.converged = true;  // decided: outside (also catches a NaN p)
             out.outcome = HexOutcome::kOutsideBox;
+            if (mode == HexMode::kWalk) out.uvw = hex_detail::direction_estimate(corners, p);
             return out;
         }
     }

@@ -3,9 +3,10 @@
 // (format/geometry/locate.h) and the shaders (shaders/raycast_walk.glsl), so both test the same
 // cells in the same order.
 //
-// Each step tests one cell with the predicate, its box reject skipped so that an outside verdict
-// always comes with Newton's iterate: the coordinate furthest outside [0, 1] names the face the
-// point lies beyond (format/geometry/cell_neighbours.h numbers them), and the walk steps to the
+// Each step tests one cell with the predicate in its walk mode (HexMode::kWalk), so that an
+// outside verdict always comes with a (u, v, w) outside the unit cube: Newton's iterate, or where
+// the box reject decided, one Newton step from the centre. The coordinate furthest outside
+// [0, 1] names the face the point lies beyond (format/geometry/cell_neighbours.h numbers them), and the walk steps to the
 // cell across it. It stops at the first cell that contains the point, and gives up (kNoCell) at
 // the boundary, at a face with no neighbour, when no exit face is known, or after kWalkMaxCells
 // cells; the caller then asks the acceleration structure. So the answer is a containing cell

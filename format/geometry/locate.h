@@ -202,7 +202,7 @@ class HintedWalk {
 
   private:
     uint walk_test_cell(uint cell, vec3 p) {
-        const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexMode::kNewtonOnly);
+        const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexMode::kWalk);
         if (!loc) return gpu::kWalkLost;
         return loc->inside ? gpu::kWalkInside : gpu::hex_exit_face(loc->uvw);
     }

@@ -17,7 +17,8 @@ void main() {
     for (int i = 0; i < 8; ++i) c[i] = corners[i].xyz;
     HexLocation loc = locate_in_hex(c, point.xyz);
     HexLocation walk = locate_in_hex_newton_only(c, point.xyz);
+    HexLocation walk_boxed = locate_in_hex_walk(c, point.xyz);
     float values[8] = float[8](0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
-    result = vec4(loc.inside ? 1.0f : 0.0f, float(loc.iterations + loc.outcome + int(hex_exit_face(walk.uvw))), cyl_atan2(point.y, point.x),
+    result = vec4(loc.inside ? 1.0f : 0.0f, float(loc.iterations + loc.outcome + int(hex_exit_face(walk.uvw)) + int(hex_exit_face(walk_boxed.uvw))), cyl_atan2(point.y, point.x),
                   interpolate_trilinear(values, loc.uvw) + cyl_radius(point.x, point.y));
 }
