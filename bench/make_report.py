@@ -504,7 +504,8 @@ def peer_headline_row(p, lp, peers, best1, bestn):
     label = f"{p['part']} (scale {lp['scale']})" if source == "synthetic pump" else p["part"]
     count, drawn = point_count(p)
     coherent = [cy[n] for n in COHERENT_NAMES if n in cy]
-    cells = min((s["cells_tested_per_found"] for s in coherent), default=None)
+    fastest = max(coherent, key=lambda s: s["runs"][0]["queries_per_second"], default=None)
+    cells = fastest["cells_tested_per_found"] if fastest else None
     return [label, f"{count} ({drawn})", best_of(cy, STRUCTURE_NAMES, best1, bestn),
             best_of(cy, COHERENT_NAMES, best1, bestn), f"{cells:.2f}" if cells is not None else "",
             best_name1 if best_name1 == best_namen else f"{best_name1} / {best_namen}",
@@ -570,7 +571,7 @@ def place_peers_headline(lines, peers):
         lines[at:at + 1] = [
             "## Headline: cylacc beside the peers\n",
             table(["part", "points", "cylacc's fastest structure ÷ best peer (1 / 2 threads)",
-                   "the fastest with coherent location", "cells tested per located point, coherent",
+                   "the fastest with coherent location", "its cells tested per located point",
                    "best peer (1 / 2 threads)", "cylacc bytes per cell (grids, BVHs; +24 with coherence)",
                    f"peer bytes per cell ({', '.join(names)})"], rows),
             "Throughput ratios are queries/s of the cylacc structure over the fastest peer on the same points and "

@@ -245,6 +245,28 @@ std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::spa
     return locate(view, mesh, p, c);
 }
 
+// Batch location's guard against points that are not coherent (uniform in a box, shuffled): after a
+// walk gives up, the next points go straight to the structure, one after the first failure and
+// twice as many after each further one in a row (at most kMaxSkipped), so that incoherent input
+// costs little more than the structure alone while rays and lines, whose walks rarely fail, keep
+// walking. Renders do not need it: a ray's samples are coherent by construction.
+class CoherenceBackoff {
+  public:
+    static constexpr std::uint32_t kMaxSkipped = 64;
+    bool walk_next() {
+        if (skip_ == 0) return true;
+        --skip_;
+        return false;
+    }
+    void walked(bool found) {
+        span_ = found ? 0 : std::min(kMaxSkipped, 2 * span_ + 1);
+        skip_ = span_;
+    }
+
+  private:
+    std::uint32_t span_ = 0, skip_ = 0;
+};
+
 // Locates points[i] into out[i] on `threads` threads (0: all hardware threads), adding the
 // work to `counters`. View is a GridView or a BvhView.
 //
@@ -254,7 +276,8 @@ std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::spa
 // adjacent counters in one array share a cache line, which per-query writes would contend for.
 //
 // With `neighbours` (a cell_neighbours section) consecutive points are located coherently: each
-// point's hint is the cell the point before it in the same chunk was found in.
+// point's hint is the cell the point before it in the same chunk was found in (CoherenceBackoff
+// says when a point skips the walk).
 template <class View>
 void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Vec3f> points,
                   std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0,
@@ -266,9 +289,15 @@ void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Ve
     parallel_chunks(n, workers, kChunk, [&](std::size_t begin, std::size_t end, unsigned worker) {
         LocateCounters local;
         std::uint32_t hint = kNoCell;
+        CoherenceBackoff backoff;
         for (std::size_t i = begin; i < end; ++i) {
-            out[i] = neighbours.empty() ? locate(view, mesh, points[i], local)
-                                        : locate_hinted(view, mesh, neighbours, points[i], hint, local);
+            if (neighbours.empty() || !backoff.walk_next()) {
+                out[i] = locate(view, mesh, points[i], local);
+            } else {
+                const std::uint64_t fallbacks = local.fallbacks;
+                out[i] = locate_hinted(view, mesh, neighbours, points[i], hint, local);
+                backoff.walked(local.fallbacks == fallbacks);
+            }
             hint = out[i];
         }
         per_worker[worker] += local;

@@ -311,4 +311,41 @@ TEST_CASE("a hostile neighbour table neither hangs, nor reads out of range, nor 
     CHECK(t.counters.invalid_references > 0);
 }
 
+TEST_CASE("batch location backs off walking on points that are not coherent") {
+    CoherenceBackoff backoff;
+    CHECK(backoff.walk_next());
+    backoff.walked(false);  // gave up: the next point skips the walk
+    CHECK(!backoff.walk_next());
+    CHECK(backoff.walk_next());
+    backoff.walked(false);  // again: three skip
+    for (int i = 0; i < 3; ++i) CHECK(!backoff.walk_next());
+    CHECK(backoff.walk_next());
+    backoff.walked(true);  // found: walk every point again
+    CHECK(backoff.walk_next());
+    for (int i = 0; i < 20; ++i) backoff.walked(false);
+    std::uint32_t skipped = 0;
+    while (!backoff.walk_next()) ++skipped;
+    CHECK(skipped == CoherenceBackoff::kMaxSkipped);
+
+    // Shuffled points: most walks fail, and the backoff keeps the batch within twice the structure's
+    // work (walking every point would test some four cells more per point).
+    const MeshCase c = make_case("pump diffuser");
+    const CellMeshView mesh = c.mesh.view();
+    const std::vector<CellNeighbourRow> rows = compute_face_neighbours(mesh);
+    std::vector<Vec3f> points = ray_points(c.mesh, 50, 100, 21u);
+    std::shuffle(points.begin(), points.end(), std::mt19937(4u));
+    const BuiltStructure s = build_structure(StructureKind::cyl_bvh, c.bounds);
+    std::vector<std::uint32_t> plain(points.size()), coherent(points.size());
+    LocateCounters plain_work, coherent_work;
+    s.visit_view([&](const auto& view) {
+        locate_batch(view, mesh, points, plain, plain_work, 1);
+        locate_batch(view, mesh, points, coherent, coherent_work, 1, flat_neighbours(rows));
+    });
+    INFO("cells tested " << coherent_work.cells_tested << " coherent vs " << plain_work.cells_tested << "; "
+                         << coherent_work.walks << " walks for " << points.size() << " points");
+    CHECK(coherent_work.found == plain_work.found);
+    CHECK(coherent_work.walks < points.size() / 4);
+    CHECK(coherent_work.cells_tested < plain_work.cells_tested * 2);
+}
+
 }  // namespace cylacc::test
