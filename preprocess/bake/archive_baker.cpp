@@ -411,6 +411,7 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
     report.cells = mesh.hexes.size();
     report.vertices = mesh.positions.size();
     report.dropped_vertices = input.vertices.size() - mesh.positions.size();
+    report.skipped_cells = input.skipped_cells;
     // 4: the requested structures, or with --structures auto a grid and a BVH in the space chosen
     // from the bounds.
     BakeConfig built = config;

@@ -51,6 +51,7 @@ struct BakeReport {
     std::string mesh_name;
     std::size_t cells = 0, vertices = 0;
     std::size_t dropped_vertices = 0;  // used by no cell
+    std::size_t skipped_cells = 0;     // non-hexahedral input cells dropped by --skip-non-hex
     // θ = 0 of the stored frame: turned by seam_turn radians from the input frame's into the
     // middle of an empty arc seam_gap radians wide (both 0 when the cells cover the circle).
     double seam_turn = 0, seam_gap = 0;

@@ -76,7 +76,7 @@ nlohmann::json BakeReport::to_json() const {
     for (const auto& [name, s] : seconds) timings[name] = s;
     return {{"output", output.string()},      {"mesh", mesh_name},
             {"cells", cells},                 {"vertices", vertices},
-            {"dropped_vertices", dropped_vertices}, {"file_bytes", file_size},
+            {"dropped_vertices", dropped_vertices}, {"skipped_cells", skipped_cells}, {"file_bytes", file_size},
             {"sections", sections_json(sections)}, {"structures", structures},
             {"seconds", timings},             {"total_seconds", total_seconds},
             {"seam", {{"turn_degrees", seam_turn * 180 / std::numbers::pi},
@@ -106,6 +106,7 @@ std::string BakeReport::to_text() const {
     s << "wrote " << output.string() << ": " << cells << " cells, " << vertices << " vertices";
     if (dropped_vertices != 0) s << " (" << dropped_vertices << " unused vertices dropped)";
     s << "\n";
+    if (skipped_cells != 0) s << "  " << skipped_cells << " cells that are not hexahedra skipped (--skip-non-hex)\n";
     if (seam_turn != 0)
         s << "  θ = 0 turned by " << seam_turn * 180 / std::numbers::pi << "° into an empty arc of "
           << seam_gap * 180 / std::numbers::pi << "°: no cell crosses it\n";

@@ -8,23 +8,19 @@
 
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/bounds/seam_placement.h"
+#include "preprocess/mesh/vtk_cell_types.h"
 
 namespace cylacc {
 
-std::string vtk_cell_type_name(int type) {
-    switch (type) {
-        case kVtkVertex: return "VTK_VERTEX";
-        case kVtkLine: return "VTK_LINE";
-        case kVtkTriangle: return "VTK_TRIANGLE";
-        case kVtkQuad: return "VTK_QUAD";
-        case kVtkTetra: return "VTK_TETRA";
-        case kVtkVoxel: return "VTK_VOXEL";
-        case kVtkHexahedron: return "VTK_HEXAHEDRON";
-        case kVtkWedge: return "VTK_WEDGE";
-        case kVtkPyramid: return "VTK_PYRAMID";
-        default: return "VTK type " + std::to_string(type);
-    }
+namespace {
+
+// VTK's name of a cell type (preprocess/mesh/vtk_cell_types.h), or "VTK type N" for an id VTK does not define.
+std::string cell_type_label(int type) {
+    const std::string name = vtk_cell_type_name(type);
+    return name.empty() ? "VTK type " + std::to_string(type) : name;
 }
+
+}  // namespace
 
 MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& frame) {
     const auto start = std::chrono::steady_clock::now();
@@ -80,7 +76,7 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
 
 nlohmann::json to_json(const MeshStatistics& s) {
     nlohmann::json types = nlohmann::json::object();
-    for (const auto& [type, count] : s.input_cell_types) types[vtk_cell_type_name(type)] = count;
+    for (const auto& [type, count] : s.input_cell_types) types[cell_type_label(type)] = count;
     nlohmann::json fields = nlohmann::json::array();
     for (const auto& f : s.fields) fields.push_back({{"name", f.name}, {"frames", f.frames}});
     const auto vec = [](const Vec3d& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
@@ -114,7 +110,7 @@ std::string to_text(const MeshStatistics& s) {
         << ", " << s.world_bounds.hi.y << "] x [" << s.world_bounds.lo.z << ", " << s.world_bounds.hi.z << "]\n"
         << "  cylindrical    r [" << c.r_min << ", " << c.r_max << "], theta [" << c.theta_min << ", " << c.theta_max
         << "], h [" << c.h_min << ", " << c.h_max << "]\n  cell types    ";
-    for (const auto& [type, count] : s.input_cell_types) out << ' ' << vtk_cell_type_name(type) << ' ' << count;
+    for (const auto& [type, count] : s.input_cell_types) out << ' ' << cell_type_label(type) << ' ' << count;
     if (s.skipped_cells) out << " (" << s.skipped_cells << " skipped)";
     out << "\n  axis cells     " << s.axis_cells << "\n  seam cells     " << s.seam_cells;
     if (s.seam_turn != 0) out << " (θ = 0 turned by " << s.seam_turn * 180 / std::numbers::pi << "° into an empty arc)";

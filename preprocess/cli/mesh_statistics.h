@@ -42,7 +42,4 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
 nlohmann::json to_json(const MeshStatistics& stats);
 std::string to_text(const MeshStatistics& stats);
 
-// "VTK_HEXAHEDRON" for 12, "VTK type 42" for ids without a name.
-std::string vtk_cell_type_name(int type);
-
 }  // namespace cylacc

@@ -208,3 +208,18 @@ TEST_CASE("cylacc-bake stores the cell neighbours coherent location walks, unles
     INFO(valid.out << valid.err);
     CHECK(valid.exit_code == 0);
 }
+
+TEST_CASE("cylacc-bake --skip-non-hex says how many cells it dropped, naming their VTK types in the dry run") {
+    const auto mesh = std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/mesh/data/vtk_xml_mixed.vtu";
+    TempDir dir;
+    const auto refused = run_tool(kBake, shell_quote(mesh) + " -o " + shell_quote(dir / "mixed.cylacc"));
+    CHECK(refused.exit_code == 1);
+    const auto text = run_tool_ok(kBake, shell_quote(mesh) + " --skip-non-hex -o " + shell_quote(dir / "mixed.cylacc"));
+    const auto report = nlohmann::json::parse(
+        run_tool_ok(kBake, shell_quote(mesh) + " --skip-non-hex --json -o " + shell_quote(dir / "mixed.cylacc")).out);
+    const auto skipped = report["skipped_cells"].get<std::uint64_t>();
+    CHECK(skipped > 0);
+    CHECK(text.out.find(std::to_string(skipped) + " cells that are not hexahedra skipped (--skip-non-hex)") != std::string::npos);
+    const auto dry = run_tool_ok(kBake, shell_quote(mesh) + " --skip-non-hex --dry-run");
+    CHECK(dry.out.find("VTK type") == std::string::npos);  // every type by its VTK name
+}
