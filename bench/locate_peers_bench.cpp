@@ -329,12 +329,13 @@ int run(const Options& opt) {
     if (all > 1) thread_counts.push_back(all);
     std::printf("machine: %s\n", machine.line().c_str());
     const bool uniform = opt.distribution == PointDistribution::uniform;
+    const std::string threads_text = all > 1 ? "threads 1 and " + std::to_string(all) : std::string("1 thread");
     std::printf("input: synthetic pump, scale %g, and %zu mesh files; %llu%s; "
-                "threads 1 and %u, best of %u runs; Embree %d.%d.%d point query\n\n",
+                "%s, best of %u runs; Embree %d.%d.%d point query\n\n",
                 opt.scale, opt.meshes.size(), static_cast<unsigned long long>(opt.points),
                 uniform ? " points uniform in the bounding box"
                         : "+ samples of the 768x768 default view at the paper's step (a mesh file's: diagonal / 512)",
-                all, opt.repeats, RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH);
+                threads_text.c_str(), opt.repeats, RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH);
     nlohmann::json report = {{"bench", "locate_peers"}, {"machine", machine.to_json()}, {"scale", opt.scale},
                              {"threads", thread_counts}, {"repeats", opt.repeats},
                              {"distribution", point_distribution_name(opt.distribution)}};
