@@ -160,10 +160,10 @@ void print_row(const char* name, double build_s, double bytes_per_cell, const st
     std::printf("\n");
 }
 
-// cylacc's structures, in kAllStructures order, each into pj["cylacc"], then each again with
-// coherent location over the mesh's cell_neighbours (name + "_coherent"; its bytes include the
-// neighbour table's, 24 per cell). Returns the Cartesian grid's answers: the reference every
-// locator's agreement is measured against.
+// cylacc's structures, in kAllStructures order, each built once and measured into pj["cylacc"]
+// alone and then with coherent location over the mesh's cell_neighbours (name + "_coherent"; its
+// bytes include the neighbour table's, 24 per cell). Returns the Cartesian grid's answers: the
+// reference every locator's agreement is measured against.
 std::vector<std::uint32_t> measure_structures(const Bench& b, nlohmann::json& pj) {
     const CellMeshView mv = b.part.mesh.view();
     const double cells = double(b.part.mesh.hexes.size());
@@ -171,9 +171,9 @@ std::vector<std::uint32_t> measure_structures(const Bench& b, nlohmann::json& pj
     const std::vector<CellNeighbourRow> rows = compute_face_neighbours(mv);
     const double neighbours_seconds = seconds_since(neighbours_start);
     std::vector<std::uint32_t> reference(b.points.size());
-    for (const bool coherent : {false, true}) {
-        for (StructureKind kind : kAllStructures) {
-            const Structure s = build_measured(kind, b.part, {.threads = b.thread_counts.back()});
+    for (StructureKind kind : kAllStructures) {
+        const Structure s = build_measured(kind, b.part, {.threads = b.thread_counts.back()});
+        for (const bool coherent : {false, true}) {
             const std::span<const std::uint32_t> neighbours = coherent ? flat_neighbours(rows) : std::span<const std::uint32_t>{};
             const std::string name = s.name() + (coherent ? "_coherent" : "");
             const double build_s = s.stats.build_seconds + (coherent ? neighbours_seconds : 0.0);
@@ -190,13 +190,14 @@ std::vector<std::uint32_t> measure_structures(const Bench& b, nlohmann::json& pj
                 return c;
             }, sj["runs"]);
             if (kind == StructureKind::cart_grid && !coherent) reference = out;
-            sj["agreement_with_cartesian_grid"] = agreement(out, reference);
-            sj["cells_tested_per_found"] = ratio(double(work.cells_tested), double(work.found));
+            const double agree = agreement(out, reference);
+            const double cells_per_found = ratio(double(work.cells_tested), double(work.found));
+            sj["agreement_with_cartesian_grid"] = agree;
+            sj["cells_tested_per_found"] = cells_per_found;
             sj["hint_hits"] = work.hint_hits;
             sj["walk_steps"] = work.walk_steps;
             sj["fallbacks"] = work.fallbacks;
-            print_row(name.c_str(), build_s, double(bytes) / cells, timings, agreement(out, reference),
-                      ratio(double(work.cells_tested), double(work.found)));
+            print_row(name.c_str(), build_s, double(bytes) / cells, timings, agree, cells_per_found);
             pj["cylacc"].push_back(sj);
         }
     }

@@ -99,15 +99,6 @@ void check_part_bounds(const AabbD& b) {
 
 }  // namespace
 
-void SampleCounters::add(const LocateCounters& work) {
-    cells_tested += work.cells_tested;
-    internal_nodes_visited += work.internal_nodes_visited;
-    leaf_nodes_visited += work.leaf_nodes_visited;
-    hint_hits += work.hint_hits;
-    walk_steps += work.walk_steps;
-    fallbacks += work.fallbacks;
-}
-
 Image render_cpu(const Camera& camera, const AabbD& part_bounds, const TransferFunction& tf,
                  const SampleFunction& sample, const CpuRenderConfig& config, RenderStats* stats_out) {
     const RenderSettings& settings = config.settings;

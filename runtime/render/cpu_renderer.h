@@ -20,7 +20,7 @@
 #include <optional>
 
 #include "format/geometry/cell_bounds.h"
-#include "format/geometry/gpu_mesh.h"
+#include "format/geometry/locate.h"
 #include "format/geometry/vec3.h"
 #include "runtime/render/camera.h"
 #include "runtime/image/image.h"
@@ -31,22 +31,15 @@
 
 namespace cylacc {
 
-struct LocateCounters;
+// Work one ray's samples cost, added up by the sample function: the point-location counters of
+// format/geometry/locate.h (the paper's indicators, section 7, and coherent location's), and the
+// ray's coherence hint, the cell its last sample was found in, which a coherent sample function
+// starts from and updates (locate_hinted).
+struct SampleCounters : LocateCounters {
+    std::uint32_t hint = kNoCell;
 
-// Work one ray's samples cost, added up by the sample function (the paper's indicators, section
-// 7), and the ray's coherence hint: the cell its last sample was found in, which a coherent
-// sample function starts from and updates (format/geometry/locate.h, locate_hinted).
-struct SampleCounters {
-    std::uint64_t cells_tested = 0;
-    std::uint64_t internal_nodes_visited = 0;
-    std::uint64_t leaf_nodes_visited = 0;
-    std::uint64_t hint_hits = 0;
-    std::uint64_t walk_steps = 0;
-    std::uint64_t fallbacks = 0;
-    std::uint32_t hint = gpu::kNoCell;
-
-    // Adds the traversal work of one point location (format/geometry/locate.h).
-    void add(const LocateCounters& work);
+    // Adds the work of one point location.
+    void add(const LocateCounters& work) { *this += work; }
 };
 
 // Returns the field's value at an axis-frame point, or nullopt outside every cell, and adds the
