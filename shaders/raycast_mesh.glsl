@@ -18,11 +18,8 @@ uint g_cell_vertices[8];
 vec3 g_cell_corners[8];
 vec3 g_cell_uvw;
 
-// One predicate call on mesh cell `cell`, counted as locate_test_cell_at counts it; false for a
-// bad index. walk: the walk's test (HexMode::kWalk), whose outside verdict leaves in g_cell_uvw a
-// (u, v, w) that names the face to walk across.
-bool mesh_load_and_test_cell(uint cell, vec3 p, bool walk, out HexLocation loc) {
-    loc = HexLocation(false, false, kHexOutcomeNotConverged, 0, vec3(0.0f));
+// Loads mesh cell `cell` into g_cell_vertices and g_cell_corners; false (counted) for a bad index.
+bool mesh_load_cell(uint cell) {
     if (!section_has(P.hexes, cell)) {
         ++W.invalid_references;
         return false;
@@ -38,6 +35,15 @@ bool mesh_load_and_test_cell(uint cell, vec3 p, bool walk, out HexLocation loc) 
         g_cell_vertices[k] = v;
         g_cell_corners[k] = vec3(c.x, c.y, c.z);
     }
+    return true;
+}
+
+// One predicate call on mesh cell `cell`, counted as locate_test_cell_at counts it; false for a
+// bad index. walk: the walk's test (HexMode::kWalk), whose outside verdict leaves in g_cell_uvw a
+// (u, v, w) that names the face to walk across.
+bool mesh_load_and_test_cell(uint cell, vec3 p, bool walk, out HexLocation loc) {
+    loc = HexLocation(false, false, kHexOutcomeNotConverged, 0, vec3(0.0f));
+    if (!mesh_load_cell(cell)) return false;
     ++W.cells_tested;
     loc = walk ? locate_in_hex_walk(g_cell_corners, p) : locate_in_hex(g_cell_corners, p);
     W.loop_iterations += uint(loc.iterations) + 1u;  // Newton steps, and the final residual check
@@ -60,6 +66,13 @@ uint walk_test_cell(uint cell, vec3 p) {
     HexLocation loc;
     if (!mesh_load_and_test_cell(cell, p, true, loc)) return kWalkLost;
     return loc.inside ? kWalkInside : hex_exit_face(loc.uvw);
+}
+
+// The walk's estimate (HintedWalk::walk_estimate): hex_direction_estimate in `cell`, the centre
+// for a bad index.
+vec3 walk_estimate(uint cell, vec3 p) {
+    if (!mesh_load_cell(cell)) return vec3(0.5f);
+    return hex_direction_estimate(g_cell_corners, p);
 }
 
 // Corner values of the last tested cell; false when the field is shorter than a vertex index

@@ -25,6 +25,20 @@ CYLACC_GPU_CONST(uint, kWalkLost, 7u);    // no exit face is known: a bad index,
 // ray lie in the same or an adjacent cell, so most walks end at the first or second cell; a
 // few more steps catch a sample that crossed an edge or a corner.
 CYLACC_GPU_CONST(uint, kWalkMaxCells, 4u);
+// Cells a stride (format/geometry/hinted_walk.glsl's walk_stride) crosses at most along each
+// parametric axis before the walk tests one: a step of the paper's sampling distance crosses up
+// to two or three cells in the pump's boundary layers.
+CYLACC_GPU_CONST(int, kWalkMaxStride, 3);
+
+// Whole cells a linear estimate e of one parametric coordinate lies beyond [0, 1]: e in [1, 2) is
+// 1, [−1, 0) is −1, and so on, at most kWalkMaxStride either way; 0 for a NaN. Comparisons only,
+// so that C++ and GLSL agree without a floor and a float-to-int conversion of a huge value.
+CYLACC_GPU_FN int stride_cells(float e) {
+    int n = 0;
+    while (n < kWalkMaxStride && e >= float(n + 1)) ++n;
+    while (n > -kWalkMaxStride && e < float(n)) --n;
+    return n;
+}
 
 // The face a point lies beyond, from the predicate's iterate on an outside verdict: the one whose
 // coordinate lies furthest outside [0, 1] (ties: the lower face number); kWalkLost when the
@@ -56,6 +70,8 @@ using gpu::kNoCell;
 using gpu::kWalkInside;
 using gpu::kWalkLost;
 using gpu::kWalkMaxCells;
+using gpu::kWalkMaxStride;
+using gpu::stride_cells;
 
 // One cell's row of the section (its element: stride 24).
 using CellNeighbourRow = std::array<std::uint32_t, 6>;

@@ -75,23 +75,30 @@ inline Vec3f structure_coordinates(std::uint32_t space, Vec3f p) {
     return structure_coordinates(static_cast<StructureSpace>(space), p);
 }
 
-// One predicate call on mesh cell `cell`, counted; nullopt for an index out of range.
-inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p,
-                                                             LocateCounters& c, HexMode mode = HexMode::kBoxReject) {
+// The corners of mesh cell `cell`; false (counted) for an index out of range.
+inline bool load_cell_corners(const CellMeshView& mesh, std::uint32_t cell, std::array<Vec3f, 8>& corners,
+                              LocateCounters& c) {
     if (cell >= mesh.hexes.size()) {
         ++c.invalid_references;
-        return std::nullopt;
+        return false;
     }
     const Hex& hex = mesh.hexes[cell];
-    std::array<Vec3f, 8> corners;
     for (int k = 0; k < 8; ++k) {
         const std::uint32_t v = hex[static_cast<std::size_t>(k)];
         if (v >= mesh.positions.size()) {
             ++c.invalid_references;
-            return std::nullopt;
+            return false;
         }
         corners[static_cast<std::size_t>(k)] = mesh.positions[v];
     }
+    return true;
+}
+
+// One predicate call on mesh cell `cell`, counted; nullopt for an index out of range.
+inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p,
+                                                             LocateCounters& c, HexMode mode = HexMode::kBoxReject) {
+    std::array<Vec3f, 8> corners;
+    if (!load_cell_corners(mesh, cell, corners, c)) return std::nullopt;
     ++c.cells_tested;
     const HexLocation<float> loc = locate_in_hex(corners, p, mode);
     switch (loc.outcome) {
@@ -205,6 +212,11 @@ class HintedWalk {
         const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexMode::kWalk);
         if (!loc) return gpu::kWalkLost;
         return loc->inside ? gpu::kWalkInside : gpu::hex_exit_face(loc->uvw);
+    }
+    vec3 walk_estimate(uint cell, vec3 p) {
+        std::array<Vec3f, 8> corners;
+        if (!load_cell_corners(mesh_, cell, corners, counters_)) return {0.5f, 0.5f, 0.5f};
+        return hex_detail::direction_estimate(corners, p);
     }
     uint cell_neighbour(uint cell, uint face) {
         const std::uint64_t entry = std::uint64_t{cell} * kHexFaceCount + face;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -213,7 +214,7 @@ TEST_CASE("a walk steps to the neighbour across the face the point lies beyond")
         for (std::uint32_t f = 0; f < 6; ++f) {
             const std::uint32_t other = rows[cell][f];
             if (other == kNoCell) continue;
-            // The centre of the neighbour: one step from `cell`.
+            // The centre of the neighbour: one stride from `cell`, where the first test is made.
             const Vec3f p = to_float(trilinear(c.mesh, other, 0.5, 0.5, 0.5));
             LocateCounters counters;
             const std::uint32_t got = s.visit_view(
@@ -221,10 +222,68 @@ TEST_CASE("a walk steps to the neighbour across the face the point lies beyond")
             CHECK(got == other);
             CHECK(counters.walk_steps == 1);
             CHECK(counters.fallbacks == 0);
-            CHECK(counters.cells_tested == 2);
+            CHECK(counters.cells_tested == 1);
             ++checked;
         }
     CHECK(checked > 100);
+}
+
+// Unit cubes in a row along x, cell k from x = k to k + 1; with `rotate_odd` the odd cells list
+// their corners turned a quarter about z, so that their u axis is y and their faces are numbered
+// otherwise than their neighbours'.
+CellMesh cube_row(int cells, bool rotate_odd) {
+    CellMesh m;
+    for (int x = 0; x <= cells; ++x)
+        for (int z = 0; z <= 1; ++z)
+            for (int y = 0; y <= 1; ++y) m.positions.push_back({float(x), float(y), float(z)});
+    const auto v = [](int x, int y, int z) { return static_cast<std::uint32_t>(x * 4 + z * 2 + y); };
+    for (int x = 0; x < cells; ++x) {
+        const Hex h{v(x, 0, 0), v(x + 1, 0, 0), v(x + 1, 1, 0), v(x, 1, 0), v(x, 0, 1), v(x + 1, 0, 1), v(x + 1, 1, 1), v(x, 1, 1)};
+        m.hexes.push_back(rotate_odd && x % 2 == 1 ? Hex{h[1], h[2], h[3], h[0], h[5], h[6], h[7], h[4]} : h);
+    }
+    return m;
+}
+
+TEST_CASE("a stride crosses the cells a point lies beyond and tests only where it lands") {
+    CHECK(gpu::stride_cells(0.5f) == 0);
+    CHECK(gpu::stride_cells(1.0f) == 1);
+    CHECK(gpu::stride_cells(2.7f) == 2);
+    CHECK(gpu::stride_cells(-0.1f) == -1);
+    CHECK(gpu::stride_cells(-1.5f) == -2);
+    CHECK(gpu::stride_cells(1e30f) == kWalkMaxStride);
+    CHECK(gpu::stride_cells(-1e30f) == -kWalkMaxStride);
+    CHECK(gpu::stride_cells(std::numeric_limits<float>::quiet_NaN()) == 0);
+
+    for (const bool rotate_odd : {false, true}) {
+        CAPTURE(rotate_odd);
+        const CellMesh m = cube_row(6, rotate_odd);
+        const CellMeshView mesh = m.view();
+        const std::vector<CellNeighbourRow> rows = compute_face_neighbours(mesh);
+        const BuiltStructure s = build_structure(StructureKind::cart_bvh, compute_stored_bounds(mesh));
+        for (int target = 0; target < 6; ++target) {
+            CAPTURE(target);
+            const Vec3f p{float(target) + 0.5f, 0.4f, 0.6f};
+            LocateCounters counters;
+            const std::uint32_t got = s.visit_view([&](const auto& view) {
+                return locate_hinted(view, mesh, flat_neighbours(rows), p, 0u, counters);
+            });
+            CHECK(got == static_cast<std::uint32_t>(target));
+            CHECK(counters.fallbacks == 0);
+            // The estimate in cell 0 is exact in a cube: the stride lands on the target, crossing
+            // up to kWalkMaxStride faces, and a turned cell keeps the direction.
+            const std::uint64_t crossed = std::min(target, kWalkMaxStride);
+            CHECK(counters.walk_steps >= crossed);
+            CHECK(counters.cells_tested == (target <= kWalkMaxStride ? 1u : 1u + counters.walk_steps - crossed));
+        }
+        // Beyond the last cell the stride meets the boundary and leaves the point to the structure
+        // without a test on the way.
+        LocateCounters counters;
+        const Vec3f beyond{7.5f, 0.4f, 0.6f};
+        const std::uint32_t got = s.visit_view(
+            [&](const auto& view) { return locate_hinted(view, mesh, flat_neighbours(rows), beyond, 5u, counters); });
+        CHECK(got == kNoCell);
+        CHECK(counters.fallbacks == 1);
+    }
 }
 
 TEST_CASE("coherent location finds a containing cell exactly where brute force finds one") {
