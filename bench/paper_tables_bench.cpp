@@ -33,6 +33,7 @@
 
 #include "bench/bench_options.h"
 #include "bench/bench_support.h"
+#include "preprocess/mesh/face_neighbours.h"
 #include "preprocess/structures/structure_stats.h"
 
 namespace {
@@ -110,6 +111,7 @@ struct Options : PumpRun {
     std::string json_path;
     std::string callgrind_structure;
     std::uint64_t callgrind_samples = 20000;
+    bool callgrind_coherent = false;
 
     Options() = default;
     explicit Options(const ParsedArgs& args)
@@ -120,7 +122,8 @@ struct Options : PumpRun {
           sweep_min_samples(args.integer<std::uint64_t>("--sweep-min-samples")),
           json_path(args.value("--json")),
           callgrind_structure(args.value("--callgrind-workload")),
-          callgrind_samples(args.integer<std::uint64_t>("--callgrind-samples")) {
+          callgrind_samples(args.integer<std::uint64_t>("--callgrind-samples")),
+          callgrind_coherent(args.has("--callgrind-coherent")) {
         if (args.has("--lambda2-sweep")) lambda2_sweep = args.numbers("--lambda2-sweep");
         if (args.has("--step-sweep")) step_sweep = args.numbers("--step-sweep");
     }
@@ -144,6 +147,7 @@ const ToolSpec kPaperTablesBench = pump_program(
                        choice_names(kAllStructures, structure_key)),
         option::integer("--callgrind-samples", "N", "Queries of the callgrind workload.", 1)
             .with_default(kDefaults.callgrind_samples),
+        option::flag("--callgrind-coherent", "The callgrind workload locates coherently, over the cells' face neighbours."),
     });
 
 // ---- Work over a sample set.
@@ -170,9 +174,10 @@ Work run_queries(const Structure& s, const PreparedPart& part, const std::vector
 
 // Kept out of line so that callgrind can collect exactly this function.
 [[gnu::noinline]] LocateCounters callgrind_queries(const Structure& s, const CellMeshView& mesh,
-                                                    std::span<const Vec3f> points, std::span<std::uint32_t> out) {
+                                                    std::span<const Vec3f> points, std::span<std::uint32_t> out,
+                                                    std::span<const std::uint32_t> neighbours) {
     LocateCounters c;
-    s.locate(mesh, points, out, c, 1);
+    s.locate(mesh, points, out, c, 1, neighbours);
     return c;
 }
 
@@ -254,9 +259,11 @@ int callgrind_workload(const Options& opt) {
     ViewSamples v = make_view_samples(part.box, view);
     if (v.points.size() > opt.callgrind_samples) v.points.resize(opt.callgrind_samples);
     std::vector<std::uint32_t> out(v.points.size());
-    const LocateCounters c = callgrind_queries(s, part.mesh.view(), v.points, out);
-    std::printf("callgrind workload: %s on %s scale %g (%zu cells), %zu view samples (stride %u, step %g), one thread\n",
-                s.name().c_str(), part.name.c_str(), opt.scale, part.mesh.hexes.size(), v.points.size(), view.stride,
+    std::vector<CellNeighbourRow> rows;
+    if (opt.callgrind_coherent) rows = compute_face_neighbours(part.mesh.view());
+    const LocateCounters c = callgrind_queries(s, part.mesh.view(), v.points, out, flat_neighbours(rows));
+    std::printf("callgrind workload: %s%s on %s scale %g (%zu cells), %zu view samples (stride %u, step %g), one thread\n",
+                s.name().c_str(), opt.callgrind_coherent ? " (coherent)" : "", part.name.c_str(), opt.scale, part.mesh.hexes.size(), v.points.size(), view.stride,
                 view.step);
     std::printf("queries %llu found %llu cells_tested %llu internal %llu leaf %llu\n",
                 static_cast<unsigned long long>(c.queries), static_cast<unsigned long long>(c.found),

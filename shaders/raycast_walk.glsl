@@ -19,6 +19,7 @@ uint cell_neighbour(uint cell, uint face) {
 }
 void count_hint_hit() { ++W.hint_hits; }
 void count_walk_step() { ++W.walk_steps; }
+void count_estimate() {}  // the CPU counts them (LocateCounters::walk_estimates); RaycastCounters has no row for them
 
 #include "format/geometry/hinted_walk.glsl"
 

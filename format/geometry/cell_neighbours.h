@@ -29,6 +29,8 @@ CYLACC_GPU_CONST(uint, kWalkMaxCells, 4u);
 // parametric axis before the walk tests one: a step of the paper's sampling distance crosses up
 // to two or three cells in the pump's boundary layers.
 CYLACC_GPU_CONST(int, kWalkMaxStride, 3);
+// Estimates (and strides) a walk makes before its first test.
+CYLACC_GPU_CONST(uint, kWalkMaxEstimates, 3u);
 
 // Whole cells a linear estimate e of one parametric coordinate lies beyond [0, 1]: e in [1, 2) is
 // 1, [−1, 0) is −1, and so on, at most kWalkMaxStride either way; 0 for a NaN. Comparisons only,
@@ -71,6 +73,7 @@ using gpu::kWalkInside;
 using gpu::kWalkLost;
 using gpu::kWalkMaxCells;
 using gpu::kWalkMaxStride;
+using gpu::kWalkMaxEstimates;
 using gpu::stride_cells;
 
 // One cell's row of the section (its element: stride 24).

@@ -35,7 +35,7 @@
 //   uint cell_neighbour(uint cell, uint face)  the cell across `face`, kNoCell when none or when
 //                                            the entry lies outside the section (counted)
 //   void count_step()                        one loop iteration (the shader's per-pass budget)
-//   void count_hint_hit(), count_walk_step()
+//   void count_hint_hit(), count_walk_step(), count_estimate()
 // C++ includes this file inside a class body (locate_detail::HintedWalk), GLSL at file scope;
 // each includes it once, so it has no include guard.
 
@@ -47,14 +47,15 @@ CYLACC_GPU_FN uint entry_face(uint cell, uint from) {
     return kHexFaceCount;
 }
 
-// The cell the walk tests first: from `hint`, stride_cells of the estimate's coordinate along
-// each of u, v, w in turn, across the faces that coordinate leaves by. Stops at a face with no
-// neighbour (the boundary: the cell there is tested), and after an axis on which a far cell's
-// faces were numbered otherwise. At most 3 · kWalkMaxStride crossings, each a walk step.
-CYLACC_GPU_FN uint walk_stride(uint hint, vec3 p) {
-    vec3 e = walk_estimate(hint, p);
+// One stride from `from`: stride_cells of the estimate's coordinate along each of u, v, w in
+// turn, across the faces that coordinate leaves by. Stops after an axis on which a far cell's
+// faces were numbered otherwise. kNoCell at a face with no neighbour: the point lies a whole
+// cell beyond the mesh's boundary there. At most 3 · kWalkMaxStride crossings, each a walk step.
+CYLACC_GPU_FN uint stride_once(uint from, vec3 p) {
+    count_estimate();
+    vec3 e = walk_estimate(from, p);
     int offsets[3] = {stride_cells(e.x), stride_cells(e.y), stride_cells(e.z)};
-    uint cell = hint;
+    uint cell = from;
     for (uint axis = 0u; axis < 3u; ++axis) {
         int n = offsets[axis];
         if (n == 0) continue;
@@ -71,6 +72,20 @@ CYLACC_GPU_FN uint walk_stride(uint hint, vec3 p) {
             face = back ^ 1u;
         }
         if (renumbered) return cell;
+    }
+    return cell;
+}
+
+// The cell the walk tests first: strides from `hint` until the estimate lies in the cell reached
+// (a graded mesh's next cells are larger or smaller than the one the estimate was made in, so
+// a second estimate where the first stride ended corrects the count), at most
+// kWalkMaxEstimates; kNoCell when a stride met the boundary.
+CYLACC_GPU_FN uint walk_stride(uint hint, vec3 p) {
+    uint cell = hint;
+    for (uint round = 0u; round < kWalkMaxEstimates; ++round) {
+        uint next = stride_once(cell, p);
+        if (next == cell || next == kNoCell) return next;
+        cell = next;
     }
     return cell;
 }

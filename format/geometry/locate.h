@@ -51,13 +51,15 @@ struct LocateCounters {
     std::uint64_t hint_hits = 0;
     std::uint64_t walk_steps = 0;
     std::uint64_t fallbacks = 0;
+    std::uint64_t walk_estimates = 0;  // linear estimates in a cell (not containment tests: no cell tested)
 
     static constexpr auto fields() {
         using C = LocateCounters;
         return std::tuple{&C::queries,      &C::found,          &C::cells_tested,         &C::internal_nodes_visited,
                           &C::leaf_nodes_visited, &C::not_converged, &C::invalid_references,
                           &C::cells_inside, &C::cells_outside_box, &C::cells_outside_newton,
-                          &C::walks,        &C::hint_hits,      &C::walk_steps,           &C::fallbacks};
+                          &C::walks,        &C::hint_hits,      &C::walk_steps,           &C::fallbacks,
+                          &C::walk_estimates};
     }
     LocateCounters& operator+=(const LocateCounters& o) { return add_counters(*this, o); }
     friend bool operator==(const LocateCounters&, const LocateCounters&) = default;
@@ -229,6 +231,7 @@ class HintedWalk {
     void count_step() {}  // the CPU has no per-pass loop budget
     void count_hint_hit() { ++counters_.hint_hits; }
     void count_walk_step() { ++counters_.walk_steps; }
+    void count_estimate() { ++counters_.walk_estimates; }
 
     const CellMeshView& mesh_;
     std::span<const std::uint32_t> neighbours_;

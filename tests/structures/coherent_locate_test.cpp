@@ -269,11 +269,13 @@ TEST_CASE("a stride crosses the cells a point lies beyond and tests only where i
             });
             CHECK(got == static_cast<std::uint32_t>(target));
             CHECK(counters.fallbacks == 0);
-            // The estimate in cell 0 is exact in a cube: the stride lands on the target, crossing
-            // up to kWalkMaxStride faces, and a turned cell keeps the direction.
-            const std::uint64_t crossed = std::min(target, kWalkMaxStride);
-            CHECK(counters.walk_steps >= crossed);
-            CHECK(counters.cells_tested == (target <= kWalkMaxStride ? 1u : 1u + counters.walk_steps - crossed));
+            // The estimate is exact in a cube: strides of up to kWalkMaxStride faces each reach
+            // the target, a turned cell keeping the direction, and the target is the one cell
+            // tested; one estimate per stride and one in the target.
+            CHECK(counters.walk_steps == static_cast<std::uint64_t>(target));
+            CHECK(counters.cells_tested == 1);
+            const int strides = (target + kWalkMaxStride - 1) / kWalkMaxStride;
+            CHECK(counters.walk_estimates == static_cast<std::uint64_t>(strides + 1));
         }
         // Beyond the last cell the stride meets the boundary and leaves the point to the structure
         // without a test on the way.
