@@ -83,8 +83,6 @@ function(cylacc_tool name source)
   target_link_libraries(${name} PRIVATE ${ARGN} cylacc_warnings)
 endfunction()
 
-configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/cylacc_version.h @ONLY)
-
 add_subdirectory(format)
 add_subdirectory(preprocess)
 add_subdirectory(shaders)

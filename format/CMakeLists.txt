@@ -8,6 +8,15 @@
 #   archive/   the .cylacc container (layout, codecs, checksums, reader, writer, validator) and
 #              the scene archive that indexes its sections
 cylacc_library(cylacc_common   common   DEPS Threads::Threads)
+# cylacc::version() (format/common/version.h) is written on every build from the git revision.
+set(version_source ${PROJECT_BINARY_DIR}/generated/cylacc_version.cpp)
+add_custom_target(cylacc_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -DOUT=${version_source} -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${version_source}
+  VERBATIM)
+target_sources(cylacc_common PRIVATE ${version_source})
+add_dependencies(cylacc_common cylacc_revision)
 cylacc_library(cylacc_geometry geometry DEPS cylacc_common)
 cylacc_library(cylacc_archive  archive  DEPS cylacc_geometry PkgConfig::ZSTD PkgConfig::XXHASH nlohmann_json::nlohmann_json)
 

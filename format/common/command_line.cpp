@@ -12,9 +12,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cylacc_version.h"
 #include "format/common/error.h"
 #include "format/common/exit_status.h"
+#include "format/common/version.h"
 
 namespace cylacc {
 namespace {
@@ -468,7 +468,7 @@ int run_tool(const ToolSpec& spec, int argc, char** argv, const std::function<in
             return kExitOk;
         }
         if (a == kVersionOption.name) {
-            std::cout << spec.name << " " << CYLACC_VERSION_STRING << "\n";
+            std::cout << spec.name << " " << version() << "\n";
             return kExitOk;
         }
     }

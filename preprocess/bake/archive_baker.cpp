@@ -6,12 +6,12 @@
 #include <chrono>
 #include <ctime>
 
-#include "cylacc_version.h"
 #include "format/archive/archive_writer.h"
 #include "format/archive/boundary_layout.h"
 #include "format/archive/content_layout.h"
 #include "format/common/error.h"
 #include "format/common/progress.h"
+#include "format/common/version.h"
 #include "format/archive/scene_archive.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/bounds/seam_placement.h"
@@ -245,7 +245,7 @@ nlohmann::json bake_metadata(const HexMesh& input, const BakeConfig& config, con
     nlohmann::json stats = nlohmann::json::array();
     for (const StructureStats& s : report.stats) stats.push_back(s.to_json());
     return {
-        {"tool_version", CYLACC_VERSION_STRING}, {"input", input_json(input, options)},
+        {"tool_version", version()}, {"input", input_json(input, options)},
         {"parameters", parameters},              {"time", utc_text(std::time(nullptr))},
         {"build_seconds", timings},              {"structures", stats},
         {"dropped_vertices", report.dropped_vertices},

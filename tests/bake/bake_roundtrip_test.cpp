@@ -8,6 +8,7 @@
 
 #include "bake_test_support.h"
 #include "format/common/error.h"
+#include "format/common/version.h"
 #include "format/archive/scene_archive.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/oracles/boundary_surface.h"
@@ -208,7 +209,7 @@ TEST_CASE("the bake metadata records the tool, the input and every parameter") {
     config.frames = std::vector<std::size_t>{0};
     const SceneArchive scene = SceneArchive::open(baked("lambda", config));
     const auto& b = scene.bake_metadata();
-    CHECK(b["tool_version"].is_string());
+    CHECK(b["tool_version"] == std::string(version()));
     CHECK(b["input"]["text"] == "synthetic:inlet:0.002");
     CHECK(b["parameters"]["lambda1"] == 0.125);
     CHECK(b["parameters"]["structures"] == nlohmann::json::array({"cart-grid"}));

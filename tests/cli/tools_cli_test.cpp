@@ -1,12 +1,13 @@
 #include <catch2/catch.hpp>
 
 #include "format/common/command_line.h"
+#include "format/common/version.h"
 #include "preprocess/structures/structure_params.h"
 #include "tests/cli/run_tool.h"
 
 using namespace cylacc::test;
 
-TEST_CASE("every tool answers --help and --version with exit 0") {
+TEST_CASE("every tool answers --help, and --version with its name and cylacc's one version string") {
     for (const std::string exe : {CYLACC_BAKE_EXE, CYLACC_VALIDATE_EXE, CYLACC_RENDER_EXE}) {
         INFO(exe);
         const auto help = run_tool(exe, "--help");
@@ -14,7 +15,8 @@ TEST_CASE("every tool answers --help and --version with exit 0") {
         CHECK(help.out.find("Usage: ") != std::string::npos);
         const auto version = run_tool(exe, "--version");
         CHECK(version.exit_code == 0);
-        CHECK_FALSE(version.out.empty());
+        const std::string name = std::filesystem::path(exe).filename().string();
+        CHECK(version.out == name + " " + std::string(cylacc::version()) + "\n");
     }
 }
 
