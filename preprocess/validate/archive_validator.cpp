@@ -45,6 +45,7 @@ ValidateResult validate_scene_archive(const std::filesystem::path& path, const V
     report.mark_pass("container");
     const auto layout = check_container(bytes, config.limits, report);
     seconds["container"] = since(t);
+    if (layout) result.details["sections"] = layout->entries.size();
     if (!layout || !report.ok() || config.container_only) return result;
 
     t = Clock::now();

@@ -32,7 +32,7 @@ struct ValidateConfig {
 
 struct ValidateResult {
     ValidationReport report;
-    nlohmann::json details = nlohmann::json::object();  // "seconds" per pass, "exact", "oracle"
+    nlohmann::json details = nlohmann::json::object();  // "seconds" per pass, "sections", "exact", "oracle"
 
     bool ok() const { return report.ok(); }
     // The report's JSON (schemas/validate-report.schema.json) with "details" added.

@@ -17,6 +17,23 @@ TEST_CASE("exact and oracle codes match the spec table") {
     check_codes("ExactOracleCodes", exact_oracle_finding_codes());
 }
 
+TEST_CASE("the report's details count the sections of the table as the header's section_count says") {
+    const std::vector<std::byte> bytes = read_bytes(baked("full"));
+    std::uint32_t section_count = 0;  // header offset 48, little-endian (schemas/ARCHIVE.md)
+    for (int i = 3; i >= 0; --i) section_count = section_count << 8 | std::to_integer<std::uint32_t>(bytes.at(48 + i));
+    REQUIRE(section_count > 0);
+    const ValidateResult r = validate_scene_archive(baked("full"), {});
+    CHECK(r.ok());
+    CHECK(r.details["sections"] == section_count);
+    CHECK(r.to_json()["details"]["sections"] == section_count);
+
+    const auto truncated = test_dir() / "header-only-half.cylacc";
+    write_bytes(truncated, std::span(bytes).first(128));
+    const ValidateResult no_table = validate_scene_archive(truncated, {});
+    CHECK_FALSE(no_table.ok());
+    CHECK_FALSE(no_table.details.contains("sections"));
+}
+
 TEST_CASE("the exact pass finds no violation in a baked archive and reports its sample") {
     ValidateConfig config;
     config.exact = true;
