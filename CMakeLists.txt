@@ -33,6 +33,8 @@ if(CYLACC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -66,21 +68,26 @@ function(cylacc_library name dir)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   cylacc_include_root(root ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  # The include roots are the build tree's (BUILD_INTERFACE): an installed library's headers
+  # are found where cmake/install.cmake puts them.
+  set(roots $<BUILD_INTERFACE:${root}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
   if(sources)
     add_library(${name} STATIC ${sources})
-    target_include_directories(${name} PUBLIC ${root} ${PROJECT_BINARY_DIR}/generated)
-    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE cylacc_warnings)
+    target_include_directories(${name} PUBLIC ${roots})
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE $<BUILD_INTERFACE:cylacc_warnings>)
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${root} ${PROJECT_BINARY_DIR}/generated)
+    target_include_directories(${name} INTERFACE ${roots})
     target_link_libraries(${name} INTERFACE ${ARG_DEPS})
   endif()
 endfunction()
 
-# cylacc_tool(NAME SOURCE DEPS...): one of the three command-line programs.
+# cylacc_tool(NAME SOURCE DEPS...): one of the command-line programs, installed into bin/ as part
+# of the Debian package cylacc (cmake/install.cmake).
 function(cylacc_tool name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} cylacc_warnings)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 endfunction()
 
 add_subdirectory(format)
@@ -90,6 +97,10 @@ add_subdirectory(runtime)
 if(CYLACC_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Installed: the tools, the specification and schemas, the cylacc::format CMake package; and
+# the Debian packages that `cpack -G DEB` makes of them.
+include(cmake/install.cmake)
 
 if(CYLACC_BUILD_TESTS)
   enable_testing()

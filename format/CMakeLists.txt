@@ -8,6 +8,9 @@
 #   archive/   the .cylacc container (layout, codecs, checksums, reader, writer, validator) and
 #              the scene archive that indexes its sections
 cylacc_library(cylacc_common   common   DEPS Threads::Threads)
+# The headers are C++20 (std::span, std::bit_cast): a program that includes them, through the
+# installed package too, compiles as C++20.
+target_compile_features(cylacc_common PUBLIC cxx_std_20)
 # cylacc::version() (format/common/version.h) is written on every build from the git revision.
 set(version_source ${PROJECT_BINARY_DIR}/generated/cylacc_version.cpp)
 add_custom_target(cylacc_revision

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs everything cylacc builds, tests and benchmarks with, on Debian 12, as root.
+# Installs everything cylacc builds, tests, benchmarks and packages with (`cpack -G DEB` asks
+# dpkg-shlibdeps, from dpkg-dev, and `file` for the tools' dependencies), on Debian 12, as root.
 # Idempotent: a second run installs nothing new and finishes in seconds.
 #   scripts/setup.sh            Debian packages + the Python test virtualenv (.venv)
 #   scripts/setup.sh --no-venv  Debian packages only
@@ -15,6 +16,7 @@ packages=(
   mesa-vulkan-drivers libvulkan-dev glslc glslang-tools spirv-tools vulkan-tools vulkan-validationlayers
   python3 python3-venv python3-pip
   clang libclang-rt-14-dev time valgrind
+  dpkg-dev file
 )
 
 missing=()

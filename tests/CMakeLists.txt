@@ -4,7 +4,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # cylacc_test_suite(AREA DEPS...): tests/AREA/*_test.cpp -> AREA_tests. Only the suites that
-# run the built tools as a user would (cli) depend on them, so the others build without them.
+# run the built tools as a user would (cli, and install, which installs them) depend on them, so
+# the others build without them.
 # Tests include their shared headers by path ("tests/bounds/corpus.h") through the tests' own
 # include root, beside the roots of the libraries they link; the runtime tests also read the
 # shaders' C++/GLSL headers ("shaders/section_gather.h").
@@ -23,14 +24,25 @@ function(cylacc_test_suite area)
   target_compile_definitions(${target} PRIVATE
     CYLACC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CYLACC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${area}/data")
-  if(area STREQUAL "cli")
+  if(area STREQUAL "cli" OR area STREQUAL "install")
     target_compile_definitions(${target} PRIVATE
       CYLACC_BAKE_EXE="$<TARGET_FILE:cylacc-bake>"
       CYLACC_VALIDATE_EXE="$<TARGET_FILE:cylacc-validate>"
       CYLACC_RENDER_EXE="$<TARGET_FILE:cylacc-render>")
     add_dependencies(${target} cylacc-bake cylacc-validate cylacc-render)
   endif()
-  catch_discover_tests(${target} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600)
+  set(labels)
+  if(area STREQUAL "install")
+    # `cmake --install` of this build, and CMake projects configured and built against it.
+    target_compile_definitions(${target} PRIVATE
+      CYLACC_BUILD_DIR="${PROJECT_BINARY_DIR}"
+      CYLACC_CMAKE_COMMAND="${CMAKE_COMMAND}"
+      CYLACC_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
+      CYLACC_MAKE_PROGRAM="${CMAKE_MAKE_PROGRAM}"
+      CYLACC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+    set(labels LABELS install)
+  endif()
+  catch_discover_tests(${target} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600 ${labels})
 endfunction()
 
 # The stiff and extreme geometry corpus of tests/bounds, reused by the structures tests.
@@ -50,6 +62,7 @@ cylacc_test_suite(validate   cylacc_validate_passes)
 cylacc_test_suite(runtime    cylacc_runtime cylacc_shader_reflection)
 cylacc_test_suite(render     cylacc_runtime)
 cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic)
+cylacc_test_suite(install    cylacc_format)
 
 # The layering tests compile one-line sources with the include flags each library's own sources
 # get: one flags file per library, written at generate time.
