@@ -9,35 +9,44 @@
 # frame times, with the cylindrical/Cartesian ratios, and the error against time of each part.
 #   scripts/pump-demo.sh [SCALE [SIZE]]   SCALE: fraction of the paper's cell counts (default 0.05;
 #                                         1 = the full 6.4 million hexahedra); SIZE: image side (256)
+# With CYLACC_BIN=DIR it runs the tools installed in DIR (the Debian package's: /usr/bin) and
+# builds nothing; the report then needs only python3.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 scale=${1:-0.05}
 size=${2:-256}
-bash scripts/build.sh >/dev/null
-bin=build
+if [[ -n "${CYLACC_BIN:-}" ]]; then
+  bake=$CYLACC_BIN/cylacc-bake validate=$CYLACC_BIN/cylacc-validate render=$CYLACC_BIN/cylacc-render
+  python=python3
+else
+  bash scripts/build.sh >/dev/null
+  bake=build/preprocess/cylacc-bake validate=build/preprocess/cylacc-validate render=build/runtime/cylacc-render
+  python=.venv/bin/python
+fi
+"$bake" --version
 out=out/pump
 mkdir -p "$out"
 oracle_points=20000
 
 for part in diffuser inlet rotor; do
   echo "== $part (scale $scale)"
-  "$bin/preprocess/cylacc-bake" "synthetic:$part:$scale" --frames 0,40 -o "$out/$part.cylacc"
-  "$bin/preprocess/cylacc-validate" "$out/$part.cylacc" --exact --oracle "$oracle_points" --json \
+  "$bake" "synthetic:$part:$scale" --frames 0,40 -o "$out/$part.cylacc"
+  "$validate" "$out/$part.cylacc" --exact --oracle "$oracle_points" --json \
     > "$out/$part.validate.json" || { cat "$out/$part.validate.json"; exit 1; }
   echo "   valid: $out/$part.validate.json"
   for structure in cart-grid cyl-grid cart-bvh cyl-bvh; do
-    "$bin/runtime/cylacc-render" "$out/$part.cylacc" --structure "$structure" --size "${size}x${size}" \
+    "$render" "$out/$part.cylacc" --structure "$structure" --size "${size}x${size}" \
       -o "$out/$part.$structure.exr" --png "$out/$part.$structure.png" --json "$out/$part.$structure.json"
   done
   echo "   rendered $out/$part.{cart-grid,cyl-grid,cart-bvh,cyl-bvh}.png"
   # Error against run time: the view over four sampling distances with every structure, against
   # the double-precision CPU reference at a quarter of the finest step.
   sweep_size=$(( size / 2 ))
-  "$bin/runtime/cylacc-render" "$out/$part.cylacc" --sweep --size "${sweep_size}x${sweep_size}" \
+  "$render" "$out/$part.cylacc" --sweep --size "${sweep_size}x${sweep_size}" \
     --out-dir "$out/sweep-$part" > "$out/sweep-$part.txt"
   echo "   error against time: $out/sweep-$part/sweep.{csv,json,svg}"
 done
 
-.venv/bin/python scripts/pump_report.py "$out" "$scale" "$size" > "$out/REPORT.md"
+"$python" scripts/pump_report.py "$out" "$scale" "$size" > "$out/REPORT.md"
 cat "$out/REPORT.md"
