@@ -39,7 +39,9 @@ function(cylacc_test_suite area)
       CYLACC_CMAKE_COMMAND="${CMAKE_COMMAND}"
       CYLACC_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
       CYLACC_MAKE_PROGRAM="${CMAKE_MAKE_PROGRAM}"
-      CYLACC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+      CYLACC_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+      # Instrumented static libraries link only into programs built with the same sanitizers.
+      CYLACC_EXTERNAL_FLAGS="$<$<BOOL:${CYLACC_SANITIZE}>:-fsanitize=address,undefined>")
     set(labels LABELS install)
   endif()
   catch_discover_tests(${target} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600 ${labels})

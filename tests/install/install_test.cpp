@@ -56,7 +56,8 @@ std::string build_against(const Installed& installed, const std::string& project
         "-S " + shell_quote(fs::path(CYLACC_TEST_DATA_DIR) / project) + " -B " + shell_quote(build) + " -G " +
             shell_quote(CYLACC_CMAKE_GENERATOR) + " -DCMAKE_MAKE_PROGRAM=" + shell_quote(CYLACC_MAKE_PROGRAM) +
             " -DCMAKE_CXX_COMPILER=" + shell_quote(CYLACC_CXX_COMPILER) + " -DCMAKE_PREFIX_PATH=" +
-            shell_quote(installed.prefix));
+            shell_quote(installed.prefix) + " -DCMAKE_CXX_FLAGS=" + shell_quote(CYLACC_EXTERNAL_FLAGS) +
+            " -DCMAKE_EXE_LINKER_FLAGS=" + shell_quote(CYLACC_EXTERNAL_FLAGS));
     // The package found is the one just installed, not another cylacc on this machine.
     const std::string cache = slurp(build / "CMakeCache.txt");
     CHECK(cache.find("cylacc_DIR:PATH=" + (installed.prefix / "lib/cmake/cylacc").string() + "\n") !=
