@@ -8,8 +8,8 @@
 #          them), their headers under include/cylacc/format/..., included as the build includes
 #          them ("format/archive/archive_reader.h"), and lib/cmake/cylacc/
 #          -> cylacc-dev_<version>_<arch>.deb
-# Nothing installed refers back to the source or build tree: the shaders, fonts and schemas the
-# tools use are compiled in.
+# Nothing installed refers back to the source or build tree: the shaders are compiled in, and no
+# tool reads a file of its own at run time (tests/install checks every installed file).
 include(CMakePackageConfigHelpers)
 
 file(GLOB cylacc_json_schemas CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/*.schema.json)
