@@ -18,8 +18,14 @@ uint g_cell_vertices[8];
 vec3 g_cell_corners[8];
 vec3 g_cell_uvw;
 
+// The cell whose vertices and corners g_cell_vertices and g_cell_corners hold (kNoCell: none), so
+// that a walk's test of the cell its estimate was just made in reads no corner twice.
+uint g_loaded_cell = kNoCell;
+
 // Loads mesh cell `cell` into g_cell_vertices and g_cell_corners; false (counted) for a bad index.
 bool mesh_load_cell(uint cell) {
+    if (cell == g_loaded_cell) return true;
+    g_loaded_cell = kNoCell;
     if (!section_has(P.hexes, cell)) {
         ++W.invalid_references;
         return false;
@@ -35,6 +41,7 @@ bool mesh_load_cell(uint cell) {
         g_cell_vertices[k] = v;
         g_cell_corners[k] = vec3(c.x, c.y, c.z);
     }
+    g_loaded_cell = cell;
     return true;
 }
 
