@@ -197,6 +197,9 @@ std::vector<std::uint32_t> measure_structures(const Bench& b, nlohmann::json& pj
             sj["hint_hits"] = work.hint_hits;
             sj["walk_steps"] = work.walk_steps;
             sj["fallbacks"] = work.fallbacks;
+            sj["walks"] = work.walks;
+            sj["walk_estimates"] = work.walk_estimates;
+            sj["estimates_per_found"] = ratio(double(work.walk_estimates), double(work.found));
             print_row(name.c_str(), build_s, double(bytes) / cells, timings, agree, cells_per_found);
             pj["cylacc"].push_back(sj);
         }

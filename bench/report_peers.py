@@ -111,10 +111,10 @@ def peer_headline_row(p, lp, peers, best1, bestn):
     label = f"{p['part']} (scale {lp['scale']})" if source == "synthetic pump" else p["part"]
     count, drawn = point_count(p)
     coherent = [cy[n] for n in COHERENT_NAMES if n in cy]
-    fastest = max(coherent, key=lambda s: s["runs"][0]["queries_per_second"], default=None)
-    cells = fastest["cells_tested_per_found"] if fastest else None
+    fewest = min(coherent, key=lambda s: s["cells_tested_per_found"], default=None)
+    cells = (f"{fewest['cells_tested_per_found']:.2f} ({fewest['structure']})" if fewest else "")
     return [label, f"{count} ({drawn})", best_of(cy, STRUCTURE_NAMES, best1, bestn),
-            best_of(cy, COHERENT_NAMES, best1, bestn), f"{cells:.2f}" if cells is not None else "",
+            best_of(cy, COHERENT_NAMES, best1, bestn), cells,
             best_name1 if best_name1 == best_namen else f"{best_name1} / {best_namen}",
             " / ".join(f"{cy[n]['bytes_per_cell']:.0f}" for n in STRUCTURE_NAMES if n in cy),
             " / ".join(f"{x['bpc']:.0f}" for x in peers)]
@@ -131,15 +131,19 @@ def write_peer_part(w, p, lp, v):
         q1, qn = s["runs"][0]["queries_per_second"], s["runs"][-1]["queries_per_second"]
         rows.append([f"cylacc {s['name']}", f"{s['build_seconds']:.2f}", f"{s['bytes_per_cell']:.1f}",
                      g(s["runs"][0]["found"]), g(q1), g(qn), f"{r(q1, best1):.2f}", f"{r(qn, bestn):.2f}",
-                     f"{s['agreement_with_cartesian_grid']:.4f}"])
+                     f"{s['agreement_with_cartesian_grid']:.4f}", f"{s['cells_tested_per_found']:.2f}",
+                     f"{s['estimates_per_found']:.2f}" if s.get("coherent") and "estimates_per_found" in s else ""])
     for x in entries:
         rows.append([x["name"], f"{x['build']:.2f}", f"{x['bpc']:.1f}", g(x["found"]), g(x["q1"]), g(x["qn"]),
-                     "", "", f"{x['agree']:.4f}"])
+                     "", "", f"{x['agree']:.4f}", "", ""])
     count, drawn = point_count(p)
     w(f"### {p['part']}: {g(p['cells'])} cells, {count} points ({drawn})\n")
     w(table(["locator", "build s", "bytes per cell", "found", "queries/s, 1 thread",
              f"queries/s, {lp['threads'][-1]} threads", "÷ best peer, 1 thread",
-             f"÷ best peer, {lp['threads'][-1]} threads", "agreement"], rows))
+             f"÷ best peer, {lp['threads'][-1]} threads", "agreement", "cells tested / located",
+             "walk estimates / located"], rows))
+    w("Cells tested are predicate calls (containment tests); a coherent walk also makes linear estimates "
+      "of where the point lies (one Newton step's work each, docs/DESIGN.md §3.7), counted apart.\n")
     for x in peers:
         if x.get("exc"):
             e = x["exc"]
@@ -178,7 +182,7 @@ def place_peers_headline(lines, peers):
         lines[at:at + 1] = [
             "## Headline: cylacc beside the peers\n",
             table(["part", "points", "cylacc's fastest structure ÷ best peer (1 / 2 threads)",
-                   "the fastest with coherent location", "its cells tested per located point",
+                   "the fastest with coherent location", "fewest cells tested per located point with coherent location",
                    "best peer (1 / 2 threads)", "cylacc bytes per cell (grids, BVHs; +24 with coherence)",
                    f"peer bytes per cell ({', '.join(names)})"], rows),
             "Throughput ratios are queries/s of the cylacc structure over the fastest peer on the same points and "
