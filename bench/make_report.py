@@ -82,11 +82,14 @@ def write_frames(w, part_frames, paper):
     for name, f in part_frames.items():
         c = f["counters"]
         found = c["samples_found"]
+        cmp = f.get("compare")
         rows.append([name, f"{f['gpu_seconds']:.2f}", f"{f['wall_seconds']:.2f}", g(c["samples"]), g(found),
                      f"{r(c['cells_tested'], found):.2f}", f"{r(c['internal_nodes_visited'], found):.2f}",
-                     f"{r(c['leaf_nodes_visited'], found):.2f}", g(c["rays_terminated"])])
+                     f"{r(c['leaf_nodes_visited'], found):.2f}", g(c["rays_terminated"]),
+                     f"{cmp['rmse']:.1e}" if cmp else ""])
     w(table(["structure", "GPU s", "wall s", "samples", "located", "cells tested / located",
-             "internal nodes / located", "leaf nodes / located", "rays ended early"], rows))
+             "internal nodes / located", "leaf nodes / located", "rays ended early",
+             "RMSE against the cylindrical grid's frame"], rows))
     cells = []
     for a, b, t in (("cartesian_grid", "cylindrical_grid", "table2"), ("cartesian_bvh", "cylindrical_bvh", "table3")):
         if a in part_frames and b in part_frames:
@@ -183,6 +186,11 @@ def write_machine(w, meta):
         ["started", meta.get("started", "?")],
         ["driver wall time", f"{meta.get('seconds', 0):.0f} s"],
     ]))
+    if meta.get("only"):
+        e = meta.get("earlier", {})
+        w(f"This run reran only the steps {', '.join(meta['only'])}; the other figures are those of the run "
+          f"started {e.get('started', '?')} (load average {e.get('load_start', '?')} at its start, "
+          f"{e.get('load_end', '?')} at its end, {e.get('seconds', 0):.0f} s), on the same machine.\n")
     w("The machine is shared: the load average above counts other users' work, so throughput figures "
       "are noisy (the peers are timed as the best of several runs) and 2-thread scaling drops when other work holds a core. "
       "Counts (cells tested, nodes visited, instructions) do not depend on the load.\n")

@@ -17,6 +17,9 @@
 #   FRAME_SIZE    side of the Vulkan frames per part and structure [768, QUICK: 128]
 #   SWEEP_SIZE    side of the images of the Vulkan error-against-time sweep [256, QUICK: 64]
 #   VULKAN        0 leaves the Vulkan frames and the sweep out [1]
+#   ONLY          comma-separated steps to run (paper_tables, peers_full, peers_small, peers_real, peers_meshes,
+#                 peers_full_uniform, peers_meshes_uniform, callgrind, vulkan); the results of the others
+#                 stay as the last run left them in RESULTS_DIR, and the report says so [all]
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -56,8 +59,12 @@ mkdir -p "$RESULTS_DIR" "$WORK_DIR"
 note() { echo "$*" >> "$RESULTS_DIR/notes.txt"; }
 declare -A STEP_SECONDS
 step_names=()
-timed() {  # timed NAME command...: runs it, records its wall time
+timed() {  # timed NAME command...: runs it, records its wall time (not when ONLY leaves it out)
   local name=$1; shift
+  if [[ -n "${ONLY:-}" && "$name" != build && ",$ONLY," != *",$name,"* ]]; then
+    echo "== $name: left out (ONLY=$ONLY)" >&2
+    return 0
+  fi
   local t0=$SECONDS
   echo "== $name" >&2
   "$@"
@@ -70,6 +77,7 @@ load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 t_start=$SECONDS
 command_line="bench/run_benchmarks.sh"
 if [[ -n "${QUICK:-}" ]]; then command_line="QUICK=1 $command_line"; fi
+if [[ -n "${ONLY:-}" ]]; then command_line="ONLY=$ONLY $command_line"; fi
 echo "load average at start: $load_start; MemAvailable $((available_kib / 1024)) MiB" >&2
 
 # ---- Build.
@@ -187,20 +195,24 @@ vulkan() {
     local archive="$archives/$part.cylacc" step=${PAPER_STEP[$part]}
     "$BUILD_DIR/preprocess/cylacc-bake" "synthetic:$part:$SCALE" --fields pressure --frames 0 -o "$archive" \
       > "$WORK_DIR/bake.$part.txt"
-    # Each structure alone (the paper's frames), then behind coherent location, alternating.
-    for s in cart-grid cyl-grid cart-bvh cyl-bvh; do
+    # Each structure alone (the paper's frames), then behind coherent location, alternating; the
+    # cylindrical grid's frame first, which every other frame's image is compared with.
+    local base="$WORK_DIR/frame.cyl-grid.exr"
+    for s in cyl-grid cart-grid cart-bvh cyl-bvh; do
       echo "   $part $s: ${FRAME_SIZE}x$FRAME_SIZE at step $step" >&2
+      local compare=(--compare "$base") out="$WORK_DIR/frame.exr"
+      if [[ $s == cyl-grid ]]; then compare=(); out=$base; fi
       "$BUILD_DIR/runtime/cylacc-render" "$archive" --structure "$s" --size "${FRAME_SIZE}x$FRAME_SIZE" \
-        --step "$step" --no-coherence -o "$WORK_DIR/frame.exr" --json "$RESULTS_DIR/frames/$part.$s.json"
+        --step "$step" --no-coherence -o "$out" "${compare[@]}" --json "$RESULTS_DIR/frames/$part.$s.json"
       "$BUILD_DIR/runtime/cylacc-render" "$archive" --structure "$s" --size "${FRAME_SIZE}x$FRAME_SIZE" \
-        --step "$step" -o "$WORK_DIR/frame.exr" --json "$RESULTS_DIR/frames/$part.$s.coherent.json"
+        --step "$step" -o "$WORK_DIR/frame.exr" --compare "$base" --json "$RESULTS_DIR/frames/$part.$s.coherent.json"
     done
     local steps
     steps=$(awk -v s="$step" -v m="$STEPS" 'BEGIN { n = split(m, k, ","); for (i = 1; i <= n; ++i) printf "%s%g", (i > 1 ? "," : ""), s * k[i] }')
     mkdir -p "$RESULTS_DIR/sweep/$part"
     "$BUILD_DIR/runtime/cylacc-render" "$archive" --sweep --size "${SWEEP_SIZE}x$SWEEP_SIZE" --steps "$steps" \
       --out-dir "$RESULTS_DIR/sweep/$part" | tee "$RESULTS_DIR/sweep/$part/sweep.txt"
-    rm -f "$archive" "$WORK_DIR/frame.exr"
+    rm -f "$archive" "$WORK_DIR/frame.exr" "$base"
   done
 }
 if [[ "$VULKAN" != 0 ]]; then
@@ -219,11 +231,18 @@ fi
   compiler="$compiler $("$compiler" -dumpfullversion 2>/dev/null || true), $(awk -F= '/^CMAKE_BUILD_TYPE:/ {print $2}' "$BUILD_DIR/CMakeCache.txt")"
   "$PYTHON" - "$RESULTS_DIR/run.json" <<EOF
 import json, sys
-json.dump({"command": """$command_line""", "cpu": """$cpu""", "nproc": $(nproc), "memory": "$mem",
-           "load_start": "$load_start", "load_end": "$(cut -d' ' -f1-3 /proc/loadavg)",
-           "kernel": "$(uname -srm)", "compiler": "$compiler", "started": "$started",
-           "seconds": $((SECONDS - t_start)), "steps": {$steps_json}},
-          open(sys.argv[1], "w"), indent=1)
+import os
+meta = {"command": """$command_line""", "cpu": """$cpu""", "nproc": $(nproc), "memory": "$mem",
+        "load_start": "$load_start", "load_end": "$(cut -d' ' -f1-3 /proc/loadavg)",
+        "kernel": "$(uname -srm)", "compiler": "$compiler", "started": "$started",
+        "seconds": $((SECONDS - t_start)), "steps": {$steps_json}}
+if "${ONLY:-}":
+    # A partial run: the results of the steps left out are the earlier run's, which is kept.
+    earlier = json.load(open(sys.argv[1])) if os.path.exists(sys.argv[1]) else {}
+    meta["only"] = "${ONLY:-}".split(",")
+    meta["earlier"] = earlier.get("earlier", earlier)
+    meta["steps"] = {**meta["earlier"].get("steps", {}), **meta["steps"]}
+json.dump(meta, open(sys.argv[1], "w"), indent=1)
 EOF
 }
 "$PYTHON" "$ROOT/bench/make_report.py" "$RESULTS_DIR"

@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <tuple>
+
+#include <nlohmann/json.hpp>
 
 #include "format/common/atomic_file.h"
 #include "format/common/command_line.h"
@@ -13,6 +16,7 @@
 #include "format/common/exit_status.h"
 #include "format/common/progress.h"
 #include "format/archive/scene_archive.h"
+#include "runtime/image/exr_reader.h"
 #include "runtime/image/image_writers.h"
 #include "runtime/render/render_job.h"
 #include "runtime/render/render_sweep.h"
@@ -93,6 +97,9 @@ const ToolSpec kRender{
             option::flag("--validation", "Run with the Khronos validation layer and report its messages."),
             option::threads("Threads of the CPU renderer; 0 = all.", kDefaults.threads),
             option::flag("--stats", "Print the device, load path, timings and the paper's counters."),
+            option::text("--compare", "REF.exr",
+                         "Compare the image with an earlier render of the same size: RMSE, largest error and "
+                         "PSNR over R, G, B and A, printed and in --json."),
             option::text("--json", "FILE", "Write the same as JSON (schemas/render-report.schema.json); with --sweep, the sweep report.")
                 .with_default_text("with --sweep, OUT-DIR/sweep.json"),
             option::flag("--sweep", "Measure error against run time over sampling distances instead of writing one image."),
@@ -186,6 +193,7 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
 }
 
 int sweep(const ParsedArgs& args) {
+    if (args.has("--compare")) throw UsageError("--compare compares one render; the sweep compares each with its reference");
     SweepConfig config = make_sweep_config(args);
     const SceneArchive archive = SceneArchive::open(args.positionals()[0]);
     Progress progress("sweep");
@@ -216,11 +224,28 @@ int render(const ParsedArgs& args) {
     const auto open_start = std::chrono::steady_clock::now();
     const SceneArchive archive = SceneArchive::open(args.positionals()[0]);
     const double open_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - open_start).count();
+    // The reference is read before the render, so that a bad one fails at once.
+    std::optional<Image> reference;
+    if (args.has("--compare")) {
+        reference = read_exr_rgba(args.text("--compare"));
+        if (reference->width() != request.settings.width || reference->height() != request.settings.height)
+            throw InputError(args.text("--compare"), "is " + size_text(reference->width(), reference->height()) +
+                                                         ", the render " +
+                                                         size_text(request.settings.width, request.settings.height));
+    }
     RenderOutcome outcome = render_archive(archive, request);
     outcome.archive_open_seconds = open_seconds;
     write_exr(outcome.result.image, args.text("--output"));
     if (args.has("--png")) write_png(outcome.result.image, args.text("--png"));
-    if (args.has("--json")) write_text_file(args.text("--json"), to_json(outcome).dump(2) + "\n");
+    nlohmann::json report = to_json(outcome);
+    if (reference) {
+        const ImageError e = compare_images(outcome.result.image, *reference);
+        report["compare"] = {{"reference", args.text("--compare")}, {"rmse", e.rmse}, {"max_error", e.max_error},
+                             {"psnr", e.psnr ? nlohmann::json(*e.psnr) : nlohmann::json(nullptr)}};
+        std::cout << "compared with " << args.text("--compare") << ": RMSE " << e.rmse << ", max error "
+                  << e.max_error << (e.psnr ? ", PSNR " + std::to_string(*e.psnr) + " dB" : ", identical") << "\n";
+    }
+    if (args.has("--json")) write_text_file(args.text("--json"), report.dump(2) + "\n");
     if (args.has("--stats")) std::cout << to_text(outcome);
     if (outcome.validation_messages) {
         std::cerr << "cylacc-render: error: the validation layer reported " << outcome.validation_messages

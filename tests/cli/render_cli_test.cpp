@@ -168,3 +168,46 @@ TEST_CASE("cylacc-render walks the archive's cell neighbours unless told not to,
     REQUIRE(run.exit_code == 0);
     CHECK(run.out.find("samples in their hint cell") != std::string::npos);
 }
+
+TEST_CASE("cylacc-render --compare measures the image against an earlier render and refuses a bad reference") {
+    TempDir dir;
+    const std::string base = shell_quote(small_archive()) + " --size 32x24 --structure cyl-grid --device cpu";
+    REQUIRE(run_tool(kRender, base + " -o " + shell_quote(dir / "ref.exr")).exit_code == 0);
+    const auto compare = [&](const std::string& options) {
+        const auto json = dir / "c.json";
+        const auto run = run_tool(kRender, options + " -o " + shell_quote(dir / "new.exr") + " --json " + shell_quote(json) +
+                                               " --compare " + shell_quote(dir / "ref.exr"));
+        INFO(run.err);
+        REQUIRE(run.exit_code == 0);
+        const auto schema = schema_check("render-report.schema.json", json);
+        INFO(schema.err);
+        CHECK(schema.exit_code == 0);
+        return std::pair{run.out, nlohmann::json::parse(slurp(json))["compare"]};
+    };
+    // The same render again: identical.
+    const auto [same_out, same] = compare(base);
+    CHECK(same["rmse"] == 0.0);
+    CHECK(same["psnr"].is_null());
+    CHECK(same_out.find("identical") != std::string::npos);
+    // Twice the sampling distance: a measurable difference, which the JSON and the line agree on.
+    const auto [coarse_out, coarse] = compare(base + " --step 0.004");
+    CHECK(coarse["rmse"].get<double>() > 0.0);
+    CHECK(coarse["max_error"].get<double>() >= coarse["rmse"].get<double>());
+    CHECK(coarse["psnr"].get<double>() > 0.0);
+    CHECK(coarse_out.find("RMSE") != std::string::npos);
+
+    // A reference of another size, a file that is not OpenEXR, a missing one: one line naming it, exit 1.
+    const auto refused = [&](const std::string& options, const std::filesystem::path& ref, const std::string& problem) {
+        const auto run = run_tool(kRender, options + " -o " + shell_quote(dir / "bad.exr") + " --compare " + shell_quote(ref));
+        CHECK(run.exit_code == 1);
+        CHECK(run.err.find(ref.string()) != std::string::npos);
+        CHECK(run.err.find(problem) != std::string::npos);
+        CHECK_FALSE(std::filesystem::exists(dir / "bad.exr"));
+    };
+    refused(shell_quote(small_archive()) + " --size 16x16 --device cpu", dir / "ref.exr", "is 32x24, the render 16x16");
+    std::ofstream(dir / "text.exr") << "not an image";
+    refused(base, dir / "text.exr", "reading OpenEXR failed");
+    refused(base, dir / "none.exr", "no such file");
+    // With --sweep it is a wrong command line.
+    CHECK(run_tool(kRender, shell_quote(small_archive()) + " --sweep --compare " + shell_quote(dir / "ref.exr")).exit_code == 2);
+}
