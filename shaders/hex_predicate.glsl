@@ -81,15 +81,19 @@ HexLocation hex_decide(vec3 at, int it) {
 
 // locate_in_hex of hex_predicate.h in HexMode::kBoxReject (box_reject) or kNewtonOnly; the C++
 // side's kFullIterations, a yardstick for the early exits, has no GLSL counterpart.
-// hex_detail::direction_estimate: ½ + J(½)⁻¹ (p − X(½)), the walk's face choice where the box decided.
+// hex_detail::direction_estimate: ½ + J(½)⁻¹ (p − X(½)) from the corners' mean and mean edges, the
+// walk's stride and face choice.
 vec3 hex_direction_estimate(vec3 c[8], vec3 p) {
     vec3 q[8];
     for (int i = 0; i < 8; ++i) q[i] = c[i] - c[0];
-    vec3 half_uvw = vec3(0.5f);
-    float n[8] = hex_trilinear_weights(half_uvw);
-    vec3 x = vec3(0.0f);
-    for (int i = 0; i < 8; ++i) x += n[i] * q[i];
-    return half_uvw + hex_newton_step(q, half_uvw, (p - c[0]) - x);
+    vec3 x = 0.125f * (q[1] + q[2] + q[3] + q[4] + q[5] + q[6] + q[7]);
+    vec3 eu = q[1] + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]);
+    vec3 ev = q[3] + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]);
+    vec3 ew = q[4] + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]);
+    vec3 res = (p - c[0]) - x;
+    vec3 c_vw = cross(ev, ew);
+    float scale = 4.0f / dot(eu, c_vw);
+    return vec3(0.5f) + scale * vec3(dot(res, c_vw), dot(eu, cross(res, ew)), dot(eu, cross(ev, res)));
 }
 
 // estimate_direction: HexMode::kWalk (only with box_reject).

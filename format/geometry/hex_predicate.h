@@ -229,17 +229,24 @@ Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
 }
 
 // Where p lies relative to the cell without iterating: ½ + J(½)⁻¹ (p − X(½)), one Newton step
-// from the centre in the corner-0-relative coordinates locate_in_hex works in. Exact for a
-// parallelepiped; for other cells a direction, which only the walk's face choice reads.
+// from the centre in corner-0-relative coordinates. At the centre X is the corners' mean and each
+// column of J the mean of the four edges along its coordinate, so the step costs a fraction of
+// newton_step's general form. Exact for a parallelepiped; for other cells a direction, which only
+// the walk reads (its stride and its face choice), never a verdict.
 template <class T>
-Vec3<T> direction_estimate(const std::array<Vec3<T>, 8>& corners, Vec3<T> p) {
+Vec3<T> direction_estimate(const std::array<Vec3<T>, 8>& c, Vec3<T> p) {
     std::array<Vec3<T>, 8> q;
-    for (int i = 0; i < 8; ++i) q[i] = corners[i] - corners[0];
+    for (int i = 0; i < 8; ++i) q[i] = c[i] - c[0];
+    const Vec3<T> x = T(0.125) * (q[1] + q[2] + q[3] + q[4] + q[5] + q[6] + q[7]);
+    // Four times the columns of J(½): corners 0-7 at (0,0,0) (1,0,0) (1,1,0) (0,1,0) (0,0,1) (1,0,1) (1,1,1) (0,1,1).
+    const Vec3<T> eu = q[1] + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]);
+    const Vec3<T> ev = q[3] + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]);
+    const Vec3<T> ew = q[4] + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]);
+    const Vec3<T> res = (p - c[0]) - x;
+    const Vec3<T> c_vw = cross(ev, ew);
+    const T scale = T(4) / dot(eu, c_vw);
     const Vec3<T> half{T(0.5), T(0.5), T(0.5)};
-    const std::array<T, 8> n = trilinear_weights(half);
-    Vec3<T> x{};
-    for (int i = 0; i < 8; ++i) x += n[i] * q[i];
-    return half + newton_step(q, half, (p - corners[0]) - x);
+    return half + scale * Vec3<T>{dot(res, c_vw), dot(eu, cross(res, ew)), dot(eu, cross(ev, res))};
 }
 
 }  // namespace hex_detail
