@@ -148,4 +148,9 @@ private:
     mutable std::map<std::size_t, std::vector<std::byte>> loaded_;  // decoded cold field frames
 };
 
+// The stored structure `requested` names, or the best one stored (cyl-bvh first): what a render,
+// a probe and a batch location use. Throws InputError naming the archive and the structures it
+// holds when the requested one is absent.
+StructureKind choose_structure(const SceneArchive& archive, std::optional<StructureKind> requested);
+
 }  // namespace cylacc

@@ -1,5 +1,9 @@
 #include "format/archive/scene_archive.h"
 
+#include <algorithm>
+
+#include "format/common/error.h"
+
 // SceneArchive's indexing of the acceleration structures: for each kind, its sections found
 // together, its header read, then the grid's or the BVH's content checks (K040–K049 of
 // schemas/ARCHIVE.md). A view is made only of a structure whose checks passed.
@@ -233,6 +237,25 @@ std::vector<std::size_t> SceneArchive::structure_section_indices(StructureKind k
         if (k)
             if (auto i = archive_.find(*k)) out.push_back(*i);
     return out;
+}
+
+StructureKind choose_structure(const SceneArchive& archive, std::optional<StructureKind> requested) {
+    const std::vector<StructureKind> stored = archive.structures();
+    if (requested) {
+        if (std::find(stored.begin(), stored.end(), *requested) != stored.end()) return *requested;
+        std::string names;
+        for (StructureKind k : stored) names += (names.empty() ? "" : ", ") + std::string(structure_name(k));
+        throw InputError(archive.subject(), std::string("the archive holds no ") + structure_name(*requested) +
+                                                (names.empty() ? "; it holds no structure at all"
+                                                               : "; it holds " + names) +
+                                                " (bake with --structures " + structure_name(*requested) + ")");
+    }
+    // The cylindrical structures do less work per sample on rotating-machinery meshes (the
+    // paper's Tables 2 and 3), and a BVH visits fewer cells than a grid.
+    for (StructureKind k : {StructureKind::cyl_bvh, StructureKind::cyl_grid, StructureKind::cart_bvh,
+                            StructureKind::cart_grid})
+        if (std::find(stored.begin(), stored.end(), k) != stored.end()) return k;
+    throw InputError(archive.subject(), "the archive holds no acceleration structure (bake with --structures)");
 }
 
 }  // namespace cylacc

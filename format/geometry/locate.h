@@ -113,9 +113,13 @@ inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView&
     return loc;
 }
 
-inline bool locate_test_cell(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c) {
+// With `uvw`, a cell that contains p leaves the predicate's parametric coordinates there.
+inline bool locate_test_cell(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c,
+                             Vec3f* uvw = nullptr) {
     const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh, cell, p, c);
-    return loc && loc->inside;
+    if (!loc || !loc->inside) return false;
+    if (uvw) *uvw = loc->uvw;
+    return true;
 }
 
 // The reference answer: the lowest-numbered cell containing p, testing every cell.
@@ -131,8 +135,10 @@ inline std::uint32_t locate_brute_force(const CellMeshView& mesh, Vec3f p, Locat
 }
 
 // Grid: the one leaf holding p, its cells in ascending order, so the answer is the
-// lowest-numbered containing cell, as brute force gives.
-inline std::uint32_t locate(const GridView& grid, const CellMeshView& mesh, Vec3f p, LocateCounters& c) {
+// lowest-numbered containing cell, as brute force gives. With `uvw`, the found cell's parametric
+// coordinates of p (those the predicate accepted p at) go there, as for every locate below.
+inline std::uint32_t locate(const GridView& grid, const CellMeshView& mesh, Vec3f p, LocateCounters& c,
+                            Vec3f* uvw = nullptr) {
     ++c.queries;
     const std::uint32_t leaf = grid_find_leaf(grid, structure_coordinates(grid.header.space, p));
     if (leaf == kNoGridLeaf) return kNoCell;
@@ -142,7 +148,7 @@ inline std::uint32_t locate(const GridView& grid, const CellMeshView& mesh, Vec3
         return kNoCell;
     }
     for (std::uint32_t i = range.start; i < range.end; ++i) {
-        if (locate_test_cell(mesh, grid.refs[i], p, c)) {
+        if (locate_test_cell(mesh, grid.refs[i], p, c, uvw)) {
             ++c.found;
             return grid.refs[i];
         }
@@ -160,8 +166,8 @@ class BvhTraversal {
     using vec3 = Vec3f;
 
   public:
-    BvhTraversal(const BvhView& bvh, const CellMeshView& mesh, LocateCounters& counters)
-        : bvh_(bvh), mesh_(mesh), counters_(counters) {}
+    BvhTraversal(const BvhView& bvh, const CellMeshView& mesh, LocateCounters& counters, Vec3f* uvw)
+        : bvh_(bvh), mesh_(mesh), counters_(counters), uvw_(uvw) {}
 
 #include "format/geometry/bvh_traversal.glsl"
 
@@ -172,7 +178,7 @@ class BvhTraversal {
     BvhNode bvh_node(uint i) const { return bvh_.nodes[i]; }
     uint64_t bvh_ref_count() const { return bvh_.refs.size(); }
     uint bvh_ref(uint i) const { return bvh_.refs[i]; }
-    bool mesh_test_cell(uint cell, vec3 p) { return locate_test_cell(mesh_, cell, p, counters_); }
+    bool mesh_test_cell(uint cell, vec3 p) { return locate_test_cell(mesh_, cell, p, counters_, uvw_); }
     void count_step() {}  // the CPU has no per-pass loop budget
     void count_internal_node() { ++counters_.internal_nodes_visited; }
     void count_leaf_node() { ++counters_.leaf_nodes_visited; }
@@ -181,16 +187,18 @@ class BvhTraversal {
     const BvhView& bvh_;
     const CellMeshView& mesh_;
     LocateCounters& counters_;
+    Vec3f* uvw_;
 };
 
 }  // namespace locate_detail
 
 // BVH: format/geometry/bvh_traversal.glsl, depth-first, left child first, stopping at the first cell
 // that contains p.
-inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f p, LocateCounters& c) {
+inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f p, LocateCounters& c,
+                            Vec3f* uvw = nullptr) {
     ++c.queries;
     const Vec3f q = structure_coordinates(bvh.header.space, p);
-    const std::uint32_t cell = locate_detail::BvhTraversal(bvh, mesh, c).bvh_locate(p, q);
+    const std::uint32_t cell = locate_detail::BvhTraversal(bvh, mesh, c, uvw).bvh_locate(p, q);
     if (cell != kNoCell) ++c.found;
     return cell;
 }
@@ -204,8 +212,9 @@ class HintedWalk {
     using vec3 = Vec3f;
 
   public:
-    HintedWalk(const CellMeshView& mesh, std::span<const std::uint32_t> neighbours, LocateCounters& counters)
-        : mesh_(mesh), neighbours_(neighbours), counters_(counters) {}
+    HintedWalk(const CellMeshView& mesh, std::span<const std::uint32_t> neighbours, LocateCounters& counters,
+               Vec3f* uvw)
+        : mesh_(mesh), neighbours_(neighbours), counters_(counters), uvw_(uvw) {}
 
 #include "format/geometry/hinted_walk.glsl"
 
@@ -213,7 +222,9 @@ class HintedWalk {
     uint walk_test_cell(uint cell, vec3 p) {
         const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexMode::kWalk);
         if (!loc) return gpu::kWalkLost;
-        return loc->inside ? gpu::kWalkInside : gpu::hex_exit_face(loc->uvw);
+        if (!loc->inside) return gpu::hex_exit_face(loc->uvw);
+        if (uvw_) *uvw_ = loc->uvw;
+        return gpu::kWalkInside;
     }
     vec3 walk_estimate(uint cell, vec3 p) {
         std::array<Vec3f, 8> corners;
@@ -236,6 +247,7 @@ class HintedWalk {
     const CellMeshView& mesh_;
     std::span<const std::uint32_t> neighbours_;
     LocateCounters& counters_;
+    Vec3f* uvw_;
 };
 
 }  // namespace locate_detail
@@ -246,10 +258,10 @@ class HintedWalk {
 // nodes visited included. View is a GridView or a BvhView.
 template <class View>
 std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::span<const std::uint32_t> neighbours,
-                            Vec3f p, std::uint32_t hint, LocateCounters& c) {
+                            Vec3f p, std::uint32_t hint, LocateCounters& c, Vec3f* uvw = nullptr) {
     if (hint != kNoCell && !neighbours.empty()) {
         ++c.walks;
-        const std::uint32_t cell = locate_detail::HintedWalk(mesh, neighbours, c).walk_locate(p, hint);
+        const std::uint32_t cell = locate_detail::HintedWalk(mesh, neighbours, c, uvw).walk_locate(p, hint);
         if (cell != kNoCell) {
             ++c.queries;
             ++c.found;
@@ -257,7 +269,7 @@ std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::spa
         }
         ++c.fallbacks;
     }
-    return locate(view, mesh, p, c);
+    return locate(view, mesh, p, c, uvw);
 }
 
 // Batch location's guard against points that are not coherent (uniform in a box, shuffled): after a
@@ -292,11 +304,15 @@ class CoherenceBackoff {
 //
 // With `neighbours` (a cell_neighbours section) consecutive points are located coherently: each
 // point's hint is the cell the point before it in the same chunk was found in (CoherenceBackoff
-// says when a point skips the walk).
+// says when a point skips the walk). Chunks start at fixed multiples of kChunk and each starts
+// without a hint, so the answers do not depend on the thread count.
+//
+// With `uvw` (one slot per point), a found point's parametric coordinates in its cell go there;
+// the slots of points found in no cell are left as they were.
 template <class View>
 void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Vec3f> points,
                   std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0,
-                  std::span<const std::uint32_t> neighbours = {}) {
+                  std::span<const std::uint32_t> neighbours = {}, std::span<Vec3f> uvw = {}) {
     constexpr std::size_t kChunk = 1024;
     const std::size_t n = std::min(points.size(), out.size());
     const unsigned workers = resolve_thread_count(threads);
@@ -306,11 +322,12 @@ void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Ve
         std::uint32_t hint = kNoCell;
         CoherenceBackoff backoff;
         for (std::size_t i = begin; i < end; ++i) {
+            Vec3f* const uvw_slot = uvw.empty() ? nullptr : &uvw[i];
             if (neighbours.empty() || !backoff.walk_next()) {
-                out[i] = locate(view, mesh, points[i], local);
+                out[i] = locate(view, mesh, points[i], local, uvw_slot);
             } else {
                 const std::uint64_t fallbacks = local.fallbacks;
-                out[i] = locate_hinted(view, mesh, neighbours, points[i], hint, local);
+                out[i] = locate_hinted(view, mesh, neighbours, points[i], hint, local, uvw_slot);
                 backoff.walked(local.fallbacks == fallbacks);
             }
             hint = out[i];

@@ -157,25 +157,6 @@ RenderOutcome render_on_gpu(RenderContext& context, const RenderRequest& request
 
 }  // namespace
 
-StructureKind choose_structure(const SceneArchive& archive, std::optional<StructureKind> requested) {
-    const std::vector<StructureKind> stored = archive.structures();
-    if (requested) {
-        if (std::find(stored.begin(), stored.end(), *requested) != stored.end()) return *requested;
-        std::string names;
-        for (StructureKind k : stored) names += (names.empty() ? "" : ", ") + std::string(structure_name(k));
-        throw InputError(archive.subject(), std::string("the archive holds no ") + structure_name(*requested) +
-                                                (names.empty() ? "; it holds no structure at all"
-                                                               : "; it holds " + names) +
-                                                " (bake with --structures " + structure_name(*requested) + ")");
-    }
-    // The cylindrical structures do less work per sample on rotating-machinery meshes (the
-    // paper's Tables 2 and 3), and a BVH visits fewer cells than a grid.
-    for (StructureKind k : {StructureKind::cyl_bvh, StructureKind::cyl_grid, StructureKind::cart_bvh,
-                            StructureKind::cart_grid})
-        if (std::find(stored.begin(), stored.end(), k) != stored.end()) return k;
-    throw InputError(archive.subject(), "the archive holds no acceleration structure (bake with --structures)");
-}
-
 AabbD part_bounds(const CellMeshView& mesh) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     AabbD box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};

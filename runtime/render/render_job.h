@@ -54,10 +54,6 @@ struct RenderOutcome {
     std::uint64_t validation_messages = 0;  // of the context, up to the end of this render
 };
 
-// The stored structure the request names, or the best one stored. Throws InputError naming the
-// archive and the structures it holds when the requested one is absent.
-StructureKind choose_structure(const SceneArchive& archive, std::optional<StructureKind> requested);
-
 // The axis-frame box of the mesh positions: what rays are clipped to.
 AabbD part_bounds(const CellMeshView& mesh);
 

@@ -7,10 +7,6 @@
 
 namespace cylacc {
 
-const char* interpolation_name(Interpolation interpolation) {
-    return interpolation == Interpolation::kInverseDistance ? "idw" : "trilinear";
-}
-
 void check_render_settings(const RenderSettings& s) {
     if (s.width == 0 || s.height == 0 || s.width > kMaxImageSide || s.height > kMaxImageSide)
         throw InputError("--size", "width and height must be in [1, " + std::to_string(kMaxImageSide) + "], got " +

@@ -7,18 +7,11 @@
 #include <cstdint>
 
 #include "format/geometry/cell_bounds.h"
+#include "format/geometry/interpolation.h"
 #include "format/geometry/render_params.h"
 #include "runtime/render/ray_sampling.h"
 
 namespace cylacc {
-
-// How a sample's value comes from the corners of its cell; the values are the kernel's
-// specialization constants (format/geometry/render_params.h).
-enum class Interpolation : std::uint32_t {
-    kTrilinear = gpu::kInterpolationTrilinear,          // with the predicate's (u, v, w)
-    kInverseDistance = gpu::kInterpolationInverseDistance,  // the paper's weighting
-};
-const char* interpolation_name(Interpolation interpolation);  // "trilinear", "idw"
 
 // The upper bound on image sides: 16384² RGBA float plus counters is ~6 GB, more is a typo.
 inline constexpr std::uint32_t kMaxImageSide = 16384;

@@ -27,7 +27,6 @@ namespace {
 const RenderRequest kDefaults;
 
 constexpr RenderDevice kDevices[] = {RenderDevice::gpu, RenderDevice::cpu};
-constexpr Interpolation kInterpolations[] = {Interpolation::kTrilinear, Interpolation::kInverseDistance};
 
 constexpr const char* device_name(RenderDevice device) { return device == RenderDevice::cpu ? "cpu" : "gpu"; }
 

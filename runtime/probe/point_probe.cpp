@@ -1,0 +1,93 @@
+#include "runtime/probe/point_probe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "format/common/error.h"
+#include "format/common/parallel.h"
+#include "format/geometry/hex_predicate.h"
+
+namespace cylacc {
+
+std::vector<Vec3f> points_in_axis_frame(const SceneArchive& archive, std::span<const Vec3d> world_points,
+                                        const std::string& subject) {
+    const AxisFrame& frame = archive.mesh().frame;
+    std::vector<Vec3f> points(world_points.size());
+    for (std::size_t i = 0; i < world_points.size(); ++i) {
+        const Vec3d& w = world_points[i];
+        if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
+            throw InputError(subject, "point " + std::to_string(i) + " has a coordinate that is not a finite number");
+        const Vec3d q = frame.to_local(w);
+        points[i] = {float(q.x), float(q.y), float(q.z)};
+    }
+    return points;
+}
+
+PointLocations locate_points(const SceneArchive& archive, std::span<const Vec3f> points, const LocateRequest& request) {
+    PointLocations out;
+    out.structure = choose_structure(archive, request.structure);
+    out.cells.assign(points.size(), kNoCell);
+    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+    out.uvw.assign(points.size(), Vec3f{kNaN, kNaN, kNaN});
+    const std::span<const std::uint32_t> neighbours =
+        request.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
+    const CellMeshView mesh = archive.mesh();
+    if (const std::optional<GridView> grid = archive.grid(out.structure))
+        locate_batch(*grid, mesh, points, out.cells, out.counters, request.threads, neighbours, out.uvw);
+    else
+        locate_batch(*archive.bvh(out.structure), mesh, points, out.cells, out.counters, request.threads, neighbours,
+                     out.uvw);
+    return out;
+}
+
+namespace {
+
+double probe_one(const CellMeshView& mesh, std::span<const float> values, std::uint32_t cell, Vec3f p, Vec3f uvw,
+                 Interpolation interpolation) {
+    if (cell == kNoCell) return std::numeric_limits<double>::quiet_NaN();
+    const Hex& hex = mesh.hexes[cell];
+    std::array<double, 8> corner_values;
+    for (std::size_t k = 0; k < 8; ++k) corner_values[k] = values[hex[k]];
+    if (interpolation == Interpolation::kInverseDistance) {
+        std::array<Vec3d, 8> corners;
+        for (std::size_t k = 0; k < 8; ++k) {
+            const Vec3f& v = mesh.positions[hex[k]];
+            corners[k] = {v.x, v.y, v.z};
+        }
+        return interpolate_inverse_distance(corners, corner_values, Vec3d{p.x, p.y, p.z});
+    }
+    const Vec3d at{std::clamp(double(uvw.x), 0.0, 1.0), std::clamp(double(uvw.y), 0.0, 1.0),
+                   std::clamp(double(uvw.z), 0.0, 1.0)};
+    return interpolate_trilinear(corner_values, at);
+}
+
+}  // namespace
+
+std::vector<double> probe_values(const SceneArchive& archive, std::span<const Vec3f> points,
+                                 const PointLocations& locations, std::span<const ProbeField> fields,
+                                 Interpolation interpolation, unsigned threads) {
+    // Every field frame is looked up (and a cold one decoded) before any thread starts.
+    std::vector<std::span<const float>> columns;
+    for (const ProbeField& f : fields) columns.push_back(archive.field_values(f.name, f.frame));
+    const CellMeshView mesh = archive.mesh();
+    const std::size_t n = std::min(points.size(), locations.cells.size());
+    std::vector<double> values(n * fields.size());
+    constexpr std::size_t kChunk = 4096;
+    parallel_chunks(n, resolve_thread_count(threads), kChunk, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t i = begin; i < end; ++i)
+            for (std::size_t k = 0; k < columns.size(); ++k)
+                values[i * columns.size() + k] =
+                    probe_one(mesh, columns[k], locations.cells[i], points[i], locations.uvw[i], interpolation);
+    });
+    return values;
+}
+
+std::vector<ProbeField> default_probe_fields(const SceneArchive& archive) {
+    std::vector<ProbeField> fields;
+    for (const FieldNameEntry& f : archive.fields())
+        if (!f.frames.empty()) fields.push_back({f.name, f.frames.front().id});
+    return fields;
+}
+
+}  // namespace cylacc

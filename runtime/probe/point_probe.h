@@ -1,0 +1,65 @@
+#pragma once
+// Point location and field probes on the CPU, through an archive's acceleration structures:
+// what cylacc-probe and the Python module's locate and probe run, one implementation, so that
+// both give the same cells, coordinates and values bit for bit.
+//
+// Points are given in world coordinates (double) and taken into the archive's axis frame the
+// way the bake took the mesh there (AxisFrame::to_local in double, then float32), so a probe
+// asks exactly the question the structures answer (docs/DESIGN.md §1.3). Location is
+// locate_batch (format/geometry/locate.h): coherent across the cell_neighbours section where the
+// archive stores one, on many threads, with answers that do not depend on the thread count.
+//
+// A probed value is the field interpolated in the found cell (docs/DESIGN.md §1.1): trilinearly
+// at the predicate's float (u, v, w) clamped to the unit cube, or by the paper's inverse distance
+// weights, both in double from the float32 corner values. A point in no cell gets NaN.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "format/archive/scene_archive.h"
+#include "format/archive/structure_kind.h"
+#include "format/geometry/interpolation.h"
+#include "format/geometry/locate.h"
+#include "format/geometry/vec3.h"
+
+namespace cylacc {
+
+struct LocateRequest {
+    std::optional<StructureKind> structure;  // unset: the best stored one (choose_structure)
+    bool coherent = true;                    // walk from the previous point's cell first
+    unsigned threads = 0;                    // 0: all hardware threads
+};
+
+struct PointLocations {
+    StructureKind structure = StructureKind::cyl_bvh;
+    std::vector<std::uint32_t> cells;  // kNoCell where no cell contains the point
+    std::vector<Vec3f> uvw;            // the point's parametric coordinates in its cell; NaN outside
+    LocateCounters counters;
+};
+
+// The points in the archive's axis frame, float32. Throws InputError(subject, ...) naming the first
+// point with a coordinate that is not finite.
+std::vector<Vec3f> points_in_axis_frame(const SceneArchive& archive, std::span<const Vec3d> world_points,
+                                        const std::string& subject);
+
+// Locates axis-frame points; cells and uvw are filled for every point.
+PointLocations locate_points(const SceneArchive& archive, std::span<const Vec3f> points, const LocateRequest& request);
+
+// One field at one frame.
+struct ProbeField {
+    std::string name;
+    std::uint32_t frame = 0;
+};
+
+// values[i * fields.size() + k]: field k at point i (NaN outside). Throws InputError naming the
+// fields or frames the archive holds when one is absent.
+std::vector<double> probe_values(const SceneArchive& archive, std::span<const Vec3f> points,
+                                 const PointLocations& locations, std::span<const ProbeField> fields,
+                                 Interpolation interpolation, unsigned threads = 0);
+
+// Every stored field at its first stored frame: what a probe without a field list reads.
+std::vector<ProbeField> default_probe_fields(const SceneArchive& archive);
+
+}  // namespace cylacc
