@@ -1,161 +1,20 @@
 // cylacc-bake: mesh in, .cylacc archive out (or, with --dry-run, statistics only).
 #include <iostream>
 
-#include "format/geometry/axis_frame.h"
 #include "format/common/command_line.h"
-#include "format/common/error.h"
-#include "format/common/exit_status.h"
-#include "format/common/progress.h"
-#include "preprocess/bake/archive_baker.h"
+#include "preprocess/bake/bake_command.h"
 #include "preprocess/bake/interrupt_cleanup.h"
-#include "preprocess/cli/bake_config.h"
-#include "preprocess/cli/mesh_input.h"
-#include "preprocess/cli/mesh_statistics.h"
-#include "preprocess/mesh/vtu_writer.h"
-#include "preprocess/structures/structure_params.h"
-#include "preprocess/structures/structure_stats.h"
 
 namespace cylacc {
 namespace {
 
-const StructureParams kStructureDefaults;
-
-// "OX,OY,OZ,DX,DY,DZ" as --axis reads it.
-std::string axis_option_text(const AxisFrame& axis) {
-    std::string text;
-    for (double v : {axis.origin.x, axis.origin.y, axis.origin.z, axis.e3.x, axis.e3.y, axis.e3.z})
-        text.append(text.empty() ? "" : ",").append(option_value_text(v));
-    return text;
-}
-
-const ToolSpec kBake{
-    .name = "cylacc-bake",
-    .summary = "convert a hexahedral mesh into a .cylacc archive of cylindrical and Cartesian structures",
-    .usage = "INPUT -o OUT.cylacc [options]",
-    .description =
-        "INPUT is a mesh file (.vtk legacy ASCII or BINARY, .vtu, .pvd time series) or the built-in\n"
-        "synthetic centrifugal pump, synthetic:PART[:SCALE], PART one of diffuser, inlet, rotor and\n"
-        "SCALE the fraction of the paper's cell counts (1 = 3.4M / 0.86M / 2.1M hexahedra). A scene\n"
-        "file (--scene) may name INPUT and every option below; the command line overrides it.\n"
-        "The archive holds only the structures, fields and frames asked for, and is written\n"
-        "atomically: a failed or interrupted bake leaves an existing OUT as it was.\n"
-        "\n"
-        "Examples:\n"
-        "  cylacc-bake synthetic:rotor:0.01 --dry-run          statistics of a small rotor\n"
-        "  cylacc-bake pump.pvd --dry-run --json               the same as JSON, for scripts\n"
-        "  cylacc-bake synthetic:inlet --export-mesh inlet.vtu  write the part for ParaView\n"
-        "  cylacc-bake synthetic:rotor -o rotor.cylacc --structures cyl-bvh --fields pressure --frames 0\n"
-        "  cylacc-bake --scene pump.json -o pump.cylacc --stats",
-    .options =
-        {
-            option::text("--output", "FILE.cylacc", "Write the archive to FILE.").with_alias("-o"),
-            option::text("--scene", "FILE.json", "Read INPUT and options from a scene file (schemas/scene.schema.json)."),
-            option::choice_list("--structures", "LIST",
-                                "Structures to build; auto: one grid and one BVH, in the space whose boxes hold "
-                                "fewer points on average, measured on the mesh.",
-                                choice_names(kAllStructures, structure_name))
-                .with_words({"all", "auto"})
-                .with_default("all"),
-            option::text_list("--fields", "LIST", "Point fields to store.").with_words({"all"}).with_default("all"),
-            option::text("--frames", "LIST", "Frames to store, e.g. 0,5,10-19, or all.").with_default("all"),
-            option::number("--lambda1", "X", "Top-level grid density, cells per mesh cell (the paper's eq. 1 and 2).",
-                           NumberSign::positive)
-                .with_default(kStructureDefaults.lambda1),
-            option::number("--lambda2", "X", "Second-level grid density per top cell.", NumberSign::positive)
-                .with_default(kStructureDefaults.lambda2),
-            option::integer("--leaf-size", "N", "Cells per BVH leaf.", 1, StructureParams::kMaxBvhLeafSize).with_default(kStructureDefaults.bvh_leaf_size),
-            option::flag("--boundary", "Store the boundary surface in the archive (a cold zstd section)."),
-            option::flag("--no-neighbours",
-                         "Leave out the cell_neighbours section (24 bytes per cell) that coherent location walks: "
-                         "renders and batch location then ask the structure for every sample."),
-            option::text("--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."),
-            option::flag("--stats", "Print the paper's statistics per structure (Tables 2 and 3)."),
-            option::threads("Threads for bounds and structures; 0 = all.", kStructureDefaults.threads),
-            option::flag("--quiet", "Print nothing on success."),
-            option::flag("--dry-run", "Read the mesh and print its statistics; write nothing."),
-            option::flag("--json", "Print statistics (and, when baking, the bake report) as JSON on stdout instead of text."),
-            option::text("--axis", "OX,OY,OZ,DX,DY,DZ", "Axis of the cylindrical frame: a point on it and its direction (any length).")
-                .with_default(axis_option_text(AxisFrame{})),
-            option::flag("--skip-non-hex", "Drop cells that are not hexahedra (and say how many) instead of failing."),
-            option::text("--export-mesh", "FILE.vtu", "Also write the mesh as VTU (frame 0 of every field), e.g. for ParaView."),
-        },
-    .min_positionals = 0,
-    .max_positionals = 1,
-};
-
-// The scene file first, then every option given on the command line over it.
-BakeConfig make_config(const ParsedArgs& args) {
-    BakeConfig config;
-    if (args.has("--scene")) apply_scene_file(args.text("--scene"), config);
-    if (!args.positionals().empty()) config.input = args.positionals()[0];
-    if (args.has("--structures")) apply_structure_list(args.text("--structures"), "--structures", config);
-    if (args.has("--fields")) config.fields = parse_field_list(args.text("--fields"), "--fields");
-    if (args.has("--frames")) config.frames = parse_frame_list(args.text("--frames"), "--frames");
-    if (args.has("--lambda1")) config.structure_params.lambda1 = args.number("--lambda1");
-    if (args.has("--lambda2")) config.structure_params.lambda2 = args.number("--lambda2");
-    if (args.has("--leaf-size")) config.structure_params.bvh_leaf_size = args.integer<std::uint32_t>("--leaf-size");
-    if (args.has("--axis")) config.axis = parse_axis_option(args.text("--axis"));
-    if (args.has("--boundary")) config.boundary = true;
-    if (args.has("--no-neighbours")) config.neighbours = false;
-    check_bake_config(config, "command line");
-    return config;
-}
-
 int bake(const ParsedArgs& args) {
-    const std::optional<std::string> output = args.optional_value("--output");
-    std::vector<std::filesystem::path> targets;
-    if (output) targets.emplace_back(*output);
-    if (args.has("--export-boundary")) targets.emplace_back(args.text("--export-boundary"));
-    if (args.has("--export-mesh")) targets.emplace_back(args.text("--export-mesh"));
     // Before any thread exists, so that every thread inherits the blocked signals.
-    install_interrupt_cleanup(targets);
-
-    const BakeConfig config = make_config(args);
-    if (!config.input) throw UsageError("no INPUT: give a mesh or synthetic:PART, or a scene file naming one");
-    const InputSpec input = parse_input_spec(*config.input);
-    if (!args.has("--dry-run") && !args.has("--export-mesh") && !output)
-        throw UsageError("nothing to do: give -o OUT.cylacc to bake, --dry-run for statistics or --export-mesh FILE.vtu");
-    const unsigned threads = args.integer<unsigned>("--threads");
-    const bool quiet = args.has("--quiet");
-    const bool json = args.has("--json");
-
-    InputOptions options;
-    options.skip_non_hex = args.has("--skip-non-hex");
-    Progress load_progress("reading " + input.text, !quiet && Progress::stderr_is_terminal());
-    options.progress = [&](double f) { load_progress.update(f); };
-    const HexMesh mesh = load_input(input, options);
-    load_progress.finish();
-
-    if (args.has("--export-mesh")) {
-        write_vtu(mesh, args.text("--export-mesh"), VtuWriteOptions{});
-        if (!json && !quiet) std::cerr << "wrote " << args.text("--export-mesh") << "\n";
-    }
-    if (args.has("--dry-run")) {
-        const MeshStatistics stats = compute_mesh_statistics(mesh, config.axis);
-        if (json) std::cout << to_json(stats).dump(2) << "\n";
-        else std::cout << to_text(stats);
-        return kExitOk;
-    }
-    if (!output) return kExitOk;
-
-    BakeOptions bake_options;
-    bake_options.input_text = input.text;
-    if (!input.synthetic) bake_options.input_path = input.path;
-    bake_options.threads = threads;
-    bake_options.progress = !quiet;
-    if (args.has("--export-boundary")) bake_options.export_boundary = args.text("--export-boundary");
-    const BakeReport report = bake_archive(mesh, config, bake_options, *output);
-
-    if (json) {
-        std::cout << report.to_json().dump(2) << "\n";
-    } else {
-        if (!quiet) std::cout << report.to_text();
-        if (args.has("--stats")) print_stats_table(std::cout, report.stats);
-    }
-    return kExitOk;
+    install_interrupt_cleanup(bake_targets(args));
+    return run_bake(args, std::cout);
 }
 
 }  // namespace
 }  // namespace cylacc
 
-int main(int argc, char** argv) { return cylacc::run_tool(cylacc::kBake, argc, argv, cylacc::bake); }
+int main(int argc, char** argv) { return cylacc::run_tool(cylacc::bake_tool_spec(), argc, argv, cylacc::bake); }
