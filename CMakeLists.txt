@@ -17,6 +17,7 @@ option(CYLACC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(CYLACC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(CYLACC_BUILD_BENCH "Build the benchmark programs under bench/" ON)
 option(CYLACC_FUZZ "Build the libFuzzer targets under tests/fuzz (clang only)" OFF)
+option(CYLACC_PYTHON "Build the Python module (preprocess/python) where Python and nanobind are found" ON)
 
 # Warnings apply to cylacc's own targets only (see cylacc_target_defaults), never to
 # third-party headers, which are included as SYSTEM.
@@ -34,6 +35,12 @@ if(CYLACC_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+
+# The Python module links the static libraries into a shared object, which needs them compiled
+# position-independent (free on x86-64: the executables are position-independent already).
+if(CYLACC_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)

@@ -17,3 +17,10 @@ cylacc_library(cylacc_validate_passes validate DEPS cylacc_bake cylacc_exact cyl
 
 cylacc_tool(cylacc-bake     tools/cylacc_bake.cpp     cylacc_bake)
 cylacc_tool(cylacc-validate tools/cylacc_validate.cpp cylacc_validate_passes)
+
+# python/: the `cylacc` Python package, its nanobind extension linking bake, validate, the probe
+# and the renderer. It sits at the top of the dependency graph, so it lives here and not in
+# runtime/, which never links CGAL, Embree or OpenMesh.
+if(CYLACC_PYTHON)
+  add_subdirectory(python)
+endif()

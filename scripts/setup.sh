@@ -14,7 +14,7 @@ packages=(
   zlib1g-dev libzstd-dev libxxhash-dev libpugixml-dev libpng-dev nlohmann-json3-dev
   catch2
   mesa-vulkan-drivers libvulkan-dev glslc glslang-tools spirv-tools vulkan-tools vulkan-validationlayers
-  python3 python3-venv python3-pip
+  python3 python3-venv python3-pip python3-dev
   clang libclang-rt-14-dev time valgrind
   dpkg-dev file
 )

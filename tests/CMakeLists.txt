@@ -104,3 +104,8 @@ if(CYLACC_NODE AND EXISTS ${cylacc_venv_python}
 else()
   message(STATUS "ksy parse and spec reader tests skipped: needs node, schemas/tools/node_modules and ${cylacc_venv_python}")
 endif()
+
+# The Python package (preprocess/python) under pytest, where the module is built.
+if(CYLACC_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()

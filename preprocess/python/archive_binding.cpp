@@ -1,0 +1,187 @@
+// cylacc._core.Archive: a memory-mapped .cylacc archive, its sections as read-only numpy views of
+// the mapping, and point location and probes through runtime/probe (the same code as cylacc-probe).
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <nanobind/stl/filesystem.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+#include <nanobind/stl/unique_ptr.h>
+#include <nanobind/stl/vector.h>
+
+#include "binding.h"
+#include "format/archive/scene_archive.h"
+#include "format/common/error.h"
+#include "runtime/probe/point_probe.h"
+
+namespace cylacc::python {
+namespace {
+
+using Points = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+
+// A read-only view of `count` rows of `columns` elements of T at `data`, kept alive by `owner`.
+template <class T>
+nb::ndarray<nb::numpy, const T> mapped_view(const void* data, std::size_t count, std::size_t columns, nb::handle owner) {
+    const std::size_t shape[2] = {count, columns};
+    return nb::ndarray<nb::numpy, const T>(data, columns == 1 ? 1 : 2, shape, owner);
+}
+
+std::optional<StructureKind> structure_option(const std::optional<std::string>& name) {
+    if (!name) return std::nullopt;
+    if (const std::optional<StructureKind> kind = parse_structure_name(*name)) return kind;
+    throw InputError("structure", "expected one of " + structure_names("or") + ", got '" + *name + "'");
+}
+
+Interpolation interpolation_option(const std::string& name) {
+    if (const std::optional<Interpolation> i = parse_interpolation_name(name)) return *i;
+    throw InputError("interpolation", "expected trilinear or idw, got '" + name + "'");
+}
+
+struct Located {
+    std::vector<Vec3f> points;
+    PointLocations locations;
+};
+
+// Points (N, 3) in world coordinates into the axis frame, then located; without the GIL.
+Located locate_world(const ArchiveHandle& a, const Points& points, const LocateRequest& request) {
+    const std::span<const Vec3d> world(reinterpret_cast<const Vec3d*>(points.data()), points.shape(0));
+    Located out;
+    nb::gil_scoped_release unlocked;
+    out.points = points_in_axis_frame(a.scene, world, "points");
+    out.locations = locate_points(a.scene, out.points, request);
+    return out;
+}
+
+nb::tuple locate(const ArchiveHandle& a, const Points& points, const std::optional<std::string>& structure, bool hint,
+                 unsigned threads) {
+    Located located = locate_world(a, points, {structure_option(structure), hint, threads});
+    const std::size_t n = located.points.size();
+    std::vector<std::int64_t> cells(n);
+    for (std::size_t i = 0; i < n; ++i)
+        cells[i] = located.locations.cells[i] == kNoCell ? -1 : std::int64_t{located.locations.cells[i]};
+    std::vector<float> uvw(3 * n);
+    if (n) std::memcpy(uvw.data(), located.locations.uvw.data(), 3 * n * sizeof(float));
+    return nb::make_tuple(owned_array(std::move(cells), {n}), owned_array(std::move(uvw), {n, 3}),
+                          structure_name(located.locations.structure));
+}
+
+nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::string>& fields, std::uint32_t frame,
+                const std::string& interpolation, const std::optional<std::string>& structure, bool hint,
+                unsigned threads) {
+    const Interpolation how = interpolation_option(interpolation);
+    std::vector<ProbeField> probed;
+    for (const std::string& f : fields) probed.push_back({f, frame});
+    Located located = locate_world(a, points, {structure_option(structure), hint, threads});
+    std::vector<double> values;
+    {
+        nb::gil_scoped_release unlocked;
+        const std::lock_guard lock(a.cold_frames);
+        values = probe_values(a.scene, located.points, located.locations, probed, how, threads);
+    }
+    const std::size_t n = located.points.size();
+    std::vector<std::int64_t> cells(n);
+    for (std::size_t i = 0; i < n; ++i)
+        cells[i] = located.locations.cells[i] == kNoCell ? -1 : std::int64_t{located.locations.cells[i]};
+    return nb::make_tuple(owned_array(std::move(values), {n, probed.size()}), owned_array(std::move(cells), {n}));
+}
+
+nb::object field_view(nb::handle self, const std::string& field, std::uint32_t frame) {
+    ArchiveHandle& a = nb::cast<ArchiveHandle&>(self);
+    std::span<const float> values;
+    {
+        const std::lock_guard lock(a.cold_frames);
+        values = a.scene.field_values(field, frame);
+    }
+    return nb::cast(mapped_view<float>(values.data(), values.size(), 1, self));
+}
+
+std::string fields_json(const SceneArchive& s) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const FieldNameEntry& f : s.fields()) {
+        nlohmann::json frames = nlohmann::json::array();
+        for (const FieldFrame& fr : f.frames) {
+            const std::optional<std::size_t> section = s.field_section(f.name, fr.id);
+            const bool hot =
+                section && s.archive().sections()[*section].codec == static_cast<std::uint8_t>(archive::Codec::kNone);
+            frames.push_back({{"id", fr.id}, {"time", fr.time}, {"mapped", hot}});
+        }
+        out.push_back({{"name", f.name}, {"frames", frames}});
+    }
+    return out.dump();
+}
+
+std::string statistics_json(const SceneArchive& s) {
+    nlohmann::json structures = nlohmann::json::object();
+    for (StructureKind k : s.structures()) {
+        std::uint64_t bytes = 0;
+        for (std::size_t i : s.structure_section_indices(k)) bytes += s.archive().sections()[i].stored_size;
+        structures[structure_name(k)] = {{"bytes", bytes}};
+    }
+    return nlohmann::json{{"cells", s.cell_count()},
+                          {"vertices", s.vertex_count()},
+                          {"file_size", s.archive().bytes().size()},
+                          {"sections", s.archive().sections().size()},
+                          {"has_neighbours", !s.cell_neighbours().empty()},
+                          {"structures", structures},
+                          {"metadata", s.metadata()},
+                          {"bake_metadata", s.bake_metadata()}}
+        .dump();
+}
+
+std::string axis_frame_json(const SceneArchive& s) {
+    const AxisFrame& f = s.mesh().frame;
+    const auto v = [](const Vec3d& p) { return nlohmann::json::array({p.x, p.y, p.z}); };
+    return nlohmann::json{{"origin", v(f.origin)}, {"e1", v(f.e1)}, {"e2", v(f.e2)}, {"e3", v(f.e3)}}.dump();
+}
+
+}  // namespace
+
+void bind_archive(nb::module_& m) {
+    nb::class_<ArchiveHandle>(m, "Archive")
+        .def_static(
+            "open",
+            [](const std::filesystem::path& path) {
+                nb::gil_scoped_release unlocked;
+                return std::make_unique<ArchiveHandle>(SceneArchive::open(path));
+            },
+            nb::arg("path"))
+        .def_prop_ro("path", [](const ArchiveHandle& a) { return a.scene.subject(); })
+        .def_prop_ro("cell_count", [](const ArchiveHandle& a) { return a.scene.cell_count(); })
+        .def_prop_ro("vertex_count", [](const ArchiveHandle& a) { return a.scene.vertex_count(); })
+        .def("structures",
+             [](const ArchiveHandle& a) {
+                 std::vector<std::string> names;
+                 for (StructureKind k : a.scene.structures()) names.emplace_back(structure_name(k));
+                 return names;
+             })
+        .def("fields_json", [](const ArchiveHandle& a) { return fields_json(a.scene); })
+        .def("statistics_json", [](const ArchiveHandle& a) { return statistics_json(a.scene); })
+        .def("axis_frame_json", [](const ArchiveHandle& a) { return axis_frame_json(a.scene); })
+        .def("mapping",
+             [](const ArchiveHandle& a) {
+                 const std::span<const std::byte> bytes = a.scene.archive().bytes();
+                 return nb::make_tuple(reinterpret_cast<std::uintptr_t>(bytes.data()), bytes.size());
+             })
+        .def("positions",
+             [](nb::handle self) {
+                 const CellMeshView mesh = nb::cast<ArchiveHandle&>(self).scene.mesh();
+                 return mapped_view<float>(mesh.positions.data(), mesh.positions.size(), 3, self);
+             })
+        .def("hexahedra",
+             [](nb::handle self) {
+                 const CellMeshView mesh = nb::cast<ArchiveHandle&>(self).scene.mesh();
+                 return mapped_view<std::uint32_t>(mesh.hexes.data(), mesh.hexes.size(), 8, self);
+             })
+        .def("field_values", &field_view, nb::arg("field"), nb::arg("frame"))
+        .def("locate", &locate, nb::arg("points"), nb::arg("structure").none(), nb::arg("hint"), nb::arg("threads"))
+        .def("probe", &probe, nb::arg("points"), nb::arg("fields"), nb::arg("frame"), nb::arg("interpolation"),
+             nb::arg("structure").none(), nb::arg("hint"), nb::arg("threads"));
+}
+
+}  // namespace cylacc::python
