@@ -12,9 +12,9 @@
 namespace cylacc {
 namespace {
 
+// Its options are those of cylacc-probe's location, less the fields.
 const ToolSpec kBench{
-    .name = "batch_locate_bench",
-    .summary = "time the C++ batch locate of a file of points in an archive",
+    .name = "batch_locate_bench", .summary = "time the C++ batch locate of a file of points in an archive",
     .usage = "ARCHIVE POINTS [options]",
     .description = "Prints one JSON object: the machine, the structure, the points found and the best seconds.",
     .options =

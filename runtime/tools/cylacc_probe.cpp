@@ -12,11 +12,10 @@
 namespace cylacc {
 namespace {
 
+// The tool's defaults are LocateRequest's: the best structure, coherent location, all threads.
 const LocateRequest kDefaults;
-
 const ToolSpec kProbe{
-    .name = "cylacc-probe",
-    .summary = "locate points in a .cylacc archive and write field values there to CSV or .npy",
+    .name = "cylacc-probe", .summary = "locate points in a .cylacc archive and write field values there to CSV or .npy",
     .usage = "ARCHIVE POINTS -o OUT [options]",
     .description =
         "POINTS is a .csv of rows x,y,z (a header line is allowed) or a .npy array of shape (N, 3),\n"
@@ -32,11 +31,12 @@ const ToolSpec kProbe{
         "  cylacc-probe rotor.cylacc seeds.npy -o seeds.npy --fields pressure,velocity --frames 0,10",
     .options =
         {
-            option::text("--output", "OUT", "The table to write: .csv or .npy.").with_alias("-o"),
+            // What goes into the table, the table, then how the points are located.
             option::text_list("--fields", "LIST", "Fields to probe.").with_words({"all"}).with_default("all"),
             option::text_list("--frames", "LIST", "Frames to probe, e.g. 0,10,20, or all.")
                 .with_words({"all"})
                 .with_default_text("each field's first stored frame"),
+            option::text("--output", "OUT", "The table to write: .csv or .npy.").with_alias("-o"),
             option::choice("--structure", "The acceleration structure points are located through.",
                            choice_names(kAllStructures, structure_name))
                 .with_default_text("the best stored (cyl-bvh first)"),
