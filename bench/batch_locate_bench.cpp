@@ -23,6 +23,7 @@ const ToolSpec kBench{
                 .with_default_text("the best stored"),
             option::integer("--repeats", "N", "Timed runs; the best is reported.", 1, 1000).with_default(3),
             option::flag("--no-coherence", "Ask the structure for every point."),
+            option::flag("--uvw", "Also keep each point's parametric coordinates, as Python's locate returns them."),
             option::threads("Threads; 0 = all.", 0),
         },
     .min_positionals = 2,
@@ -31,8 +32,11 @@ const ToolSpec kBench{
 
 int run(const ParsedArgs& args) {
     const SceneArchive archive = SceneArchive::open(args.positionals()[0]);
-    const std::vector<Vec3f> points = points_in_axis_frame(archive, read_points(args.positionals()[1]),
-                                                           args.positionals()[1]);
+    // Converted into the axis frame before the clock starts: the baseline is the location alone.
+    const std::vector<Vec3d> world = read_points(args.positionals()[1]);
+    const AxisFramePoints view(archive, world);
+    std::vector<Vec3f> points(view.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = view[i];
     std::optional<StructureKind> requested;
     if (args.has("--structure")) requested = named_value(args.text("--structure"), kAllStructures, structure_name);
     const StructureKind kind = choose_structure(archive, requested);
@@ -40,15 +44,16 @@ int run(const ParsedArgs& args) {
         args.has("--no-coherence") ? std::span<const std::uint32_t>{} : archive.cell_neighbours();
     const unsigned threads = args.integer<unsigned>("--threads");
     std::vector<std::uint32_t> cells(points.size());
+    std::vector<Vec3f> uvw(args.has("--uvw") ? points.size() : 0);
     double best = 1e300;
     LocateCounters counters;
     for (int r = 0; r < args.integer<int>("--repeats"); ++r) {
         counters = {};
         const auto start = bench::Clock::now();
         if (const std::optional<GridView> grid = archive.grid(kind))
-            locate_batch(*grid, archive.mesh(), points, cells, counters, threads, neighbours);
+            locate_batch(*grid, archive.mesh(), points, cells, counters, threads, neighbours, uvw);
         else
-            locate_batch(*archive.bvh(kind), archive.mesh(), points, cells, counters, threads, neighbours);
+            locate_batch(*archive.bvh(kind), archive.mesh(), points, cells, counters, threads, neighbours, uvw);
         best = std::min(best, bench::seconds_since(start));
     }
     std::cout << nlohmann::json{{"machine", bench::machine_info().to_json()},

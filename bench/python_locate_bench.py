@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """cylacc's Python locate against the C++ batch locate (batch_locate_bench) on the same points in
 the same run: 10^6 points uniform in the part's box (incoherent) and 10^6 along radial lines
-(coherent), through the archive's best structure with coherent location, all threads. The two
-are timed alternately, --rounds times each, and the best of each is compared.
+(coherent), through the archive's best structure with coherent location, all threads. The C++
+batch locate is timed with cell ids only and with the (u, v, w) that Python's locate also returns;
+each is timed alternately with Python, --rounds times, and the best of each is compared.
 
     PYTHONPATH=build/python .venv/bin/python bench/python_locate_bench.py [--part rotor:0.1]
 """
@@ -50,24 +51,28 @@ def main() -> None:
     for name, points in sets.items():
         path = args.out_dir / "points.npy"
         np.save(path, points)
-        cpp, py = [], []
+        cpp, cpp_uvw, py = [], [], []
         for _ in range(args.rounds):
-            run = json.loads(subprocess.run([str(bench), str(archive_path), str(path), "--repeats", "1"],
-                                            capture_output=True, text=True, check=True).stdout)
-            cpp.append(run["best_seconds"])
+            for times, extra in ((cpp, []), (cpp_uvw, ["--uvw"])):
+                run = json.loads(subprocess.run([str(bench), str(archive_path), str(path), "--repeats", "1", *extra],
+                                                capture_output=True, text=True, check=True).stdout)
+                times.append(run["best_seconds"])
             start = time.perf_counter()
             found = archive.locate(points)
             py.append(time.perf_counter() - start)
         assert int((found.cells >= 0).sum()) == run["found"], "Python and C++ found different points"
         results.append({"points": name, "count": len(points), "found": run["found"], "structure": run["structure"],
-                        "cpp_best_seconds": min(cpp), "python_best_seconds": min(py),
+                        "cpp_best_seconds": min(cpp), "cpp_with_uvw_best_seconds": min(cpp_uvw),
+                        "python_best_seconds": min(py),
                         "python_over_cpp": min(py) / min(cpp)})
     machine = run["machine"]
     print(f"machine: {machine['cpu']}, {machine['hardware_threads']} threads, load {machine['load_average']}")
     print(f"archive: {archive_path.name}, {archive.cell_count} cells; best of {args.rounds}, alternated")
     for r in results:
         print(f"  {r['points']:<20} {r['count']} points, {r['found']} found through {r['structure']}: "
-              f"C++ {r['count'] / r['cpp_best_seconds'] / 1e6:.2f} M/s, Python {r['count'] / r['python_best_seconds'] / 1e6:.2f} M/s, "
+              f"C++ {r['count'] / r['cpp_best_seconds'] / 1e6:.2f} M/s "
+              f"({r['count'] / r['cpp_with_uvw_best_seconds'] / 1e6:.2f} with uvw), "
+              f"Python {r['count'] / r['python_best_seconds'] / 1e6:.2f} M/s, "
               f"Python/C++ time {r['python_over_cpp']:.3f}")
     (args.out_dir / "python_locate.json").write_text(json.dumps({"machine": machine, "results": results}, indent=2))
 

@@ -14,6 +14,7 @@
 // the node count. Such a query reports "no cell" and counts invalid_references.
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <optional>
 #include <cstdint>
 #include <span>
@@ -307,13 +308,17 @@ class CoherenceBackoff {
 // says when a point skips the walk). Chunks start at fixed multiples of kChunk and each starts
 // without a hint, so the answers do not depend on the thread count.
 //
-// With `uvw` (one slot per point), a found point's parametric coordinates in its cell go there;
-// the slots of points found in no cell are left as they were.
-template <class View>
-void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Vec3f> points,
+// With `uvw` (one slot per point), a found point's parametric coordinates in its cell go there,
+// NaN for a point found in no cell.
+//
+// Points is a span or vector of Vec3f, or any sized sequence whose operator[] gives one (a view
+// that converts points as they are read, say).
+template <class View, class Points>
+void locate_batch(const View& view, const CellMeshView& mesh, const Points& points,
                   std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0,
                   std::span<const std::uint32_t> neighbours = {}, std::span<Vec3f> uvw = {}) {
     constexpr std::size_t kChunk = 1024;
+    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     const std::size_t n = std::min(points.size(), out.size());
     const unsigned workers = resolve_thread_count(threads);
     std::vector<LocateCounters> per_worker(workers);
@@ -323,13 +328,15 @@ void locate_batch(const View& view, const CellMeshView& mesh, std::span<const Ve
         CoherenceBackoff backoff;
         for (std::size_t i = begin; i < end; ++i) {
             Vec3f* const uvw_slot = uvw.empty() ? nullptr : &uvw[i];
+            const Vec3f p = points[i];
             if (neighbours.empty() || !backoff.walk_next()) {
-                out[i] = locate(view, mesh, points[i], local, uvw_slot);
+                out[i] = locate(view, mesh, p, local, uvw_slot);
             } else {
                 const std::uint64_t fallbacks = local.fallbacks;
-                out[i] = locate_hinted(view, mesh, neighbours, points[i], hint, local, uvw_slot);
+                out[i] = locate_hinted(view, mesh, neighbours, p, hint, local, uvw_slot);
                 backoff.walked(local.fallbacks == fallbacks);
             }
+            if (uvw_slot && out[i] == kNoCell) *uvw_slot = Vec3f{kNaN, kNaN, kNaN};
             hint = out[i];
         }
         per_worker[worker] += local;

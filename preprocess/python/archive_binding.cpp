@@ -1,7 +1,6 @@
 // cylacc._core.Archive: a memory-mapped .cylacc archive, its sections as read-only numpy views of
 // the mapping, and point location and probes through runtime/probe (the same code as cylacc-probe).
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -18,6 +17,7 @@
 #include "binding.h"
 #include "format/archive/scene_archive.h"
 #include "format/common/error.h"
+#include "format/common/parallel.h"
 #include "runtime/probe/point_probe.h"
 
 namespace cylacc::python {
@@ -43,32 +43,37 @@ Interpolation interpolation_option(const std::string& name) {
     throw InputError("interpolation", "expected trilinear or idw, got '" + name + "'");
 }
 
-struct Located {
-    std::vector<Vec3f> points;
-    PointLocations locations;
-};
+// The (N, 3) float64 array as world points (Vec3d is three doubles, as a row is).
+std::span<const Vec3d> world_points(const Points& points) {
+    static_assert(sizeof(Vec3d) == 3 * sizeof(double));
+    return {reinterpret_cast<const Vec3d*>(points.data()), points.shape(0)};
+}
 
-// Points (N, 3) in world coordinates into the axis frame, then located; without the GIL.
-Located locate_world(const ArchiveHandle& a, const Points& points, const LocateRequest& request) {
-    const std::span<const Vec3d> world(reinterpret_cast<const Vec3d*>(points.data()), points.shape(0));
-    Located out;
+// Points (N, 3) in world coordinates checked and located; without the GIL.
+PointLocations locate_world(const ArchiveHandle& a, const Points& points, const LocateRequest& request) {
     nb::gil_scoped_release unlocked;
-    out.points = points_in_axis_frame(a.scene, world, "points");
-    out.locations = locate_points(a.scene, out.points, request);
-    return out;
+    check_finite_points(world_points(points), "points", request.threads);
+    return locate_points(a.scene, AxisFramePoints(a.scene, world_points(points)), request);
+}
+
+// Cell ids as Python sees them: int64, -1 for kNoCell.
+nb::ndarray<nb::numpy, std::int64_t> cell_ids(const std::vector<std::uint32_t>& cells, unsigned threads) {
+    std::vector<std::int64_t> ids(cells.size());
+    {
+        nb::gil_scoped_release unlocked;
+        parallel_chunks(cells.size(), resolve_thread_count(threads), 1 << 16, [&](std::size_t begin, std::size_t end, unsigned) {
+            for (std::size_t i = begin; i < end; ++i) ids[i] = cells[i] == kNoCell ? -1 : std::int64_t{cells[i]};
+        });
+    }
+    return owned_array<std::int64_t>(std::move(ids), {cells.size()});
 }
 
 nb::tuple locate(const ArchiveHandle& a, const Points& points, const std::optional<std::string>& structure, bool hint,
                  unsigned threads) {
-    Located located = locate_world(a, points, {structure_option(structure), hint, threads});
-    const std::size_t n = located.points.size();
-    std::vector<std::int64_t> cells(n);
-    for (std::size_t i = 0; i < n; ++i)
-        cells[i] = located.locations.cells[i] == kNoCell ? -1 : std::int64_t{located.locations.cells[i]};
-    std::vector<float> uvw(3 * n);
-    if (n) std::memcpy(uvw.data(), located.locations.uvw.data(), 3 * n * sizeof(float));
-    return nb::make_tuple(owned_array(std::move(cells), {n}), owned_array(std::move(uvw), {n, 3}),
-                          structure_name(located.locations.structure));
+    PointLocations located = locate_world(a, points, {structure_option(structure), hint, threads});
+    const std::size_t n = located.cells.size();
+    return nb::make_tuple(cell_ids(located.cells, threads), owned_array<float>(std::move(located.uvw), {n, 3}),
+                          structure_name(located.structure));
 }
 
 nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::string>& fields, std::uint32_t frame,
@@ -77,18 +82,15 @@ nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::s
     const Interpolation how = interpolation_option(interpolation);
     std::vector<ProbeField> probed;
     for (const std::string& f : fields) probed.push_back({f, frame});
-    Located located = locate_world(a, points, {structure_option(structure), hint, threads});
+    const PointLocations located = locate_world(a, points, {structure_option(structure), hint, threads});
     std::vector<double> values;
     {
         nb::gil_scoped_release unlocked;
         const std::lock_guard lock(a.cold_frames);
-        values = probe_values(a.scene, located.points, located.locations, probed, how, threads);
+        values = probe_values(a.scene, AxisFramePoints(a.scene, world_points(points)), located, probed, how, threads);
     }
-    const std::size_t n = located.points.size();
-    std::vector<std::int64_t> cells(n);
-    for (std::size_t i = 0; i < n; ++i)
-        cells[i] = located.locations.cells[i] == kNoCell ? -1 : std::int64_t{located.locations.cells[i]};
-    return nb::make_tuple(owned_array(std::move(values), {n, probed.size()}), owned_array(std::move(cells), {n}));
+    const std::size_t n = located.cells.size();
+    return nb::make_tuple(owned_array<double>(std::move(values), {n, probed.size()}), cell_ids(located.cells, threads));
 }
 
 nb::object field_view(nb::handle self, const std::string& field, std::uint32_t frame) {

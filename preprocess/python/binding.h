@@ -29,12 +29,14 @@ void bind_archive(nb::module_& m);
 // bake, bake of arrays, validate and render (tools_binding.cpp).
 void bind_tools(nb::module_& m);
 
-// A new numpy array that owns `values` (moved into it, no copy), of the given shape.
-template <class T>
-nb::ndarray<nb::numpy, T> owned_array(std::vector<T>&& values, std::vector<std::size_t> shape) {
+// A new numpy array of Scalar that owns `values` (moved into it, no copy), of the given shape:
+// a vector of Scalar, or of records of Scalars (Vec3f as (n, 3) float32).
+template <class Scalar, class T>
+nb::ndarray<nb::numpy, Scalar> owned_array(std::vector<T>&& values, std::vector<std::size_t> shape) {
+    static_assert(sizeof(T) % sizeof(Scalar) == 0);
     auto* owned = new std::vector<T>(std::move(values));
     nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
-    return nb::ndarray<nb::numpy, T>(owned->data(), shape.size(), shape.data(), owner);
+    return nb::ndarray<nb::numpy, Scalar>(reinterpret_cast<Scalar*>(owned->data()), shape.size(), shape.data(), owner);
 }
 
 }  // namespace cylacc::python

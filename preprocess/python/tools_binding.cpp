@@ -116,7 +116,7 @@ nb::tuple render(ArchiveHandle& archive, const std::vector<std::string>& args) {
     const Image& image = outcome.result.image;
     std::vector<float> rgba(image.pixel_count() * 4);
     if (!rgba.empty()) std::memcpy(rgba.data(), image.rgba_pixels().data(), rgba.size() * sizeof(float));
-    return nb::make_tuple(owned_array(std::move(rgba), {image.height(), image.width(), 4}),
+    return nb::make_tuple(owned_array<float>(std::move(rgba), {image.height(), image.width(), 4}),
                           to_json(outcome).dump());
 }
 

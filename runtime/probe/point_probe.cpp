@@ -1,6 +1,7 @@
 #include "runtime/probe/point_probe.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -10,26 +11,29 @@
 
 namespace cylacc {
 
-std::vector<Vec3f> points_in_axis_frame(const SceneArchive& archive, std::span<const Vec3d> world_points,
-                                        const std::string& subject) {
-    const AxisFrame& frame = archive.mesh().frame;
-    std::vector<Vec3f> points(world_points.size());
-    for (std::size_t i = 0; i < world_points.size(); ++i) {
-        const Vec3d& w = world_points[i];
-        if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
-            throw InputError(subject, "point " + std::to_string(i) + " has a coordinate that is not a finite number");
-        const Vec3d q = frame.to_local(w);
-        points[i] = {float(q.x), float(q.y), float(q.z)};
-    }
-    return points;
+void check_finite_points(std::span<const Vec3d> world_points, const std::string& subject, unsigned threads) {
+    std::atomic<std::size_t> first_bad{world_points.size()};
+    constexpr std::size_t kChunk = 1 << 16;
+    parallel_chunks(world_points.size(), resolve_thread_count(threads), kChunk,
+                    [&](std::size_t begin, std::size_t end, unsigned) {
+                        for (std::size_t i = begin; i < end; ++i) {
+                            const Vec3d& w = world_points[i];
+                            if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) continue;
+                            std::size_t seen = first_bad.load();
+                            while (i < seen && !first_bad.compare_exchange_weak(seen, i)) {}
+                            return;
+                        }
+                    });
+    if (first_bad.load() < world_points.size())
+        throw InputError(subject, "point " + std::to_string(first_bad.load()) +
+                                      " has a coordinate that is not a finite number");
 }
 
-PointLocations locate_points(const SceneArchive& archive, std::span<const Vec3f> points, const LocateRequest& request) {
+PointLocations locate_points(const SceneArchive& archive, const AxisFramePoints& points, const LocateRequest& request) {
     PointLocations out;
     out.structure = choose_structure(archive, request.structure);
-    out.cells.assign(points.size(), kNoCell);
-    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-    out.uvw.assign(points.size(), Vec3f{kNaN, kNaN, kNaN});
+    out.cells.resize(points.size());
+    out.uvw.resize(points.size());
     const std::span<const std::uint32_t> neighbours =
         request.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
     const CellMeshView mesh = archive.mesh();
@@ -64,7 +68,7 @@ double probe_one(const CellMeshView& mesh, std::span<const float> values, std::u
 
 }  // namespace
 
-std::vector<double> probe_values(const SceneArchive& archive, std::span<const Vec3f> points,
+std::vector<double> probe_values(const SceneArchive& archive, const AxisFramePoints& points,
                                  const PointLocations& locations, std::span<const ProbeField> fields,
                                  Interpolation interpolation, unsigned threads) {
     // Every field frame is looked up (and a cold one decoded) before any thread starts.
@@ -75,10 +79,12 @@ std::vector<double> probe_values(const SceneArchive& archive, std::span<const Ve
     std::vector<double> values(n * fields.size());
     constexpr std::size_t kChunk = 4096;
     parallel_chunks(n, resolve_thread_count(threads), kChunk, [&](std::size_t begin, std::size_t end, unsigned) {
-        for (std::size_t i = begin; i < end; ++i)
+        for (std::size_t i = begin; i < end; ++i) {
+            const Vec3f p = points[i];
             for (std::size_t k = 0; k < columns.size(); ++k)
                 values[i * columns.size() + k] =
-                    probe_one(mesh, columns[k], locations.cells[i], points[i], locations.uvw[i], interpolation);
+                    probe_one(mesh, columns[k], locations.cells[i], p, locations.uvw[i], interpolation);
+        }
     });
     return values;
 }

@@ -4,8 +4,8 @@
 // both give the same cells, coordinates and values bit for bit.
 //
 // Points are given in world coordinates (double) and taken into the archive's axis frame the
-// way the bake took the mesh there (AxisFrame::to_local in double, then float32), so a probe
-// asks exactly the question the structures answer (docs/DESIGN.md §1.3). Location is
+// way the bake took the mesh there (AxisFrame::to_local in double, then float32: AxisFramePoints),
+// so a probe asks exactly the question the structures answer (docs/DESIGN.md §1.3). Location is
 // locate_batch (format/geometry/locate.h): coherent across the cell_neighbours section where the
 // archive stores one, on many threads, with answers that do not depend on the thread count.
 //
@@ -39,13 +39,30 @@ struct PointLocations {
     LocateCounters counters;
 };
 
-// The points in the archive's axis frame, float32. Throws InputError(subject, ...) naming the first
-// point with a coordinate that is not finite.
-std::vector<Vec3f> points_in_axis_frame(const SceneArchive& archive, std::span<const Vec3d> world_points,
-                                        const std::string& subject);
+// World points as the structures see them: in the archive's axis frame, float32, each converted
+// when it is read (no second array of points, and no pass over them before location starts).
+class AxisFramePoints {
+  public:
+    AxisFramePoints(const SceneArchive& archive, std::span<const Vec3d> world)
+        : frame_(archive.mesh().frame), world_(world) {}
+    std::size_t size() const { return world_.size(); }
+    Vec3f operator[](std::size_t i) const {
+        const Vec3d q = frame_.to_local(world_[i]);
+        return {float(q.x), float(q.y), float(q.z)};
+    }
+    std::span<const Vec3d> world() const { return world_; }
 
-// Locates axis-frame points; cells and uvw are filled for every point.
-PointLocations locate_points(const SceneArchive& archive, std::span<const Vec3f> points, const LocateRequest& request);
+  private:
+    AxisFrame frame_;
+    std::span<const Vec3d> world_;
+};
+
+// Throws InputError(subject, ...) naming the first point with a coordinate that is not finite;
+// on `threads` threads (0: all).
+void check_finite_points(std::span<const Vec3d> world_points, const std::string& subject, unsigned threads = 0);
+
+// Locates the points; cells and uvw are filled for every point.
+PointLocations locate_points(const SceneArchive& archive, const AxisFramePoints& points, const LocateRequest& request);
 
 // One field at one frame.
 struct ProbeField {
@@ -55,7 +72,7 @@ struct ProbeField {
 
 // values[i * fields.size() + k]: field k at point i (NaN outside). Throws InputError naming the
 // fields or frames the archive holds when one is absent.
-std::vector<double> probe_values(const SceneArchive& archive, std::span<const Vec3f> points,
+std::vector<double> probe_values(const SceneArchive& archive, const AxisFramePoints& points,
                                  const PointLocations& locations, std::span<const ProbeField> fields,
                                  Interpolation interpolation, unsigned threads = 0);
 

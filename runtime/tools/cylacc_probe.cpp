@@ -100,7 +100,7 @@ int probe(const ParsedArgs& args) {
     const Interpolation interpolation =
         named_value(args.text("--interpolation"), kInterpolations, interpolation_name);
 
-    const std::vector<Vec3f> points = points_in_axis_frame(archive, world, points_path);
+    const AxisFramePoints points(archive, world);
     const PointLocations located = locate_points(archive, points, request);
     const std::vector<double> values = probe_values(archive, points, located, fields, interpolation, request.threads);
     write_probe_table({world, located.cells, probe_column_names(fields), values}, args.text("-o"));

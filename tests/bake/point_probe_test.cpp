@@ -48,7 +48,8 @@ std::array<Vec3f, 8> corners_of(const CellMeshView& mesh, std::uint32_t cell) {
 
 TEST_CASE("locate_points finds a cell exactly where brute force does, with the predicate's (u, v, w)") {
     const SceneArchive scene = SceneArchive::open(baked("full"));
-    const std::vector<Vec3f> points = points_in_axis_frame(scene, probe_points(scene, 4000), "points");
+    const std::vector<Vec3d> world = probe_points(scene, 4000);
+    const AxisFramePoints points(scene, world);
     const CellMeshView mesh = scene.mesh();
     std::vector<std::uint32_t> expected(points.size());
     LocateCounters work;
@@ -82,7 +83,8 @@ TEST_CASE("locate_points finds a cell exactly where brute force does, with the p
 
 TEST_CASE("probe_values interpolates each field frame at the located (u, v, w), NaN outside") {
     const SceneArchive scene = SceneArchive::open(baked("full"));
-    const std::vector<Vec3f> points = points_in_axis_frame(scene, probe_points(scene, 1000), "points");
+    const std::vector<Vec3d> world = probe_points(scene, 1000);
+    const AxisFramePoints points(scene, world);
     const PointLocations at = locate_points(scene, points, {});
     const std::vector<ProbeField> fields = default_probe_fields(scene);
     REQUIRE(!fields.empty());
@@ -107,5 +109,5 @@ TEST_CASE("probe_values interpolates each field frame at the located (u, v, w), 
                                    Interpolation::kTrilinear),
                       Catch::Contains("no-such-field"));
     const std::vector<Vec3d> bad = {{0, 0, 0}, {0, std::nan(""), 0}};
-    CHECK_THROWS_WITH(points_in_axis_frame(scene, bad, "points.csv"), Catch::Contains("points.csv: point 1"));
+    CHECK_THROWS_WITH(check_finite_points(bad, "points.csv"), Catch::Contains("points.csv: point 1"));
 }
