@@ -56,24 +56,28 @@ PointLocations locate_world(const ArchiveHandle& a, const Points& points, const 
     return locate_points(a.scene, AxisFramePoints(a.scene, world_points(points)), request);
 }
 
-// Cell ids as Python sees them: int64, -1 for kNoCell.
-nb::ndarray<nb::numpy, std::int64_t> cell_ids(const std::vector<std::uint32_t>& cells, unsigned threads) {
-    std::vector<std::int64_t> ids(cells.size());
+// Cell ids as Python sees them, -1 for kNoCell: the uint32 ids themselves read as int32 (kNoCell is
+// -1 there) while every id fits, else converted to int64.
+nb::object cell_ids(const SceneArchive& scene, OutputArray<std::uint32_t>&& cells, unsigned threads) {
+    const std::size_t n = cells.size();
+    if (scene.cell_count() <= std::size_t{std::numeric_limits<std::int32_t>::max()})
+        return nb::cast(owned_array<std::int32_t>(std::move(cells), {n}));
+    std::vector<std::int64_t> ids(n);
     {
         nb::gil_scoped_release unlocked;
-        parallel_chunks(cells.size(), resolve_thread_count(threads), 1 << 16, [&](std::size_t begin, std::size_t end, unsigned) {
+        parallel_chunks(n, resolve_thread_count(threads), 1 << 16, [&](std::size_t begin, std::size_t end, unsigned) {
             for (std::size_t i = begin; i < end; ++i) ids[i] = cells[i] == kNoCell ? -1 : std::int64_t{cells[i]};
         });
     }
-    return owned_array<std::int64_t>(std::move(ids), {cells.size()});
+    return nb::cast(owned_array<std::int64_t>(std::move(ids), {n}));
 }
 
 nb::tuple locate(const ArchiveHandle& a, const Points& points, const std::optional<std::string>& structure, bool hint,
                  unsigned threads) {
     PointLocations located = locate_world(a, points, {structure_option(structure), hint, threads});
     const std::size_t n = located.cells.size();
-    return nb::make_tuple(cell_ids(located.cells, threads), owned_array<float>(std::move(located.uvw), {n, 3}),
-                          structure_name(located.structure));
+    return nb::make_tuple(cell_ids(a.scene, std::move(located.cells), threads),
+                          owned_array<float>(std::move(located.uvw), {n, 3}), structure_name(located.structure));
 }
 
 nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::string>& fields, std::uint32_t frame,
@@ -82,7 +86,7 @@ nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::s
     const Interpolation how = interpolation_option(interpolation);
     std::vector<ProbeField> probed;
     for (const std::string& f : fields) probed.push_back({f, frame});
-    const PointLocations located = locate_world(a, points, {structure_option(structure), hint, threads});
+    PointLocations located = locate_world(a, points, {structure_option(structure), hint, threads});
     std::vector<double> values;
     {
         nb::gil_scoped_release unlocked;
@@ -90,7 +94,8 @@ nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::s
         values = probe_values(a.scene, AxisFramePoints(a.scene, world_points(points)), located, probed, how, threads);
     }
     const std::size_t n = located.cells.size();
-    return nb::make_tuple(owned_array<double>(std::move(values), {n, probed.size()}), cell_ids(located.cells, threads));
+    return nb::make_tuple(owned_array<double>(std::move(values), {n, probed.size()}),
+                          cell_ids(a.scene, std::move(located.cells), threads));
 }
 
 nb::object field_view(nb::handle self, const std::string& field, std::uint32_t frame) {

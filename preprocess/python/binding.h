@@ -4,6 +4,7 @@
 // hints, docstrings and the conversions from keyword arguments to the tools' options.
 #include <cstddef>
 #include <mutex>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -30,12 +31,13 @@ void bind_archive(nb::module_& m);
 void bind_tools(nb::module_& m);
 
 // A new numpy array of Scalar that owns `values` (moved into it, no copy), of the given shape:
-// a vector of Scalar, or of records of Scalars (Vec3f as (n, 3) float32).
-template <class Scalar, class T>
-nb::ndarray<nb::numpy, Scalar> owned_array(std::vector<T>&& values, std::vector<std::size_t> shape) {
-    static_assert(sizeof(T) % sizeof(Scalar) == 0);
-    auto* owned = new std::vector<T>(std::move(values));
-    nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
+// a std::vector or an OutputArray of Scalar, or of records of Scalars (Vec3f as (n, 3) float32).
+template <class Scalar, class Container>
+nb::ndarray<nb::numpy, Scalar> owned_array(Container&& values, std::vector<std::size_t> shape) {
+    using Owned = std::remove_cvref_t<Container>;
+    static_assert(sizeof(*values.data()) % sizeof(Scalar) == 0);
+    auto* owned = new Owned(std::move(values));
+    nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<Owned*>(p); });
     return nb::ndarray<nb::numpy, Scalar>(reinterpret_cast<Scalar*>(owned->data()), shape.size(), shape.data(), owner);
 }
 

@@ -32,16 +32,17 @@ void check_finite_points(std::span<const Vec3d> world_points, const std::string&
 PointLocations locate_points(const SceneArchive& archive, const AxisFramePoints& points, const LocateRequest& request) {
     PointLocations out;
     out.structure = choose_structure(archive, request.structure);
-    out.cells.resize(points.size());
-    out.uvw.resize(points.size());
+    out.cells = OutputArray<std::uint32_t>(points.size());
+    out.uvw = OutputArray<Vec3f>(points.size());
     const std::span<const std::uint32_t> neighbours =
         request.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
     const CellMeshView mesh = archive.mesh();
     if (const std::optional<GridView> grid = archive.grid(out.structure))
-        locate_batch(*grid, mesh, points, out.cells, out.counters, request.threads, neighbours, out.uvw);
+        locate_batch(*grid, mesh, points, std::span<std::uint32_t>(out.cells), out.counters, request.threads, neighbours,
+                     std::span<Vec3f>(out.uvw));
     else
-        locate_batch(*archive.bvh(out.structure), mesh, points, out.cells, out.counters, request.threads, neighbours,
-                     out.uvw);
+        locate_batch(*archive.bvh(out.structure), mesh, points, std::span<std::uint32_t>(out.cells), out.counters,
+                     request.threads, neighbours, std::span<Vec3f>(out.uvw));
     return out;
 }
 

@@ -12,10 +12,13 @@
 // A probed value is the field interpolated in the found cell (docs/DESIGN.md §1.1): trilinearly
 // at the predicate's float (u, v, w) clamped to the unit cube, or by the paper's inverse distance
 // weights, both in double from the float32 corner values. A point in no cell gets NaN.
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "format/archive/scene_archive.h"
@@ -32,10 +35,33 @@ struct LocateRequest {
     unsigned threads = 0;                    // 0: all hardware threads
 };
 
+// `size` elements of T (a number or a record of numbers) in storage that nothing fills first:
+// batch location writes every element, on its threads, so a million points cost no memset and no
+// page faults before the work starts. The storage can be handed on (to a numpy array) whole.
+template <class T>
+class OutputArray {
+    static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
+
+  public:
+    explicit OutputArray(std::size_t size = 0)
+        : storage_(std::make_unique_for_overwrite<std::byte[]>(size * sizeof(T))), size_(size) {}
+    std::size_t size() const { return size_; }
+    T* data() { return reinterpret_cast<T*>(storage_.get()); }
+    const T* data() const { return reinterpret_cast<const T*>(storage_.get()); }
+    T& operator[](std::size_t i) { return data()[i]; }
+    const T& operator[](std::size_t i) const { return data()[i]; }
+    operator std::span<T>() { return {data(), size_}; }
+    operator std::span<const T>() const { return {data(), size_}; }
+
+  private:
+    std::unique_ptr<std::byte[]> storage_;
+    std::size_t size_ = 0;
+};
+
 struct PointLocations {
     StructureKind structure = StructureKind::cyl_bvh;
-    std::vector<std::uint32_t> cells;  // kNoCell where no cell contains the point
-    std::vector<Vec3f> uvw;            // the point's parametric coordinates in its cell; NaN outside
+    OutputArray<std::uint32_t> cells;  // kNoCell where no cell contains the point
+    OutputArray<Vec3f> uvw;            // the point's parametric coordinates in its cell; NaN outside
     LocateCounters counters;
 };
 

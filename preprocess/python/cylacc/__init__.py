@@ -58,7 +58,7 @@ def _option_words(options: dict[str, Any]) -> list[str]:
 class Location(NamedTuple):
     """What :meth:`Archive.locate` returns."""
 
-    cells: np.ndarray  #: (n,) int64: the cell containing each point, -1 where none does
+    cells: np.ndarray  #: (n,) int32 (int64 from 2**31 cells): the cell containing each point, -1 where none does
     uvw: np.ndarray  #: (n, 3) float32: the point's parametric coordinates in its cell, NaN outside
     structure: str  #: the acceleration structure that answered
 
