@@ -1,6 +1,7 @@
 // cylacc-probe: locates points in a .cylacc archive and writes the values of its fields there.
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 
 #include "format/common/command_line.h"
 #include "format/common/error.h"
@@ -60,6 +61,15 @@ std::uint32_t parse_frame(const std::string& text) {
     return static_cast<std::uint32_t>(v);
 }
 
+// The archive's entry for `name`; a name that is no field's is refused as field_values refuses it,
+// listing the fields the archive holds.
+const FieldNameEntry& field_entry(const SceneArchive& archive, const std::string& name) {
+    for (const FieldNameEntry& f : archive.fields())
+        if (f.name == name) return f;
+    archive.field_values(name, 0);
+    throw std::logic_error("field_values accepted a field the archive does not list");
+}
+
 // The (field, frame) pairs the options name, in the order given: each field at each frame.
 std::vector<ProbeField> chosen_fields(const SceneArchive& archive, const ParsedArgs& args) {
     std::vector<std::string> names;
@@ -69,16 +79,11 @@ std::vector<ProbeField> chosen_fields(const SceneArchive& archive, const ParsedA
         names = args.list("--fields");
     std::vector<ProbeField> fields;
     for (const std::string& name : names) {
-        const FieldNameEntry* entry = nullptr;
-        for (const FieldNameEntry& f : archive.fields())
-            if (f.name == name) entry = &f;
-        // A name that is no field's: field_values refuses it, listing the fields the archive holds.
-        if (!entry) archive.field_values(name, 0);
-        if (!entry) continue;
+        const FieldNameEntry& entry = field_entry(archive, name);
         if (!args.has("--frames")) {
-            if (!entry->frames.empty()) fields.push_back({name, entry->frames.front().id});
+            if (!entry.frames.empty()) fields.push_back({name, entry.frames.front().id});
         } else if (args.text("--frames") == "all") {
-            for (const FieldFrame& frame : entry->frames) fields.push_back({name, frame.id});
+            for (const FieldFrame& frame : entry.frames) fields.push_back({name, frame.id});
         } else {
             for (const std::string& frame : args.list("--frames")) fields.push_back({name, parse_frame(frame)});
         }

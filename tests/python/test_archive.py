@@ -18,7 +18,7 @@ def test_open_exposes_structures_fields_frames_axis_frame_and_statistics(rotor):
     assert stats["vertices"] == rotor.vertex_count == len(rotor.positions)
     assert stats["file_size"] == ROTOR.stat().st_size
     assert set(stats["structures"]) == set(rotor.structures)
-    assert "cylacc.open" in cylacc.open.__doc__ or "Memory-maps" in cylacc.open.__doc__
+    assert "Memory-maps" in cylacc.open.__doc__ and "Archive" in cylacc.open.__doc__
 
 
 def _inside_mapping(archive, array: np.ndarray) -> bool:

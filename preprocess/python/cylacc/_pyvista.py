@@ -57,9 +57,11 @@ def pyvista_to_arrays(grid: Any) -> tuple[np.ndarray, np.ndarray, list[str], lis
     for key, array in point_data.items():
         a = np.asarray(array, dtype=np.float32)
         if a.ndim == 1:
-            names.append(key), values.append(np.ascontiguousarray(a))
+            names.append(key)
+            values.append(np.ascontiguousarray(a))
         elif a.ndim == 2 and a.shape[1] == 3:
             for k, axis in enumerate("xyz"):
-                names.append(f"{key}_{axis}"), values.append(np.ascontiguousarray(a[:, k]))
+                names.append(f"{key}_{axis}")
+                values.append(np.ascontiguousarray(a[:, k]))
     vertices = np.ascontiguousarray(grid.points, dtype=np.float64)
     return vertices, cells, names, values
