@@ -1,5 +1,6 @@
 #include "runtime/image/image.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace cylacc {
@@ -30,6 +31,18 @@ const ImageChannel* Image::channel(std::string_view name) const {
     for (const ImageChannel& c : channels_)
         if (c.name == name) return &c;
     return nullptr;
+}
+
+ImageSpan covered_span(const Image& image) {
+    std::uint32_t x_lo = image.width(), x_hi = 0, y_lo = image.height(), y_hi = 0;
+    for (std::uint32_t y = 0; y < image.height(); ++y)
+        for (std::uint32_t x = 0; x < image.width(); ++x)
+            if (image.rgba(x, y)[3] > 0.0f) {
+                x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+                y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+            }
+    if (x_lo > x_hi) return {};
+    return {double(x_hi - x_lo + 1) / double(image.width()), double(y_hi - y_lo + 1) / double(image.height())};
 }
 
 }  // namespace cylacc

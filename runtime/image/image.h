@@ -48,4 +48,12 @@ private:
     std::deque<ImageChannel> channels_;
 };
 
+// How much of the image the rendered part covers: the width and height of the smallest box
+// around the pixels with any opacity, as fractions of the image's (0 for an empty image).
+struct ImageSpan {
+    double width_fraction = 0;
+    double height_fraction = 0;
+};
+ImageSpan covered_span(const Image& image);
+
 }  // namespace cylacc

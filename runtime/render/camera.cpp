@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string_view>
 #include <vector>
@@ -168,13 +169,98 @@ CameraSpec parse_camera_option(const std::string& text, const std::string& optio
     return spec;
 }
 
-Camera resolve_camera(const CameraSpec& spec, const AabbD& bounds, double aspect) {
+Camera resolve_camera(const CameraSpec& spec, const AabbD& bounds, double aspect, std::span<const Vec3f> points) {
     const double fov = spec.fov_deg.value_or(kDefaultVerticalFovDeg);
     const Vec3d target = spec.target.value_or(box_centre(bounds));
     if (spec.eye) return camera_look_at(*spec.eye, target, spec.up.value_or(Vec3d{0, 0, 1}), fov);
-    return camera_orbit(target, spec.azimuth_deg.value_or(kDefaultAzimuthDeg),
-                        spec.elevation_deg.value_or(kDefaultElevationDeg),
-                        spec.distance ? *spec.distance : framing_distance(bounds, fov, aspect), fov);
+    const Camera orbit = camera_orbit(target, spec.azimuth_deg.value_or(kDefaultAzimuthDeg),
+                                      spec.elevation_deg.value_or(kDefaultElevationDeg),
+                                      spec.distance ? *spec.distance : framing_distance(bounds, fov, aspect), fov);
+    if (spec.distance || points.empty()) return orbit;
+    return fit_camera_to_points(orbit, points, aspect, kFramingFill, spec.target);
+}
+
+namespace {
+
+// A point in the camera's basis: (along right, along up, along forward), relative to the origin.
+struct ViewCoordinates {
+    double a = 0, b = 0, z = 0;
+};
+
+// One side of the image's extent: its screen coordinate and the point that makes it.
+struct ExtremePoint {
+    double screen = 0;
+    double lateral = 0;  // the point's coordinate along the image axis
+    double depth = 1;    // its distance in front of the eye along the view direction
+};
+
+// Where the eye must sit along the view direction (its forward coordinate) for every point to
+// lie within `fill` of the image with the eye at lateral coordinates (ea, eb), and the points
+// that bound the image there.
+struct DepthFit {
+    double eye_z = 0;
+    ExtremePoint x_lo, x_hi, y_lo, y_hi;
+};
+
+DepthFit fit_depth(std::span<const ViewCoordinates> view, double ea, double eb, double tan_h, double tan_v, double fill,
+                   double clearance) {
+    DepthFit fit;
+    fit.eye_z = std::numeric_limits<double>::infinity();
+    for (const ViewCoordinates& p : view) {
+        const double need = std::max(std::abs(p.a - ea) / (fill * tan_h), std::abs(p.b - eb) / (fill * tan_v));
+        fit.eye_z = std::min(fit.eye_z, p.z - std::max(need, clearance));
+    }
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    fit.x_lo.screen = fit.y_lo.screen = kInf;
+    fit.x_hi.screen = fit.y_hi.screen = -kInf;
+    for (const ViewCoordinates& p : view) {
+        const double depth = p.z - fit.eye_z;
+        const double x = (p.a - ea) / (depth * tan_h), y = (p.b - eb) / (depth * tan_v);
+        if (x < fit.x_lo.screen) fit.x_lo = {x, p.a, depth};
+        if (x > fit.x_hi.screen) fit.x_hi = {x, p.a, depth};
+        if (y < fit.y_lo.screen) fit.y_lo = {y, p.b, depth};
+        if (y > fit.y_hi.screen) fit.y_hi = {y, p.b, depth};
+    }
+    return fit;
+}
+
+// The lateral eye coordinate that puts the two extreme points symmetrically about the image
+// centre, their depths held: (lo − e)/d_lo = −(hi − e)/d_hi.
+double centred(const ExtremePoint& lo, const ExtremePoint& hi) {
+    return (lo.lateral / lo.depth + hi.lateral / hi.depth) / (1.0 / lo.depth + 1.0 / hi.depth);
+}
+
+}  // namespace
+
+Camera fit_camera_to_points(const Camera& oriented, std::span<const Vec3f> points, double aspect, double fill,
+                            std::optional<Vec3d> keep_centre) {
+    if (points.empty()) return oriented;
+    check_fov(oriented.vertical_fov_deg);
+    const double tan_v = std::tan(0.5 * oriented.vertical_fov_deg * kDegToRad), tan_h = tan_v * aspect;
+    std::vector<ViewCoordinates> view;
+    view.reserve(points.size());
+    double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+    for (const Vec3f& q : points) {
+        const Vec3d p{q.x, q.y, q.z};
+        view.push_back({dot(p, oriented.right), dot(p, oriented.up), dot(p, oriented.forward)});
+        z_lo = std::min(z_lo, view.back().z), z_hi = std::max(z_hi, view.back().z);
+    }
+    // The eye stays a little in front of the nearest point, even for a part that is a point.
+    const double clearance = std::max(1e-3 * (z_hi - z_lo), 1e-9 * std::max(1.0, std::abs(z_lo)));
+    const Vec3d start = keep_centre ? *keep_centre : oriented.eye;
+    double ea = dot(start, oriented.right), eb = dot(start, oriented.up);
+    DepthFit fit = fit_depth(view, ea, eb, tan_h, tan_v, fill, clearance);
+    // Centring on the extreme points moves the depth fit and may change which points are
+    // extreme, so it is repeated; a few rounds settle it to well under a pixel, and each depth
+    // fit keeps every point inside.
+    for (int round = 0; round < 16 && !keep_centre; ++round) {
+        ea = centred(fit.x_lo, fit.x_hi);
+        eb = centred(fit.y_lo, fit.y_hi);
+        fit = fit_depth(view, ea, eb, tan_h, tan_v, fill, clearance);
+    }
+    Camera c = oriented;
+    c.eye = ea * oriented.right + eb * oriented.up + fit.eye_z * oriented.forward;
+    return c;
 }
 
 }  // namespace cylacc

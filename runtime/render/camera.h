@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "format/geometry/cell_bounds.h"
@@ -54,6 +55,18 @@ double framing_distance(const AabbD& bounds, double vertical_fov_deg, double asp
 Camera default_camera_for(const AabbD& bounds, double aspect = 1.0,
                           double vertical_fov_deg = kDefaultVerticalFovDeg);
 
+// The fraction of the image's narrower-filled side a fitted part spans: a small margin each side.
+inline constexpr double kFramingFill = 0.94;
+
+// Moves `oriented` (its direction, up and field of view are kept) so that the perspective
+// image of `points` is centred and spans `fill` of the image's width or height, whichever
+// binds first (aspect = width / height), with no point outside [−fill, fill] on either axis and
+// every point in front of the eye. A flat part seen edge-on fills its long side. With
+// `keep_centre`, the eye stays on the line through `centre` along the view direction and only
+// the distance is fitted. Empty `points`: `oriented` unchanged.
+Camera fit_camera_to_points(const Camera& oriented, std::span<const Vec3f> points, double aspect,
+                            double fill = kFramingFill, std::optional<Vec3d> keep_centre = std::nullopt);
+
 // The --camera option, parsed but not yet resolved against a part: either
 //   eye=x,y,z[:target=x,y,z][:up=x,y,z][:fov=deg]
 // or
@@ -68,8 +81,12 @@ struct CameraSpec {
 // Throws InputError(option, ...) naming the offending key or value.
 CameraSpec parse_camera_option(const std::string& text, const std::string& option = "--camera");
 
-// The camera a spec describes for a part with axis-frame bounds `bounds`.
-Camera resolve_camera(const CameraSpec& spec, const AabbD& bounds, double aspect = 1.0);
+// The camera a spec describes for a part with axis-frame bounds `bounds`. An orbit without a
+// distance (the default view included) is fitted to `points`, the part's vertices, when they are
+// given (fit_camera_to_points, about the target when the spec names one), else set at the
+// bounding sphere's framing distance; an eye=... spec is taken as it is.
+Camera resolve_camera(const CameraSpec& spec, const AabbD& bounds, double aspect = 1.0,
+                      std::span<const Vec3f> points = {});
 
 template <class T>
 struct Ray {

@@ -126,7 +126,8 @@ ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request
 
     out.part_bounds = part_bounds(archive.mesh());
     out.camera = resolve_camera(request.camera, out.part_bounds,
-                                double(request.settings.width) / double(request.settings.height));
+                                double(request.settings.width) / double(request.settings.height),
+                                archive.mesh().positions);
     return r;
 }
 
@@ -192,12 +193,14 @@ nlohmann::json to_json(const RenderOutcome& o) {
     const RenderResult& r = o.result;
     const RenderStats& s = r.stats.frame;
     const auto vec = [](const Vec3d& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    const ImageSpan span = covered_span(r.image);
     nlohmann::json j = {
         {"structure", structure_name(o.structure)},
         {"field", o.field},
         {"frame", o.frame},
         {"range", {o.range.first, o.range.second}},
         {"size", {r.image.width(), r.image.height()}},
+        {"image_span", {span.width_fraction, span.height_fraction}},
         {"step", s.step},
         {"reference_step", s.reference_step},
         {"camera", {{"eye", vec(o.camera.eye)}, {"forward", vec(o.camera.forward)}, {"up", vec(o.camera.up)},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "format/common/error.h"
 #include "runtime/render/camera.h"
@@ -122,6 +123,72 @@ TEST_CASE("default camera frames the part's bounding sphere") {
     CHECK(c.eye.z > 2.5);
     CHECK(c.eye.x > 1);
     CHECK(c.eye.y > 0);
+}
+
+// The extents of points' images in screen coordinates [−1, 1], projected independently of the
+// fitting code, and whether all of them are in front of the eye.
+struct ScreenExtent {
+    double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+    bool in_front = true;
+};
+ScreenExtent screen_extent(const Camera& c, const std::vector<Vec3f>& points, double aspect) {
+    ScreenExtent e;
+    const double th = std::tan(c.vertical_fov_deg * std::numbers::pi / 360.0), tw = th * aspect;
+    for (const Vec3f& q : points) {
+        const Vec3d v = Vec3d{q.x, q.y, q.z} - c.eye;
+        const double z = dot(v, c.forward);
+        e.in_front = e.in_front && z > 0;
+        const double x = dot(v, c.right) / (z * tw), y = dot(v, c.up) / (z * th);
+        e.x_lo = std::min(e.x_lo, x), e.x_hi = std::max(e.x_hi, x);
+        e.y_lo = std::min(e.y_lo, y), e.y_hi = std::max(e.y_hi, y);
+    }
+    return e;
+}
+
+TEST_CASE("fitted camera: the part's image is centred and spans the fill fraction of one side") {
+    // A thin off-centre ring (the diffuser's shape), a flat disk and a tall thin column.
+    std::vector<std::vector<Vec3f>> parts(3);
+    for (int i = 0; i < 360; ++i) {
+        const double a = i * std::numbers::pi / 180.0;
+        for (const double z : {0.0, 0.05}) parts[0].push_back(Vec3f{float(5 + 2 * std::cos(a)), float(1 + 2 * std::sin(a)), float(z)});
+        parts[1].push_back(Vec3f{float(std::cos(a)), float(std::sin(a)), 0.0f});
+        for (int k = 0; k <= 10; ++k) parts[2].push_back(Vec3f{float(0.1 * std::cos(a)), float(0.1 * std::sin(a)), float(k)});
+    }
+    for (const double aspect : {1.0, 2.0, 0.5})
+        for (const std::vector<Vec3f>& part : parts)
+            for (const double elevation : {25.0, 0.0, 90.0}) {
+                const Camera oriented = camera_orbit({0, 0, 0}, 30.0, elevation, 1.0);
+                const Camera c = fit_camera_to_points(oriented, part, aspect);
+                INFO("aspect " << aspect << " elevation " << elevation << " points " << part.size());
+                CHECK(length(c.forward - oriented.forward) == 0.0);
+                CHECK(length(c.up - oriented.up) == 0.0);
+                const ScreenExtent e = screen_extent(c, part, aspect);
+                CHECK(e.in_front);
+                CHECK(std::max(e.x_hi - e.x_lo, e.y_hi - e.y_lo) / 2 == Approx(kFramingFill).epsilon(1e-6));
+                CHECK((e.x_lo >= -kFramingFill - 1e-9 && e.x_hi <= kFramingFill + 1e-9));
+                CHECK((e.y_lo >= -kFramingFill - 1e-9 && e.y_hi <= kFramingFill + 1e-9));
+                CHECK(std::abs(e.x_lo + e.x_hi) < 1e-3);
+                CHECK(std::abs(e.y_lo + e.y_hi) < 1e-3);
+            }
+}
+
+TEST_CASE("resolve_camera fits the default view and an orbit without a distance to the points, and nothing else") {
+    const std::vector<Vec3f> points{{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {0, 0, 0.1f}, {4, 4, 0.1f}};
+    const AabbD box{{0, 0, 0}, {4, 4, 0.1}};
+    const Camera unfitted = resolve_camera(parse_camera_option("azimuth=30:elevation=25"), box);
+    const Camera fitted = resolve_camera(parse_camera_option("azimuth=30:elevation=25"), box, 1.0, points);
+    CHECK(length(fitted.forward - unfitted.forward) < 1e-12);
+    // The bounding sphere leaves the flat part small; the fit brings the eye closer.
+    CHECK(length(fitted.eye - Vec3d{2, 2, 0.05}) < length(unfitted.eye - Vec3d{2, 2, 0.05}));
+    const ScreenExtent e = screen_extent(fitted, points, 1.0);
+    CHECK(std::max(e.x_hi - e.x_lo, e.y_hi - e.y_lo) / 2 == Approx(kFramingFill).epsilon(1e-6));
+    // With a target the eye stays on the line through it; distance= and eye= are taken as given.
+    const Camera about = resolve_camera(parse_camera_option("azimuth=30:elevation=25:target=1,1,0"), box, 1.0, points);
+    CHECK(length(cross(Vec3d{1, 1, 0} - about.eye, about.forward)) < 1e-9);
+    const Camera far = resolve_camera(parse_camera_option("azimuth=30:elevation=25:distance=40"), box, 1.0, points);
+    CHECK(length(far.eye - Vec3d{2, 2, 0.05}) == Approx(40.0));
+    const Camera eye = resolve_camera(parse_camera_option("eye=9,9,9"), box, 1.0, points);
+    CHECK(eye.eye == Vec3d{9, 9, 9});
 }
 
 TEST_CASE("camera option: eye/target/up form") {
