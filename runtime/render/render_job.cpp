@@ -121,6 +121,7 @@ ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request
     out.range = request.range ? *request.range : value_range(r.values);
 
     r.tf = transfer_function_from_option(request.tf);
+    if (request.opacity) r.tf.opacity = opacity_preset(*request.opacity);
     if (request.range || !r.tf.has_range) r.tf.set_range(out.range.first, out.range.second);
     out.range = {r.tf.lo, r.tf.hi};
 

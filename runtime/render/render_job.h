@@ -34,6 +34,7 @@ struct RenderRequest {
     std::optional<std::uint32_t> frame;      // unset: the field's first stored frame
     CameraSpec camera;                       // empty: the default view of the part
     std::string tf = "viridis";              // built-in name or a file
+    std::optional<std::string> opacity;      // an opacity preset replacing the tf's opacity
     std::optional<std::pair<double, double>> range;  // unset: the field frame's min and max
     RenderDevice device = RenderDevice::gpu;
     bool validation = false;                 // Khronos validation layer on the Vulkan path

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "format/common/error.h"
+#include "runtime/render/paraview_colormap.h"
 
 namespace cylacc {
 namespace {
@@ -84,7 +85,39 @@ std::string builtin_list() {
     return s;
 }
 
-std::vector<TfOpacityPoint> default_ramp() { return {{0.0, 0.0}, {1.0, kDefaultMaxOpacity}}; }
+std::vector<TfOpacityPoint> default_ramp() { return opacity_preset(kDefaultOpacityPreset); }
+
+// Isosurface-like bands: kBandCount triangular peaks of this half width and opacity, evenly
+// spaced, with nothing between them, so each band reads as a shell at one value.
+constexpr int kBandCount = 5;
+constexpr double kBandHalfWidth = 0.025;
+constexpr double kBandOpacity = 0.5;
+
+std::vector<TfOpacityPoint> bands() {
+    std::vector<TfOpacityPoint> points{{0.0, 0.0}};
+    for (int i = 0; i < kBandCount; ++i) {
+        const double centre = (i + 0.5) / kBandCount;
+        points.push_back({centre - kBandHalfWidth, 0.0});
+        points.push_back({centre, kBandOpacity});
+        points.push_back({centre + kBandHalfWidth, 0.0});
+    }
+    points.push_back({1.0, 0.0});
+    return points;
+}
+
+struct OpacityPreset {
+    const char* name;
+    std::vector<TfOpacityPoint> (*points)();
+};
+// "high" and "low" hide the lower or upper 60% of the range and ramp steeply over the rest, so
+// the extremes stand out against a clear volume.
+constexpr OpacityPreset kOpacityPresets[] = {
+    {"ramp", [] { return std::vector<TfOpacityPoint>{{0.0, 0.0}, {1.0, kDefaultMaxOpacity}}; }},
+    {"flat", [] { return std::vector<TfOpacityPoint>{{0.0, 0.5 * kDefaultMaxOpacity}, {1.0, 0.5 * kDefaultMaxOpacity}}; }},
+    {"bands", bands},
+    {"high", [] { return std::vector<TfOpacityPoint>{{0.0, 0.0}, {0.6, 0.0}, {1.0, 0.25}}; }},
+    {"low", [] { return std::vector<TfOpacityPoint>{{0.0, 0.25}, {0.4, 0.0}, {1.0, 0.0}}; }},
+};
 
 // Piecewise-linear interpolation over points with non-decreasing x; `get(i, k)` is component k of
 // point i. Clamps to the end points; at a repeated x (a step) the later point wins.
@@ -144,6 +177,21 @@ std::vector<std::vector<double>> point_list(const Json& root, const char* key, s
 
 }  // namespace
 
+std::vector<std::string_view> opacity_preset_names() {
+    std::vector<std::string_view> names;
+    for (const OpacityPreset& p : kOpacityPresets) names.emplace_back(p.name);
+    return names;
+}
+
+std::vector<TfOpacityPoint> opacity_preset(std::string_view name) {
+    std::string known;
+    for (const OpacityPreset& p : kOpacityPresets) {
+        if (name == p.name) return p.points();
+        known += (known.empty() ? "" : ", ") + std::string(p.name);
+    }
+    throw InputError("--opacity", "unknown opacity preset '" + std::string(name) + "' (known: " + known + ")");
+}
+
 void TransferFunction::set_range(double range_lo, double range_hi) {
     if (!(range_hi > range_lo)) {
         const double half = std::max(std::abs(range_lo), 1.0) * 1e-6;
@@ -193,7 +241,10 @@ TransferFunction parse_transfer_function(std::string_view text, const std::strin
     } catch (const Json::parse_error& e) {
         throw InputError(subject, std::string("not valid JSON: ") + e.what());
     }
-    if (!root.is_object()) throw InputError(subject, "a transfer function file must hold a JSON object");
+    if (is_paraview_colormap(root)) return parse_paraview_colormap(root, subject);
+    if (!root.is_object())
+        throw InputError(subject, "a transfer function file must hold a JSON object (cylacc's format) or a ParaView "
+                                  "colour map export");
     static const std::set<std::string> kKeys = {"range", "space", "colormap", "color", "points", "opacity"};
     for (const auto& [key, value] : root.items())
         if (kKeys.count(key) == 0)

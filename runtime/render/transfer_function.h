@@ -21,6 +21,8 @@
 //   }
 // Positions are non-decreasing (a repeated x is a step), components are in [0, 1], at least two
 // points; unknown keys are rejected, so a misspelt key is an error, not a silent default.
+// A ParaView colour map export (a JSON array of presets, or an object with "RGBPoints") is read
+// as runtime/render/paraview_colormap.h describes.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -49,6 +51,14 @@ struct TfOpacityPoint {
 // default reference step (a 512th of the part's diagonal) a ray through ~100 samples at the top
 // of the range saturates, so the inside of a part stays visible.
 inline constexpr double kDefaultMaxOpacity = 0.05;
+
+// Opacity presets, over normalised positions (--opacity): "ramp" (the built-in ramp above),
+// "flat" (half its top everywhere), "bands" (five isosurface-like peaks), "high" and "low"
+// (only the top or bottom 40% of the range, steeply). Throws InputError("--opacity", ...)
+// listing the names for an unknown one.
+inline constexpr const char* kDefaultOpacityPreset = "ramp";
+std::vector<std::string_view> opacity_preset_names();  // names of static storage
+std::vector<TfOpacityPoint> opacity_preset(std::string_view name);
 
 struct TransferFunction {
     std::vector<TfColorPoint> color;      // x non-decreasing in [0, 1]

@@ -96,9 +96,11 @@ TEST_CASE("cylacc-render names what the archive lacks") {
 TEST_CASE("cylacc-render rejects impossible options before rendering") {
     TempDir dir;
     const std::string base = shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") + " ";
-    for (const char* bad : {"--step 0", "--step -1", "--step nan", "--size 0x10", "--size 100000x10", "--size 10",
-                            "--range 5,1", "--device fpga", "--structure octree", "--interpolation cubic",
-                            "--camera azimuth=abc", "--tf nosuchmap"}) {
+    const std::string malformed_paraview =
+        "--tf " + shell_quote(std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/render/data/paraview_bad_rgbpoints.json");
+    for (const std::string bad : {"--step 0", "--step -1", "--step nan", "--size 0x10", "--size 100000x10", "--size 10",
+                                  "--range 5,1", "--device fpga", "--structure octree", "--interpolation cubic",
+                                  "--camera azimuth=abc", "--tf nosuchmap", "--opacity spiky", malformed_paraview.c_str()}) {
         const auto run = run_tool(kRender, base + bad);
         INFO(bad << ": " << run.err);
         CHECK(run.exit_code == 1);
@@ -111,6 +113,16 @@ TEST_CASE("cylacc-render rejects impossible options before rendering") {
     const auto run = run_tool(kRender, shell_quote(garbage) + " -o " + shell_quote(dir / "x.exr"));
     CHECK(run.exit_code == 1);
     CHECK(run.err.find(garbage.string()) != std::string::npos);
+}
+
+TEST_CASE("cylacc-render renders with a ParaView colour map export and an opacity preset") {
+    TempDir dir;
+    const std::string paraview = (std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/render/data/paraview_cool_to_warm.json").string();
+    const auto run = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") +
+                                           " --size 16x16 --opacity bands --tf " + shell_quote(paraview));
+    INFO(run.err);
+    CHECK(run.exit_code == 0);
+    CHECK(std::filesystem::exists(dir / "x.exr"));
 }
 
 TEST_CASE("cylacc-render handles the hard views") {

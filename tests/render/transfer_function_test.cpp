@@ -133,7 +133,7 @@ TEST_CASE("transfer function files: malformed input is rejected with the file na
         return std::string();
     };
     CHECK_THAT(problem("{"), Catch::Contains("not valid JSON"));
-    CHECK_THAT(problem("[]"), Catch::Contains("JSON object"));
+    CHECK_THAT(problem("3"), Catch::Contains("JSON object"));
     CHECK_THAT(problem(R"({"colormap": "viridis", "opcity": [[0,0],[1,1]]})"), Catch::Contains("unknown key \"opcity\""));
     CHECK_THAT(problem(R"({})"), Catch::Contains("exactly one"));
     CHECK_THAT(problem(R"({"colormap": "viridis", "color": [[0,0,0,0],[1,1,1,1]]})"), Catch::Contains("exactly one"));
@@ -160,6 +160,85 @@ TEST_CASE("transfer function files: malformed input is rejected with the file na
     } catch (const InputError& e) {
         CHECK(e.subject() == (kData / "bad_descending.json").string());
         CHECK_THAT(e.problem(), Catch::Contains("non-decreasing"));
+    }
+}
+
+TEST_CASE("ParaView colour map exports: the committed Cool to Warm preset loads as ParaView defines it") {
+    const TransferFunction tf = load_transfer_function(kData / "paraview_cool_to_warm.json");
+    CHECK_FALSE(tf.has_range);  // rescaled to the field's range, as ParaView applies a preset
+    REQUIRE(tf.color.size() == 3);
+    CHECK(tf.color[1] == TfColorPoint{0.5, 0.865, 0.865, 0.865});
+    TransferFunction ranged = tf;
+    ranged.set_range(-10.0, 30.0);
+    // The ends and the midpoint are the preset's points, and between them RGB is linear.
+    CHECK(ranged.evaluate(-10.0).r == Approx(0.23137254902));
+    CHECK(ranged.evaluate(30.0).b == Approx(0.149019607843));
+    CHECK(ranged.evaluate(0.0).g == Approx(0.5 * (0.298039215686 + 0.865)));
+    CHECK(ranged.opacity == opacity_preset("ramp"));  // no "Points": the default ramp
+    // The built-in coolwarm is the same map (K. Moreland's), sampled more finely.
+    const TransferFunction builtin = builtin_transfer_function("coolwarm");
+    CHECK(std::abs(builtin.color.front().r - tf.color.front().r) < 0.002);
+    CHECK(std::abs(builtin.color.back().g - tf.color.back().g) < 0.002);
+
+    // Opacity points (x, a, midpoint, sharpness) over their own positions; one preset object.
+    const TransferFunction with_opacity = parse_transfer_function(
+        R"({"Name": "x", "RGBPoints": [2, 0, 0, 0, 4, 1, 1, 1], "Points": [2, 0, 0.5, 0, 3, 0.8, 0.5, 0, 4, 0.2, 0.5, 0]})",
+        "p.json");
+    REQUIRE(with_opacity.opacity.size() == 3);
+    CHECK(with_opacity.opacity[1] == TfOpacityPoint{0.5, 0.8});
+    CHECK(with_opacity.color.back() == TfColorPoint{1.0, 1, 1, 1});
+}
+
+TEST_CASE("ParaView colour map exports: a malformed one is one clear error naming the file") {
+    try {
+        load_transfer_function(kData / "paraview_bad_rgbpoints.json");
+        FAIL("accepted a truncated RGBPoints");
+    } catch (const InputError& e) {
+        CHECK(e.subject() == (kData / "paraview_bad_rgbpoints.json").string());
+        CHECK_THAT(e.problem(), Catch::Contains("\"RGBPoints\" must be a flat array"));
+    }
+    const auto problem = [](const std::string& text) {
+        try {
+            parse_transfer_function(text, "pv.json");
+        } catch (const InputError& e) {
+            return e.problem();
+        }
+        FAIL("accepted: " << text);
+        return std::string();
+    };
+    CHECK_THAT(problem("[]"), Catch::Contains("preset list is empty"));
+    CHECK_THAT(problem(R"([{"Name": "indexed", "IndexedColors": [1, 0, 0]}])"), Catch::Contains("no \"RGBPoints\""));
+    CHECK_THAT(problem(R"([3])"), Catch::Contains("must be a JSON object"));
+    CHECK_THAT(problem(R"({"RGBPoints": [0, 0, 0, 0, 1, 1, 1, 2]})"), Catch::Contains("in [0, 1]"));
+    CHECK_THAT(problem(R"({"RGBPoints": [1, 0, 0, 0, 0, 1, 1, 1]})"), Catch::Contains("non-decreasing"));
+    CHECK_THAT(problem(R"({"RGBPoints": [0, 0, 0, 0, 0, 1, 1, 1]})"), Catch::Contains("must differ"));
+    CHECK_THAT(problem(R"({"RGBPoints": [0, 0, 0, "a", 1, 1, 1, 1]})"), Catch::Contains("finite number"));
+    CHECK_THAT(problem(R"({"RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1], "Points": [0, 2, 0.5, 0, 1, 1, 0.5, 0]})"),
+               Catch::Contains("\"Points\"[1]"));
+}
+
+TEST_CASE("opacity presets: ramps, bands that peak at five values, and the extremes") {
+    CHECK(opacity_preset("ramp") == std::vector<TfOpacityPoint>{{0.0, 0.0}, {1.0, kDefaultMaxOpacity}});
+    TransferFunction tf = builtin_transfer_function("viridis");
+    tf.set_range(0.0, 1.0);
+    tf.opacity = opacity_preset("bands");
+    for (const double centre : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+        CHECK(tf.evaluate(centre).a == Approx(0.5));
+        CHECK(tf.evaluate(centre + 0.05).a == 0.0);
+    }
+    tf.opacity = opacity_preset("high");
+    CHECK(tf.evaluate(0.5).a == 0.0);
+    CHECK(tf.evaluate(1.0).a == Approx(0.25));
+    tf.opacity = opacity_preset("low");
+    CHECK(tf.evaluate(0.0).a == Approx(0.25));
+    CHECK(tf.evaluate(0.6).a == 0.0);
+    CHECK(opacity_preset("flat").front().a == opacity_preset("flat").back().a);
+    try {
+        opacity_preset("spiky");
+        FAIL("accepted an unknown preset");
+    } catch (const InputError& e) {
+        CHECK(e.subject() == "--opacity");
+        CHECK_THAT(e.problem(), Catch::Contains("bands"));
     }
 }
 
