@@ -62,12 +62,18 @@ bool hex_outside_corner_hull(vec3 q[8], vec3 d, float margin) {
 }
 
 // The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
-vec3 hex_newton_step(vec3 q[8], vec3 uvw, vec3 res) {
+// hex_detail::trilinear_derivatives on corner positions: the Jacobian's columns at uvw.
+void hex_jacobian(vec3 q[8], vec3 uvw, out vec3 ju, out vec3 jv, out vec3 jw) {
     float u = uvw.x, v = uvw.y, w = uvw.z;
     float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
-    vec3 ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
-    vec3 jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
-    vec3 jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+    ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
+    jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
+    jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+}
+
+vec3 hex_newton_step(vec3 q[8], vec3 uvw, vec3 res) {
+    vec3 ju, jv, jw;
+    hex_jacobian(q, uvw, ju, jv, jw);
     vec3 c_vw = cross(jv, jw);
     float det = dot(ju, c_vw);
     float inv = 1.0f / det;
@@ -203,6 +209,22 @@ float interpolate_trilinear(float values[8], vec3 uvw) {
     float n[8] = hex_trilinear_weights(uvw);
     return n[0] * values[0] + n[1] * values[1] + n[2] * values[2] + n[3] * values[3] + n[4] * values[4] +
            n[5] * values[5] + n[6] * values[6] + n[7] * values[7];
+}
+
+// trilinear_gradient of hex_predicate.h: ∇f = J⁻ᵀ ∂f/∂(u, v, w); zero for a singular Jacobian.
+vec3 hex_trilinear_gradient(vec3 c[8], float f[8], vec3 uvw) {
+    vec3 ju, jv, jw;
+    hex_jacobian(c, uvw, ju, jv, jw);
+    float u = uvw.x, v = uvw.y, w = uvw.z;
+    float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
+    float fu = (iv * iw) * (f[1] - f[0]) + (v * iw) * (f[2] - f[3]) + (iv * w) * (f[5] - f[4]) + (v * w) * (f[6] - f[7]);
+    float fv = (iu * iw) * (f[3] - f[0]) + (u * iw) * (f[2] - f[1]) + (iu * w) * (f[7] - f[4]) + (u * w) * (f[6] - f[5]);
+    float fw = (iu * iv) * (f[4] - f[0]) + (u * iv) * (f[5] - f[1]) + (u * v) * (f[6] - f[2]) + (iu * v) * (f[7] - f[3]);
+    vec3 c_vw = cross(jv, jw);
+    float det = dot(ju, c_vw);
+    if (!(abs(det) > 0.0f)) return vec3(0.0f);
+    float inv = 1.0f / det;
+    return (fu * inv) * c_vw + (fv * inv) * cross(jw, ju) + (fw * inv) * cross(ju, jv);
 }
 
 #endif  // CYLACC_HEX_PREDICATE_GLSL

@@ -103,9 +103,11 @@ uint locate_cell(vec3 p) {
     return cell;
 }
 
-// The field at p, if some cell contains it.
-bool sample_value(vec3 p, out float value) {
+// The field at p, if some cell contains it; with `shading`, also the gradient of the trilinear
+// interpolant in that cell (whatever the interpolation, as the CPU reference takes it).
+bool sample_value(vec3 p, bool shading, out float value, out vec3 gradient) {
     value = 0.0f;
+    gradient = vec3(0.0f);
     if (locate_cell(p) == kNoCell) return false;
     float values[8];
     if (!mesh_cell_values(values)) return false;
@@ -114,6 +116,7 @@ bool sample_value(vec3 p, out float value) {
     } else {
         value = interpolate_trilinear(values, g_cell_uvw);
     }
+    if (shading) gradient = hex_trilinear_gradient(g_cell_corners, values, clamp(g_cell_uvw, vec3(0.0f), vec3(1.0f)));
     return true;
 }
 
@@ -186,6 +189,7 @@ void main() {
         uint max_samples = P.image.z;
         uint samples_per_pass = max(P.march.x, 1u);
         uint iterations_per_pass = P.march.y;
+        bool shading = P.march.z != 0u;
         TfTableRef table = TfTableRef(P.tables.x);
         // 2. March: sample k sits at (k + ½)·step, from the first at or after t0 to t1. Every
         // sample taken counts, so this pass resumes at first + samples.
@@ -213,9 +217,11 @@ void main() {
             ++samples;
             // 3. Locate, interpolate, classify, composite.
             float value;
-            if (!sample_value(sample_point(ray, t), value)) continue;
+            vec3 gradient;
+            if (!sample_value(sample_point(ray, t), shading, value, gradient)) continue;
             ++found;
             vec4 c = tf_lookup(table, value);
+            if (shading) c = shade_headlight(c, gradient, ray.direction);
             composite(acc, c, correct_opacity(c.w, step_over_reference));
             // 4. Early termination once the pixel is saturated.
             if (acc.w >= termination) {

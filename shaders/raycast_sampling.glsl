@@ -108,4 +108,16 @@ void composite(inout vec4 acc, vec4 c, float alpha) {
     acc = next;
 }
 
+// shade_headlight: the headlight Phong term on the gradient; a zero gradient leaves c as it is.
+// GLSL's pow and sqrt are within the Vulkan bounds of the CPU's, not bit for bit.
+vec4 shade_headlight(vec4 c, vec3 gradient, vec3 direction) {
+    float len2 = dot(gradient, gradient);
+    if (!(len2 > 0.0f)) return c;
+    float cosine = std_min(abs(dot(gradient, direction)) / sqrt(len2), 1.0f);
+    float lit = kShadingAmbient + kShadingDiffuse * cosine;
+    float highlight = kShadingSpecular * pow(cosine, kShadingShininess);
+    return vec4(std_min(c.x * lit + highlight, 1.0f), std_min(c.y * lit + highlight, 1.0f),
+                std_min(c.z * lit + highlight, 1.0f), c.w);
+}
+
 #endif  // CYLACC_SHADERS_RAYCAST_SAMPLING_GLSL

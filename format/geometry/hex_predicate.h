@@ -212,16 +212,21 @@ bool outside_corner_hull(const std::array<Vec3<T>, 8>& q, Vec3<T> d, T margin) {
 }
 
 // The Newton step J⁻¹·res at uvw, by Cramer's rule (q: corners relative to corner 0).
-template <class T>
-Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
+// The trilinear map's derivative along u, v and w at uvw, for corner positions or corner values
+// alike (only differences of the corners enter): the columns of the Jacobian, or the gradient of
+// the interpolant in (u, v, w).
+template <class V, class T>
+std::array<V, 3> trilinear_derivatives(const std::array<V, 8>& q, Vec3<T> uvw) {
     const T u = uvw.x, v = uvw.y, w = uvw.z;
     const T iu = T(1) - u, iv = T(1) - v, iw = T(1) - w;
-    const Vec3<T> ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) +
-                       (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
-    const Vec3<T> jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) +
-                       (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
-    const Vec3<T> jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) +
-                       (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+    return {(iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]),
+            (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]),
+            (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3])};
+}
+
+template <class T>
+Vec3<T> newton_step(const std::array<Vec3<T>, 8>& q, Vec3<T> uvw, Vec3<T> res) {
+    const auto [ju, jv, jw] = trilinear_derivatives(q, uvw);
     const Vec3<T> c_vw = cross(jv, jw);
     const T det = dot(ju, c_vw);
     const T inv = T(1) / det;
@@ -373,6 +378,21 @@ T interpolate_trilinear(const std::array<T, 8>& values, Vec3<T> uvw) {
     T sum = 0;
     for (int i = 0; i < 8; ++i) sum += n[i] * values[i];
     return sum;
+}
+
+// The gradient of the trilinear interpolant in space at the cell's parametric point uvw: its
+// derivatives along u, v and w taken through the inverse transpose of the cell's Jacobian,
+// ∇f = J⁻ᵀ ∂f/∂(u, v, w), written with the Jacobian's columns as (f_u (j_v × j_w) + f_v (j_w × j_u)
+// + f_w (j_u × j_v)) / det J. Zero for a singular Jacobian (a degenerate cell).
+template <class T>
+Vec3<T> trilinear_gradient(const std::array<Vec3<T>, 8>& corners, const std::array<T, 8>& values, Vec3<T> uvw) {
+    const auto [ju, jv, jw] = hex_detail::trilinear_derivatives(corners, uvw);
+    const auto [fu, fv, fw] = hex_detail::trilinear_derivatives(values, uvw);
+    const Vec3<T> c_vw = cross(jv, jw), c_wu = cross(jw, ju), c_uv = cross(ju, jv);
+    const T det = dot(ju, c_vw);
+    if (!(std::abs(det) > T(0))) return {};
+    const T inv = T(1) / det;
+    return (fu * inv) * c_vw + (fv * inv) * c_wu + (fw * inv) * c_uv;
 }
 
 // The paper's interpolation: the corners' values weighted by the inverse of their distance to

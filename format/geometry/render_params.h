@@ -25,7 +25,8 @@
 //   row 25  outputs (u64)   x: address of width × height vec4 RGBA (premultiplied);
 //                           y: address of width × height RaycastCounters (render mode: always,
 //                           they are the ray's state between passes; locate mode: the counters)
-//   row 26  march (u32)     samples per pass, loop iterations per pass, reserved (×2)
+//   row 26  march (u32)     samples per pass, loop iterations per pass, shading (1: gradient
+//                           shading with the kShading* terms, 0: none), reserved
 //   rows 27-28  neighbours  SectionBinding, u32: the cell_neighbours section as 6 entries per
 //                           cell (format/geometry/cell_neighbours.h); read only with kCoherent = 1
 //
@@ -103,6 +104,14 @@ CYLACC_GPU_CONST(uint, kDefaultLoopIterationsPerPass, 4096u);
 // Sample k of a ray sits at (k + ½)·step; k stays below 2^24, where float still counts in ones
 // (runtime/render/ray_sampling.h).
 CYLACC_GPU_CONST(uint, kMaxSampleIndex, 16777216u);
+
+// Gradient shading (runtime/render/ray_sampling.h, shade_headlight): a headlight Phong term on the
+// gradient of the trilinear interpolant in the sample's cell, two-sided, colour × (ambient +
+// diffuse·|cos|) + specular·|cos|^shininess, each component clamped to 1; opacity unchanged.
+CYLACC_GPU_CONST(float, kShadingAmbient, 0.35f);
+CYLACC_GPU_CONST(float, kShadingDiffuse, 0.65f);
+CYLACC_GPU_CONST(float, kShadingSpecular, 0.25f);
+CYLACC_GPU_CONST(float, kShadingShininess, 24.0f);
 
 // Entries of the transfer function's table (runtime/render/transfer_function.h, TfTable).
 CYLACC_GPU_CONST(uint, kTfTableSize, 256u);

@@ -22,6 +22,7 @@ struct Frame {
     RayGenerator<T> rays;
     Aabb<T> box;
     RayMarchParams<T> params;
+    bool shading = false;
 };
 
 std::uint32_t saturate32(std::uint64_t v) {
@@ -56,6 +57,7 @@ void render_rows(const Frame<T>& frame, const TransferFunction& tf, const TfTabl
             if (!intersect_ray_aabb(ray.origin, ray.direction, frame.box, iv)) continue;
             ++stats.rays_hit;
             SampleCounters counters;
+            counters.gradient_wanted = frame.shading;
             std::uint64_t found = 0;
             const auto shade = [&](T t, Rgba<T>& c) {
                 const Vec3<T> p = ray.origin + t * ray.direction;
@@ -67,6 +69,11 @@ void render_rows(const Frame<T>& frame, const TransferFunction& tf, const TfTabl
                     c = tf.evaluate(*value);
                 else
                     c = tf_table_lookup(table, static_cast<float>(*value));
+                if (frame.shading) {
+                    const Vec3d& g = counters.gradient;
+                    c = shade_headlight(c, Vec3<T>{static_cast<T>(g.x), static_cast<T>(g.y), static_cast<T>(g.z)},
+                                        ray.direction);
+                }
                 return true;
             };
             const RayMarchResult<T> r = march_ray(iv, frame.params, shade);
@@ -120,11 +127,13 @@ Image render_cpu(const Camera& camera, const AabbD& part_bounds, const TransferF
         frame_d.rays = make_ray_generator<double>(camera, settings.width, settings.height);
         frame_d.box = part_bounds;
         frame_d.params = {step, step / reference, settings.termination_alpha, settings.max_samples_per_ray};
+        frame_d.shading = settings.shading;
     } else {
         frame_f.rays = make_ray_generator<float>(camera, settings.width, settings.height);
         frame_f.box = outward_float_box(part_bounds);
         frame_f.params = {static_cast<float>(step), static_cast<float>(step / reference),
                           static_cast<float>(std::min(settings.termination_alpha, 2.0)), settings.max_samples_per_ray};
+        frame_f.shading = settings.shading;
         table = sample_table(tf);
     }
 

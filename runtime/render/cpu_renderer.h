@@ -37,6 +37,11 @@ namespace cylacc {
 // starts from and updates (locate_hinted).
 struct SampleCounters : LocateCounters {
     std::uint32_t hint = kNoCell;
+    // With shading the renderer sets `gradient_wanted`, and the sample function stores in
+    // `gradient` the field's gradient at the point it returned a value for (the trilinear
+    // interpolant's in the located cell, trilinear_gradient of format/geometry/hex_predicate.h).
+    bool gradient_wanted = false;
+    Vec3d gradient{};
 
     // Adds the work of one point location.
     void add(const LocateCounters& work) { *this += work; }

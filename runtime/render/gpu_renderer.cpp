@@ -175,7 +175,7 @@ void set_frame_params(gpu::RenderParams& p, const Camera& camera, const AabbD& p
     p.box_hi = row(box.hi, 0);
     p.tf = {table.lo, table.inv_span, 0, 0};
     p.image = {s.width, s.height, s.max_samples_per_ray, 0};
-    p.march = {config.samples_per_pass, config.loop_iterations_per_pass, 0, 0};
+    p.march = {config.samples_per_pass, config.loop_iterations_per_pass, s.shading ? 1u : 0u, 0};
 }
 
 bool ray_done(const gpu::RaycastCounters& r) { return (r.misc[3] & gpu::kRayDone) != 0; }

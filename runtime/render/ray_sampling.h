@@ -172,6 +172,21 @@ RayMarchResult<T> march_ray(const RayInterval<T>& iv, const RayMarchParams<T>& p
     return result;
 }
 
+// Gradient shading with a headlight: the light comes from the eye along the ray, so the
+// Phong half vector is the ray direction itself and one cosine serves diffuse and specular
+// (format/geometry/render_params.h gives the terms). Two-sided, since a field's gradient points
+// either way; a zero gradient (a constant cell) leaves the colour as it is.
+template <class T>
+Rgba<T> shade_headlight(const Rgba<T>& c, const Vec3<T>& gradient, const Vec3<T>& direction) {
+    const T len2 = dot(gradient, gradient);
+    if (!(len2 > T(0))) return c;
+    const T cosine = std::min(std::abs(dot(gradient, direction)) / std::sqrt(len2), T(1));
+    const T lit = T(gpu::kShadingAmbient) + T(gpu::kShadingDiffuse) * cosine;
+    const T highlight = T(gpu::kShadingSpecular) * std::pow(cosine, T(gpu::kShadingShininess));
+    return {std::min(c.r * lit + highlight, T(1)), std::min(c.g * lit + highlight, T(1)),
+            std::min(c.b * lit + highlight, T(1)), c.a};
+}
+
 // The positions a ray samples, for counting and tests: the same loop without shading.
 template <class T>
 std::uint32_t count_samples(const RayInterval<T>& iv, T step, std::uint32_t max_samples) {

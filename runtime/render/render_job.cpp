@@ -86,7 +86,7 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
             corners[k] = {v.x, v.y, v.z};
             corner_values[k] = values[hex[k]];
         }
-        if (interpolation == Interpolation::kInverseDistance)
+        if (interpolation == Interpolation::kInverseDistance && !counters.gradient_wanted)
             return interpolate_inverse_distance(corners, corner_values, p);
         HexLocation<double> loc = locate_in_hex(corners, p);
         if (!loc.converged) {
@@ -97,6 +97,9 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
             loc.uvw = {lf.uvw.x, lf.uvw.y, lf.uvw.z};
         }
         for (int a = 0; a < 3; ++a) loc.uvw[a] = std::clamp(loc.uvw[a], 0.0, 1.0);
+        if (counters.gradient_wanted) counters.gradient = trilinear_gradient(corners, corner_values, loc.uvw);
+        // Shading takes the trilinear gradient whatever the interpolation (the shader does too).
+        if (interpolation == Interpolation::kInverseDistance) return interpolate_inverse_distance(corners, corner_values, p);
         return interpolate_trilinear(corner_values, loc.uvw);
     };
 }

@@ -37,6 +37,9 @@ struct RenderSettings {
     // ray's previous sample was found in, across the scene's cell_neighbours, and asks the
     // structure only when that finds nothing. Scenes without cell_neighbours ignore it.
     bool coherent = true;
+    // Gradient shading (shade_headlight of runtime/render/ray_sampling.h): each sample's colour lit
+    // by a headlight on the gradient of the trilinear interpolant in its cell.
+    bool shading = false;
 };
 
 // Throws InputError for settings no renderer can use, naming cylacc-render's option where it has

@@ -100,9 +100,16 @@ struct PartScene {
             counters.add(c);
             if (cell == kNoCell) return std::nullopt;
             const std::array<Vec3f, 8> k = corners(cell);
+            const Vec3f uvw = locate_in_hex(k, p).uvw;
+            if (counters.gradient_wanted) {
+                const Vec3f g = trilinear_gradient(k, values(cell), Vec3f{std::clamp(uvw.x, 0.0f, 1.0f),
+                                                                          std::clamp(uvw.y, 0.0f, 1.0f),
+                                                                          std::clamp(uvw.z, 0.0f, 1.0f)});
+                counters.gradient = {g.x, g.y, g.z};
+            }
             if (interpolation == Interpolation::kInverseDistance)
                 return interpolate_inverse_distance(k, values(cell), p);
-            return interpolate_trilinear(values(cell), locate_in_hex(k, p).uvw);
+            return interpolate_trilinear(values(cell), uvw);
         };
     }
 };
