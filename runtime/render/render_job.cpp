@@ -162,6 +162,10 @@ RenderOutcome render_on_gpu(RenderContext& context, const RenderRequest& request
 
 }  // namespace
 
+std::uint32_t choose_frame(const SceneArchive& archive, const RenderRequest& request) {
+    return choose_frame(choose_field(archive, request.field), request.frame);
+}
+
 AabbD part_bounds(const CellMeshView& mesh) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     AabbD box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};

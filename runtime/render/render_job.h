@@ -55,6 +55,10 @@ struct RenderOutcome {
     std::uint64_t validation_messages = 0;  // of the context, up to the end of this render
 };
 
+// The stored frame a request renders (its field's first without --frame). Throws InputError
+// naming the stored frames when the requested one is absent, as render_archive does.
+std::uint32_t choose_frame(const SceneArchive& archive, const RenderRequest& request);
+
 // The axis-frame box of the mesh positions: what rays are clipped to.
 AabbD part_bounds(const CellMeshView& mesh);
 

@@ -125,6 +125,37 @@ TEST_CASE("cylacc-render renders with a ParaView colour map export and an opacit
     CHECK(std::filesystem::exists(dir / "x.exr"));
 }
 
+TEST_CASE("cylacc-render --turntable and --frame A-B render numbered images, each timed in the JSON report") {
+    TempDir dir;
+    const auto run = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "t.exr") + " --png " +
+                                           shell_quote(dir / "t.png") + " --size 8x8 --turntable 3 --json " +
+                                           shell_quote(dir / "t.json"));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    for (const char* name : {"t_0000.exr", "t_0001.exr", "t_0002.exr", "t_0000.png", "t_0002.png"})
+        CHECK(std::filesystem::exists(dir / name));
+    CHECK_FALSE(std::filesystem::exists(dir / "t.exr"));
+    const nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "t.json"));
+    REQUIRE(report["images"].size() == 3);
+    CHECK(report["image_count"] == 3);
+    for (const nlohmann::json& image : report["images"]) CHECK(image["wall_seconds"].get<double>() > 0);
+    // The views turn about the axis: the eyes differ, their heights do not.
+    CHECK(report["images"][0]["camera"]["eye"][0] != report["images"][1]["camera"]["eye"][0]);
+    CHECK(report["images"][0]["camera"]["eye"][2].get<double>() ==
+          Approx(report["images"][1]["camera"]["eye"][2].get<double>()));
+    // A frame range runs backwards, or names a frame the archive lacks: one line, exit 1.
+    for (const char* frames : {"5-0", "0-3"}) {
+        const auto bad = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "f.exr") +
+                                               " --size 8x8 --frame " + frames);
+        CHECK(bad.exit_code == 1);
+        CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
+    }
+    const auto frames = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "f.exr") +
+                                              " --size 8x8 --frame 5-5");
+    CHECK(frames.exit_code == 0);
+    CHECK(std::filesystem::exists(dir / "f.exr"));  // one image: no number
+}
+
 TEST_CASE("cylacc-render handles the hard views") {
     TempDir dir;
     for (const char* camera : {"azimuth=0:elevation=90", "azimuth=0:elevation=-90",  // along the axis
