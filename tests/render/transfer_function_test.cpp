@@ -121,17 +121,31 @@ TEST_CASE("transfer function files: colour and opacity lists, no range") {
     CHECK(r.evaluate(7.5).a == 0.0);  // the repeated x is a step down
 }
 
+// The problem parse_transfer_function reports for `text`, checking that it names the file.
+std::string problem(const std::string& text) {
+    try {
+        parse_transfer_function(text, "bad.json");
+    } catch (const InputError& e) {
+        CHECK(e.subject() == "bad.json");
+        return e.problem();
+    }
+    FAIL("accepted: " << text);
+    return std::string();
+}
+
+// The problem load_transfer_function reports for a committed file, checking that it names it.
+std::string file_problem(const std::string& name) {
+    try {
+        load_transfer_function(kData / name);
+    } catch (const InputError& e) {
+        CHECK(e.subject() == (kData / name).string());
+        return e.problem();
+    }
+    FAIL("accepted " << name);
+    return std::string();
+}
+
 TEST_CASE("transfer function files: malformed input is rejected with the file named") {
-    const auto problem = [](const std::string& text) {
-        try {
-            parse_transfer_function(text, "bad.json");
-        } catch (const InputError& e) {
-            CHECK(e.subject() == "bad.json");
-            return e.problem();
-        }
-        FAIL("accepted: " << text);
-        return std::string();
-    };
     CHECK_THAT(problem("{"), Catch::Contains("not valid JSON"));
     CHECK_THAT(problem("3"), Catch::Contains("JSON object"));
     CHECK_THAT(problem(R"({"colormap": "viridis", "opcity": [[0,0],[1,1]]})"), Catch::Contains("unknown key \"opcity\""));
@@ -154,13 +168,7 @@ TEST_CASE("transfer function files: malformed input is rejected with the file na
     CHECK_THAT(problem(R"({"color": [[0,0,0,0],[1,1,1,1]], "opacity": [[0,0],[1,-0.1]]})"),
                Catch::Contains("in [0, 1]"));
     // From a file: the path is the subject.
-    try {
-        load_transfer_function(kData / "bad_descending.json");
-        FAIL("accepted descending positions");
-    } catch (const InputError& e) {
-        CHECK(e.subject() == (kData / "bad_descending.json").string());
-        CHECK_THAT(e.problem(), Catch::Contains("non-decreasing"));
-    }
+    CHECK_THAT(file_problem("bad_descending.json"), Catch::Contains("non-decreasing"));
 }
 
 TEST_CASE("ParaView colour map exports: the committed Cool to Warm preset loads as ParaView defines it") {
@@ -190,22 +198,7 @@ TEST_CASE("ParaView colour map exports: the committed Cool to Warm preset loads 
 }
 
 TEST_CASE("ParaView colour map exports: a malformed one is one clear error naming the file") {
-    try {
-        load_transfer_function(kData / "paraview_bad_rgbpoints.json");
-        FAIL("accepted a truncated RGBPoints");
-    } catch (const InputError& e) {
-        CHECK(e.subject() == (kData / "paraview_bad_rgbpoints.json").string());
-        CHECK_THAT(e.problem(), Catch::Contains("\"RGBPoints\" must be a flat array"));
-    }
-    const auto problem = [](const std::string& text) {
-        try {
-            parse_transfer_function(text, "pv.json");
-        } catch (const InputError& e) {
-            return e.problem();
-        }
-        FAIL("accepted: " << text);
-        return std::string();
-    };
+    CHECK_THAT(file_problem("paraview_bad_rgbpoints.json"), Catch::Contains("\"RGBPoints\" must be a flat array"));
     CHECK_THAT(problem("[]"), Catch::Contains("preset list is empty"));
     CHECK_THAT(problem(R"([{"Name": "indexed", "IndexedColors": [1, 0, 0]}])"), Catch::Contains("no \"RGBPoints\""));
     CHECK_THAT(problem(R"([3])"), Catch::Contains("must be a JSON object"));
