@@ -139,10 +139,11 @@ TEST_CASE("cylacc-render --turntable and --frame A-B render numbered images, eac
     REQUIRE(report["images"].size() == 3);
     CHECK(report["image_count"] == 3);
     for (const nlohmann::json& image : report["images"]) CHECK(image["wall_seconds"].get<double>() > 0);
-    // The views turn about the axis: the eyes differ, their heights do not.
+    // The views turn about the axis: the eyes differ, their heights only by each view's own fit to
+    // the (not quite axisymmetric) rotor.
     CHECK(report["images"][0]["camera"]["eye"][0] != report["images"][1]["camera"]["eye"][0]);
     CHECK(report["images"][0]["camera"]["eye"][2].get<double>() ==
-          Approx(report["images"][1]["camera"]["eye"][2].get<double>()));
+          Approx(report["images"][1]["camera"]["eye"][2].get<double>()).epsilon(0.02));
     // A frame range runs backwards, or names a frame the archive lacks: one line, exit 1.
     for (const char* frames : {"5-0", "0-3"}) {
         const auto bad = run_tool(kRender, shell_quote(small_archive()) + " -o " + shell_quote(dir / "f.exr") +
