@@ -43,7 +43,8 @@ install(FILES ${PROJECT_BINARY_DIR}/cylaccConfig.cmake ${PROJECT_BINARY_DIR}/cyl
 
 # The Debian packages. The tools' dependencies are the packages of the shared libraries they
 # link (dpkg-shlibdeps, from dpkg-dev; CPack also needs `file`), and a Vulkan driver, which the
-# loader libvulkan1 opens at run time and no library names: Mesa's lavapipe renders on the CPU.
+# loader libvulkan1 opens at run time and no library names: Mesa's lavapipe renders on the CPU,
+# and the font cylacc-render's PNG legend is drawn with (fonts-dejavu-core's DejaVuSans.ttf).
 # The static libraries of cylacc-dev need the headers and link libraries of zstd, xxHash and
 # nlohmann-json, and pkg-config, through which cylaccConfig.cmake finds the first two. Each
 # package's description begins with its own one-line summary (CPack prepends
@@ -59,7 +60,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME cylacc)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_TOOLS_PACKAGE_DEPENDS "mesa-vulkan-drivers | vulkan-icd")
+set(CPACK_DEBIAN_TOOLS_PACKAGE_DEPENDS "mesa-vulkan-drivers | vulkan-icd, fonts-dejavu-core")
 set(CPACK_DEBIAN_TOOLS_DESCRIPTION "point location and volume rendering of hexahedral CFD meshes
 cylacc-bake bakes hexahedral meshes (VTK, VTU, PVD, a synthetic pump) into .cylacc archives with
 grids and BVHs built in cylindrical and Cartesian coordinates; cylacc-validate checks an archive

@@ -40,12 +40,11 @@ private:
     std::size_t pos_ = 0;
 };
 
-void check_writable(const Image& image, const std::filesystem::path& path) {
-    if (image.width() == 0 || image.height() == 0)
-        throw InputError(path.string(), "cannot write an empty image");
+void check_writable(std::uint32_t width, std::uint32_t height, const std::filesystem::path& path) {
+    if (width == 0 || height == 0) throw InputError(path.string(), "cannot write an empty image");
     // Both formats index rows with signed 32-bit integers.
     constexpr std::uint32_t kMax = static_cast<std::uint32_t>(std::numeric_limits<int>::max() / 16);
-    if (image.width() > kMax || image.height() > kMax)
+    if (width > kMax || height > kMax)
         throw InputError(path.string(), "image too large to write");
 }
 
@@ -58,7 +57,7 @@ void write_bytes(const std::filesystem::path& path, const void* data, std::size_
 }  // namespace
 
 void write_exr(const Image& image, const std::filesystem::path& path) {
-    check_writable(image, path);
+    check_writable(image.width(), image.height(), path);
     const int w = static_cast<int>(image.width()), h = static_cast<int>(image.height());
     MemoryOStream stream(path.string());
     try {
@@ -96,32 +95,44 @@ float linear_to_srgb(float linear) {
     return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
-void write_png(const Image& image, const std::filesystem::path& path, const PngConfig& config) {
-    check_writable(image, path);
-    std::vector<std::uint8_t> pixels(image.pixel_count() * 3);
+std::uint8_t linear_to_srgb_byte(float linear) {
+    return static_cast<std::uint8_t>(std::lround(linear_to_srgb(linear) * 255.0f));
+}
+
+PreviewImage srgb_preview(const Image& image, const PngConfig& config) {
+    PreviewImage preview{image.width(), image.height(), std::vector<std::uint8_t>(image.pixel_count() * 3)};
     for (std::size_t i = 0; i < image.pixel_count(); ++i) {
         const std::array<float, 4>& p = image.rgba_pixels()[i];
         const float cover = 1.0f - std::clamp(p[3], 0.0f, 1.0f);
         for (int k = 0; k < 3; ++k) {
             float v = p[static_cast<std::size_t>(k)] + cover * config.background[static_cast<std::size_t>(k)];
             if (!std::isfinite(v)) v = 0.0f;
-            pixels[3 * i + static_cast<std::size_t>(k)] =
-                static_cast<std::uint8_t>(std::lround(linear_to_srgb(v) * 255.0f));
+            preview.rgb[3 * i + static_cast<std::size_t>(k)] = linear_to_srgb_byte(v);
         }
     }
+    return preview;
+}
+
+void write_png(const PreviewImage& preview, const std::filesystem::path& path) {
+    check_writable(preview.width, preview.height, path);
     png_image png{};
     png.version = PNG_IMAGE_VERSION;
-    png.width = image.width();
-    png.height = image.height();
+    png.width = preview.width;
+    png.height = preview.height;
     png.format = PNG_FORMAT_RGB;
     png_alloc_size_t size = 0;
-    const png_int_32 stride = static_cast<png_int_32>(3 * image.width());
-    if (!png_image_write_get_memory_size(png, size, 0, pixels.data(), stride, nullptr))
+    const png_int_32 stride = static_cast<png_int_32>(3 * preview.width);
+    if (!png_image_write_get_memory_size(png, size, 0, preview.rgb.data(), stride, nullptr))
         throw InputError(path.string(), std::string("encoding PNG failed: ") + png.message);
     std::vector<std::uint8_t> encoded(size);
-    if (!png_image_write_to_memory(&png, encoded.data(), &size, 0, pixels.data(), stride, nullptr))
+    if (!png_image_write_to_memory(&png, encoded.data(), &size, 0, preview.rgb.data(), stride, nullptr))
         throw InputError(path.string(), std::string("encoding PNG failed: ") + png.message);
     write_bytes(path, encoded.data(), size);
+}
+
+void write_png(const Image& image, const std::filesystem::path& path, const PngConfig& config) {
+    check_writable(image.width(), image.height(), path);
+    write_png(srgb_preview(image, config), path);
 }
 
 }  // namespace cylacc

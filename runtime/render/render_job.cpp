@@ -105,11 +105,10 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
 }
 
 // A request with every default resolved: the outcome's what-was-rendered part, the field frame's
-// values and the transfer function with its range.
+// values (the transfer function with its range is the outcome's).
 struct ResolvedRender {
     RenderOutcome outcome;
     std::span<const float> values;
-    TransferFunction tf;
 };
 
 ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request) {
@@ -120,13 +119,17 @@ ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request
     const FieldNameEntry& field = choose_field(archive, request.field);
     out.field = field.name;
     out.frame = choose_frame(field, request.frame);
+    const bool timed = std::any_of(field.frames.begin(), field.frames.end(),
+                                   [](const FieldFrame& f) { return f.time != double(f.id); });
+    for (const FieldFrame& f : field.frames)
+        if (timed && f.id == out.frame) out.frame_time = f.time;
     r.values = archive.field_values(out.field, out.frame);
     out.range = request.range ? *request.range : value_range(r.values);
 
-    r.tf = transfer_function_from_option(request.tf);
-    if (request.opacity) r.tf.opacity = opacity_preset(*request.opacity);
-    if (request.range || !r.tf.has_range) r.tf.set_range(out.range.first, out.range.second);
-    out.range = {r.tf.lo, r.tf.hi};
+    out.tf = transfer_function_from_option(request.tf);
+    if (request.opacity) out.tf.opacity = opacity_preset(*request.opacity);
+    if (request.range || !out.tf.has_range) out.tf.set_range(out.range.first, out.range.second);
+    out.range = {out.tf.lo, out.tf.hi};
 
     out.part_bounds = part_bounds(archive.mesh());
     out.camera = resolve_camera(request.camera, out.part_bounds,
@@ -142,7 +145,7 @@ RenderOutcome render_on_cpu(const SceneArchive& archive, const RenderRequest& re
     out.result.device = "cpu reference (double precision), " + std::to_string(threads) + " threads";
     const std::span<const std::uint32_t> neighbours =
         request.settings.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
-    out.result.image = render_cpu(out.camera, out.part_bounds, r.tf,
+    out.result.image = render_cpu(out.camera, out.part_bounds, out.tf,
                                   cpu_sample_function(archive, out.structure, r.values, request.settings.interpolation,
                                                       neighbours),
                                   config, &out.result.stats.frame);
@@ -155,7 +158,7 @@ RenderOutcome render_on_gpu(RenderContext& context, const RenderRequest& request
     RenderOutcome& out = r.outcome;
     GpuRenderConfig config;
     config.settings = request.settings;
-    out.result = context.render(out.structure, out.field, out.frame, out.part_bounds, out.camera, r.tf, config);
+    out.result = context.render(out.structure, out.field, out.frame, out.part_bounds, out.camera, out.tf, config);
     out.validation_messages = context.vulkan().validation_message_count();
     return std::move(out);
 }

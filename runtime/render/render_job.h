@@ -48,7 +48,11 @@ struct RenderOutcome {
     StructureKind structure = StructureKind::cyl_bvh;
     std::string field;
     std::uint32_t frame = 0;
+    // The archive's time of the frame; unset when the field's times are only its frame numbers
+    // (what the bake stores when the input gave no times).
+    std::optional<double> frame_time;
     std::pair<double, double> range{0, 1};
+    TransferFunction tf;    // with its range set
     Camera camera;
     AabbD part_bounds;
     double archive_open_seconds = 0;  // map, container pass, checksums, content checks (set by the caller)
