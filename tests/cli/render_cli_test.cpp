@@ -1,8 +1,11 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <png.h>
+
 #include <cmath>
 #include <fstream>
+#include <vector>
 
 #include "tests/cli/run_tool.h"
 
@@ -155,6 +158,50 @@ TEST_CASE("cylacc-render --turntable and --frame A-B render numbered images, eac
                                               " --size 8x8 --frame 5-5");
     CHECK(frames.exit_code == 0);
     CHECK(std::filesystem::exists(dir / "f.exr"));  // one image: no number
+}
+
+// A PNG read back with libpng: its size and RGB bytes.
+struct Png {
+    std::uint32_t width = 0, height = 0;
+    std::vector<std::uint8_t> rgb;
+};
+Png read_png(const std::filesystem::path& path) {
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    REQUIRE(png_image_begin_read_from_file(&png, path.c_str()));
+    png.format = PNG_FORMAT_RGB;
+    Png out{png.width, png.height, std::vector<std::uint8_t>(PNG_IMAGE_SIZE(png))};
+    REQUIRE(png_image_finish_read(&png, nullptr, out.rgb.data(), 0, nullptr));
+    return out;
+}
+
+TEST_CASE("cylacc-render's PNG has the legend below the picture, and --no-legend the picture alone") {
+    TempDir dir;
+    const std::string base = shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") + " --size 128x96 ";
+    const auto with = run_tool(kRender, base + "--png " + shell_quote(dir / "legend.png") + " --frame 5");
+    INFO(with.err);
+    REQUIRE(with.exit_code == 0);
+    const auto without = run_tool(kRender, base + "--png " + shell_quote(dir / "plain.png") + " --frame 5 --no-legend");
+    REQUIRE(without.exit_code == 0);
+    const Png legend = read_png(dir / "legend.png"), plain = read_png(dir / "plain.png");
+    CHECK(plain.width == 128);
+    CHECK(plain.height == 96);
+    CHECK(legend.width == 128);
+    CHECK(legend.height > 96);
+    // The picture's rows are the plain preview's, byte for byte; the band below is not empty.
+    REQUIRE(legend.rgb.size() > plain.rgb.size());
+    CHECK(std::equal(plain.rgb.begin(), plain.rgb.end(), legend.rgb.begin()));
+    CHECK(std::count(legend.rgb.begin() + std::ptrdiff_t(plain.rgb.size()), legend.rgb.end(), 0) <
+          std::ptrdiff_t(legend.rgb.size() - plain.rgb.size()) * 9 / 10);
+
+    // A missing font, and legend options without a PNG: one line, exit 1 or 2, nothing written.
+    const auto no_font = run_tool(kRender, base + "--png " + shell_quote(dir / "f.png") + " --font /nonexistent/Font.ttf");
+    CHECK(no_font.exit_code == 1);
+    CHECK(no_font.err.find("/nonexistent/Font.ttf") != std::string::npos);
+    CHECK(std::count(no_font.err.begin(), no_font.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(dir / "f.png"));
+    CHECK(run_tool(kRender, base + "--legend").exit_code == 2);
+    CHECK(run_tool(kRender, base + "--png " + shell_quote(dir / "g.png") + " --legend --no-legend").exit_code == 2);
 }
 
 TEST_CASE("cylacc-render handles the hard views") {
