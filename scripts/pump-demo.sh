@@ -3,7 +3,9 @@
 # builds (scripts/build.sh), then for each part (diffuser, inlet, rotor):
 #   1. bake    synthetic:PART:SCALE -> out/pump/PART.cylacc   (all four structures, 2 frames)
 #   2. validate the archive from the bytes up, with the exact CGAL check and the Embree oracles
-#   3. render  it on the Vulkan device (lavapipe without a GPU) with each structure -> EXR + PNG
+#   3. render  it on the Vulkan device (lavapipe without a GPU) with each structure -> EXR + PNG,
+#              and the picture of the part: shaded, isosurface-like bands, with the colour legend
+#              -> out/pump/PART.png, shown in the report
 #   4. sweep   the sampling distance with every structure: error against time (cylacc-render --sweep)
 # and writes out/pump/REPORT.md: sizes, validation, and per structure the paper's counters and
 # frame times, with the cylindrical/Cartesian ratios, and the error against time of each part.
@@ -40,6 +42,9 @@ for part in diffuser inlet rotor; do
       -o "$out/$part.$structure.exr" --png "$out/$part.$structure.png" --json "$out/$part.$structure.json"
   done
   echo "   rendered $out/$part.{cart-grid,cyl-grid,cart-bvh,cyl-bvh}.png"
+  "$render" "$out/$part.cylacc" --size "${size}x${size}" --frame 40 --shading --opacity bands \
+    -o "$out/$part.exr" --png "$out/$part.png"
+  echo "   picture: $out/$part.png"
   # Error against run time: the view over four sampling distances with every structure, against
   # the double-precision CPU reference at a quarter of the finest step.
   sweep_size=$(( size / 2 ))

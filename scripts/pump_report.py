@@ -1,6 +1,6 @@
-"""Summarises scripts/pump-demo.sh's outputs as markdown: archive sizes, validation results and,
-per part and structure, the paper's counters and frame times with cylindrical/Cartesian ratios,
-and per part the error against time of the sampling-distance sweep."""
+"""Summarises scripts/pump-demo.sh's outputs as markdown: a picture of each part, archive sizes,
+validation results and, per part and structure, the paper's counters and frame times with
+cylindrical/Cartesian ratios, and per part the error against time of the sampling-distance sweep."""
 import json
 import os
 import sys
@@ -18,6 +18,10 @@ def load(path):
 first = load(os.path.join(out, f"{parts[0]}.cyl-bvh.json"))
 print(f"# cylacc on the synthetic pump (scale {scale}, {size}x{size})\n")
 print(f"Device: {first['device']}\n")
+print("Pressure at frame 40, shaded (`--shading`), with isosurface-like bands (`--opacity bands`):\n")
+print("| " + " | ".join(parts) + " |")
+print("|" + "---|" * len(parts))
+print("| " + " | ".join(f"![{part}]({part}.png)" for part in parts) + " |\n")
 print("| part | archive MiB | validation | errors | warnings |")
 print("|---|---|---|---|---|")
 for part in parts:
