@@ -84,6 +84,26 @@ void draw_bar(PreviewImage& image, const LegendRect& bar, const std::vector<std:
     }
 }
 
+// Each column of the profile filled from its bottom, in the bar's colour there, to the height of
+// the opacity there relative to the highest.
+void draw_profile(PreviewImage& image, const LegendRect& profile, const Legend& legend) {
+    if (legend.opacity.empty()) return;
+    const float highest = *std::max_element(legend.opacity.begin(), legend.opacity.end());
+    if (!(highest > 0.0f)) return;
+    for (std::uint32_t x = 0; x < profile.width; ++x) {
+        const double t = (double(x) + 0.5) / double(profile.width);
+        const double position = t * double(legend.opacity.size() - 1);
+        const std::size_t i = std::min(static_cast<std::size_t>(position), legend.opacity.size() - 1);
+        const std::size_t j = std::min(i + 1, legend.opacity.size() - 1);
+        const double a = legend.opacity[i] + (position - double(i)) * (legend.opacity[j] - legend.opacity[i]);
+        const auto rows = static_cast<std::uint32_t>(std::lround(std::clamp(a / highest, 0.0, 1.0) * profile.height));
+        const std::array<float, 3> c = colour_at(legend.colours, t);
+        const std::array<std::uint8_t, 3> srgb{linear_to_srgb_byte(c[0]), linear_to_srgb_byte(c[1]),
+                                               linear_to_srgb_byte(c[2])};
+        fill(image, {profile.x + x, profile.y + profile.height - rows, 1, rows}, srgb);
+    }
+}
+
 }  // namespace
 
 struct Font::Face {
@@ -169,7 +189,9 @@ LegendLayout legend_layout(std::uint32_t width, std::uint32_t height, const Text
     l.title_x = pad;
     l.title_y = height + pad / 2;
     const std::uint32_t line = std::max({title.height, low.height, high.height, l.font_pixels});
-    l.bar = {pad, l.title_y + line + pad / 2, width - 2 * pad, l.font_pixels};
+    const std::uint32_t profile_height = l.font_pixels;
+    l.profile = {pad, l.title_y + line + pad / 2, width - 2 * pad, profile_height};
+    l.bar = {pad, l.profile.y + profile_height + 1, width - 2 * pad, l.font_pixels};
     l.low_x = pad;
     l.low_y = l.bar.y + l.bar.height + 3;
     l.high_x = width - pad - std::min(high.width, width - 2 * pad);
@@ -190,6 +212,7 @@ PreviewImage with_legend(const PreviewImage& preview, const Legend& legend, cons
     out.rgb.resize(std::size_t{out.width} * out.height * 3);
     fill(out, {0, layout.band_top, out.width, layout.band_height}, kLegendBackground);
     draw_bar(out, layout.bar, legend.colours);
+    draw_profile(out, layout.profile, legend);
     blend_text(out, title, layout.title_x, layout.title_y);
     blend_text(out, low, layout.low_x, layout.low_y);
     blend_text(out, high, layout.high_x, layout.high_y);

@@ -1,7 +1,7 @@
 #pragma once
 // The colour legend of a PNG preview: a band appended below the picture (so it never hides the
 // part, which the default view fits to the frame) holding a title line, a colour bar of the
-// transfer function and the values at its two ends. Text is drawn with FreeType from a TrueType
+// transfer function with its opacity's profile above it, and the values at the bar's two ends. Text is drawn with FreeType from a TrueType
 // font, in sRGB preview space: glyph coverage blends the text colour over the band. The EXR never
 // gets a legend; it stays linear data.
 #include <array>
@@ -54,6 +54,9 @@ private:
 struct Legend {
     std::string title;                            // field, component, frame and time
     std::vector<std::array<float, 3>> colours;    // linear RGB, low to high, at evenly spaced values
+    // Opacity at the same values, drawn above the bar as a silhouette in the bar's colours, scaled
+    // so that the highest reaches the top; empty: no profile.
+    std::vector<float> opacity;
     std::string low_label, high_label;            // the values the bar's ends stand for
 };
 
@@ -66,6 +69,7 @@ struct LegendLayout {
     std::uint32_t band_top = 0, band_height = 0;
     std::uint32_t font_pixels = 0;
     LegendRect bar;
+    LegendRect profile;  // the opacity's, just above the bar's frame
     // Top-left corners of the three text masks.
     std::uint32_t title_x = 0, title_y = 0;
     std::uint32_t low_x = 0, low_y = 0;

@@ -241,6 +241,7 @@ nlohmann::json to_json(const RenderOutcome& o) {
     };
     j["gpu_seconds"] = r.gpu_seconds ? nlohmann::json(*r.gpu_seconds) : nlohmann::json(nullptr);
     if (r.passes) j["gpu_passes"] = r.passes;
+    if (o.frame_time) j["time"] = *o.frame_time;
     return j;
 }
 

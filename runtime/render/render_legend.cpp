@@ -29,6 +29,7 @@ Legend render_legend(const RenderOutcome& outcome) {
         const double t = double(i) / double(kLegendColourCount - 1);
         const Rgba<double> c = tf.evaluate(tf.lo + t * (tf.hi - tf.lo));
         legend.colours.push_back({float(c.r), float(c.g), float(c.b)});
+        legend.opacity.push_back(float(c.a));
     }
     legend.low_label = legend_number(tf.lo);
     legend.high_label = legend_number(tf.hi);

@@ -1,7 +1,7 @@
 #pragma once
 // What the PNG preview's legend (runtime/image/legend.h) says about a render: the field, with
 // the component a baked vector field stands for spelt out, the frame and its time, and the
-// transfer function's colours over the mapped range.
+// transfer function's colours and opacity over the mapped range.
 #include <string>
 #include <string_view>
 

@@ -178,9 +178,12 @@ Png read_png(const std::filesystem::path& path) {
 TEST_CASE("cylacc-render's PNG has the legend below the picture, and --no-legend the picture alone") {
     TempDir dir;
     const std::string base = shell_quote(small_archive()) + " -o " + shell_quote(dir / "x.exr") + " --size 128x96 ";
-    const auto with = run_tool(kRender, base + "--png " + shell_quote(dir / "legend.png") + " --frame 5");
+    const auto with = run_tool(kRender, base + "--png " + shell_quote(dir / "legend.png") + " --frame 5 --json " +
+                                            shell_quote(dir / "legend.json"));
     INFO(with.err);
     REQUIRE(with.exit_code == 0);
+    // The synthetic pump's frames have times, which the legend shows and the report gives.
+    CHECK(nlohmann::json::parse(slurp(dir / "legend.json"))["time"].get<double>() > 0);
     const auto without = run_tool(kRender, base + "--png " + shell_quote(dir / "plain.png") + " --frame 5 --no-legend");
     REQUIRE(without.exit_code == 0);
     const Png legend = read_png(dir / "legend.png"), plain = read_png(dir / "plain.png");

@@ -1,8 +1,8 @@
 // Pins runtime/image/legend.h and runtime/render/render_legend.h: the legend is a band below the
 // picture, which keeps every pixel it had; the text it names is drawn where the layout puts it
 // (its glyph coverage, rendered on its own, is what the band shows there, and another string's is
-// not); the colour bar runs from the transfer function's low colour to its high one; a missing or
-// unreadable font is one InputError naming the file.
+// not); the colour bar runs from the transfer function's low colour to its high one, under its
+// opacity's profile; a missing or unreadable font is one InputError naming the file.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -31,7 +31,7 @@ PreviewImage test_picture(std::uint32_t width, std::uint32_t height) {
 }
 
 Legend test_legend(std::string title) {
-    return {std::move(title), {{0.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 0.0f}}, "-2.5", "1.5e6"};
+    return {std::move(title), {{0.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 0.0f}}, {}, "-2.5", "1.5e6"};
 }
 
 std::array<std::uint8_t, 3> rgb_at(const PreviewImage& image, std::uint32_t x, std::uint32_t y) {
@@ -106,6 +106,31 @@ TEST_CASE("the legend's bar runs from the low colour to the high one, in sRGB") 
     CHECK(int(centre[2]) == Approx(int(linear_to_srgb_byte(0.5f))).margin(3));
 }
 
+TEST_CASE("the legend's opacity profile rises with the opacity, in the bar's colours") {
+    Legend legend = test_legend("pressure");
+    legend.opacity = {0.0f, 0.02f, 0.0f, 0.04f};  // a low peak, then the highest at the top end
+    const PreviewImage out = with_legend(test_picture(256, 64), legend, dejavu());
+    const std::uint32_t pixels = legend_font_pixels(256);
+    const LegendLayout layout = legend_layout(256, 64, dejavu().render("pressure", pixels),
+                                              dejavu().render("-2.5", pixels), dejavu().render("1.5e6", pixels));
+    const LegendRect& p = layout.profile;
+    REQUIRE(p.height > 4);
+    REQUIRE(p.y + p.height < layout.bar.y);
+    const auto column_height = [&](std::uint32_t x) {
+        std::uint32_t rows = 0;
+        for (std::uint32_t y = p.y; y < p.y + p.height; ++y) rows += rgb_at(out, x, y) != kLegendBackground;
+        return rows;
+    };
+    const std::uint32_t first = p.x, last = p.x + p.width - 1;
+    const std::uint32_t low_peak = p.x + p.width / 3, trough = p.x + 2 * p.width / 3;
+    CHECK(column_height(first) == 0);
+    CHECK(column_height(last) >= p.height - 1);
+    CHECK(column_height(low_peak) == Approx(p.height / 2.0).margin(1.5));
+    CHECK(column_height(trough) <= 1);
+    // Filled with the bar's colour in that column.
+    CHECK(rgb_at(out, last, p.y + p.height - 1) == rgb_at(out, last, layout.bar.y + layout.bar.height / 2));
+}
+
 TEST_CASE("legend numbers have four significant digits and short exponents") {
     CHECK(legend_number(0.0) == "0");
     CHECK(legend_number(-0.0) == "0");
@@ -158,6 +183,9 @@ TEST_CASE("a render's legend names its field, component, frame and time, and sam
     CHECK(legend.colours.front()[2] == Approx(low.b));
     CHECK(legend.colours.back()[0] == Approx(high.r));
     CHECK(legend.colours.back()[2] == Approx(high.b));
+    REQUIRE(legend.opacity.size() == kLegendColourCount);
+    CHECK(legend.opacity.front() == Approx(low.a));
+    CHECK(legend.opacity.back() == Approx(high.a));
 }
 
 }  // namespace
