@@ -6,6 +6,8 @@
 #include <tuple>
 
 #include "format/common/error.h"
+#include "runtime/image/legend.h"
+#include "runtime/render/transfer_function.h"
 
 namespace cylacc {
 namespace {
@@ -44,23 +46,39 @@ const ToolSpec kRender{
         "  cylacc-render rotor.cylacc --sweep --size 128x128 --structures cyl-bvh,cart-grid --out-dir sweep",
     .options =
         {
-            option::text("--output", "OUT.exr", "The OpenEXR image to write: linear RGBA, plus per-pixel work counters.")
+            option::text("--output", "OUT.exr",
+                         "The OpenEXR image to write: linear RGBA, plus per-pixel work counters. A series (--turntable, "
+                         "--frame A-B) writes OUT_0000.exr, OUT_0001.exr, ... and PNGs named alike.")
                 .with_alias("-o"),
-            option::text("--png", "OUT.png", "Also write an 8-bit sRGB preview over black."),
+            option::text("--png", "OUT.png",
+                         "Also write an 8-bit sRGB preview over black, with a colour legend below the picture: the "
+                         "field, frame and time, the transfer function's colour bar and the mapped range."),
+            option::flag("--legend", "Draw the legend on the PNG preview (the default with --png)."),
+            option::flag("--no-legend", "Leave the legend off the PNG preview: the picture alone."),
+            option::text("--font", "FILE", "The TrueType font of the legend's text.").with_default(kDefaultFontPath),
             option::choice("--structure", "The acceleration structure samples are located through.",
                            choice_names(kAllStructures, structure_name))
                 .with_default_text("the best stored (cyl-bvh first)"),
             option::text("--field", "NAME", "The field to render.").with_default_text("the archive's first"),
-            option::integer("--frame", "K", "The frame (time step) to render.", 0, std::numeric_limits<std::uint32_t>::max())
+            option::text("--frame", "K|A-B",
+                         "The frame (time step) to render; A-B renders frames A to B into numbered images.")
                 .with_default_text("the field's first stored frame"),
+            option::integer("--turntable", "N",
+                            "Render N views around the axis (azimuth from the --camera orbit's, or the default, in "
+                            "steps of 360/N degrees) into numbered images.",
+                            1, 3600),
             option::text("--size", "WxH", "Image size in pixels.").with_default(size_text(kDefaults.settings.width, kDefaults.settings.height)),
             option::number("--step", "D", "Sampling distance along rays, in the mesh's units.", NumberSign::positive)
                 .with_default_text("part diagonal / 512"),
             option::text("--camera", "SPEC",
                          "eye=x,y,z[:target=x,y,z][:up=x,y,z][:fov=deg] or azimuth=deg:elevation=deg[:distance=d]")
                 .with_default_text("azimuth=30:elevation=25, framing the part"),
-            option::text("--tf", "NAME|FILE", "Transfer function: viridis, inferno, coolwarm, grayscale, or a JSON file.")
+            option::text("--tf", "NAME|FILE", "Transfer function: viridis, inferno, coolwarm, grayscale, or a JSON file (cylacc's or a ParaView colour map export).")
                 .with_default(kDefaults.tf),
+            option::choice("--opacity", "Opacity preset replacing the transfer function's: ramp, flat, bands "
+                                        "(isosurface-like peaks), high, low (only the extremes).",
+                           opacity_preset_names())
+                .with_default_text("the transfer function's (built-in maps: ramp)"),
             option::text("--range", "LO,HI", "Field values mapped to the ends of the transfer function.")
                 .with_default_text("the frame's min and max"),
             option::choice("--device", "Vulkan device or the CPU reference renderer.", choice_names(kDevices, device_name))
@@ -69,6 +87,9 @@ const ToolSpec kRender{
             option::choice("--interpolation", "Trilinear, or the paper's inverse distance weighting.",
                            choice_names(kInterpolations, interpolation_name))
                 .with_default(interpolation_name(kDefaults.settings.interpolation)),
+            option::flag("--shading",
+                         "Light each sample by a headlight on the field's gradient (the trilinear interpolant's "
+                         "derivative in its cell), so that surfaces of the field show their shape."),
             option::flag("--no-early-termination", "March every ray to the end (counters then depend only on the view)."),
             option::flag("--no-counters", "Leave the per-pixel counter channels out of the EXR."),
             option::flag("--no-coherence",
@@ -102,15 +123,20 @@ const ToolSpec kRender{
     .max_positionals = 1,
 };
 
+// A whole number that fits 32 bits, else InputError(option, expected).
+std::uint32_t parse_whole_number(const std::string& digits, const char* option, const std::string& expected) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(digits.c_str(), &end, 10);
+    if (digits.empty() || !std::isdigit(static_cast<unsigned char>(digits[0])) || end != digits.c_str() + digits.size() ||
+        v > std::numeric_limits<std::uint32_t>::max())
+        throw InputError(option, expected);
+    return static_cast<std::uint32_t>(v);
+}
+
 // "WxH" as two integers; what sizes a renderer accepts is the render settings' check.
 std::pair<std::uint32_t, std::uint32_t> parse_size(const std::string& text) {
     const auto side = [&](const std::string& digits) {
-        char* end = nullptr;
-        const unsigned long long v = std::strtoull(digits.c_str(), &end, 10);
-        if (digits.empty() || !std::isdigit(static_cast<unsigned char>(digits[0])) || end != digits.c_str() + digits.size() ||
-            v > std::numeric_limits<std::uint32_t>::max())
-            throw InputError("--size", "expected WxH, two whole numbers of pixels, got '" + text + "'");
-        return static_cast<std::uint32_t>(v);
+        return parse_whole_number(digits, "--size", "expected WxH, two whole numbers of pixels, got '" + text + "'");
     };
     const std::size_t x = text.find('x');
     if (x == std::string::npos) throw InputError("--size", "expected WxH, got '" + text + "'");
@@ -133,21 +159,34 @@ std::pair<double, double> parse_range(const std::string& text) {
 
 const ToolSpec& render_tool_spec() { return kRender; }
 
+std::pair<std::uint32_t, std::uint32_t> parse_frames(const std::string& text) {
+    const auto number = [&](const std::string& digits) {
+        return parse_whole_number(digits, "--frame", "expected a frame K or a range A-B of whole numbers, got '" + text + "'");
+    };
+    const std::size_t dash = text.find('-');
+    if (dash == std::string::npos) return {number(text), number(text)};
+    const std::uint32_t first = number(text.substr(0, dash)), last = number(text.substr(dash + 1));
+    if (first > last) throw InputError("--frame", "the range " + text + " runs backwards");
+    return {first, last};
+}
+
 RenderRequest make_render_request(const ParsedArgs& args) {
     RenderRequest r;
     if (args.has("--structure")) r.structure = named_value(args.text("--structure"), kAllStructures, structure_name);
     r.field = args.optional_value("--field");
-    if (args.has("--frame")) r.frame = args.integer<std::uint32_t>("--frame");
+    if (args.has("--frame")) r.frame = parse_frames(args.text("--frame")).first;
     std::tie(r.settings.width, r.settings.height) = parse_size(args.text("--size"));
     if (args.has("--step")) r.settings.step = args.number("--step");
     if (args.has("--camera")) r.camera = parse_camera_option(args.text("--camera"));
     r.tf = args.text("--tf");
+    r.opacity = args.optional_value("--opacity");
     if (args.has("--range")) r.range = parse_range(args.text("--range"));
     r.device = named_value(args.text("--device"), kDevices, device_name);
     r.settings.interpolation = named_value(args.text("--interpolation"), kInterpolations, interpolation_name);
     if (args.has("--no-early-termination")) r.settings.termination_alpha = 2.0;
     r.settings.counters = !args.has("--no-counters");
     r.settings.coherent = !args.has("--no-coherence");
+    r.settings.shading = args.has("--shading");
     r.validation = args.has("--validation");
     r.gpu_name = args.value("--gpu");
     r.threads = args.integer<unsigned>("--threads");

@@ -86,7 +86,7 @@ def test_cylacc_probe_names_the_fields_and_frames_an_archive_holds(tmp_path):
                       check=False)
     assert result.returncode == 1 and "temperature" in result.stderr and "pressure" in result.stderr
     result = run_tool("probe", ROTOR, tmp_path / "p.npy", "-o", tmp_path / "o.csv", "--frames", "9", check=False)
-    assert result.returncode == 1 and "frame 9" in result.stderr and "0-3" in result.stderr, result.stderr
+    assert result.returncode == 1 and "frame 9" in result.stderr and "frames 0, 1, 2, 3" in result.stderr, result.stderr
     run_tool("probe", ROTOR, tmp_path / "p.npy", "-o", tmp_path / "o.csv", "--frames", "all", "--quiet")
     header = (tmp_path / "o.csv").read_text().splitlines()[0].split(",")
     assert header[:5] == ["x", "y", "z", "cell", "found"] and "velocity@3" in header and len(header) == 13
