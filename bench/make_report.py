@@ -187,15 +187,16 @@ def write_machine(w, meta):
         ["driver wall time", f"{meta.get('seconds', 0):.0f} s"],
     ]))
     if meta.get("only"):
-        e = meta.get("earlier", {})
-        w(f"This run reran only the steps {', '.join(meta['only'])}; the other figures are those of the run "
-          f"started {e.get('started', '?')} (load average {e.get('load_start', '?')} at its start, "
-          f"{e.get('load_end', '?')} at its end, {e.get('seconds', 0):.0f} s), on the same machine.\n")
+        w(f"This run reran only the steps {', '.join(meta['only'])}; the others' figures are those of the "
+          "earlier runs named below, on the same machine.\n")
     w("The machine is shared: the load average above counts other users' work, so throughput figures "
       "are noisy (the peers are timed as the best of several runs) and 2-thread scaling drops when other work holds a core. "
       "Counts (cells tested, nodes visited, instructions) do not depend on the load.\n")
     if meta.get("steps"):
-        w(table(["step", "wall s"], [[k, f"{v:.0f}"] for k, v in meta["steps"].items()]))
+        runs = meta.get("step_runs", {})
+        w(table(["step", "wall s", "run started", "load average at its start"],
+                [[k, f"{v:.0f}", runs.get(k, {}).get("started", meta.get("started", "?")),
+                  runs.get(k, {}).get("load_start", meta.get("load_start", "?"))] for k, v in meta["steps"].items()]))
 
 
 def write_measured(w, pt):

@@ -236,12 +236,15 @@ meta = {"command": """$command_line""", "cpu": """$cpu""", "nproc": $(nproc), "m
         "load_start": "$load_start", "load_end": "$(cut -d' ' -f1-3 /proc/loadavg)",
         "kernel": "$(uname -srm)", "compiler": "$compiler", "started": "$started",
         "seconds": $((SECONDS - t_start)), "steps": {$steps_json}}
+# When each step's results were made: this run's steps now, the others (ONLY) as the earlier run
+# recorded them.
+earlier = json.load(open(sys.argv[1])) if "${ONLY:-}" and os.path.exists(sys.argv[1]) else {}
+made = earlier.get("step_runs") or {k: {"started": earlier.get("started", "?"), "load_start": earlier.get("load_start", "?")}
+                                      for k in earlier.get("steps", {})}
+meta["step_runs"] = {**made, **{k: {"started": "$started", "load_start": "$load_start"} for k in meta["steps"]}}
 if "${ONLY:-}":
-    # A partial run: the results of the steps left out are the earlier run's, which is kept.
-    earlier = json.load(open(sys.argv[1])) if os.path.exists(sys.argv[1]) else {}
     meta["only"] = "${ONLY:-}".split(",")
-    meta["earlier"] = earlier.get("earlier", earlier)
-    meta["steps"] = {**meta["earlier"].get("steps", {}), **meta["steps"]}
+    meta["steps"] = {**earlier.get("steps", {}), **meta["steps"]}
 json.dump(meta, open(sys.argv[1], "w"), indent=1)
 EOF
 }
