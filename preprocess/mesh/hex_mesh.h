@@ -19,15 +19,28 @@
 
 namespace cylacc {
 
+// Where a field's values sit: at the mesh vertices (interpolated inside a cell), or one per
+// cell, as finite-volume solvers store them (constant inside the cell, or averaged to the
+// vertices at render time).
+enum class FieldCentre : std::uint8_t { vertex = 0, cell = 1 };
+
 struct Field {
     std::string name;
     std::size_t frame_count = 0;
-    // Writes frame `frame` (< frame_count) into `out`, which has one slot per mesh vertex.
+    // Writes frame `frame` (< frame_count) into `out`, which has value_count() slots: one per
+    // mesh vertex (or cell), times `components`, the components of one value side by side
+    // (x, y, z of a vector; a tensor's nine in row order).
     // Throws InputError if the data cannot be produced (a frame file went missing, say).
     std::function<void(std::size_t frame, std::span<float> out)> read;
+    FieldCentre centre = FieldCentre::vertex;
+    std::uint32_t components = 1;  // 1 scalar, 3 vector, 6 symmetric tensor, 9 tensor
 
-    std::vector<float> frame(std::size_t k, std::size_t vertex_count) const {
-        std::vector<float> values(vertex_count);
+    // Floats in one frame of this field on a mesh of `vertex_count` vertices, `cell_count` cells.
+    std::size_t value_count(std::size_t vertex_count, std::size_t cell_count) const {
+        return (centre == FieldCentre::cell ? cell_count : vertex_count) * components;
+    }
+    std::vector<float> frame(std::size_t k, std::size_t vertex_count, std::size_t cell_count = 0) const {
+        std::vector<float> values(value_count(vertex_count, cell_count));
         read(k, values);
         return values;
     }
@@ -43,7 +56,7 @@ struct HexMesh {
     std::string name;                  // "rotor", or the input file's stem
     std::vector<Vec3d> vertices;       // world coordinates, double
     std::vector<Hex> hexes;            // indices into `vertices`
-    std::vector<Field> fields;         // per-vertex scalars
+    std::vector<Field> fields;         // vertex and cell fields, scalars and vectors
     std::vector<double> frame_times;   // one per frame when the input is a time series; may be empty
 
     // Cells the importer saw, by VTK type id, before any --skip-non-hex filtering.
