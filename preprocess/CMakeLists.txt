@@ -6,7 +6,7 @@ find_package(OpenMesh CONFIG REQUIRED)  # CGAL's FindOpenMesh breaks a plain cal
 
 cylacc_library(cylacc_mesh       mesh       DEPS cylacc_format ZLIB::ZLIB pugixml::pugixml)
 cylacc_library(cylacc_synthetic  synthetic  DEPS cylacc_mesh)
-cylacc_library(cylacc_bounds     bounds     DEPS cylacc_format cylacc_mesh)
+cylacc_library(cylacc_bounds     bounds     DEPS cylacc_format cylacc_mesh CGAL::CGAL)  # CGAL: intervals certify validity
 cylacc_library(cylacc_structures structures DEPS cylacc_bounds)
 cylacc_library(cylacc_exact      exact      DEPS cylacc_bounds CGAL::CGAL)
 cylacc_library(cylacc_oracles    oracles    DEPS cylacc_bounds embree OpenMeshCore)

@@ -51,7 +51,7 @@ using CylBoxF = CylBox<float>;
 enum CellFlags : std::uint8_t {
     kCellOnAxis = 1u << 0,       // the axis meets the cell's projection: r_min = 0, θ the full circle
     kCellCrossesSeam = 1u << 1,  // θ range passes 2π: two cylindrical boxes
-    kCellInverted = 1u << 2,     // Jacobian changes sign over corners and centre
+    kCellInverted = 1u << 2,     // not certified valid: the Jacobian changes sign in the cell, or may
     kCellDegenerate = 1u << 3,   // near-zero volume
 };
 

@@ -8,6 +8,7 @@
 #include "format/geometry/cell_bounds.h"
 #include "format/geometry/cell_mesh.h"
 #include "format/geometry/vec3.h"
+#include "preprocess/bounds/cell_validity.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc {
@@ -37,10 +38,14 @@ std::vector<CellBounds<float>> compute_stored_bounds(const CellMeshView& mesh, u
 CellMesh make_cell_mesh(const HexMesh& mesh, const AxisFrame& frame);
 
 struct CellQuality {
-    bool inverted = false;    // the Jacobian determinant changes sign over the corners and centre
-    bool degenerate = false;  // |volume| ≤ kDegenerateVolume · S³, or all corners coincide
-    double min_jacobian = 0;  // smallest determinant over the 8 corners and the centre
-    double volume = 0;        // signed, exact for the trilinear map (2×2×2 Gauss)
+    // Certified by the Jacobian's Bernstein coefficients (preprocess/bounds/cell_validity.h):
+    // only a kValid cell is bounded by its faces' hulls.
+    CellValidity validity = CellValidity::kValid;
+    bool inverted = false;          // validity is not kValid: the map folds, or may (kCellInverted)
+    bool nine_point_valid = false;  // the older test: no sign change over the 8 corners and centre
+    bool degenerate = false;        // |volume| ≤ kDegenerateVolume · S³, or all corners coincide
+    double min_jacobian = 0;        // smallest determinant over the 8 corners and the centre
+    double volume = 0;              // signed, exact for the trilinear map (2×2×2 Gauss)
 };
 inline constexpr double kDegenerateVolume = 1e-15;
 

@@ -32,7 +32,11 @@ CellQuality assess_cell(const std::array<Vec3d, 8>& corners) {
         negative = negative || det < 0;
         q.min_jacobian = std::min(q.min_jacobian, det);
     }
-    q.inverted = positive && negative;
+    q.nine_point_valid = !(positive && negative);
+    std::array<std::array<double, 3>, 8> c;
+    for (int i = 0; i < 8; ++i) c[i] = {corners[i].x, corners[i].y, corners[i].z};
+    q.validity = certify_cell_validity(c);
+    q.inverted = q.validity != CellValidity::kValid;
     // The determinant has degree ≤ 2 in each parameter, so 2-point Gauss per axis is exact.
     const double g = 0.5 / std::sqrt(3.0);
     for (double u : {0.5 - g, 0.5 + g})

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "format/common/parallel.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/bounds/seam_placement.h"
 #include "preprocess/mesh/vtk_cell_types.h"
@@ -51,7 +52,24 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
     // The frame the bake stores: θ = 0 turned into the widest empty arc, if the cells leave one.
     std::vector<CellBounds<float>> bounds = compute_stored_bounds(make_cell_mesh(mesh, frame).view());
     const SeamPlacement seam = place_seam(bounds, frame);
-    if (seam.turn != 0) bounds = compute_stored_bounds(make_cell_mesh(mesh, seam.frame).view());
+    const CellMesh stored = make_cell_mesh(mesh, seam.frame);
+    if (seam.turn != 0) bounds = compute_stored_bounds(stored.view());
+    // The validity classes of the cells as stored (float32 positions), on every thread.
+    const unsigned threads = resolve_thread_count(0);
+    std::vector<std::array<std::size_t, 4>> classes(threads, {0, 0, 0, 0});
+    parallel_chunks(stored.hexes.size(), threads, 4096, [&](std::size_t begin, std::size_t end, unsigned worker) {
+        for (std::size_t c = begin; c < end; ++c) {
+            const CellQuality q = assess_cell(cell_corners(stored.view(), c));
+            ++classes[worker][static_cast<int>(q.validity)];
+            classes[worker][3] += q.nine_point_valid && q.validity != CellValidity::kValid;
+        }
+    });
+    for (const auto& k : classes) {
+        s.valid_cells += k[static_cast<int>(CellValidity::kValid)];
+        s.invalid_cells += k[static_cast<int>(CellValidity::kInvalid)];
+        s.undecided_cells += k[static_cast<int>(CellValidity::kUndecided)];
+        s.nine_point_only += k[3];
+    }
     s.seam_turn = seam.turn;
     s.cylindrical_extent = {kInf, -kInf, kInf, -kInf, kInf, -kInf};
     for (const CellBounds<float>& b : bounds) {
@@ -92,6 +110,11 @@ nlohmann::json to_json(const MeshStatistics& s) {
         {"input_cell_types", types},
         {"skipped_cells", s.skipped_cells},
         {"inverted_cells", s.inverted_cells},
+        {"validity",
+         {{"valid", s.valid_cells},
+          {"invalid", s.invalid_cells},
+          {"undecided", s.undecided_cells},
+          {"valid_at_corners_and_centre_only", s.nine_point_only}}},
         {"degenerate_cells", s.degenerate_cells},
         {"axis_cells", s.axis_cells},
         {"seam_cells", s.seam_cells},
@@ -114,8 +137,11 @@ std::string to_text(const MeshStatistics& s) {
     if (s.skipped_cells) out << " (" << s.skipped_cells << " skipped)";
     out << "\n  axis cells     " << s.axis_cells << "\n  seam cells     " << s.seam_cells;
     if (s.seam_turn != 0) out << " (θ = 0 turned by " << s.seam_turn * 180 / std::numbers::pi << "° into an empty arc)";
-    out << "\n  inverted       "
-        << s.inverted_cells << "\n  degenerate     " << s.degenerate_cells << "\n  fields        ";
+    out << "\n  validity       " << s.valid_cells << " valid, " << s.invalid_cells << " invalid, " << s.undecided_cells
+        << " undecided (certified";
+    if (s.nine_point_only) out << "; " << s.nine_point_only << " of the others pass the corners-and-centre test";
+    out << ")\n  inverted       " << s.inverted_cells << " (flagged: not certified valid)\n  degenerate     "
+        << s.degenerate_cells << "\n  fields        ";
     if (s.fields.empty()) out << " none";
     for (const auto& f : s.fields) out << ' ' << f.name << " (" << f.frames << " frames)";
     out << "\n";

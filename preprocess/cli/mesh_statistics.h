@@ -24,7 +24,11 @@ struct MeshStatistics {
     CylBoxD cylindrical_extent;       // over all cells, in the axis frame
     std::map<int, std::size_t> input_cell_types;
     std::size_t skipped_cells = 0;
-    std::size_t inverted_cells = 0;
+    std::size_t inverted_cells = 0;   // not certified valid (kCellInverted): invalid + undecided
+    std::size_t valid_cells = 0;      // the three validity classes (preprocess/bounds/cell_validity.h)
+    std::size_t invalid_cells = 0;
+    std::size_t undecided_cells = 0;
+    std::size_t nine_point_only = 0;  // valid by the corners-and-centre test, not certified valid
     std::size_t degenerate_cells = 0;
     std::size_t axis_cells = 0;       // kCellOnAxis
     std::size_t seam_cells = 0;       // kCellCrossesSeam, once θ = 0 is placed as the bake places it

@@ -2,6 +2,8 @@
 #include "preprocess/exact/exact_bounds_check.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
 
 #include <algorithm>
 #include <array>
@@ -12,6 +14,7 @@
 
 #include "format/common/error.h"
 #include "format/geometry/hex.h"
+#include "preprocess/bounds/cell_validity.h"
 
 namespace cylacc {
 
@@ -42,14 +45,6 @@ bool origin_in_hull(const std::array<P2, N>& p) {
             for (std::size_t k = j + 1; k < N; ++k)
                 if (origin_in_closed_triangle(p[i], p[j], p[k])) return true;
     return false;
-}
-
-FT jacobian_det(const std::array<P3, 8>& c, const FT& u, const FT& v, const FT& w) {
-    const FT iu = 1 - u, iv = 1 - v, iw = 1 - w;
-    const V3 ju = (c[1] - c[0]) * (iv * iw) + (c[2] - c[3]) * (v * iw) + (c[5] - c[4]) * (iv * w) + (c[6] - c[7]) * (v * w);
-    const V3 jv = (c[3] - c[0]) * (iu * iw) + (c[2] - c[1]) * (u * iw) + (c[7] - c[4]) * (iu * w) + (c[6] - c[5]) * (u * w);
-    const V3 jw = (c[4] - c[0]) * (iu * iv) + (c[5] - c[1]) * (u * iv) + (c[6] - c[2]) * (u * v) + (c[7] - c[3]) * (iu * v);
-    return CGAL::scalar_product(ju, CGAL::cross_product(jv, jw));
 }
 
 P2 direction(double theta) { return P2(std::cos(theta), std::sin(theta)); }
@@ -117,18 +112,25 @@ bool box_and_h_hold(const std::array<Vec3f, 8>& cf, const CellBounds<float>& b, 
     return box_ok && h_ok;
 }
 
-// Inverted: the Jacobian's exact sign changes over the corners and the centre.
-bool exactly_inverted(const std::array<P3, 8>& c3) {
-    const FT half = FT(1) / 2;
-    bool pos = false, neg = false;
-    for (int i = 0; i <= 8; ++i) {
-        const CGAL::Sign sign = i < 8 ? CGAL::sign(jacobian_det(c3, kHexCornerUvw[i][0], kHexCornerUvw[i][1],
-                                                                 kHexCornerUvw[i][2]))
-                                      : CGAL::sign(jacobian_det(c3, half, half, half));
-        pos = pos || sign == CGAL::POSITIVE;
-        neg = neg || sign == CGAL::NEGATIVE;
+// The cell's validity decided in exact arithmetic: the Bernstein certificate of
+// preprocess/bounds/cell_validity.h with every sign certain. CGAL's intervals decide what they
+// can (a sign they give is the exact sign), its exact rationals the rest; the bake's own
+// floating-point filter is not used here.
+CellValidity exact_validity(const std::array<Vec3f, 8>& c) {
+    {
+        using Interval = CGAL::Interval_nt<false>;
+        CGAL::Protect_FPU_rounding<true> upward;
+        std::array<std::array<Interval, 3>, 8> corners;
+        for (int i = 0; i < 8; ++i) corners[i] = {Interval(c[i].x), Interval(c[i].y), Interval(c[i].z)};
+        const CellValidity v = certify_validity<Interval>(corners, [](const Interval& x) {
+            return x.inf() > 0 ? 1 : x.sup() < 0 ? -1 : x.inf() == 0 && x.sup() == 0 ? 0 : kSignUnknown;
+        });
+        if (v != CellValidity::kUndecided) return v;
     }
-    return pos && neg;
+    using Q = CGAL::Exact_rational;
+    std::array<std::array<Q, 3>, 8> corners;
+    for (int i = 0; i < 8; ++i) corners[i] = {Q(c[i].x), Q(c[i].y), Q(c[i].z)};
+    return certify_validity<Q>(corners, [](const Q& x) { return int(CGAL::sign(x)); });
 }
 
 struct AxisDistance {
@@ -220,7 +222,10 @@ bool cell_violates(const CellMeshView& mesh, std::size_t cell, const CellBounds<
     ++report.cells_checked;
     bool bad = !box_and_h_hold(c.cf, b, report);
 
-    const bool inverted = exactly_inverted(c.c3);
+    const CellValidity validity = exact_validity(c.cf);
+    const bool inverted = validity != CellValidity::kValid;
+    report.invalid_cells += validity == CellValidity::kInvalid;
+    report.undecided_cells += validity == CellValidity::kUndecided;
     if (inverted) {
         ++report.inverted_cells;
         if (!(b.flags & kCellInverted)) ++report.inverted_unflagged;

@@ -32,8 +32,10 @@ struct ExactCheckReport {
     std::size_t axis_violations = 0;   // the axis meets the cell but the stored boxes are not r_min = 0, full circle
     std::size_t theta_undecided = 0;   // corners within 1e-12 rad of a stored θ bound
     std::size_t axis_cells = 0;        // exact count of cells the axis meets
-    std::size_t inverted_cells = 0;    // exact sign change of the Jacobian at the corners and centre
-    std::size_t inverted_unflagged = 0;  // of those, cells stored without kCellInverted
+    std::size_t inverted_cells = 0;    // cells not certified valid in exact arithmetic (cell_validity.h)
+    std::size_t invalid_cells = 0;     // of those, the Jacobian certainly changes sign
+    std::size_t undecided_cells = 0;   // of those, neither certified within the subdivision depth
+    std::size_t inverted_unflagged = 0;  // of the inverted cells, those stored without kCellInverted
     double worst_r_min_slack = 0;      // max over cells off the axis of (exact − stored) / exact r_min
     std::size_t worst_r_min_cell = 0;
     double mean_r_min_slack = 0;

@@ -28,13 +28,17 @@ nlohmann::json run_exact_pass(const CellMeshView& mesh, const std::vector<CellBo
     }
     if (r.inverted_unflagged != 0)
         add_validate_finding(report, "X004", n(r.inverted_unflagged) + " of " + n(r.inverted_cells) +
-                                                 " exactly inverted cells are stored without kCellInverted");
+                                                 " cells not certified valid in exact arithmetic (" + n(r.invalid_cells) +
+                                                 " invalid, " + n(r.undecided_cells) +
+                                                 " undecided) are stored without kCellInverted");
     if (r.theta_undecided != 0)
         add_validate_finding(report, "X005", n(r.theta_undecided) + " corner directions within 1e-12 rad of a stored angle");
     std::ostringstream summary;
     summary << n(r.cells_checked) << " cells in " << r.seconds << " s: " << n(r.violations)
             << " violations, worst r_min slack " << r.worst_r_min_slack << " (cell " << r.worst_r_min_cell
-            << "), mean " << r.mean_r_min_slack << ", " << n(r.axis_cells) << " axis cells";
+            << "), mean " << r.mean_r_min_slack << ", " << n(r.axis_cells) << " axis cells; validity: "
+            << n(r.cells_checked - r.inverted_cells) << " valid, " << n(r.invalid_cells) << " invalid, "
+            << n(r.undecided_cells) << " undecided";
     add_validate_finding(report, "X003", summary.str());
     return {{"cells", mesh.hexes.size()},
             {"cells_checked", r.cells_checked},
@@ -49,6 +53,8 @@ nlohmann::json run_exact_pass(const CellMeshView& mesh, const std::vector<CellBo
             {"theta_undecided", r.theta_undecided},
             {"axis_cells", r.axis_cells},
             {"inverted_cells", r.inverted_cells},
+            {"invalid_cells", r.invalid_cells},
+            {"undecided_cells", r.undecided_cells},
             {"inverted_unflagged", r.inverted_unflagged},
             {"worst_r_min_slack", r.worst_r_min_slack},
             {"worst_r_min_cell", r.worst_r_min_cell},

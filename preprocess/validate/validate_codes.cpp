@@ -13,7 +13,7 @@ std::span<const FindingCode> exact_oracle_finding_codes() {
         FindingCode{"X001", Severity::kError, kExact, "stored bounds fail to contain the exact bounds"},
         FindingCode{"X002", Severity::kInfo, kExact, "exact check ran on a sample of the cells"},
         FindingCode{"X003", Severity::kInfo, kExact, "exact check summary"},
-        FindingCode{"X004", Severity::kWarning, kExact, "inverted cells stored without the inverted flag"},
+        FindingCode{"X004", Severity::kWarning, kExact, "cells not certified valid stored without the inverted flag"},
         FindingCode{"X005", Severity::kInfo, kExact, "corner directions too close to a stored angle to decide"},
         FindingCode{"O001", Severity::kError, kOracle, "structure disagrees with the cell oracle"},
         FindingCode{"O002", Severity::kError, kOracle, "structure disagrees with the surface oracle"},

@@ -195,6 +195,12 @@ CellMesh degenerate_inverted_cells() {
     Corners mirrored = box_cell({3, 3, 0}, {4, 4, 1});
     for (int i = 0; i < 4; ++i) std::swap(mirrored[i], mirrored[i + 4]);  // negative Jacobian everywhere
     cells.push_back(mirrored);
+    // Positive Jacobian at the 8 corners (≥ 1/16) and the centre, negative between them (about
+    // −0.19 on a 11³ grid): valid by sampling, invalid by the certificate. Dyadic corners, exact
+    // in float32; found by a random search over perturbed unit cubes.
+    Corners folded_between = {{{0.5, 0.625, 0.75}, {0.75, 0.125, 0.25}, {0.75, 1.0, 0.125}, {0.375, 0.25, 0.75},
+                               {0.0, 0.125, 0.75}, {1.5, 0.375, 1.125}, {1.5, 0.75, 1.375}, {-0.375, 0.875, 1.875}}};
+    cells.push_back(translate(folded_between, {6, 6, 0}));
     return mesh_of_cells(cells);
 }
 

@@ -34,7 +34,7 @@ CellMesh c_shaped_cells();        // corner angle range 190° > π, the axis out
 CellMesh twisted_cells(std::size_t count, std::uint64_t seed);  // valid, strongly non-planar faces near the axis
 CellMesh needle_pancake_cells();  // aspect ratio 1e6, along each direction
 CellMesh tiny_far_cells();        // size 1e-6 at radius 1e4 (collapse under float32 rounding)
-CellMesh degenerate_inverted_cells();  // flattened, collapsed, inverted, mirrored
+CellMesh degenerate_inverted_cells();  // flattened, collapsed, inverted, mirrored, folded between samples
 CellMesh huge_cells();            // coordinates near kMaxCoordinate = 2^40
 
 // A world-space mesh far from the origin (1e6) around a tilted axis, and that axis.

@@ -126,6 +126,11 @@ TEST_CASE("corpus: nearly degenerate and inverted cells") {
     CHECK(!mirrored.inverted);
     CHECK(mirrored.volume == Approx(-1.0).epsilon(1e-6));
     CHECK(assess_cell(cell_corners(mesh.view(), 2)).volume == Approx(0.5).epsilon(1e-6));
+    // Valid by the corners-and-centre test, folded by the certificate, so bounded by all corners.
+    const CellQuality folded = assess_cell(cell_corners(mesh.view(), 7));
+    CHECK(folded.nine_point_valid);
+    CHECK(folded.validity == CellValidity::kInvalid);
+    CHECK((exact_of(mesh, 7).flags & kCellInverted) != 0);
     test::check_mesh_properties("degenerate_inverted", mesh, 20000);
 }
 

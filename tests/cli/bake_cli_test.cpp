@@ -82,6 +82,27 @@ TEST_CASE("cylacc-bake --dry-run --json reports the mesh and writes nothing") {
     CHECK(files == 1);
 }
 
+TEST_CASE("cylacc-bake --dry-run reports the certified validity classes, and cells that fold between samples") {
+    // One cell with a positive Jacobian at its corners and centre that folds between them (the
+    // corpus cell of tests/bounds/corpus.cpp, moved off the axis).
+    TempDir dir;
+    write_text(dir / "folded.vtk",
+               "# vtk DataFile Version 3.0\nfolded\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
+               "6.5 6.625 0.75\n6.75 6.125 0.25\n6.75 7 0.125\n6.375 6.25 0.75\n"
+               "6 6.125 0.75\n7.5 6.375 1.125\n7.5 6.75 1.375\n5.625 6.875 1.875\n"
+               "CELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n");
+    const auto run = run_tool(kBake, shell_quote(dir / "folded.vtk") + " --dry-run --json");
+    REQUIRE(run.exit_code == 0);
+    const auto j = nlohmann::json::parse(run.out);
+    CHECK(j["validity"]["valid"] == 0);
+    CHECK(j["validity"]["invalid"] == 1);
+    CHECK(j["validity"]["undecided"] == 0);
+    CHECK(j["validity"]["valid_at_corners_and_centre_only"] == 1);
+    CHECK(j["inverted_cells"] == 1);
+    const auto text = run_tool(kBake, shell_quote(dir / "folded.vtk") + " --dry-run");
+    CHECK(text.out.find("0 valid, 1 invalid, 0 undecided") != std::string::npos);
+}
+
 TEST_CASE("cylacc-bake reports the synthetic pump's hard cells") {
     const auto run = run_tool(kBake, "synthetic:inlet:0.002 --dry-run --json");
     REQUIRE(run.exit_code == 0);
