@@ -25,6 +25,7 @@
 #include "preprocess/cli/bake_config.h"
 #include "preprocess/structures/space_choice.h"
 #include "preprocess/mesh/hex_mesh.h"
+#include "preprocess/bounds/storage_rounding.h"
 #include "preprocess/structures/structure_stats.h"
 
 namespace cylacc {
@@ -35,6 +36,7 @@ struct BakeOptions {
     unsigned threads = 0;              // bounds and structure builders; 0 = all hardware threads
     bool progress = true;              // a progress line per step, on a terminal only
     std::optional<std::filesystem::path> export_boundary;  // also write the boundary as .ply / .obj
+    bool strict = false;  // refuse (InputError, nothing written) cells that float32 storage changes
 };
 
 struct BakedSection {
@@ -55,6 +57,7 @@ struct BakeReport {
     // θ = 0 of the stored frame: turned by seam_turn radians from the input frame's into the
     // middle of an empty arc seam_gap radians wide (both 0 when the cells cover the circle).
     double seam_turn = 0, seam_gap = 0;
+    StorageRounding storage_rounding;  // cells float32 storage collapses or folds
     std::uint64_t linked_faces = 0;  // cell faces with a neighbour in cell_neighbours (each side counted)
     std::optional<SpaceChoice> space_choice;  // --structures auto: the figures and the space chosen
     std::vector<BakedSection> sections;

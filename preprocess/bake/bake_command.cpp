@@ -73,6 +73,10 @@ const ToolSpec kBake{
             option::flag("--json", "Print statistics (and, when baking, the bake report) as JSON on stdout instead of text."),
             option::text("--axis", "OX,OY,OZ,DX,DY,DZ", "Axis of the cylindrical frame: a point on it and its direction (any length).")
                 .with_default(axis_option_text(AxisFrame{})),
+            option::flag("--strict",
+                         "Fail (exit 1, nothing written) if storing positions as float32 collapses or folds a "
+                         "cell that is valid in the input (cells thinner than float32's spacing, e.g. wall cells "
+                         "of 1e-9 m at 0.1 m from the axis); without it the bake warns and stores them."),
             option::flag("--skip-non-hex", "Drop cells that are not hexahedra (and say how many) instead of failing."),
             option::text("--export-mesh", "FILE.vtu", "Also write the mesh as VTU (frame 0 of every field), e.g. for ParaView."),
         },
@@ -150,6 +154,7 @@ int run_bake(const HexMesh& mesh, const std::string& input_text, const std::opti
     bake_options.input_path = input_path;
     bake_options.threads = threads;
     bake_options.progress = !quiet;
+    bake_options.strict = args.has("--strict");
     if (args.has("--export-boundary")) bake_options.export_boundary = args.text("--export-boundary");
     const BakeReport report = bake_archive(mesh, config, bake_options, *output);
 

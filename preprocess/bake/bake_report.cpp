@@ -82,6 +82,7 @@ nlohmann::json BakeReport::to_json() const {
             {"seam", {{"turn_degrees", seam_turn * 180 / std::numbers::pi},
                       {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}},
             {"space_choice", space_choice_json()},
+            {"float32_storage", storage_rounding.to_json()},
             {"neighbours", stores_neighbours() ? nlohmann::json{{"linked_faces", linked_faces}, {"faces", cells * 6}}
                                                : nlohmann::json(nullptr)}};
 }
@@ -107,6 +108,7 @@ std::string BakeReport::to_text() const {
     if (dropped_vertices != 0) s << " (" << dropped_vertices << " unused vertices dropped)";
     s << "\n";
     if (skipped_cells != 0) s << "  " << skipped_cells << " cells that are not hexahedra skipped (--skip-non-hex)\n";
+    if (storage_rounding.cells != 0) s << "  warning: " << storage_rounding.summary() << "\n";
     if (seam_turn != 0)
         s << "  θ = 0 turned by " << seam_turn * 180 / std::numbers::pi << "° into an empty arc of "
           << seam_gap * 180 / std::numbers::pi << "°: no cell crosses it\n";

@@ -64,6 +64,7 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
             classes[worker][3] += q.nine_point_valid && q.validity != CellValidity::kValid;
         }
     });
+    s.storage_rounding = check_storage_rounding(mesh, seam.frame, stored.view());
     for (const auto& k : classes) {
         s.valid_cells += k[static_cast<int>(CellValidity::kValid)];
         s.invalid_cells += k[static_cast<int>(CellValidity::kInvalid)];
@@ -110,6 +111,7 @@ nlohmann::json to_json(const MeshStatistics& s) {
         {"input_cell_types", types},
         {"skipped_cells", s.skipped_cells},
         {"inverted_cells", s.inverted_cells},
+        {"float32_storage", s.storage_rounding.to_json()},
         {"validity",
          {{"valid", s.valid_cells},
           {"invalid", s.invalid_cells},
@@ -140,7 +142,10 @@ std::string to_text(const MeshStatistics& s) {
     out << "\n  validity       " << s.valid_cells << " valid, " << s.invalid_cells << " invalid, " << s.undecided_cells
         << " undecided (certified";
     if (s.nine_point_only) out << "; " << s.nine_point_only << " of the others pass the corners-and-centre test";
-    out << ")\n  inverted       " << s.inverted_cells << " (flagged: not certified valid)\n  degenerate     "
+    out << ")\n  float32        ";
+    if (s.storage_rounding.cells == 0) out << "every cell keeps its class when stored";
+    else out << "warning: " << s.storage_rounding.summary();
+    out << "\n  inverted       " << s.inverted_cells << " (flagged: not certified valid)\n  degenerate     "
         << s.degenerate_cells << "\n  fields        ";
     if (s.fields.empty()) out << " none";
     for (const auto& f : s.fields) out << ' ' << f.name << " (" << f.frames << " frames)";

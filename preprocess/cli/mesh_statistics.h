@@ -11,6 +11,7 @@
 
 #include "format/geometry/axis_frame.h"
 #include "format/geometry/cell_bounds.h"
+#include "preprocess/bounds/storage_rounding.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc {
@@ -29,6 +30,7 @@ struct MeshStatistics {
     std::size_t invalid_cells = 0;
     std::size_t undecided_cells = 0;
     std::size_t nine_point_only = 0;  // valid by the corners-and-centre test, not certified valid
+    StorageRounding storage_rounding;  // cells that float32 storage collapses or folds
     std::size_t degenerate_cells = 0;
     std::size_t axis_cells = 0;       // kCellOnAxis
     std::size_t seam_cells = 0;       // kCellCrossesSeam, once θ = 0 is placed as the bake places it

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <algorithm>
 #include <set>
+#include <sstream>
+#include <vector>
 
 #include "tests/cli/run_tool.h"
 
@@ -20,6 +23,38 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 std::string one_cube_vtk(const std::string& x0 = "0") {
     return "# vtk DataFile Version 4.2\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n" + x0 +
            " 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
+}
+
+// A wall-resolved annular sector about z as a VTK legacy ASCII file (coordinates to 17 digits):
+// the wall at r = 0.1 m, radial layers from `first` metres thick growing by 1.3 per layer,
+// 16 cells over 22.5° in θ and 4 in h ∈ [0, 0.02].
+std::string wall_sector_vtk(double first, int layers = 24) {
+    std::vector<double> radii{0.1};
+    for (int k = 0; k < layers; ++k) radii.push_back(radii.back() + first * std::pow(1.3, k));
+    constexpr int nt = 16, nh = 4;
+    const int nr = static_cast<int>(radii.size());
+    std::ostringstream vtk;
+    vtk.precision(17);
+    vtk << "# vtk DataFile Version 4.2\nwall sector\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
+        << nr * (nt + 1) * (nh + 1) << " double\n";
+    const auto id = [&](int i, int j, int k) { return (k * (nt + 1) + j) * nr + i; };
+    for (int k = 0; k <= nh; ++k)
+        for (int j = 0; j <= nt; ++j)
+            for (int i = 0; i < nr; ++i) {
+                const double theta = (std::numbers::pi / 8) * j / nt;
+                vtk << radii[i] * std::cos(theta) << ' ' << radii[i] * std::sin(theta) << ' ' << 0.02 * k / nh << '\n';
+            }
+    const int cells = (nr - 1) * nt * nh;
+    vtk << "CELLS " << cells << ' ' << 9 * cells << '\n';
+    for (int k = 0; k < nh; ++k)
+        for (int j = 0; j < nt; ++j)
+            for (int i = 0; i + 1 < nr; ++i)
+                vtk << "8 " << id(i, j, k) << ' ' << id(i + 1, j, k) << ' ' << id(i + 1, j + 1, k) << ' '
+                    << id(i, j + 1, k) << ' ' << id(i, j, k + 1) << ' ' << id(i + 1, j, k + 1) << ' '
+                    << id(i + 1, j + 1, k + 1) << ' ' << id(i, j + 1, k + 1) << '\n';
+    vtk << "CELL_TYPES " << cells << '\n';
+    for (int c = 0; c < cells; ++c) vtk << "12\n";
+    return vtk.str();
 }
 }  // namespace
 
@@ -101,6 +136,39 @@ TEST_CASE("cylacc-bake --dry-run reports the certified validity classes, and cel
     CHECK(j["inverted_cells"] == 1);
     const auto text = run_tool(kBake, shell_quote(dir / "folded.vtk") + " --dry-run");
     CHECK(text.out.find("0 valid, 1 invalid, 0 undecided") != std::string::npos);
+}
+
+TEST_CASE("cylacc-bake reports the wall cells float32 storage collapses, and --strict refuses them") {
+    TempDir dir;
+    write_text(dir / "wall-1e-6.vtk", wall_sector_vtk(1e-6));
+    write_text(dir / "wall-1e-9.vtk", wall_sector_vtk(1e-9));
+    const auto fine = nlohmann::json::parse(run_tool(kBake, shell_quote(dir / "wall-1e-6.vtk") + " --dry-run --json").out);
+    CHECK(fine["float32_storage"]["cells"] == 0);
+    const auto thin = run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " --dry-run --json");
+    REQUIRE(thin.exit_code == 0);
+    const auto j = nlohmann::json::parse(thin.out);
+    // float32's spacing at 0.1 m is 7.5e-9 m: the first layers (1e-9, 1.3e-9, ...) round away.
+    CHECK(j["float32_storage"]["cells"].get<int>() >= 16 * 4);
+    CHECK(j["float32_storage"]["collapsed"].get<int>() >= 1);
+    CHECK(j["float32_storage"]["example_cells"].size() >= 1);
+    const auto text = run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " --dry-run");
+    CHECK(text.out.find("change in float32 storage") != std::string::npos);
+
+    // Baking warns and stores them; --strict fails with one line and writes nothing.
+    const auto baked = run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " -o " + shell_quote(dir / "a.cylacc") +
+                                           " --structures cyl-bvh");
+    CHECK(baked.exit_code == 0);
+    CHECK(baked.out.find("warning: ") != std::string::npos);
+    const auto strict = run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " -o " + shell_quote(dir / "b.cylacc") +
+                                            " --structures cyl-bvh --strict");
+    CHECK(strict.exit_code == 1);
+    CHECK(strict.err.find("change in float32 storage") != std::string::npos);
+    CHECK(strict.err.find("--strict") != std::string::npos);
+    CHECK(std::count(strict.err.begin(), strict.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(dir / "b.cylacc"));
+    const auto strict_fine = run_tool(kBake, shell_quote(dir / "wall-1e-6.vtk") + " -o " +
+                                                 shell_quote(dir / "c.cylacc") + " --structures cyl-bvh --strict");
+    CHECK(strict_fine.exit_code == 0);
 }
 
 TEST_CASE("cylacc-bake reports the synthetic pump's hard cells") {
