@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "format/common/error.h"
+#include "format/geometry/error_model.h"
 #include "format/geometry/hex.h"
 #include "format/geometry/hex_predicate.h"
 
@@ -290,44 +291,35 @@ void count_oracle_disagreements(const OracleAnswers& answers, const AgreementCon
     }
 }
 
-// Parametric distance of p from the cell's [0,1]³, signed (> 0 inside, < 0 outside), from the
-// predicate's converged (u,v,w); −∞ if its box test rejected p, NaN if Newton gave up.
-template <class T>
-double parametric_margin(const HexLocation<T>& loc) {
-    if (!loc.converged) return std::numeric_limits<double>::quiet_NaN();
-    if (loc.iterations == 0 && !loc.inside) return -std::numeric_limits<double>::infinity();
-    double m = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 3; ++k) m = std::min({m, double(loc.uvw[k]), double(T(1) - loc.uvw[k])});
-    return m;
-}
-
-// For a cell the oracle holds p in, the double predicate gives the margin; for a cell the
-// locator answered and the double predicate rejects (its box test is 6τ wide, far tighter than a
-// tie), the float predicate, the one the structures run.
-double margin_double(const CellMeshView& mesh, std::uint32_t cell, Vec3f q) {
-    return parametric_margin(locate_in_hex(corners_of(mesh, cell), to_double(q)));
-}
-double margin_float(const CellMeshView& mesh, std::uint32_t cell, Vec3f q) {
-    std::array<Vec3f, 8> c;
-    for (std::size_t k = 0; k < 8; ++k) c[k] = mesh.positions[mesh.hexes[cell][k]];
-    return parametric_margin(locate_in_hex(c, q));
+// How far (metres, in the axis frame) q lies outside the cell, at most: the double predicate's
+// Newton run without its box test, its (u, v, w) clamped to the unit cube and mapped back in
+// double; that image is a point of the cell, so the distance to it bounds the distance to the
+// cell from above, and an excuse based on it is never too generous.
+double distance_outside(const CellMeshView& mesh, std::uint32_t cell, Vec3f q) {
+    const std::array<Vec3d, 8> c = corners_of(mesh, cell);
+    const HexLocation<double> loc = locate_in_hex(c, to_double(q), HexMode::kNewtonOnly);
+    Vec3d at;
+    for (int k = 0; k < 3; ++k) at[k] = std::isfinite(loc.uvw[k]) ? std::clamp(loc.uvw[k], 0.0, 1.0) : 0.5;
+    const std::array<double, 8> n = hex_detail::trilinear_weights(at);
+    Vec3d x{};
+    for (int i = 0; i < 8; ++i) x += n[i] * c[i];
+    return length(to_double(q) - x);
 }
 
 // The locator's answer `a` for q against the oracle's containing cells `list`, by the rules of
-// agreement.h.
+// agreement.h; `excused` gets the distance (metres) and the allowance of a face tie.
 Outcome classify(const CellMeshView& mesh, Vec3f q, std::optional<std::uint32_t> a,
-                 std::span<const std::uint32_t> list, double face_slack) {
-    if (!a) {
-        if (list.empty()) return Outcome::both_none;
-        bool all_near_face = true;
-        for (std::uint32_t c : list) all_near_face = all_near_face && margin_double(mesh, c, q) < face_slack;
-        return all_near_face ? Outcome::face_tie : Outcome::missed;
-    }
+                 std::span<const std::uint32_t> list, std::array<double, 2>& excused) {
+    if (!a) return list.empty() ? Outcome::both_none : Outcome::missed;
     if (!list.empty() && *a == list.front()) return Outcome::same_cell;
     if (std::binary_search(list.begin(), list.end(), *a)) return Outcome::other_containing;
     const Outcome wrong = list.empty() ? Outcome::spurious : Outcome::wrong_cell;
     if (*a >= mesh.hexes.size()) return wrong;
-    return margin_float(mesh, *a, q) >= -face_slack ? Outcome::face_tie : wrong;
+    const double distance = distance_outside(mesh, *a, q);
+    const double allowed = accepted_distance(cell_error_scale(corners_of(mesh, *a)));
+    if (!(distance <= allowed)) return wrong;
+    excused = {distance, allowed};
+    return Outcome::face_tie;
 }
 
 // The locate calls are timed alone, before any judging, so the rate is the locator's own.
@@ -344,7 +336,12 @@ LocatorReport judge_locator(const NamedLocator& locator, const CellMeshView& mes
 
     for (std::size_t i = 0; i < n; ++i) {
         const std::optional<std::uint32_t> a = located[i];
-        const Outcome o = classify(mesh, answers.p[i], a, answers.cells_of(i), config.face_slack);
+        std::array<double, 2> excused{0, 0};
+        const Outcome o = classify(mesh, answers.p[i], a, answers.cells_of(i), excused);
+        if (o == Outcome::face_tie) {
+            lr.max_excused_distance = std::max(lr.max_excused_distance, excused[0]);
+            lr.max_excused_share = std::max(lr.max_excused_share, excused[0] / excused[1]);
+        }
         const auto kind = static_cast<std::size_t>(answers.points[i].kind);
         ++lr.outcomes[kind][static_cast<std::size_t>(o)];
         if (is_mismatch(o) && lr.listed.size() < config.max_listed) lr.listed.push_back(answers.mismatch(i, a, o, false));
@@ -411,7 +408,9 @@ std::string format_agreement_report(const AgreementReport& r) {
     for (const Mismatch& m : r.oracle_listed) print(m);
     for (const LocatorReport& lr : r.locators) {
         os << lr.name << ": " << lr.queries_per_second << " queries/s (one thread), " << lr.cell_mismatches()
-           << " cell mismatches, " << lr.surface_mismatch_total() << " surface mismatches\n";
+           << " cell mismatches, " << lr.surface_mismatch_total() << " surface mismatches; "
+           << lr.count(Outcome::face_tie) << " face ties excused, the farthest " << lr.max_excused_distance
+           << " m outside its cell (" << lr.max_excused_share * 100.0 << "% of its allowance)\n";
         for (std::size_t k = 0; k < kSampleKindCount; ++k) {
             os << "  " << sample_kind_name(static_cast<SampleKind>(k)) << ':';
             for (std::size_t o = 0; o < kOutcomeCount; ++o)

@@ -13,14 +13,17 @@
 // A locator agrees with the cell oracle on a point when
 //   - both say none, or its cell is the oracle's first (same_cell), or among the oracle's
 //     containing cells (other_containing: a point on a shared face), or
-//   - the disagreement is within the float predicate's tolerance (face_tie): its cell holds p
-//     within `face_slack` in parameter space by the float predicate (what the structures run),
-//     though not by the double one; or it found nothing while the oracle's cells hold p only
-//     within `face_slack` of their faces. The structures test cells with the float predicate
-//     (τ = 2^-14), the oracle with the double one (τ = 2^-30), so near a face the two may
-//     legitimately differ.
-// Anything else is a mismatch: missed (none, the oracle has a cell), wrong_cell (a cell that
-// does not contain p), spurious (a cell where the oracle has none). And against the surface
+//   - its cell does not hold p by the double predicate but p lies within the error model's
+//     stated distance of it (face_tie): accepted_distance of format/geometry/error_model.h, in
+//     metres, τ(1+2τ)²(L_u+L_v+L_w) + √3(ε+32u)S with the float predicate's τ and ε, is as far
+//     outside a cell as the float predicate the structures run may accept a point. The distance
+//     is measured in double, without the float predicate (distance_outside), and the largest
+//     excused one is reported, in metres and as a share of its allowance.
+// A miss is never excused: the float predicate's tolerance exceeds the double one's and its own
+// error, so a point the double predicate puts in a cell is one the float predicate accepts there,
+// and a structure whose stored bounds hold every such point finds it. Anything else is a
+// mismatch: missed (none, the oracle has a cell), wrong_cell (a cell that does not contain p),
+// spurious (a cell where the oracle has none). And against the surface
 // oracle, on points it judges (outside the band, votes decided): found ⟺ inside.
 #include <array>
 #include <cstdint>
@@ -61,7 +64,6 @@ struct AgreementConfig {
     double seam_width = 0.01;          // near-seam points: |y| ≤ seam_width · r_max, x > 0
     double boundary_min_offset = 1e-7; // near-boundary offsets: log-uniform in [min, max] × the quad's size
     double boundary_max_offset = 1e-1;
-    double face_slack = 2 * double(HexPredicateTraits<float>::kTau);  // parametric tolerance of a face_tie: twice the float τ
     std::size_t max_listed = 50;       // mismatches listed per locator (all are counted)
     unsigned oracle_threads = 0;       // threads of the oracles' batch queries; 0 = all
 };
@@ -128,6 +130,8 @@ struct LocatorReport {
     std::array<std::uint64_t, kSampleKindCount> surface_judged{};
     std::array<std::uint64_t, kSampleKindCount> surface_mismatches{};
     std::vector<Mismatch> listed;  // the first max_listed mismatches of either sort
+    double max_excused_distance = 0;  // metres: the farthest a face_tie lay outside its cell
+    double max_excused_share = 0;     // the largest face_tie distance over its allowance (≤ 1)
     double seconds = 0;            // wall time of the locate calls alone, one thread
     double queries_per_second = 0;
 

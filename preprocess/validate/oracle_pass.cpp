@@ -101,7 +101,9 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
         std::ostringstream summary;
         summary << lr.name << ": " << r.points << " points, agreement " << agreement_rate * 100.0 << "%, "
                 << lr.queries_per_second << " queries/s vs cell oracle " << r.cell_oracle_qps_single
-                << " queries/s (one thread each)";
+                << " queries/s (one thread each); " << lr.count(Outcome::face_tie)
+                << " face ties excused, the farthest " << lr.max_excused_distance << " m outside its cell ("
+                << lr.max_excused_share * 100.0 << "% of the error model's allowance)";
         add_validate_finding(report, "O004", summary.str());
         nlohmann::json outcomes = nlohmann::json::object();
         for (std::size_t o = 0; o < kOutcomeCount; ++o)
@@ -113,6 +115,9 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
                               {"cell_mismatches", cell_mismatches},
                               {"surface_mismatches", surface_mismatches},
                               {"outcomes", outcomes},
+                              {"excused", {{"face_ties", lr.count(Outcome::face_tie)},
+                                           {"max_distance_m", lr.max_excused_distance},
+                                           {"max_share_of_allowance", lr.max_excused_share}}},
                               {"seconds", lr.seconds},
                               {"queries_per_second", lr.queries_per_second},
                               {"mismatches", listed}});

@@ -2,6 +2,9 @@
 // locator, and catches locators that are wrong in known ways.
 #include <catch2/catch.hpp>
 
+#include "format/geometry/error_model.h"
+#include "preprocess/bounds/cell_bounds_builder.h"
+
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -153,4 +156,64 @@ TEST_CASE("agreement run counts a cell just past a shared face as a tie, not a m
     const LocatorReport& second = r.locators[1];
     CHECK(second.outcomes[kind][static_cast<std::size_t>(Outcome::other_containing)] == 1);  // on the face: 0 and 1 hold it
     CHECK(second.cell_mismatches() == 0);
+}
+
+namespace {
+
+// The bounds a bake would store without the error model's padding: the exact bounds rounded
+// outward to float32 and nothing more (format/geometry/error_model.h steps 1 to 4 left out).
+std::vector<CellBounds<float>> unpadded_bounds(const CellMeshView& mesh) {
+    std::vector<CellBounds<float>> out(mesh.hexes.size());
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
+        const CellBounds<double> exact = compute_cell_bounds(cell_corners(mesh, c));
+        CellBounds<float>& b = out[c];
+        for (int k = 0; k < 3; ++k) {
+            b.box.lo[k] = round_down(exact.box.lo[k]);
+            b.box.hi[k] = round_up(exact.box.hi[k]);
+        }
+        b.cyl_count = exact.cyl_count;
+        b.flags = exact.flags;
+        for (int i = 0; i < exact.cyl_count; ++i) {
+            const CylBox<double>& e = exact.cyl[i];
+            b.cyl[i] = {round_down(e.r_min), round_up(e.r_max), round_down(e.theta_min),
+                        std::min(round_up(e.theta_max), kCylTwoPiF), round_down(e.h_min), round_up(e.h_max)};
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("agreement run fails structures built without the error model's padding, and passes the padded ones") {
+    // The oracle judges with the double predicate and excuses no miss, so a structure whose boxes
+    // are the exact bounds, rounded but not padded for the float conversion to (r, θ, h), loses
+    // the points inside a cell by less than that conversion's error. The mesh's own vertices are
+    // such points, on the boundary of their cells, where the extreme r and θ of a cell lie; the
+    // drawn points come too.
+    std::uint64_t unpadded_misses = 0;
+    // A thin sector just past θ = 0, where the angle's absolute error is many of its ULPs, and
+    // the rotor and diffuser.
+    const CellMesh sector = cylindrical_block(1.0, 1.2, 1e-3, 0.05, 0.0, 0.1, 4, 16, 2, 0.2);
+    for (const CellMesh* mesh : {&sector, &pump_mesh(PumpPart::rotor, 0.001), &pump_mesh(PumpPart::diffuser, 0.001)}) {
+        const Setup s(*mesh);
+        AgreementConfig config;
+        config.points = 20000;
+        std::vector<SamplePoint> points = draw_agreement_points(mesh->view(), s.surface, config);
+        for (const Vec3f& v : mesh->positions) points.push_back({v, SampleKind::near_face});
+        const FourStructures padded(compute_stored_bounds(mesh->view()));
+        const FourStructures unpadded(unpadded_bounds(mesh->view()));
+        const AgreementReport good = run_agreement(s.cells, s.rays, points, padded.locators(mesh->view()), config);
+        const AgreementReport bad = run_agreement(s.cells, s.rays, points, unpadded.locators(mesh->view()), config);
+        for (const LocatorReport& lr : good.locators) {
+            INFO(lr.name);
+            CHECK(lr.cell_mismatches() == 0);
+            CHECK(lr.max_excused_share <= 1.0);
+        }
+        for (const LocatorReport& lr : bad.locators) {
+            std::cout << "without padding, " << lr.name << ": " << lr.count(Outcome::missed) << " missed of "
+                      << points.size() << "\n";
+            unpadded_misses += lr.count(Outcome::missed);
+        }
+    }
+    CHECK(unpadded_misses > 0);
 }
