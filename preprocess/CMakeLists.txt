@@ -3,8 +3,16 @@
 find_package(CGAL REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # CGAL's FindOpenMesh breaks a plain call; use the config
+# The solver formats' libraries (Debian's libhdf5-dev and libcgns-dev): HDF5 through its
+# pkg-config file, the CGNS library, which ships none, by its header and library.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
+find_library(CGNS_LIBRARY cgns REQUIRED)
+add_library(cylacc_cgns INTERFACE)
+target_include_directories(cylacc_cgns SYSTEM INTERFACE ${CGNS_INCLUDE_DIR})
+target_link_libraries(cylacc_cgns INTERFACE ${CGNS_LIBRARY} PkgConfig::HDF5)
 
-cylacc_library(cylacc_mesh       mesh       DEPS cylacc_format ZLIB::ZLIB pugixml::pugixml)
+cylacc_library(cylacc_mesh       mesh       DEPS cylacc_format ZLIB::ZLIB pugixml::pugixml PkgConfig::HDF5 cylacc_cgns)
 cylacc_library(cylacc_synthetic  synthetic  DEPS cylacc_mesh)
 cylacc_library(cylacc_bounds     bounds     DEPS cylacc_format cylacc_mesh CGAL::CGAL)  # CGAL: intervals certify validity
 cylacc_library(cylacc_structures structures DEPS cylacc_bounds)

@@ -52,6 +52,15 @@ enum VtkCellType : int {
     kVtkVoxel = 11, kVtkHexahedron = 12, kVtkWedge = 13, kVtkPyramid = 14,
 };
 
+// A periodic connection a CGNS zone declares (GridConnectivity with a Periodic_t property), as
+// the file states it: the rotation about `rotation_centre` by `rotation_angle` (one angle per
+// axis, in the file's angle unit, radians unless it says otherwise) and the translation that
+// carry the zone's interface onto its donor's.
+struct DeclaredPeriodicity {
+    std::string zone, connection, donor;
+    std::array<double, 3> rotation_centre{}, rotation_angle{}, translation{};
+};
+
 struct HexMesh {
     std::string name;                  // "rotor", or the input file's stem
     std::vector<Vec3d> vertices;       // world coordinates, double
@@ -63,6 +72,7 @@ struct HexMesh {
     // VTK_VOXEL cells are counted under 11 and appear in `hexes` reordered.
     std::map<int, std::size_t> input_cell_types;
     std::size_t skipped_cells = 0;     // non-hexahedral cells dropped by --skip-non-hex
+    std::vector<DeclaredPeriodicity> periodicity;  // reported at bake, not used yet
 
     const Field* find_field(const std::string& field_name) const {
         for (const Field& f : fields)

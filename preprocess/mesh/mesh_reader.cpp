@@ -6,8 +6,10 @@
 
 #include "format/common/error.h"
 #include "preprocess/mesh/mesh_file.h"
+#include "preprocess/mesh/cgns_reader.h"
 #include "preprocess/mesh/pvd_reader.h"
 #include "preprocess/mesh/vtk_legacy_reader.h"
+#include "preprocess/mesh/vtkhdf_reader.h"
 #include "preprocess/mesh/vtu_reader.h"
 
 namespace cylacc {
@@ -31,6 +33,10 @@ HexMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options)
     HexMesh mesh;
     if (ext == ".pvd") {
         mesh = read_pvd(path, options);
+    } else if (ext == ".vtkhdf" || ext == ".hdf") {
+        mesh = read_vtkhdf(path, options);
+    } else if (ext == ".cgns") {
+        mesh = read_cgns(path, options);
     } else if (ext == ".vtk" || ext == ".vtu") {
         std::unique_ptr<MeshFile> file = open_mesh_file(path, options);
         mesh = file->geometry();
@@ -48,7 +54,7 @@ HexMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options)
                                         }});
         }
     } else {
-        throw InputError(subject, "unsupported mesh file extension '" + ext + "' (expected .vtk, .vtu or .pvd)");
+        throw InputError(subject, "unsupported mesh file extension '" + ext + "' (expected .vtk, .vtu, .pvd, .vtkhdf, .hdf or .cgns)");
     }
     check_mesh(mesh, subject);
     return mesh;

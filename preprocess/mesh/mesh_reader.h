@@ -1,12 +1,16 @@
 #pragma once
 // Reading a hexahedral mesh from VTK files: legacy `.vtk` (unstructured grid, ASCII or binary,
 // file versions 2.x-5.1), XML `.vtu` (ascii, inline base64, appended raw or base64, zlib
-// compressed) and `.pvd` time series of such files. See docs in the readers' headers for what
-// each accepts; every malformed or hostile file ends in one InputError naming the file.
+// compressed) and `.pvd` time series of such files, VTK's HDF5 format `.vtkhdf` (static or
+// transient) and CGNS `.cgns` (structured and unstructured zones, time series). See docs in the
+// readers' headers for what each accepts; every malformed or hostile file ends in one InputError
+// naming the file.
 //
-// Point arrays: a 1-component Float32/Float64 array becomes a field of the same name; a
-// 3-component one (velocity, say) becomes the field "<name>_magnitude" when
+// Point arrays of .vtk/.vtu/.pvd: a 1-component Float32/Float64 array becomes a field of the
+// same name; a 3-component one (velocity, say) becomes the field "<name>_magnitude" when
 // `vector_magnitudes` is set, because the renderer works on scalars; others are skipped.
+// The .vtkhdf and .cgns readers hand their point and cell arrays over as they are, with their
+// centre (vertex or cell) and component count (1, 3, 6 or 9).
 #include <filesystem>
 
 #include "preprocess/mesh/hex_mesh.h"
@@ -24,7 +28,7 @@ struct ReadOptions {
     bool lazy_frames = true;
 };
 
-// Dispatches on the extension (.vtk, .vtu, .pvd; case-insensitive) and runs check_mesh on the
+// Dispatches on the extension (.vtk, .vtu, .pvd, .vtkhdf, .hdf, .cgns; case-insensitive) and runs check_mesh on the
 // result. Throws InputError(path, problem) for anything it cannot read.
 HexMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
 

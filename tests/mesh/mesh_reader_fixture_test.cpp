@@ -1,6 +1,7 @@
 // Reading files written by third-party writers (VTK's and meshio's, see data/make_fixtures.py)
 // and comparing with the sidecar the script computed from the arrays it handed the writer.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -47,9 +48,16 @@ void check_fixture(const std::string& name) {
         const bool series = values.size() > 0 && values[0].is_array();
         const std::size_t frames = series ? values.size() : 1;
         REQUIRE(f->frame_count == frames);
+        if (expected.contains("centres")) {
+            CHECK((f->centre == FieldCentre::cell ? "cell" : "vertex") == expected["centres"][field_name].get<std::string>());
+            CHECK(f->components == expected["components"][field_name].get<std::uint32_t>());
+        } else {
+            CHECK(f->centre == FieldCentre::vertex);
+            CHECK(f->components == 1);
+        }
         for (std::size_t k = 0; k < frames; ++k) {
             const auto& want = series ? values[k] : values;
-            const std::vector<float> got = f->frame(k, mesh.vertices.size());
+            const std::vector<float> got = f->frame(k, mesh.vertices.size(), mesh.hexes.size());
             REQUIRE(got.size() == want.size());
             for (std::size_t i = 0; i < got.size(); ++i) {
                 INFO("frame " << k << " point " << i);
@@ -65,6 +73,22 @@ void check_fixture(const std::string& name) {
     CHECK(mesh.skipped_cells == expected["skipped_cells"].get<std::size_t>());
     if (expected.contains("frame_times")) CHECK(mesh.frame_times == expected["frame_times"].get<std::vector<double>>());
     else CHECK(mesh.frame_times.empty());
+
+    if (expected.contains("periodicity")) {
+        const auto& periodicity = expected["periodicity"];
+        REQUIRE(mesh.periodicity.size() == periodicity.size());
+        for (std::size_t i = 0; i < periodicity.size(); ++i) {
+            const DeclaredPeriodicity& p = mesh.periodicity[i];
+            CHECK(p.zone == periodicity[i]["zone"].get<std::string>());
+            CHECK(p.connection == periodicity[i]["connection"].get<std::string>());
+            CHECK(p.donor == periodicity[i]["donor"].get<std::string>());
+            CHECK(p.rotation_centre == periodicity[i]["rotation_centre"].get<std::array<double, 3>>());
+            CHECK(p.rotation_angle == periodicity[i]["rotation_angle"].get<std::array<double, 3>>());
+            CHECK(p.translation == periodicity[i]["translation"].get<std::array<double, 3>>());
+        }
+    } else {
+        CHECK(mesh.periodicity.empty());
+    }
 
     if (expected.contains("error_without_skip"))
         test::require_input_error([&] { read_mesh(path); }, path, expected["error_without_skip"].get<std::string>());
@@ -112,6 +136,28 @@ FIXTURE_CASE("meshio_legacy_v51_binary.vtk")
 
 // A three-frame .pvd series of VTK-written frames.
 FIXTURE_CASE("series.pvd")
+
+// Solver formats (data/make_solver_fixtures.py), held to what vtkHDFReader and vtkCGNSReader
+// read from the same files: VTK's vtkHDFWriter (a transient series over a mesh written once,
+// point and cell arrays, scalars and vectors), and the CGNS library's writer (structured
+// multi-zone blocks with a periodic connection, cell-centred solutions over two time steps,
+// vertex solutions, an unstructured zone with HEXA_8, MIXED and boundary sections).
+FIXTURE_CASE("vtk_hdf_transient.vtkhdf")
+FIXTURE_CASE("cgns_structured_transient.cgns")
+FIXTURE_CASE("cgns_structured_vertex.cgns")
+FIXTURE_CASE("cgns_unstructured_mixed.cgns")
+
+TEST_CASE("vtkhdf series read eagerly gives the same frames as read lazily", "[fixture]") {
+    ReadOptions eager;
+    eager.lazy_frames = false;
+    const HexMesh a = read_mesh(fixture("vtk_hdf_transient.vtkhdf"));
+    const HexMesh b = read_mesh(fixture("vtk_hdf_transient.vtkhdf"), eager);
+    REQUIRE(a.fields.size() == b.fields.size());
+    for (std::size_t i = 0; i < a.fields.size(); ++i)
+        for (std::size_t k = 0; k < a.fields[i].frame_count; ++k)
+            CHECK(a.fields[i].frame(k, a.vertices.size(), a.hexes.size()) ==
+                  b.find_field(a.fields[i].name)->frame(k, b.vertices.size(), b.hexes.size()));
+}
 
 TEST_CASE("pvd series read eagerly gives the same frames as read lazily", "[fixture]") {
     ReadOptions eager;
