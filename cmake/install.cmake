@@ -62,7 +62,7 @@ set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_DEPENDS "mesa-vulkan-drivers | vulkan-icd, fonts-dejavu-core")
 set(CPACK_DEBIAN_TOOLS_DESCRIPTION "point location and volume rendering of hexahedral CFD meshes
-cylacc-bake bakes hexahedral meshes (VTK, VTU, PVD, a synthetic pump) into .cylacc archives with
+cylacc-bake bakes hexahedral meshes (VTK, VTU, PVD, VTKHDF, CGNS, a synthetic pump) into .cylacc archives with
 grids and BVHs built in cylindrical and Cartesian coordinates; cylacc-validate checks an archive
 from the bytes up; cylacc-render ray-casts it on a Vulkan device.")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME cylacc-dev)

@@ -12,6 +12,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libopenmesh-dev
   libembree-dev libtbb-dev libopenexr-dev libimath-dev
   zlib1g-dev libzstd-dev libxxhash-dev libpugixml-dev libpng-dev nlohmann-json3-dev
+  libhdf5-dev libcgns-dev
   libfreetype-dev fonts-dejavu-core
   catch2
   mesa-vulkan-drivers libvulkan-dev glslc glslang-tools spirv-tools vulkan-tools vulkan-validationlayers

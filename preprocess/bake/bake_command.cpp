@@ -7,6 +7,7 @@
 #include "format/common/exit_status.h"
 #include "format/common/progress.h"
 #include "preprocess/bake/archive_baker.h"
+#include "preprocess/cli/field_storage.h"
 #include "preprocess/cli/mesh_statistics.h"
 #include "preprocess/mesh/vtu_writer.h"
 #include "preprocess/structures/structure_params.h"
@@ -30,16 +31,21 @@ const ToolSpec kBake{
     .summary = "convert a hexahedral mesh into a .cylacc archive of cylindrical and Cartesian structures",
     .usage = "INPUT -o OUT.cylacc [options]",
     .description =
-        "INPUT is a mesh file (.vtk legacy ASCII or BINARY, .vtu, .pvd time series) or the built-in\n"
+        "INPUT is a mesh file (.vtk legacy ASCII or BINARY, .vtu, .pvd time series, .vtkhdf VTK HDF5\n"
+        "static or transient, .cgns structured or unstructured zones and time series) or the built-in\n"
         "synthetic centrifugal pump, synthetic:PART[:SCALE], PART one of diffuser, inlet, rotor and\n"
         "SCALE the fraction of the paper's cell counts (1 = 3.4M / 0.86M / 2.1M hexahedra). A scene\n"
         "file (--scene) may name INPUT and every option below; the command line overrides it.\n"
         "The archive holds only the structures, fields and frames asked for, and is written\n"
-        "atomically: a failed or interrupted bake leaves an existing OUT as it was.\n"
+        "atomically: a failed or interrupted bake leaves an existing OUT as it was. It stores vertex\n"
+        "scalar fields: cell-centred fields and vectors of .vtkhdf and .cgns files are named as not\n"
+        "stored. The periodicity CGNS zones declare (Periodic_t) is reported by the bake and --dry-run.\n"
         "\n"
         "Examples:\n"
         "  cylacc-bake synthetic:rotor:0.01 --dry-run          statistics of a small rotor\n"
         "  cylacc-bake pump.pvd --dry-run --json               the same as JSON, for scripts\n"
+        "  cylacc-bake rotor.cgns --dry-run                    a CGNS file's zones, fields and periodicity\n"
+        "  cylacc-bake stage.vtkhdf -o stage.cylacc --skip-non-hex  a VTKHDF series, non-hexahedra dropped\n"
         "  cylacc-bake synthetic:inlet --export-mesh inlet.vtu  write the part for ParaView\n"
         "  cylacc-bake synthetic:rotor -o rotor.cylacc --structures cyl-bvh --fields pressure --frames 0\n"
         "  cylacc-bake --scene pump.json -o pump.cylacc --stats",
@@ -136,9 +142,22 @@ int run_bake(const HexMesh& mesh, const std::string& input_text, const std::opti
     const unsigned threads = args.integer<unsigned>("--threads");
     const bool quiet = args.has("--quiet");
     const bool json = args.has("--json");
+    // Cell-centred fields and vectors are read but not stored yet: the bake names them.
+    const FieldStoragePlan storage = plan_field_storage(mesh, config.fields);
 
     if (args.has("--export-mesh")) {
-        write_vtu(mesh, args.text("--export-mesh"), VtuWriteOptions{});
+        if (storage.unstored.empty()) {
+            write_vtu(mesh, args.text("--export-mesh"), VtuWriteOptions{});
+        } else {  // the VTU writer writes vertex scalars
+            HexMesh exported;
+            exported.name = mesh.name;
+            exported.vertices = mesh.vertices;
+            exported.hexes = mesh.hexes;
+            exported.frame_times = mesh.frame_times;
+            for (const Field& f : mesh.fields)
+                if (unstorable_reason(f).empty()) exported.fields.push_back(f);
+            write_vtu(exported, args.text("--export-mesh"), VtuWriteOptions{});
+        }
         if (!json && !quiet) std::cerr << "wrote " << args.text("--export-mesh") << "\n";
     }
     if (args.has("--dry-run")) {
@@ -156,12 +175,17 @@ int run_bake(const HexMesh& mesh, const std::string& input_text, const std::opti
     bake_options.progress = !quiet;
     bake_options.strict = args.has("--strict");
     if (args.has("--export-boundary")) bake_options.export_boundary = args.text("--export-boundary");
-    const BakeReport report = bake_archive(mesh, config, bake_options, *output);
+    BakeConfig stored = config;
+    stored.fields = storage.fields;
+    const BakeReport report = bake_archive(mesh, stored, bake_options, *output);
 
     if (json) {
-        out << report.to_json().dump(2) << "\n";
+        nlohmann::json j = report.to_json();
+        j["unstored_fields"] = unstored_fields_json(storage.unstored);
+        j["periodicity"] = periodicity_json(mesh.periodicity);
+        out << j.dump(2) << "\n";
     } else {
-        if (!quiet) out << report.to_text();
+        if (!quiet) out << report.to_text() << unstored_fields_text(storage.unstored) << periodicity_text(mesh.periodicity);
         if (args.has("--stats")) print_stats_table(out, report.stats);
     }
     return kExitOk;

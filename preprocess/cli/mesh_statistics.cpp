@@ -9,6 +9,7 @@
 #include "format/common/parallel.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/bounds/seam_placement.h"
+#include "preprocess/cli/field_storage.h"
 #include "preprocess/mesh/vtk_cell_types.h"
 
 namespace cylacc {
@@ -31,7 +32,8 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
     s.hexahedra = mesh.hexes.size();
     s.input_cell_types = mesh.input_cell_types;
     s.skipped_cells = mesh.skipped_cells;
-    for (const Field& f : mesh.fields) s.fields.push_back({f.name, f.frame_count});
+    for (const Field& f : mesh.fields) s.fields.push_back({f.name, f.frame_count, f.centre, f.components});
+    s.periodicity = mesh.periodicity;
 
     std::vector<bool> used(mesh.vertices.size(), false);
     for (const Hex& h : mesh.hexes)
@@ -97,7 +99,11 @@ nlohmann::json to_json(const MeshStatistics& s) {
     nlohmann::json types = nlohmann::json::object();
     for (const auto& [type, count] : s.input_cell_types) types[cell_type_label(type)] = count;
     nlohmann::json fields = nlohmann::json::array();
-    for (const auto& f : s.fields) fields.push_back({{"name", f.name}, {"frames", f.frames}});
+    for (const auto& f : s.fields)
+        fields.push_back({{"name", f.name},
+                          {"frames", f.frames},
+                          {"centre", f.centre == FieldCentre::cell ? "cell" : "vertex"},
+                          {"components", f.components}});
     const auto vec = [](const Vec3d& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
     const CylBoxD& c = s.cylindrical_extent;
     return {
@@ -122,6 +128,7 @@ nlohmann::json to_json(const MeshStatistics& s) {
         {"seam_cells", s.seam_cells},
         {"seam_turn_degrees", s.seam_turn * 180 / std::numbers::pi},
         {"fields", fields},
+        {"periodicity", periodicity_json(s.periodicity)},
         {"seconds", s.seconds},
     };
 }
@@ -148,8 +155,13 @@ std::string to_text(const MeshStatistics& s) {
     out << "\n  inverted       " << s.inverted_cells << " (flagged: not certified valid)\n  degenerate     "
         << s.degenerate_cells << "\n  fields        ";
     if (s.fields.empty()) out << " none";
-    for (const auto& f : s.fields) out << ' ' << f.name << " (" << f.frames << " frames)";
-    out << "\n";
+    for (const auto& f : s.fields) {
+        out << ' ' << f.name << " (" << f.frames << " frames";
+        if (f.centre == FieldCentre::cell) out << ", cell-centred";
+        if (f.components != 1) out << ", " << f.components << " components";
+        out << ")";
+    }
+    out << "\n" << periodicity_text(s.periodicity);
     return out.str();
 }
 

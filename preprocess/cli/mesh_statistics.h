@@ -38,8 +38,11 @@ struct MeshStatistics {
     struct FieldInfo {
         std::string name;
         std::size_t frames = 0;
+        FieldCentre centre = FieldCentre::vertex;
+        std::uint32_t components = 1;
     };
     std::vector<FieldInfo> fields;
+    std::vector<DeclaredPeriodicity> periodicity;  // as the input declares it (CGNS Periodic_t)
     double seconds = 0;               // time to compute these statistics (bounds included)
 };
 

@@ -62,6 +62,9 @@ TEST_CASE("cylacc-bake --help teaches the input forms and exits 0") {
     const auto run = run_tool(kBake, "--help");
     CHECK(run.exit_code == 0);
     CHECK(run.out.find("synthetic:PART[:SCALE]") != std::string::npos);
+    CHECK(run.out.find(".vtkhdf VTK HDF5") != std::string::npos);
+    CHECK(run.out.find(".cgns structured or unstructured zones") != std::string::npos);
+    CHECK(run.out.find("rotor.cgns --dry-run") != std::string::npos);
     CHECK(run.out.find("--dry-run") != std::string::npos);
     CHECK(run.out.find("Examples:") != std::string::npos);
 }

@@ -1,0 +1,123 @@
+// The solver formats as a user meets them: VTKHDF and CGNS files made by third-party writers
+// (tests/mesh/data/make_solver_fixtures.py) bake, validate with the exact and oracle passes and
+// render; what the archive cannot store yet (cell-centred fields, vectors) is named, and the
+// periodicity CGNS zones declare is reported.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+#include "tests/cli/run_tool.h"
+
+using namespace cylacc::test;
+
+namespace {
+
+std::filesystem::path solver_fixture(const std::string& name) {
+    return std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/mesh/data" / name;
+}
+
+nlohmann::json sidecar(const std::string& name) {
+    return nlohmann::json::parse(slurp(solver_fixture(name + ".json")));
+}
+
+// Bakes `name`, validates it with --exact --oracle 10000, renders `field` at `frame` and checks
+// that the render's value range is the range of that frame's values as VTK's reader read them.
+void bake_validate_render(const std::string& name, const std::string& field, std::size_t frame) {
+    TempDir dir;
+    const auto archive = dir / "mesh.cylacc";
+    const auto bake = run_tool(kBake, shell_quote(solver_fixture(name)) + " -o " + shell_quote(archive) + " --quiet");
+    INFO(bake.err);
+    REQUIRE(bake.exit_code == 0);
+
+    const auto validate = run_tool(kValidate, shell_quote(archive) + " --exact --oracle 10000 --json");
+    INFO(validate.out << validate.err);
+    REQUIRE(validate.exit_code == 0);
+    const auto v = nlohmann::json::parse(validate.out);
+    CHECK(v["ok"] == true);
+    CHECK(v["details"]["exact"]["violations"] == 0);
+    CHECK(v["details"]["oracle"]["structures"].size() == 8);
+    for (const auto& s : v["details"]["oracle"]["structures"]) {
+        CHECK(s["cell_mismatches"] == 0);
+        CHECK(s["surface_mismatches"] == 0);
+    }
+
+    const auto report = dir / "render.json";
+    const auto render = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "r.exr") + " --png " +
+                                              shell_quote(dir / "r.png") + " --json " + shell_quote(report) +
+                                              " --size 48x32 --field " + field + " --frame " + std::to_string(frame));
+    INFO(render.err);
+    REQUIRE(render.exit_code == 0);
+    CHECK(slurp(dir / "r.png").substr(1, 3) == "PNG");
+    const auto r = nlohmann::json::parse(slurp(report));
+    CHECK(r["field"] == field);
+    CHECK(r["frame"] == frame);
+    const auto values = sidecar(name)["fields"][field][frame].get<std::vector<float>>();
+    CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
+    CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
+}
+
+}  // namespace
+
+TEST_CASE("a transient VTKHDF file from vtkHDFWriter bakes, validates --exact --oracle and renders its point fields") {
+    bake_validate_render("vtk_hdf_transient.vtkhdf", "temperature", 1);
+    bake_validate_render("vtk_hdf_transient.vtkhdf", "pressure", 2);
+}
+
+TEST_CASE("a multi-zone structured CGNS file bakes, validates --exact --oracle and renders its vertex solution") {
+    bake_validate_render("cgns_structured_vertex.cgns", "Temperature", 0);
+    bake_validate_render("cgns_structured_vertex.cgns", "Pressure", 0);
+}
+
+TEST_CASE("cylacc-bake names the cell-centred and vector fields it does not store, and reports CGNS periodicity") {
+    TempDir dir;
+    const auto input = shell_quote(solver_fixture("cgns_structured_transient.cgns"));
+    const auto dry = run_tool(kBake, input + " --dry-run --json");
+    INFO(dry.err);
+    REQUIRE(dry.exit_code == 0);
+    const auto d = nlohmann::json::parse(dry.out);
+    REQUIRE(d["fields"].size() == 2);
+    CHECK(d["fields"][0] == nlohmann::json({{"name", "Pressure"}, {"frames", 2}, {"centre", "cell"}, {"components", 1}}));
+    CHECK(d["fields"][1] == nlohmann::json({{"name", "Velocity"}, {"frames", 2}, {"centre", "cell"}, {"components", 3}}));
+    const auto expected = sidecar("cgns_structured_transient.cgns")["periodicity"];
+    CHECK(d["periodicity"] == expected);
+    CHECK(d["hexahedra"] == 16);
+
+    const auto archive = dir / "rotor.cylacc";
+    const auto bake = run_tool(kBake, input + " -o " + shell_quote(archive) + " --json");
+    INFO(bake.err);
+    REQUIRE(bake.exit_code == 0);
+    const auto b = nlohmann::json::parse(bake.out);
+    CHECK(b["unstored_fields"] == nlohmann::json::array({{{"name", "Pressure"}, {"reason", "cell-centred"}},
+                                                         {{"name", "Velocity"}, {"reason", "cell-centred, 3 components"}}}));
+    CHECK(b["periodicity"] == expected);
+    CHECK(std::none_of(b["sections"].begin(), b["sections"].end(),
+                       [](const nlohmann::json& s) { return s["kind"] == "field_values"; }));
+    CHECK(run_tool(kValidate, shell_quote(archive)).exit_code == 0);
+
+    const auto text = run_tool(kBake, input + " -o " + shell_quote(dir / "text.cylacc"));
+    CHECK(text.exit_code == 0);
+    CHECK(text.out.find("fields not stored (archives hold vertex scalar fields so far): Pressure (cell-centred), "
+                        "Velocity (cell-centred, 3 components)") != std::string::npos);
+    CHECK(text.out.find("periodic       zone 'blade_1' to 'blade_2' (Periodic_blade_1): rotation (0, 0, 0.698132)") !=
+          std::string::npos);
+
+    const auto asked = run_tool(kBake, input + " -o " + shell_quote(dir / "asked.cylacc") + " --fields Velocity");
+    CHECK(asked.exit_code == 1);
+    CHECK(asked.err.find("--fields: field 'Velocity' is cell-centred, 3 components") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir / "asked.cylacc"));
+}
+
+TEST_CASE("cylacc-bake reads a CGNS zone with mixed sections only with --skip-non-hex, as it reads VTK files") {
+    const auto input = shell_quote(solver_fixture("cgns_unstructured_mixed.cgns"));
+    const auto refused = run_tool(kBake, input + " --dry-run");
+    CHECK(refused.exit_code == 1);
+    CHECK(refused.err.find("1 cell is not hexahedra: 1 VTK_WEDGE (13); use --skip-non-hex to drop them") != std::string::npos);
+    const auto dry = run_tool(kBake, input + " --dry-run --json --skip-non-hex");
+    INFO(dry.err);
+    REQUIRE(dry.exit_code == 0);
+    const auto d = nlohmann::json::parse(dry.out);
+    CHECK(d["hexahedra"] == 3);
+    CHECK(d["skipped_cells"] == 1);
+    CHECK(d["input_cell_types"]["VTK_WEDGE"] == 1);
+}
