@@ -115,7 +115,7 @@ public:
         if (!std::filesystem::is_regular_file(path, ec)) fail("cannot open: no such file");
         file_bytes_ = std::filesystem::file_size(path, ec);
         int file_type = 0;
-        if (cg_is_cgns(subject_.c_str(), &file_type) != CG_OK) fail("is not a CGNS file");
+        if (cg_is_cgns(subject_.c_str(), &file_type) != CG_OK) fail("is not a CGNS file (or is truncated or damaged)");
         if (cg_open(subject_.c_str(), CG_MODE_READ, &fn_) != CG_OK) {
             fn_ = -1;
             fail(std::string("the CGNS library cannot open the file (") + cg_get_error() + ")");

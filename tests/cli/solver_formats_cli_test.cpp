@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <utility>
 
 #include "tests/cli/run_tool.h"
 
@@ -120,4 +122,21 @@ TEST_CASE("cylacc-bake reads a CGNS zone with mixed sections only with --skip-no
     CHECK(d["hexahedra"] == 3);
     CHECK(d["skipped_cells"] == 1);
     CHECK(d["input_cell_types"]["VTK_WEDGE"] == 1);
+}
+
+TEST_CASE("cylacc-bake on a truncated VTKHDF or CGNS file prints one line naming it, exits 1 and writes nothing") {
+    TempDir dir;
+    for (const auto& [name, problem] : {std::pair<std::string, std::string>{"vtk_hdf_transient.vtkhdf", "HDF5 cannot open the file (truncated or damaged)"},
+                                        {"cgns_structured_transient.cgns", "is not a CGNS file (or is truncated or damaged)"}}) {
+        const std::string bytes = slurp(solver_fixture(name));
+        const auto cut = dir / ("cut_" + name);
+        std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+        const auto out = dir / "out.cylacc";
+        const auto run = run_tool(kBake, shell_quote(cut) + " -o " + shell_quote(out));
+        INFO(run.err);
+        CHECK(run.exit_code == 1);
+        CHECK(run.err == "cylacc-bake: error: " + cut.string() + ": " + problem + "\n");
+        CHECK(run.out.empty());
+        CHECK(!std::filesystem::exists(out));
+    }
 }
