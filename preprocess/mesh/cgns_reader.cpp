@@ -607,6 +607,8 @@ private:
         if (any_pointers) {
             frames = times->size();
             mesh.frame_times = *times;
+        } else if (times && times->size() == 1) {
+            mesh.frame_times = *times;  // one step, as a file of a one-file-per-step series has
         }
         for (std::size_t z = 0; z < zones_.size(); ++z) {
             solutions[z].resize(frames);
@@ -695,7 +697,9 @@ private:
 
 }  // namespace
 
-HexMesh read_cgns(const std::filesystem::path& path, const ReadOptions& options) {
+namespace {
+
+HexMesh read_one_cgns(const std::filesystem::path& path, const ReadOptions& options) {
     // The CGNS library keeps its open files and its error message in globals and stores through
     // HDF5, which is not thread-safe either: one reader at a time, under HDF5's lock.
     std::lock_guard lock(hdf5_lock());
@@ -703,6 +707,92 @@ HexMesh read_cgns(const std::filesystem::path& path, const ReadOptions& options)
     HexMesh mesh = file.read();
     mesh.name = path.stem().string();
     return mesh;
+}
+
+// The files a pattern with one '*' in its file name matches, ordered by what the '*' stands
+// for: as numbers when every match is digits (step_9 before step_10), as text otherwise.
+std::vector<std::filesystem::path> series_files(const std::filesystem::path& pattern) {
+    const std::string name = pattern.filename().string();
+    const std::size_t star = name.find('*');
+    if (name.find('*', star + 1) != std::string::npos)
+        throw InputError(pattern.string(), "a file series pattern has one '*', in the file name");
+    const std::string prefix = name.substr(0, star), suffix = name.substr(star + 1);
+    const std::filesystem::path dir = pattern.has_parent_path() ? pattern.parent_path() : ".";
+    std::vector<std::pair<std::string, std::filesystem::path>> matches;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string n = entry.path().filename().string();
+        if (n.size() < prefix.size() + suffix.size() || !n.starts_with(prefix) || !n.ends_with(suffix)) continue;
+        matches.emplace_back(n.substr(prefix.size(), n.size() - prefix.size() - suffix.size()), entry.path());
+    }
+    if (ec) throw InputError(pattern.string(), "cannot list the folder " + dir.string() + " (" + ec.message() + ")");
+    if (matches.empty()) throw InputError(pattern.string(), "no file matches the pattern");
+    const bool numeric = std::all_of(matches.begin(), matches.end(), [](const auto& m) {
+        return !m.first.empty() && m.first.size() < 19 &&
+               std::all_of(m.first.begin(), m.first.end(), [](char c) { return c >= '0' && c <= '9'; });
+    });
+    std::sort(matches.begin(), matches.end(), [numeric](const auto& a, const auto& b) {
+        return numeric ? std::stoll(a.first) < std::stoll(b.first) : a.first < b.first;
+    });
+    std::vector<std::filesystem::path> files;
+    for (const auto& m : matches) files.push_back(m.second);
+    return files;
+}
+
+// One file per time step: every file must hold the mesh of the first and the same fields; their
+// frames follow one another, at the times the files' BaseIterativeData give, else at the
+// files' step numbers.
+HexMesh read_cgns_series(const std::filesystem::path& pattern, const ReadOptions& options) {
+    const std::vector<std::filesystem::path> files = series_files(pattern);
+    HexMesh mesh = read_one_cgns(files[0], options);
+    std::string stem = pattern.stem().string();
+    stem = stem.substr(0, stem.find('*'));
+    while (!stem.empty() && (stem.back() == '_' || stem.back() == '-' || stem.back() == '.')) stem.pop_back();
+    mesh.name = stem.empty() ? files[0].stem().string() : stem;
+    if (files.size() == 1) return mesh;
+
+    std::vector<HexMesh> steps;
+    for (std::size_t k = 1; k < files.size(); ++k) {
+        HexMesh step = read_one_cgns(files[k], options);
+        const std::string subject = files[k].string();
+        if (step.vertices != mesh.vertices || step.hexes != mesh.hexes)
+            throw InputError(subject, "has another mesh than " + files[0].string() +
+                                          "; a series of files must share one mesh");
+        for (const Field& f : mesh.fields) {
+            const Field* g = step.find_field(f.name);
+            if (!g || g->centre != f.centre || g->components != f.components)
+                throw InputError(subject, "lacks the field '" + f.name + "' that " + files[0].string() + " has");
+        }
+        if (step.fields.size() != mesh.fields.size())
+            throw InputError(subject, "has other fields than " + files[0].string());
+        steps.push_back(std::move(step));
+    }
+    std::vector<double> times;
+    const auto add_times = [&times](const HexMesh& m, std::size_t frames) {
+        for (std::size_t k = 0; k < frames; ++k)
+            times.push_back(k < m.frame_times.size() ? m.frame_times[k] : static_cast<double>(times.size()));
+    };
+    const std::size_t frames_per_file = mesh.fields.empty() ? 1 : mesh.fields[0].frame_count;
+    add_times(mesh, frames_per_file);
+    for (const HexMesh& step : steps) add_times(step, frames_per_file);
+    for (Field& f : mesh.fields) {
+        std::vector<FrameReader> readers{f.read};
+        for (const HexMesh& step : steps) readers.push_back(step.find_field(f.name)->read);
+        const std::size_t per_file = f.frame_count;
+        f.frame_count = per_file * readers.size();
+        f.read = [readers, per_file](std::size_t frame, std::span<float> out) {
+            readers.at(frame / per_file)(frame % per_file, out);
+        };
+    }
+    mesh.frame_times = times;
+    return mesh;
+}
+
+}  // namespace
+
+HexMesh read_cgns(const std::filesystem::path& path, const ReadOptions& options) {
+    if (path.filename().string().find('*') != std::string::npos) return read_cgns_series(path, options);
+    return read_one_cgns(path, options);
 }
 
 }  // namespace cylacc

@@ -14,7 +14,9 @@
 // Time series: BaseIterativeData's TimeValues with each zone's ZoneIterativeData
 // FlowSolutionPointers naming the solution of each step; without them every solution is read
 // as one frame. The periodic connections zones declare (Periodic_t) go to HexMesh::periodicity.
-// Solutions with rind planes or point lists are refused. Every frame is read at once.
+// One file per time step: a path whose file name has one '*' (rotor_*.cgns) reads the files
+// it matches, ordered by the number the '*' stands for, as frames of one series over the mesh of
+// the first. Solutions with rind planes or point lists are refused. Every frame is read at once.
 #include <filesystem>
 
 #include "preprocess/mesh/hex_mesh.h"

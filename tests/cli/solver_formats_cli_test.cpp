@@ -25,7 +25,8 @@ nlohmann::json sidecar(const std::string& name) {
 
 // Bakes `name`, validates it with --exact --oracle 10000, renders `field` at `frame` and checks
 // that the render's value range is the range of that frame's values as VTK's reader read them.
-void bake_validate_render(const std::string& name, const std::string& field, std::size_t frame) {
+void bake_validate_render(const std::string& name, const std::string& field, std::size_t frame,
+                          const std::string& sidecar_name = "") {
     TempDir dir;
     const auto archive = dir / "mesh.cylacc";
     const auto bake = run_tool(kBake, shell_quote(solver_fixture(name)) + " -o " + shell_quote(archive) + " --quiet");
@@ -54,7 +55,7 @@ void bake_validate_render(const std::string& name, const std::string& field, std
     const auto r = nlohmann::json::parse(slurp(report));
     CHECK(r["field"] == field);
     CHECK(r["frame"] == frame);
-    const auto values = sidecar(name)["fields"][field][frame].get<std::vector<float>>();
+    const auto values = sidecar(sidecar_name.empty() ? name : sidecar_name)["fields"][field][frame].get<std::vector<float>>();
     CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
     CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
 }
@@ -69,6 +70,11 @@ TEST_CASE("a transient VTKHDF file from vtkHDFWriter bakes, validates --exact --
 TEST_CASE("a multi-zone structured CGNS file bakes, validates --exact --oracle and renders its vertex solution") {
     bake_validate_render("cgns_structured_vertex.cgns", "Temperature", 0);
     bake_validate_render("cgns_structured_vertex.cgns", "Pressure", 0);
+}
+
+TEST_CASE("a CGNS series of one file per step bakes its frames in step order, validates and renders") {
+    bake_validate_render("cgns_series_*.cgns", "Temperature", 1, "cgns_series_STAR.cgns");
+    bake_validate_render("cgns_series_*.cgns", "Pressure", 0, "cgns_series_STAR.cgns");
 }
 
 TEST_CASE("cylacc-bake names the cell-centred and vector fields it does not store, and reports CGNS periodicity") {

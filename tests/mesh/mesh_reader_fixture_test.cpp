@@ -16,9 +16,10 @@ using cylacc::test::fixture;
 
 namespace {
 
-void check_fixture(const std::string& name) {
+// `sidecar`: the sidecar's name when it is not NAME.json.
+void check_fixture(const std::string& name, const std::string& sidecar = "") {
     const auto path = fixture(name);
-    const nlohmann::json expected = nlohmann::json::parse(test::slurp(fixture(name + ".json")));
+    const nlohmann::json expected = nlohmann::json::parse(test::slurp(fixture(sidecar.empty() ? name + ".json" : sidecar)));
     ReadOptions options;
     if (expected.contains("read_options")) options.skip_non_hex = expected["read_options"].value("skip_non_hex", false);
     const HexMesh mesh = read_mesh(path, options);
@@ -146,6 +147,11 @@ FIXTURE_CASE("vtk_hdf_transient.vtkhdf")
 FIXTURE_CASE("cgns_structured_transient.cgns")
 FIXTURE_CASE("cgns_structured_vertex.cgns")
 FIXTURE_CASE("cgns_unstructured_mixed.cgns")
+
+TEST_CASE("fixture cgns_series_*.cgns: one CGNS file per step, in step order", "[fixture]") {
+    // cgns_series_9.cgns and cgns_series_10.cgns: step 9 first, though "10" sorts before "9".
+    check_fixture("cgns_series_*.cgns", "cgns_series_STAR.cgns.json");
+}
 
 TEST_CASE("vtkhdf series read eagerly gives the same frames as read lazily", "[fixture]") {
     ReadOptions eager;

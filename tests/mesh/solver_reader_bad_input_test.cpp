@@ -239,6 +239,19 @@ TEST_CASE("cgns: solutions of the wrong size, missing or misnamed", "[bad-input]
                       "BaseIterativeData/TimeValues holds a non-finite time");
 }
 
+TEST_CASE("cgns series: no match, another mesh or other fields in a later file", "[bad-input]") {
+    ScratchDir dir("cgns_series");
+    require_input_error([&] { read_mesh(dir / "none_*.cgns"); }, dir / "none_*.cgns", "no file matches the pattern");
+    require_input_error([&] { read_mesh(dir / "a_*_*.cgns"); }, dir / "a_*_*.cgns", "one '*'");
+    std::filesystem::copy_file(fixture("cgns_series_9.cgns"), dir / "s_9.cgns");
+    std::filesystem::copy_file(fixture("cgns_structured_vertex.cgns"), dir / "s_10.cgns");
+    require_input_error([&] { read_mesh(dir / "s_*.cgns"); }, dir / "s_10.cgns", "lacks the field 'Density' that");
+    const auto moved = edited_copy(dir, "cgns_series_10.cgns",
+                                   [](hid_t f) { set_value(f, "/Rotor/blade_1/GridCoordinates/CoordinateX/ data", 0, 0.5); });
+    std::filesystem::rename(moved, dir / "s_10.cgns");
+    require_input_error([&] { read_mesh(dir / "s_*.cgns"); }, dir / "s_10.cgns", "has another mesh than");
+}
+
 // Every prefix truncation of every solver fixture, and byte flips in their array data: a mesh
 // or an InputError, nothing else (run under the sanitizer build to catch memory errors too).
 TEST_CASE("damaged VTKHDF and CGNS fixtures give InputError or a mesh, never anything else", "[bad-input]") {

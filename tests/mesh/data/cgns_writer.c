@@ -8,6 +8,10 @@
  *      FlowSolution at CellCenter: Pressure (double), VelocityX/Y/Z (float), CellRank (integer).
  *  cgns_structured_vertex.cgns  the same two zones, one FlowSolution at Vertex: Pressure (double),
  *      Temperature (float).
+ *  cgns_series_9.cgns, cgns_series_10.cgns  one file per time step (numbered so that their text
+ *      order is not their step order): the two zones, each file a FlowSolution at Vertex
+ *      (Pressure, Temperature) and one at CellCenter (Density), and BaseIterativeData with the
+ *      file's one time.
  *  cgns_unstructured_mixed.cgns  one unstructured zone: a HEXA_8 section of 2 cells, a MIXED
  *      section of a hexahedron and a wedge, and a QUAD_4 boundary section; Pressure at the
  *      vertices and Density at the cell centres.
@@ -78,14 +82,14 @@ static void cell_solution(int fn, int base, int zone, int zone_index, int cells,
     free(rank);
 }
 
-static void vertex_solution(int fn, int base, int zone, int zone_index, int vertices) {
+static void vertex_solution(int fn, int base, int zone, int zone_index, int vertices, int step) {
     int sol, f;
     CHECK(cg_sol_write(fn, base, zone, "FlowSolution", CGNS_ENUMV(Vertex), &sol));
     double* p = malloc(sizeof(double) * vertices);
     float* t = malloc(sizeof(float) * vertices);
     for (int v = 0; v < vertices; ++v) {
-        p[v] = 2.0e5 + v / 3.0 + 100.0 * zone_index;
-        t[v] = (float)(288.15 + v / 11.0 - zone_index);
+        p[v] = 2.0e5 + v / 3.0 + 100.0 * zone_index + 7.0 * step;
+        t[v] = (float)(288.15 + v / 11.0 - zone_index + sqrt(3.0) * step);
     }
     CHECK(cg_field_write(fn, base, zone, sol, CGNS_ENUMV(RealDouble), "Pressure", p, &f));
     CHECK(cg_field_write(fn, base, zone, sol, CGNS_ENUMV(RealSingle), "Temperature", t, &f));
@@ -151,8 +155,32 @@ static void structured_vertex(const char* dir) {
     CHECK(cg_open(path, CG_MODE_WRITE, &fn));
     CHECK(cg_base_write(fn, "Rotor", 3, 3, &base));
     sector(fn, base, zones);
-    vertex_solution(fn, base, zones[0], 0, 4 * 3 * 3);
-    vertex_solution(fn, base, zones[1], 1, 3 * 3 * 2);
+    vertex_solution(fn, base, zones[0], 0, 4 * 3 * 3, 0);
+    vertex_solution(fn, base, zones[1], 1, 3 * 3 * 2, 0);
+    CHECK(cg_close(fn));
+}
+
+static void series_step(const char* dir, int step) {
+    char path[4096];
+    snprintf(path, sizeof path, "%s/cgns_series_%d.cgns", dir, step);
+    int fn, base, zones[2], sol, f;
+    CHECK(cg_open(path, CG_MODE_WRITE, &fn));
+    CHECK(cg_base_write(fn, "Rotor", 3, 3, &base));
+    CHECK(cg_simulation_type_write(fn, base, CGNS_ENUMV(TimeAccurate)));
+    sector(fn, base, zones);
+    const int vertices[2] = {4 * 3 * 3, 3 * 3 * 2}, cells[2] = {3 * 2 * 2, 2 * 2 * 1};
+    for (int z = 0; z < 2; ++z) {
+        vertex_solution(fn, base, zones[z], z, vertices[z], step);
+        double rho[12];
+        for (int c = 0; c < cells[z]; ++c) rho[c] = 1.225 + c / 9.0 + step / 7.0 + z;
+        CHECK(cg_sol_write(fn, base, zones[z], "CellSolution", CGNS_ENUMV(CellCenter), &sol));
+        CHECK(cg_field_write(fn, base, zones[z], sol, CGNS_ENUMV(RealDouble), "Density", rho, &f));
+    }
+    const double time = 0.25 * step;
+    CHECK(cg_biter_write(fn, base, "TimeIterValues", 1));
+    CHECK(cg_goto(fn, base, "BaseIterativeData_t", 1, "end"));
+    cgsize_t one = 1;
+    CHECK(cg_array_write("TimeValues", CGNS_ENUMV(RealDouble), 1, &one, &time));
     CHECK(cg_close(fn));
 }
 
@@ -208,6 +236,8 @@ int main(int argc, char** argv) {
     }
     structured_transient(argv[1]);
     structured_vertex(argv[1]);
+    series_step(argv[1], 9);
+    series_step(argv[1], 10);
     unstructured_mixed(argv[1]);
     return 0;
 }

@@ -228,6 +228,25 @@ def make_cgns():
         write_json(path, expected)
         print("wrote", name, os.path.getsize(path), "bytes")
 
+    # One file per step: VTK reads each alone; the series' sidecar holds their frames in step
+    # order, under the pattern that names them.
+    frames, times = [], []
+    for step in (9, 10):
+        reader = vtkCGNSReader()
+        reader.SetFileName(os.path.join(HERE, "cgns_series_%d.cgns" % step))
+        reader.UpdateInformation()
+        reader.EnableAllPointArrays()
+        reader.EnableAllCellArrays()
+        t = [float(x) for x in reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS())]
+        assert len(t) == 1
+        reader.UpdateTimeStep(t[0])
+        frames.append(vtk_cgns_blocks(reader))
+        times += t
+    expected = unstructured_sidecar(frames, times, 2)
+    expected["periodicity"] = SECTOR_PERIODICITY
+    write_json(os.path.join(HERE, "cgns_series_STAR.cgns"), expected)
+    print("wrote cgns_series_STAR.cgns.json for cgns_series_*.cgns")
+
 
 def main():
     make_vtkhdf()
