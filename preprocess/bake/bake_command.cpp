@@ -32,7 +32,8 @@ const ToolSpec kBake{
     .usage = "INPUT -o OUT.cylacc [options]",
     .description =
         "INPUT is a mesh file (.vtk legacy ASCII or BINARY, .vtu, .pvd time series, .vtkhdf VTK HDF5\n"
-        "static or transient, .cgns structured or unstructured zones and time series) or the built-in\n"
+        "static or transient, .cgns structured or unstructured zones and time series; a quoted\n"
+        "'rotor_*.cgns' reads one CGNS file per step, in the order of their numbers) or the built-in\n"
         "synthetic centrifugal pump, synthetic:PART[:SCALE], PART one of diffuser, inlet, rotor and\n"
         "SCALE the fraction of the paper's cell counts (1 = 3.4M / 0.86M / 2.1M hexahedra). A scene\n"
         "file (--scene) may name INPUT and every option below; the command line overrides it.\n"
