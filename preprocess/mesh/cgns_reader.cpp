@@ -164,6 +164,12 @@ private:
             fail(what + " declares " + std::to_string(values) + " values, more than the file's " +
                  std::to_string(file_bytes_) + " bytes can hold");
     }
+    // a * b, checked against the budget without overflowing.
+    std::uint64_t budgeted_product(std::uint64_t a, std::uint64_t b, const std::string& what) const {
+        if (b != 0 && a > (kMaxExpansion * file_bytes_ + 4096) / b)
+            fail(what + " declares more values than the file's " + std::to_string(file_bytes_) + " bytes can hold");
+        return a * b;
+    }
 
     // ---- zones, coordinates and cells
 
@@ -190,9 +196,8 @@ private:
                         fail(zone_text(zone) + " has " + std::to_string(size[k]) + " vertices along index " +
                              std::to_string(k + 1) + "; a block needs at least 2");
                     zone.vertex_dims[static_cast<std::size_t>(k)] = static_cast<std::uint64_t>(size[k]);
-                    zone.vertex_count *= static_cast<std::uint64_t>(size[k]);  // < 2^93: each size < 2^31
-                    zone.cell_count *= static_cast<std::uint64_t>(size[k] - 1);
-                    check_budget(zone.vertex_count, zone_text(zone));
+                    zone.vertex_count = budgeted_product(zone.vertex_count, static_cast<std::uint64_t>(size[k]), zone_text(zone));
+                    zone.cell_count *= static_cast<std::uint64_t>(size[k] - 1);  // below vertex_count
                 }
             } else {
                 if (size[0] < 1 || size[1] < 0) fail(zone_text(zone) + " declares " + std::to_string(size[0]) +
@@ -235,7 +240,7 @@ private:
         std::uint64_t values = 1;
         for (int k = 0; k < rank; ++k) {
             if (dims[k] < 0) fail(what + " has a negative dimension");
-            values *= static_cast<std::uint64_t>(dims[k]);  // < 2^93: rank <= 3, dims < 2^31
+            values = budgeted_product(values, static_cast<std::uint64_t>(dims[k]), what);
         }
         if (values != expected)
             fail(what + " holds " + std::to_string(values) + " values where " + std::to_string(expected) + " are expected");

@@ -18,7 +18,8 @@ constexpr std::uint64_t kMaxValues = std::uint64_t{1} << 40;
 // make the reader allocate memory for data the file does not hold.
 constexpr std::uint64_t kMaxExpansion = 1100;
 
-// Switches HDF5's automatic error-stack printing off for this thread, once per call site use.
+// Switches HDF5's automatic error-stack printing off for the calling thread, so that a failed
+// call prints nothing and the reader's one InputError line is all the user sees.
 void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 std::string where(const std::string& path) { return "'" + path + "'"; }

@@ -135,9 +135,9 @@ private:
             const std::string part = "part " + std::to_string(p);
 
             const std::size_t vertex_shift = g.mesh.vertices.size();
+            if (file_->shape(kRoot + "/Points").columns() != 3) fail("/VTKHDF/Points does not have 3 columns");
             const auto xyz = file_->read_doubles(kRoot + "/Points", static_cast<std::uint64_t>(points),
                                                  static_cast<std::uint64_t>(np));
-            if (file_->shape(kRoot + "/Points").columns() != 3) fail("/VTKHDF/Points does not have 3 columns");
             for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) g.mesh.vertices.push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
 
             // Offsets holds NumberOfCells + 1 entries per part, hence the part index in its row.

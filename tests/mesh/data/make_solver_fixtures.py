@@ -8,7 +8,9 @@ library's own mid-level API, since neither VTK's wheel nor meshio nor Debian's c
 offer a CGNS writer that makes structured multi-zone files with cell-centred solutions).
   .venv/bin/python tests/mesh/data/make_solver_fixtures.py
 
-Every fixture FILE gets FILE.json, holding what a correct reader must return:
+Every fixture FILE gets FILE.json (the series cgns_series_9.cgns, cgns_series_10.cgns, read through
+the pattern cgns_series_*.cgns, gets cgns_series_STAR.cgns.json), holding what a correct reader
+must return:
   points            [[x, y, z], ...] in double, zones (blocks) one after the other
   hexes             [[8 vertex ids], ...] in VTK_HEXAHEDRON order, as VTK's reader makes them
   fields            {name: [[frame 0 values], [frame 1 values], ...]}, the components of a
@@ -18,7 +20,7 @@ Every fixture FILE gets FILE.json, holding what a correct reader must return:
   frame_times       one per frame (time series only);  input_cell_types  {"vtk type id": count}
   skipped_cells     cells that are not hexahedra, dropped with read_options.skip_non_hex
   error_without_skip  what reading without skip_non_hex must say
-  zones             zones (blocks) merged into the mesh
+  zones             zones (blocks) merged into the mesh (for people; no test reads it)
   periodicity       (CGNS) the periodic connections the writer declared, as cgns_writer.c wrote them
 """
 import json
