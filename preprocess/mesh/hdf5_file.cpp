@@ -170,6 +170,7 @@ Hdf5File::DatasetShape Hdf5File::shape(const std::string& path) const {
 template <class T>
 void Hdf5File::read_rows(const std::string& path, H5NumberClass expect, hid_t memory_type, std::uint64_t first,
                          std::uint64_t count, std::vector<T>& out) const {
+    silence_hdf5();  // a lazy field's frames may be read on another thread than the file was opened on
     const DatasetShape s = shape(path);
     if (s.number_class != expect)
         throw InputError(subject_, "dataset " + where(path) + " holds " +
