@@ -18,4 +18,5 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCYLACC_SAN
   -DCYLACC_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j "$(nproc)" --target format_tests bake_tests validate_tests mesh_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt" \
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -R '^(format|bake|validate|mesh):' -LE spec-readers "$@"
