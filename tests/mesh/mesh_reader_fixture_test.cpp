@@ -140,10 +140,11 @@ FIXTURE_CASE("series.pvd")
 
 // Solver formats (data/make_solver_fixtures.py), held to what vtkHDFReader and vtkCGNSReader
 // read from the same files: VTK's vtkHDFWriter (a transient series over a mesh written once,
-// point and cell arrays, scalars and vectors), and the CGNS library's writer (structured
+// point and cell arrays, scalars and vectors; a static file of two parts), and the CGNS library's writer (structured
 // multi-zone blocks with a periodic connection, cell-centred solutions over two time steps,
 // vertex solutions, an unstructured zone with HEXA_8, MIXED and boundary sections).
 FIXTURE_CASE("vtk_hdf_transient.vtkhdf")
+FIXTURE_CASE("vtk_hdf_partitioned.vtkhdf")  // two parts, the second with a wedge
 FIXTURE_CASE("cgns_structured_transient.cgns")
 FIXTURE_CASE("cgns_structured_vertex.cgns")
 FIXTURE_CASE("cgns_unstructured_mixed.cgns")

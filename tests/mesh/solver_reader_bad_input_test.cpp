@@ -181,6 +181,13 @@ TEST_CASE("vtkhdf: a dataset declaring far more than the file stores is refused 
                       "dataset '/VTKHDF/Connectivity' declares 549755813888 bytes but stores only 0");
 }
 
+TEST_CASE("vtkhdf: a connectivity id of one part may not reach into another", "[bad-input]") {
+    // Part 1's points are numbered from 0 within the part: 20 is past its 18, though the merged
+    // mesh has 30 points.
+    expect_edit_error("vtkhdf_part", "vtk_hdf_partitioned.vtkhdf", [](hid_t f) { set_value(f, "/VTKHDF/Connectivity", 16, 20); },
+                      "part 1's connectivity id 0 is point 20, but the part has 18 points", {.skip_non_hex = true});
+}
+
 TEST_CASE("vtkhdf: a step with another mesh is refused", "[bad-input]") {
     // Step 2 says its points start one row further: the mesh would move.
     expect_edit_error("vtkhdf_moving", kHdf,
@@ -258,7 +265,8 @@ TEST_CASE("damaged VTKHDF and CGNS fixtures give InputError or a mesh, never any
     ScratchDir dir("solver_damage");
     std::mt19937 rng(2024);
     std::size_t errors = 0, reads = 0;
-    for (const std::string& name : {kHdf, kStructured, kUnstructured, std::string("cgns_structured_vertex.cgns")}) {
+    for (const std::string& name : {kHdf, std::string("vtk_hdf_partitioned.vtkhdf"), kStructured, kUnstructured,
+                                    std::string("cgns_structured_vertex.cgns")}) {
         const std::string bytes = test::slurp(fixture(name));
         const auto path = dir / name;
         auto attempt = [&](const std::string& content) {

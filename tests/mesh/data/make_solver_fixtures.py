@@ -33,7 +33,7 @@ import numpy as np
 from vtkmodules.util import numpy_support as ns
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, vtkUnstructuredGrid
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_WEDGE, vtkPartitionedDataSet, vtkUnstructuredGrid
 from vtkmodules.vtkIOCGNSReader import vtkCGNSReader
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
 from vtkmodules.vtkIOHDF import vtkHDFReader, vtkHDFWriter
@@ -182,6 +182,56 @@ def make_vtkhdf():
     print("wrote", name, os.path.getsize(path), "bytes")
 
 
+def make_vtkhdf_partitioned():
+    """A static file of two parts (a vtkPartitionedDataSet), the second with a wedge on top."""
+    name = "vtk_hdf_partitioned.vtkhdf"
+    path = os.path.join(HERE, name)
+    parts = vtkPartitionedDataSet()
+    for p in range(2):
+        pts, hexes = sheared_block(2 + p, 1, 1)
+        pts[:, 0] += 5.0 * p
+        if p == 1:
+            pts = np.vstack([pts, [[pts[4][0], pts[4][1] + 0.5, pts[4][2] + 1.0], [pts[5][0], pts[5][1] + 0.5, pts[5][2] + 1.0]]])
+        grid = vtkUnstructuredGrid()
+        points = vtkPoints()
+        points.SetData(ns.numpy_to_vtk(pts, deep=1))
+        grid.SetPoints(points)
+        for h in hexes:
+            grid.InsertNextCell(VTK_HEXAHEDRON, 8, h)
+        if p == 1:
+            n = len(pts)
+            grid.InsertNextCell(VTK_WEDGE, 6, [4, 5, n - 2, 8, 9, n - 1])
+        for data, values, array_name in (
+                (grid.GetPointData(), np.arange(grid.GetNumberOfPoints()) / 3.0 + p, "pressure"),
+                (grid.GetCellData(), (np.arange(grid.GetNumberOfCells()) / 7.0 + p).astype(np.float32), "density"),
+                (grid.GetCellData(), np.arange(grid.GetNumberOfCells(), dtype=np.int64), "cell_id")):
+            a = ns.numpy_to_vtk(values, deep=1)
+            a.SetName(array_name)
+            data.AddArray(a)
+        parts.SetPartition(p, grid)
+    writer = vtkHDFWriter()
+    writer.SetInputData(parts)
+    writer.SetChunkSize(64)
+    writer.SetCompressionLevel(4)
+    writer.SetFileName(path)
+    if not writer.Write():
+        sys.exit("vtkHDFWriter failed")
+    reader = vtkHDFReader()
+    reader.SetFileName(path)
+    reader.Update()
+    out = reader.GetOutputDataObject(0)
+    blocks = []
+    for p in range(out.GetNumberOfPartitions()):
+        ds = vtkUnstructuredGrid()
+        ds.DeepCopy(out.GetPartition(p))
+        blocks.append(ds)
+    expected = unstructured_sidecar([blocks], None, 2)
+    expected["read_options"] = {"skip_non_hex": True}
+    expected["error_without_skip"] = "1 cell is not hexahedra: 1 VTK_WEDGE (13); use --skip-non-hex to drop them"
+    write_json(path, expected)
+    print("wrote", name, os.path.getsize(path), "bytes")
+
+
 def vtk_cgns_blocks(reader):
     """The zones of the one base a vtkCGNSReader output holds, in file order, deep-copied."""
     blocks = []
@@ -252,6 +302,7 @@ def make_cgns():
 
 def main():
     make_vtkhdf()
+    make_vtkhdf_partitioned()
     make_cgns()
 
 
