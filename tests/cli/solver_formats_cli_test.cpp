@@ -116,6 +116,19 @@ TEST_CASE("cylacc-bake names the cell-centred and vector fields it does not stor
     CHECK(!std::filesystem::exists(dir / "asked.cylacc"));
 }
 
+TEST_CASE("cylacc-bake --export-mesh of a VTKHDF file writes the vertex scalar fields it would store") {
+    TempDir dir;
+    const auto vtu = dir / "export.vtu";
+    const auto run = run_tool(kBake, shell_quote(solver_fixture("vtk_hdf_transient.vtkhdf")) + " --export-mesh " + shell_quote(vtu));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    const std::string xml = slurp(vtu);
+    CHECK(xml.find("Name=\"pressure\"") != std::string::npos);
+    CHECK(xml.find("Name=\"temperature\"") != std::string::npos);
+    CHECK(xml.find("Name=\"velocity\"") == std::string::npos);
+    CHECK(xml.find("Name=\"cell_pressure\"") == std::string::npos);
+}
+
 TEST_CASE("cylacc-bake reads a CGNS zone with mixed sections only with --skip-non-hex, as it reads VTK files") {
     const auto input = shell_quote(solver_fixture("cgns_unstructured_mixed.cgns"));
     const auto refused = run_tool(kBake, input + " --dry-run");
