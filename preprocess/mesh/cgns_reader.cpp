@@ -372,7 +372,10 @@ private:
             std::size_t first = static_cast<std::size_t>(offsets[e]);
             const auto last = static_cast<std::size_t>(offsets[e + 1]);
             if (sec.type == CGNS_ENUMV(MIXED)) {
-                type = static_cast<CGNS_ENUMT(ElementType_t)>(elements[first++]);
+                const cgsize_t code = elements[first++];
+                if (code < 0 || code >= NofValidElementTypes)  // checked before it becomes an enum value
+                    fail(what + " element " + std::to_string(e) + " has the unknown element type " + std::to_string(code));
+                type = static_cast<CGNS_ENUMT(ElementType_t)>(code);
                 const std::optional<ElementKind> kind = element_kind(type);
                 int npe = 0;
                 if (!kind || type == CGNS_ENUMV(MIXED) || cg_npe(type, &npe) != CG_OK || npe <= 0)

@@ -219,6 +219,8 @@ TEST_CASE("cgns: out-of-range element connectivity and inconsistent sections", "
                       "element 1 refers to vertex 0");
     expect_edit_error("cgns_mixed_type", kUnstructured, [](hid_t f) { set_value(f, "/Stator/stator/Mixed/ElementConnectivity/ data", 0, 14); },
                       "section 'Mixed' of zone 'stator' element 0 is a PENTA_6 of 8 vertices, not 6", {.skip_non_hex = true});
+    expect_edit_error("cgns_mixed_code", kUnstructured, [](hid_t f) { set_value(f, "/Stator/stator/Mixed/ElementConnectivity/ data", 9, 1000); },
+                      "section 'Mixed' of zone 'stator' element 1 has the unknown element type 1000", {.skip_non_hex = true});
     expect_edit_error("cgns_mixed_offsets", kUnstructured, [](hid_t f) { set_value(f, "/Stator/stator/Mixed/ElementStartOffset/ data", 1, 20); },
                       "section 'Mixed' of zone 'stator'", {.skip_non_hex = true});
     expect_edit_error("cgns_cells", kUnstructured, [](hid_t f) { set_value(f, "/Stator/stator/ data", 1, 7); },
