@@ -1,6 +1,6 @@
 meta:
   id: cylacc
-  title: cylacc archive, version 1.0
+  title: cylacc archive, version 1.2
   file-extension: cylacc
   endian: le
   license: CC0-1.0
@@ -146,6 +146,8 @@ types:
             'section_kind::cell_cyl_boxes': cell_cyl_box_array
             'section_kind::field_values': f32_array
             'section_kind::field_names': json_text
+            'section_kind::field_tuples': f32_array
+            'section_kind::field_tuple_names': json_text
             'section_kind::cart_grid_header': grid_header_array
             'section_kind::cart_grid_top_cells': grid_top_cell_array
             'section_kind::cart_grid_leaf_ranges': grid_leaf_array
@@ -395,6 +397,8 @@ enums:
     0x0021: cell_cyl_boxes
     0x0030: field_values
     0x0031: field_names
+    0x0032: field_tuples
+    0x0033: field_tuple_names
     0x0100: cart_grid_header
     0x0101: cart_grid_top_cells
     0x0102: cart_grid_leaf_ranges

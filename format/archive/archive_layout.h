@@ -1,5 +1,5 @@
 #pragma once
-// The on-disk layout of a .cylacc archive, version 1.0. schemas/ARCHIVE.md is the specification;
+// The on-disk layout of a .cylacc archive, version 1.2. schemas/ARCHIVE.md is the specification;
 // these structs are its C++ form and tests/format/archive_layout_test.cpp checks every field's
 // offset against the spec's tables (and tests/format/ksy_parse_test.py checks schemas/cylacc.ksy).
 // All integers and floats are little-endian; the structs are read and written with memcpy on
@@ -26,7 +26,8 @@ static_assert(std::endian::native == std::endian::little,
 // 0x1A stops a DOS `type`, and the final LF catches LF -> CR LF conversion.
 inline constexpr std::array<std::uint8_t, 8> kMagic = {0x89, 'C', 'Y', 'L', '\r', '\n', 0x1A, '\n'};
 inline constexpr std::uint16_t kMajorVersion = 1;  // bumped when an existing layout changes
-inline constexpr std::uint16_t kMinorVersion = 1;  // bumped when something is added (1.1: cell_neighbours)
+// Bumped when something is added (1.1: cell_neighbours; 1.2: field_tuples and field_tuple_names).
+inline constexpr std::uint16_t kMinorVersion = 2;
 inline constexpr std::uint64_t kAlignment = 4096;  // every section starts on this boundary
 inline constexpr std::uint64_t kTableOffset = 256; // the table follows the header directly
 

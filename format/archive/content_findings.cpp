@@ -22,6 +22,11 @@ std::span<const FindingCode> content_finding_codes() {
         FindingCode{"K031", Severity::kError, kContent, "field values not listed in the field names"},  // R
         FindingCode{"K032", Severity::kError, kContent, "field values count differs from the vertex count"},  // R
         FindingCode{"K033", Severity::kError, kContent, "listed field frame without its section"},   // R
+        FindingCode{"K034", Severity::kError, kContent, "field tuple names malformed"},              // R
+        FindingCode{"K035", Severity::kError, kContent, "field tuples not listed in the field tuple names"},  // R
+        FindingCode{"K036", Severity::kError, kContent, "field tuples count differs from the vertex or cell count times the components"},  // R
+        FindingCode{"K037", Severity::kError, kContent, "listed field tuple frame without its section"},  // R
+        FindingCode{"K038", Severity::kError, kContent, "field tuple value not finite"},             // R
         FindingCode{"K040", Severity::kError, kContent, "structure incomplete"},                     // R
         FindingCode{"K041", Severity::kError, kContent, "structure header counts differ from its sections"},  // R
         FindingCode{"K042", Severity::kError, kContent, "structure space differs from its kind"},    // R

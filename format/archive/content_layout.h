@@ -8,7 +8,7 @@
 //   cell_cyl_boxes  CellCylBoxRecord[boxes] (32 B, two 16-byte rows)
 //     row 0  r_min  r_max  theta_min  theta_max
 //     row 1  h_min  h_max  cell (u32) flags (u32)
-//   field_names     JSON (FieldNameEntry below is its parsed form, not a byte layout)
+//   field_names, field_tuple_names  JSON (FieldNameEntry below is their parsed form, not a byte layout)
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -34,18 +34,26 @@ static_assert(offsetof(CellCylBoxRecord, cell) == 24);
 static_assert(offsetof(CellCylBoxRecord, flags) == 28);
 static_assert(sizeof(AabbF) == 24);
 
+// The component counts a field may have: scalar, vector (x, y, z), symmetric tensor (VTK's order:
+// xx, yy, zz, xy, yz, xz) and full tensor (row order: xx, xy, xz, yx, ..., zz).
+inline constexpr std::uint32_t kFieldComponentCounts[] = {1, 3, 6, 9};
+
 inline constexpr std::uint32_t kKnownCellFlags = kCellOnAxis | kCellCrossesSeam | kCellInverted | kCellDegenerate;
 
-// One element of the field_names JSON array: field id = position in the array.
 struct FieldFrame {
     std::uint32_t id = 0;  // the frame_id of its field_values section: the input's frame number
     double time = 0;       // the input's time value of the frame, or the frame number
     friend bool operator==(const FieldFrame&, const FieldFrame&) = default;
 };
+// One element of the field_names or field_tuple_names JSON array: field id = position in its array.
 struct FieldNameEntry {
     std::string name;
-    std::string association = "point";  // one value per vertex; the only association in 1.0
-    std::vector<FieldFrame> frames;     // ascending id
+    // "point": one value per vertex (the only association of field_names); "cell": one per cell,
+    // as finite-volume solvers store them (field_tuple_names only).
+    std::string association = "point";
+    std::vector<FieldFrame> frames;   // ascending id
+    std::uint32_t components = 1;     // 1 scalar, 3 vector, 6 symmetric tensor, 9 tensor (kFieldComponentCounts)
+    bool per_cell() const { return association == "cell"; }
     friend bool operator==(const FieldNameEntry&, const FieldNameEntry&) = default;
 };
 

@@ -1,6 +1,8 @@
 #include "format/archive/field_names_section.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <iterator>
 
 #include "format/common/error.h"
 
@@ -11,31 +13,51 @@ nlohmann::json field_names_json(const std::vector<FieldNameEntry>& fields) {
     for (const FieldNameEntry& f : fields) {
         nlohmann::json frames = nlohmann::json::array();
         for (const FieldFrame& fr : f.frames) frames.push_back({{"id", fr.id}, {"time", fr.time}});
-        j.push_back({{"name", f.name}, {"association", f.association}, {"frames", frames}});
+        nlohmann::json entry = {{"name", f.name}, {"association", f.association}};
+        if (f.components != 1) entry["components"] = f.components;
+        entry["frames"] = std::move(frames);
+        j.push_back(std::move(entry));
     }
     return j;
 }
 
-std::vector<FieldNameEntry> parse_field_names(std::string_view json_text, const std::string& subject) {
+std::vector<FieldNameEntry> parse_field_names(std::string_view json_text, const std::string& subject,
+                                              FieldTable table) {
+    const bool tuples = table == FieldTable::kTuples;
+    const std::string section = tuples ? "field_tuple_names" : "field_names";
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(json_text);
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(subject, std::string("field_names is not valid JSON: ") + e.what());
+        throw InputError(subject, section + " is not valid JSON: " + e.what());
     }
-    if (!j.is_array()) throw InputError(subject, "field_names must be a JSON array");
+    if (!j.is_array()) throw InputError(subject, section + " must be a JSON array");
     std::vector<FieldNameEntry> fields;
     for (std::size_t i = 0; i < j.size(); ++i) {
         const nlohmann::json& e = j[i];
-        const std::string where = "field_names[" + std::to_string(i) + "]";
+        const std::string where = section + "[" + std::to_string(i) + "]";
         if (!e.is_object() || !e.contains("name") || !e["name"].is_string() || !e.contains("frames") ||
             !e["frames"].is_array())
             throw InputError(subject, where + " needs \"name\" (a string) and \"frames\" (an array)");
         FieldNameEntry f;
         f.name = e["name"].get<std::string>();
         if (e.contains("association")) {
-            if (!e["association"].is_string() || e["association"] != "point")
-                throw InputError(subject, where + ".association must be \"point\"");
+            const bool known = e["association"].is_string() &&
+                               (e["association"] == "point" || (tuples && e["association"] == "cell"));
+            if (!known)
+                throw InputError(subject, where + (tuples ? ".association must be \"point\" or \"cell\""
+                                                          : ".association must be \"point\""));
+            f.association = e["association"].get<std::string>();
+        }
+        if (e.contains("components")) {
+            const nlohmann::json& c = e["components"];
+            const bool known = c.is_number_unsigned() &&
+                               (tuples ? std::find(std::begin(kFieldComponentCounts), std::end(kFieldComponentCounts),
+                                                   c.get<std::uint64_t>()) != std::end(kFieldComponentCounts)
+                                       : c.get<std::uint64_t>() == 1);
+            if (!known)
+                throw InputError(subject, where + (tuples ? ".components must be 1, 3, 6 or 9" : ".components must be 1"));
+            f.components = c.get<std::uint32_t>();
         }
         for (const nlohmann::json& fr : e["frames"]) {
             if (!fr.is_object() || !fr.contains("id") || !fr["id"].is_number_unsigned() ||

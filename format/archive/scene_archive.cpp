@@ -198,7 +198,7 @@ void SceneArchive::index(ValidationReport& report, const ContentChecks& checks) 
     if (checks.geometry) check_vertices(archive_, mesh_, mesh->positions, report);
     index_cell_bounds(report, checks);
     index_cell_neighbours(report, checks);
-    index_fields(report);
+    index_fields(report, checks);
     index_structures(report, checks);
     index_cold_extras(report, checks);
 }
@@ -250,47 +250,90 @@ void SceneArchive::index_cell_bounds(ValidationReport& report, const ContentChec
     }
 }
 
-// K030–K033: the field names parse, and they and the field_values sections list each other;
-// only a frame listed in both and of one value per vertex gets a section.
-void SceneArchive::index_fields(ValidationReport& report) {
+// K030–K033 (field_names, field_values) and K034–K038 (field_tuple_names, field_tuples): each
+// table parses, and it and its value sections list each other; only a frame listed in both and
+// of the right count gets a section. One name across both tables is one field (K034 otherwise).
+void SceneArchive::index_fields(ValidationReport& report, const ContentChecks& checks) {
     const Archive& a = archive_;
-    const auto names = a.find(SectionKind::kFieldNames);
-    if (names) {
-        try {
-            const std::vector<std::byte> bytes = a.load(*names);
-            fields_ = parse_field_names(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
-                                        label(a, *names));
-        } catch (const InputError& e) {
-            add_content_finding(report, "K030", e.what(), *names);
+    struct Table {
+        FieldTable table;
+        SectionKind names_kind, values_kind;
+        const char *names, *values, *malformed, *unlisted, *count, *missing;
+    };
+    static constexpr Table kTables[] = {
+        {FieldTable::kPointScalars, SectionKind::kFieldNames, SectionKind::kFieldValues, "field_names", "field_values",
+         "K030", "K031", "K032", "K033"},
+        {FieldTable::kTuples, SectionKind::kFieldTupleNames, SectionKind::kFieldTuples, "field_tuple_names",
+         "field_tuples", "K034", "K035", "K036", "K037"},
+    };
+    for (const Table& t : kTables) {
+        const auto names = a.find(t.names_kind);
+        std::vector<FieldNameEntry> entries;
+        if (names) {
+            try {
+                const std::vector<std::byte> bytes = a.load(*names);
+                entries = parse_field_names(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                                            label(a, *names), t.table);
+                for (const FieldNameEntry& f : entries)
+                    for (const FieldNameEntry& other : fields_)
+                        if (other.name == f.name)
+                            throw InputError(label(a, *names), "field '" + f.name + "' is also in field_names");
+            } catch (const InputError& e) {
+                add_content_finding(report, t.malformed, e.what(), *names);
+                entries.clear();
+            }
         }
+        const auto first = static_cast<std::uint32_t>(fields_.size());  // this table's field 0
+        for (std::size_t i = 0; i < a.sections().size(); ++i) {
+            const auto& e = a.sections()[i];
+            if (e.kind != static_cast<std::uint32_t>(t.values_kind)) continue;
+            const bool listed = e.field_id < entries.size() &&
+                                std::any_of(entries[e.field_id].frames.begin(), entries[e.field_id].frames.end(),
+                                            [&](const FieldFrame& f) { return f.id == e.frame_id; });
+            if (!listed) {
+                add_content_finding(report, t.unlisted,
+                                    label(a, i) + ": field " + num(e.field_id) + " frame " + num(e.frame_id) +
+                                        (names ? std::string(" is not listed in ") + t.names
+                                               : std::string(", but the archive has no ") + t.names),
+                                    i);
+                continue;
+            }
+            const FieldNameEntry& f = entries[e.field_id];
+            const std::size_t tuples = f.per_cell() ? cell_count() : vertex_count();
+            if (e.count != std::uint64_t{tuples} * f.components) {
+                add_content_finding(report, t.count,
+                                    label(a, i) + ": " + num(e.count) + " values for " + num(tuples) +
+                                        (f.per_cell() ? " cells" : " vertices") +
+                                        (f.components == 1 ? std::string() : " of " + num(f.components) + " components"),
+                                    i);
+                continue;
+            }
+            // Cell fields and vectors are 1.2 data, checked finite (a scalar point field of 1.0 may
+            // hold NaN where its writer had no value; it renders as no sample).
+            if (t.table == FieldTable::kTuples && checks.content &&
+                e.codec == static_cast<std::uint8_t>(archive::Codec::kNone)) {
+                const std::span<const float> v = a.view<float>(i);
+                const auto bad = std::find_if(v.begin(), v.end(), [](float x) { return !std::isfinite(x); });
+                if (bad != v.end()) {
+                    add_content_finding(report, "K038",
+                                        label(a, i) + ": field '" + f.name + "' value " +
+                                            num(static_cast<std::size_t>(bad - v.begin())) + " is not finite",
+                                        i);
+                    continue;
+                }
+            }
+            field_sections_[{first + e.field_id, e.frame_id}] = i;
+        }
+        for (std::uint32_t f = 0; f < entries.size(); ++f)
+            for (const FieldFrame& fr : entries[f].frames)
+                if (!field_sections_.count({first + f, fr.id}) &&
+                    !a.find(t.values_kind, fr.id, f))  // present but bad: reported above
+                    add_content_finding(report, t.missing,
+                                        "field '" + entries[f].name + "' lists frame " + num(fr.id) + ", but no " +
+                                            t.values + " section holds it",
+                                        names);
+        fields_.insert(fields_.end(), entries.begin(), entries.end());
     }
-    for (std::size_t i = 0; i < a.sections().size(); ++i) {
-        const auto& e = a.sections()[i];
-        if (e.kind != static_cast<std::uint32_t>(SectionKind::kFieldValues)) continue;
-        const bool listed = e.field_id < fields_.size() &&
-                            std::any_of(fields_[e.field_id].frames.begin(), fields_[e.field_id].frames.end(),
-                                        [&](const FieldFrame& f) { return f.id == e.frame_id; });
-        if (!listed) {
-            add_content_finding(report, "K031",
-                                label(a, i) + ": field " + num(e.field_id) + " frame " + num(e.frame_id) +
-                                    (names ? " is not listed in field_names" : ", but the archive has no field_names"),
-                                i);
-            continue;
-        }
-        if (e.count != vertex_count()) {
-            add_content_finding(report, "K032",
-                                label(a, i) + ": " + num(e.count) + " values for " + num(vertex_count()) + " vertices", i);
-            continue;
-        }
-        field_sections_[{e.field_id, e.frame_id}] = i;
-    }
-    for (std::uint32_t f = 0; f < fields_.size(); ++f)
-        for (const FieldFrame& fr : fields_[f].frames)
-            if (!field_sections_.count({f, fr.id}) &&
-                !a.find(SectionKind::kFieldValues, fr.id, f))  // present but bad: reported above
-                add_content_finding(report, "K033",
-                                    "field '" + fields_[f].name + "' lists frame " + num(fr.id) + ", but no field_values section holds it",
-                                    names);
 }
 
 // K062: one row of 6 entries per cell, each kNoCell or another cell. The walks only need the
@@ -352,6 +395,15 @@ void SceneArchive::index_cold_extras(ValidationReport& report, const ContentChec
     }
 }
 
+const FieldNameEntry& SceneArchive::field(std::string_view name) const {
+    const auto it = std::find_if(fields_.begin(), fields_.end(), [&](const FieldNameEntry& f) { return f.name == name; });
+    if (it != fields_.end()) return *it;
+    std::string names;
+    for (const FieldNameEntry& f : fields_) names += (names.empty() ? "" : ", ") + f.name;
+    throw InputError(subject(), "no field '" + std::string(name) + "'; the archive holds " +
+                                    (names.empty() ? std::string("no field") : names));
+}
+
 std::optional<std::size_t> SceneArchive::field_section(std::string_view field, std::uint32_t frame) const {
     for (std::uint32_t f = 0; f < fields_.size(); ++f)
         if (fields_[f].name == field) {
@@ -363,13 +415,7 @@ std::optional<std::size_t> SceneArchive::field_section(std::string_view field, s
 }
 
 std::span<const float> SceneArchive::field_values(std::string_view field, std::uint32_t frame) const {
-    const auto it = std::find_if(fields_.begin(), fields_.end(), [&](const FieldNameEntry& f) { return f.name == field; });
-    if (it == fields_.end()) {
-        std::string names;
-        for (const FieldNameEntry& f : fields_) names += (names.empty() ? "" : ", ") + f.name;
-        throw InputError(subject(), "no field '" + std::string(field) + "'; the archive holds " +
-                                        (names.empty() ? std::string("no field") : names));
-    }
+    const FieldNameEntry* it = &this->field(field);
     const auto index = field_section(field, frame);
     if (!index) {
         std::string frames;

@@ -11,6 +11,8 @@
 //   - per-cell bounds: one AABB per cell, one or two cylindrical boxes per cell in ascending cell
 //     order, each containing its cell's corners (converted to (r, θ, h) as the shader does);
 //   - fields: each field_values section is listed in field_names and holds one value per vertex;
+//     each field_tuples section is listed in field_tuple_names and holds its field's components
+//     for every vertex or cell, all finite;
 //   - grids: header counts equal the section counts, the top resolution's product is the top
 //     cell count, every top cell's leaves lie inside the leaf array, every leaf's [start, end)
 //     inside the references, every reference below the cell count;
@@ -93,10 +95,14 @@ public:
     // The section indices a structure occupies (empty if absent), for messages and sizes.
     std::vector<std::size_t> structure_section_indices(StructureKind kind) const;
 
+    // Both tables' fields: field_names' (point scalars), then field_tuple_names'.
     const std::vector<FieldNameEntry>& fields() const { return fields_; }
-    // Throws InputError naming the fields (or that field's frames) the archive holds when
-    // `field` or `frame` is not among them. A cold (zstd) frame is decoded on first use and
-    // kept; not thread-safe for cold frames.
+    // The field named `name`; throws InputError naming the fields the archive holds otherwise.
+    const FieldNameEntry& field(std::string_view name) const;
+    // One frame's values as stored: per vertex or per cell (FieldNameEntry::per_cell), the
+    // components of one value adjacent. Throws InputError naming the fields (or that field's
+    // frames) the archive holds when `field` or `frame` is not among them. A cold (zstd) frame is
+    // decoded on first use and kept; not thread-safe for cold frames.
     std::span<const float> field_values(std::string_view field, std::uint32_t frame) const;
     std::optional<std::size_t> field_section(std::string_view field, std::uint32_t frame) const;
 
@@ -129,7 +135,7 @@ private:
     void index_metadata(ValidationReport& report, const ContentChecks& checks);
     void index_cell_bounds(ValidationReport& report, const ContentChecks& checks);
     void index_cell_neighbours(ValidationReport& report, const ContentChecks& checks);
-    void index_fields(ValidationReport& report);
+    void index_fields(ValidationReport& report, const ContentChecks& checks);
     void index_structures(ValidationReport& report, const ContentChecks& checks);
     void index_cold_extras(ValidationReport& report, const ContentChecks& checks);
 
@@ -141,7 +147,7 @@ private:
     std::optional<GridView> grids_[2];  // cart, cyl
     std::optional<BvhView> bvhs_[2];    // cart, cyl
     std::vector<FieldNameEntry> fields_;
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> field_sections_;  // (field, frame) → section
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> field_sections_;  // (index in fields_, frame) → section
     nlohmann::json metadata_ = nlohmann::json::object();
     nlohmann::json bake_metadata_;
     std::optional<std::size_t> boundary_section_;

@@ -29,6 +29,8 @@ constexpr std::array kKinds = {
     SectionKindInfo{K::kCellCylBoxes, "cell_cyl_boxes", ElementType::kRecord, 32, S::kGpu, false, true, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kFieldValues, "field_values", ElementType::kF32, 4, S::kAny, true, false, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kFieldNames, "field_names", ElementType::kU8, 1, S::kCold, false, false, "JSON, schemas/ARCHIVE.md"},
+    SectionKindInfo{K::kFieldTuples, "field_tuples", ElementType::kF32, 4, S::kAny, true, false, "schemas/ARCHIVE.md"},
+    SectionKindInfo{K::kFieldTupleNames, "field_tuple_names", ElementType::kU8, 1, S::kCold, false, false, "JSON, schemas/ARCHIVE.md"},
     SectionKindInfo{K::kCartGridHeader, "cart_grid_header", ElementType::kRecord, sizeof(GridHeader), S::kGpu, false, false, kGrid},
     SectionKindInfo{K::kCartGridTopCells, "cart_grid_top_cells", ElementType::kRecord, sizeof(GridTopCell), S::kGpu, false, false, kGrid},
     SectionKindInfo{K::kCartGridLeafRanges, "cart_grid_leaf_ranges", ElementType::kRecord, sizeof(GridLeaf), S::kGpu, false, false, kGrid},

@@ -21,6 +21,8 @@ enum class SectionKind : std::uint32_t {
     kCellCylBoxes = 0x0021,     // per box: cylindrical box, cell index, flags; seam cells twice
     kFieldValues = 0x0030,      // float32 per vertex of one (field, frame)
     kFieldNames = 0x0031,       // JSON table of field ids, names, frames
+    kFieldTuples = 0x0032,      // float32 per vertex or cell, components adjacent, of one (field, frame); 1.2
+    kFieldTupleNames = 0x0033,  // JSON table of those fields: association, components, frames; 1.2
     kCartGridHeader = 0x0100,
     kCartGridTopCells = 0x0101,
     kCartGridLeafRanges = 0x0102,

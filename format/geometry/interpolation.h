@@ -14,13 +14,22 @@ namespace cylacc {
 enum class Interpolation : std::uint32_t {
     kTrilinear = gpu::kInterpolationTrilinear,              // with the predicate's (u, v, w)
     kInverseDistance = gpu::kInterpolationInverseDistance,  // the paper's weighting
+    // A cell field's value in the located cell, piecewise constant as a finite-volume solver holds
+    // it (format/archive/field_spec.h); the other two sample a cell field averaged to the vertices.
+    kCellConstant = gpu::kInterpolationCellConstant,
 };
 
-inline constexpr Interpolation kInterpolations[] = {Interpolation::kTrilinear, Interpolation::kInverseDistance};
+inline constexpr Interpolation kInterpolations[] = {Interpolation::kTrilinear, Interpolation::kInverseDistance,
+                                                    Interpolation::kCellConstant};
 
-// "trilinear", "idw": the names the command lines and the reports use.
+// "trilinear", "idw", "constant": the names the command lines and the reports use.
 constexpr const char* interpolation_name(Interpolation interpolation) {
-    return interpolation == Interpolation::kInverseDistance ? "idw" : "trilinear";
+    switch (interpolation) {
+    case Interpolation::kInverseDistance: return "idw";
+    case Interpolation::kCellConstant: return "constant";
+    case Interpolation::kTrilinear: break;
+    }
+    return "trilinear";
 }
 
 inline std::optional<Interpolation> parse_interpolation_name(std::string_view text) {

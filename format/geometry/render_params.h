@@ -16,7 +16,8 @@
 //                           zero for BVHs
 //   rows 12-13  positions   SectionBinding, Vec3f (12 B) per vertex, axis frame (format/geometry/gpu_mesh.h)
 //   rows 14-15  hexes       SectionBinding, 8 × u32 (32 B) per cell, VTK order
-//   rows 16-17  field       SectionBinding, f32 per vertex: the frame being rendered
+//   rows 16-17  field       SectionBinding, f32 per vertex: the frame being rendered (per cell
+//                           with kInterpolationCellConstant)
 //   rows 18-19  nodes       grids: GridTopCell (16 B); BVHs: BvhNode (32 B)
 //   rows 20-21  leaves      grids: GridLeaf (8 B); BVHs: unused, empty
 //   rows 22-23  refs        SectionBinding, u32 mesh cell indices
@@ -74,6 +75,8 @@ CYLACC_GPU_CONST(uint, kStructureCylindricalBvh, 3u);
 
 CYLACC_GPU_CONST(uint, kInterpolationTrilinear, 0u);      // with the predicate's (u, v, w)
 CYLACC_GPU_CONST(uint, kInterpolationInverseDistance, 1u);  // the paper's weighting
+// The field binding holds one value per cell; a sample takes its cell's value as it is.
+CYLACC_GPU_CONST(uint, kInterpolationCellConstant, 2u);
 
 // kModeRender: one ray per pixel. kModeLocate: invocation i (pixel index of a width × height
 // dispatch, i < point count) locates input point i alone, as one sample of the render would

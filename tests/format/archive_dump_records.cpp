@@ -78,13 +78,15 @@ json section(const Archive& a, std::size_t i, const std::optional<SceneArchive>&
     switch (static_cast<K>(a.sections()[i].kind)) {
     case K::kMetadata:
     case K::kFieldNames:
+    case K::kFieldTupleNames:
     case K::kBakeMetadata: return text(a, i);
     case K::kPositions: return records<Vec3f>(a, i);
     case K::kHexes: return records<Hex>(a, i);
     case K::kCellNeighbours: return records<CellNeighbourRow>(a, i);
     case K::kCellAabbs: return records<AabbF>(a, i);
     case K::kCellCylBoxes: return records<CellCylBoxRecord>(a, i);
-    case K::kFieldValues: return records<float>(a, i);
+    case K::kFieldValues:
+    case K::kFieldTuples: return records<float>(a, i);
     case K::kCartGridHeader:
     case K::kCylGridHeader: return records<GridHeader>(a, i);
     case K::kCartGridTopCells:

@@ -30,6 +30,7 @@ check = result.check
 RECORD_TABLES = {
     "positions": "Position", "hexes": "Hex", "cell_neighbours": "CellNeighbours", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
     "field_values": None,
+    "field_tuples": None,
     "cart_grid_header": "GridHeader", "cart_grid_top_cells": "GridTopCell", "cart_grid_leaf_ranges": "GridLeaf",
     "cart_grid_refs": None,
     "cyl_grid_header": "GridHeader", "cyl_grid_top_cells": "GridTopCell", "cyl_grid_leaf_ranges": "GridLeaf",
@@ -37,7 +38,7 @@ RECORD_TABLES = {
     "cart_bvh_header": "BvhHeader", "cart_bvh_nodes": "BvhNode", "cart_bvh_leaf_refs": None,
     "cyl_bvh_header": "BvhHeader", "cyl_bvh_nodes": "BvhNode", "cyl_bvh_leaf_refs": None,
 }
-JSON_KINDS = {"metadata", "field_names", "bake_metadata"}
+JSON_KINDS = {"metadata", "field_names", "field_tuple_names", "bake_metadata"}
 
 
 def ksy_positions(obj, fields):
@@ -150,7 +151,10 @@ def main():
     baked = [bake(args.bake_exe, archives / "baked_rotor.cylacc", ["synthetic:rotor:0.002", "--frames", "0,1"]),
              bake(args.bake_exe, archives / "baked_inlet.cylacc",
                   ["synthetic:inlet:0.002", "--boundary", "--structures", "cyl-bvh,cart-grid", "--fields", "pressure",
-                   "--frames", "0"])]
+                   "--frames", "0"]),
+             # Cell fields and a vector (field_tuples, version 1.2): OpenFOAM's foamToVTK output.
+             bake(args.bake_exe, archives / "baked_cavity.cylacc",
+                  [str(src / "tests/mesh/data/openfoam_cavity_cells.vtu"), "--structures", "cart-grid"])]
     subprocess.run([args.dump_exe, str(archives), *[str(p) for p in baked]], check=True)
 
     spec_text = (src / "schemas/ARCHIVE.md").read_text()
