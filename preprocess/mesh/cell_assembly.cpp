@@ -1,5 +1,6 @@
 #include "preprocess/mesh/cell_assembly.h"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 
@@ -96,6 +97,48 @@ void assemble_cells(const CellArrays& cells, std::size_t point_count, const Read
     }
     for (const auto& [type, count] : counts) mesh.input_cell_types[type] += count;
     mesh.skipped_cells = others;
+}
+
+std::vector<std::size_t> kept_cell_indices(const std::vector<std::int64_t>& types) {
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < types.size(); ++i)
+        if (types[i] == kVtkHexahedron || types[i] == kVtkVoxel) kept.push_back(i);
+    return kept;
+}
+
+std::vector<float> gather_cell_values(const std::vector<float>& values, const std::vector<std::size_t>& kept,
+                                      std::size_t input_cells, std::uint32_t components, const std::string& name,
+                                      const std::string& subject) {
+    if (values.size() != input_cells * components)
+        throw InputError(subject, "cell array '" + name + "' has " + std::to_string(values.size() / components) +
+                                      " values but the file has " + std::to_string(input_cells) + " cells");
+    if (kept.size() == input_cells) return values;
+    std::vector<float> out;
+    out.reserve(kept.size() * components);
+    for (std::size_t c : kept)
+        out.insert(out.end(), values.begin() + static_cast<std::ptrdiff_t>(c * components),
+                   values.begin() + static_cast<std::ptrdiff_t>((c + 1) * components));
+    return out;
+}
+
+std::string unreadable_array_reason(bool integer, std::uint64_t components) {
+    if (integer) return "integer values (ids or labels, not a field)";
+    for (std::uint64_t n : {1, 3, 6, 9})
+        if (components == n) return {};
+    return std::to_string(components) + " components (a cell field has 1, 3, 6 or 9)";
+}
+
+std::string unreadable_point_array_reason(bool integer, std::uint64_t components, bool vector_magnitudes) {
+    if (integer) return "integer values (ids or labels, not a field)";
+    if (components == 1 || (components == 3 && vector_magnitudes)) return {};
+    if (components == 3) return "a point vector, and vector magnitudes are off";
+    return std::to_string(components) + " components (a point field has 1, or 3 read as its magnitude)";
+}
+
+std::string cell_field_name(const std::string& name, const std::vector<std::string>& taken) {
+    std::string out = name;
+    while (std::find(taken.begin(), taken.end(), out) != taken.end()) out += "_cell";
+    return out;
 }
 
 }  // namespace cylacc

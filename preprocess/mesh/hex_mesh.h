@@ -61,6 +61,14 @@ struct DeclaredPeriodicity {
     std::array<double, 3> rotation_centre{}, rotation_angle{}, translation{};
 };
 
+// An array a reader saw and did not turn into a field, and why ("integer cell ids", "4
+// components"): the bake lists them, so that nothing in the input is dropped silently.
+struct SkippedArray {
+    std::string name;
+    std::string reason;
+    friend bool operator==(const SkippedArray&, const SkippedArray&) = default;
+};
+
 struct HexMesh {
     std::string name;                  // "rotor", or the input file's stem
     std::vector<Vec3d> vertices;       // world coordinates, double
@@ -73,6 +81,7 @@ struct HexMesh {
     std::map<int, std::size_t> input_cell_types;
     std::size_t skipped_cells = 0;     // non-hexahedral cells dropped by --skip-non-hex
     std::vector<DeclaredPeriodicity> periodicity;  // reported at bake, not used yet
+    std::vector<SkippedArray> skipped_arrays;  // input arrays not read as fields
 
     const Field* find_field(const std::string& field_name) const {
         for (const Field& f : fields)

@@ -40,18 +40,23 @@ HexMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options)
     } else if (ext == ".vtk" || ext == ".vtu") {
         std::unique_ptr<MeshFile> file = open_mesh_file(path, options);
         mesh = file->geometry();
-        for (const std::string& name : file->field_names()) {
-            auto values = std::make_shared<const std::vector<float>>(file->read_field(name));
-            if (values->size() != mesh.vertices.size())
-                throw InputError(subject, "field '" + name + "' has " + std::to_string(values->size()) +
-                                              " values for " + std::to_string(mesh.vertices.size()) + " points");
-            mesh.fields.push_back(Field{name, 1, [values, subject, name](std::size_t frame, std::span<float> out) {
-                                            if (frame != 0 || out.size() != values->size())
-                                                throw InputError(subject, "field '" + name + "': frame " +
-                                                                              std::to_string(frame) +
-                                                                              " requested of a single-frame field");
-                                            std::copy(values->begin(), values->end(), out.begin());
-                                        }});
+        mesh.skipped_arrays = file->skipped_arrays();
+        for (const MeshFileField& field : file->fields()) {
+            auto values = std::make_shared<const std::vector<float>>(file->read_field(field.name));
+            Field f{field.name, 1, {}, field.centre, field.components};
+            const std::size_t expected = f.value_count(mesh.vertices.size(), mesh.hexes.size());
+            if (values->size() != expected)
+                throw InputError(subject, "field '" + field.name + "' has " + std::to_string(values->size()) +
+                                              " values for " + std::to_string(expected / field.components) +
+                                              (field.centre == FieldCentre::cell ? " cells" : " points"));
+            const std::string name = field.name;
+            f.read = [values, subject, name](std::size_t frame, std::span<float> out) {
+                if (frame != 0 || out.size() != values->size())
+                    throw InputError(subject, "field '" + name + "': frame " + std::to_string(frame) +
+                                                  " requested of a single-frame field");
+                std::copy(values->begin(), values->end(), out.begin());
+            };
+            mesh.fields.push_back(std::move(f));
         }
     } else {
         throw InputError(subject, "unsupported mesh file extension '" + ext + "' (expected .vtk, .vtu, .pvd, .vtkhdf, .hdf or .cgns)");

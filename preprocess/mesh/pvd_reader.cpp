@@ -49,7 +49,6 @@ void check_same_geometry(const HexMesh& first, const HexMesh& other, const std::
 struct LazySeries {
     std::vector<std::filesystem::path> files;
     ReadOptions options;
-    std::size_t vertex_count = 0;
     std::mutex mutex;
     std::size_t open_index = static_cast<std::size_t>(-1);
     std::unique_ptr<MeshFile> open_file;
@@ -64,9 +63,9 @@ struct LazySeries {
             open_index = frame;
         }
         const std::vector<float> values = open_file->read_field(field);
-        if (values.size() != vertex_count || out.size() != vertex_count)
+        if (values.size() != out.size())
             throw InputError(open_file->subject(), "field '" + field + "' has " + std::to_string(values.size()) +
-                                                       " values for " + std::to_string(vertex_count) + " points");
+                                                       " values where the first frame has " + std::to_string(out.size()));
         std::copy(values.begin(), values.end(), out.begin());
     }
 };
@@ -114,18 +113,24 @@ HexMesh read_pvd(const std::filesystem::path& path, const ReadOptions& options) 
     std::unique_ptr<MeshFile> file0 = open_mesh_file(frames[0].file, options);
     HexMesh mesh = file0->geometry();
     mesh.name = path.stem().string();
-    const std::vector<std::string> names = file0->field_names();
+    const std::vector<MeshFileField> fields = file0->fields();
+    mesh.skipped_arrays = file0->skipped_arrays();
+    std::vector<std::size_t> value_counts;
+    for (const MeshFileField& f : fields)
+        value_counts.push_back(Field{f.name, 0, {}, f.centre, f.components}.value_count(mesh.vertices.size(),
+                                                                                        mesh.hexes.size()));
     for (const Frame& f : frames) mesh.frame_times.push_back(f.time);
 
     // Eager mode keeps every frame; lazy mode only checks each frame and remembers the file.
-    std::vector<std::vector<std::vector<float>>> eager(options.lazy_frames ? 0 : names.size());
+    std::vector<std::vector<std::vector<float>>> eager(options.lazy_frames ? 0 : fields.size());
     auto take_frame = [&](MeshFile& file) {
         if (options.lazy_frames) return;
-        for (std::size_t i = 0; i < names.size(); ++i) {
-            std::vector<float> v = file.read_field(names[i]);
-            if (v.size() != mesh.vertices.size())
-                throw InputError(file.subject(), "field '" + names[i] + "' has " + std::to_string(v.size()) +
-                                                     " values for " + std::to_string(mesh.vertices.size()) + " points");
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            std::vector<float> v = file.read_field(fields[i].name);
+            if (v.size() != value_counts[i])
+                throw InputError(file.subject(), "field '" + fields[i].name + "' has " + std::to_string(v.size()) +
+                                                     " values where " + std::to_string(value_counts[i]) +
+                                                     " are expected");
             eager[i].push_back(std::move(v));
         }
     };
@@ -134,12 +139,17 @@ HexMesh read_pvd(const std::filesystem::path& path, const ReadOptions& options) 
     for (std::size_t k = 1; k < frames.size(); ++k) {
         std::unique_ptr<MeshFile> file = open_mesh_file(frames[k].file, options);
         check_same_geometry(mesh, file->geometry(), frames[0].file.string(), file->subject());
-        std::vector<std::string> other = file->field_names();
-        if (other != names) {
-            std::string a, b;
-            for (const auto& n : names) a += (a.empty() ? "" : ", ") + n;
-            for (const auto& n : other) b += (b.empty() ? "" : ", ") + n;
-            throw InputError(file->subject(), "its point fields [" + b + "] differ from the first frame's [" + a + "]");
+        const std::vector<MeshFileField> other = file->fields();
+        if (other != fields) {
+            const auto list = [](const std::vector<MeshFileField>& fs) {
+                std::string out;
+                for (const MeshFileField& f : fs)
+                    out += (out.empty() ? "" : ", ") + f.name + (f.centre == FieldCentre::cell ? " (cell" : " (point") +
+                           (f.components == 1 ? ")" : ", " + std::to_string(f.components) + " components)");
+                return out;
+            };
+            throw InputError(file->subject(), "its fields [" + list(other) + "] differ from the first frame's [" +
+                                                  list(fields) + "]");
         }
         take_frame(*file);
     }
@@ -148,20 +158,25 @@ HexMesh read_pvd(const std::filesystem::path& path, const ReadOptions& options) 
         auto series = std::make_shared<LazySeries>();
         for (const Frame& f : frames) series->files.push_back(f.file);
         series->options = options;
-        series->vertex_count = mesh.vertices.size();
-        for (const std::string& name : names)
-            mesh.fields.push_back(Field{name, frames.size(), [series, name](std::size_t frame, std::span<float> out) {
+        for (const MeshFileField& f : fields) {
+            const std::string name = f.name;
+            mesh.fields.push_back(Field{name, frames.size(),
+                                        [series, name](std::size_t frame, std::span<float> out) {
                                             series->read(frame, name, out);
-                                        }});
+                                        },
+                                        f.centre, f.components});
+        }
     } else {
-        for (std::size_t i = 0; i < names.size(); ++i) {
+        for (std::size_t i = 0; i < fields.size(); ++i) {
             auto data = std::make_shared<std::vector<std::vector<float>>>(std::move(eager[i]));
-            const std::string name = names[i];
-            mesh.fields.push_back(Field{name, frames.size(), [data, name](std::size_t frame, std::span<float> out) {
+            const std::string name = fields[i].name;
+            mesh.fields.push_back(Field{name, frames.size(),
+                                        [data, name](std::size_t frame, std::span<float> out) {
                                             if (frame >= data->size() || out.size() != (*data)[frame].size())
                                                 throw InputError(name, "bad frame request");
                                             std::copy((*data)[frame].begin(), (*data)[frame].end(), out.begin());
-                                        }});
+                                        },
+                                        fields[i].centre, fields[i].components});
         }
     }
     return mesh;

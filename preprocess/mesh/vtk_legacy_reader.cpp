@@ -61,13 +61,23 @@ public:
     }
     std::vector<std::string> field_names() const override {
         std::vector<std::string> names;
-        for (const auto& f : fields_) names.push_back(f.first);
+        for (const ReadArray& f : fields_) names.push_back(f.field.name);
         return names;
     }
+    std::vector<MeshFileField> fields() const override {
+        std::vector<MeshFileField> out;
+        for (const ReadArray& f : fields_) out.push_back(f.field);
+        return out;
+    }
+    std::vector<SkippedArray> skipped_arrays() const override { return skipped_; }
     std::vector<float> read_field(const std::string& name) override {
-        for (const auto& f : fields_)
-            if (f.first == name) return f.second;
-        throw InputError(subject_, "has no point field '" + name + "'");
+        for (const ReadArray& f : fields_) {
+            if (f.field.name != name) continue;
+            if (f.field.centre == FieldCentre::vertex) return f.values;
+            return gather_cell_values(f.values, kept_cell_indices(cells_.types), cells_.types.size(),
+                                      f.field.components, f.array, subject_);
+        }
+        throw InputError(subject_, "has no field '" + name + "'");
     }
 
 private:
@@ -192,35 +202,71 @@ private:
             if (split(*l).empty()) return;
     }
 
-    // A point or cell attribute that is read as a field when it is a point array of floats.
+    // Where an attribute array sits: POINT_DATA, CELL_DATA, or neither (a dataset-level FIELD).
+    enum class Where { kPoints, kCells, kDataset };
+
+    // A point or cell attribute, read as a field when it is one (unreadable_point_array_reason,
+    // unreadable_array_reason) and `reason` is empty, else stepped over and listed as skipped.
     void attribute_array(const std::string& name, LegacyType t, std::uint64_t tuples, std::uint64_t components,
-                         bool point_data, const char* what) {
-        const bool wanted = point_data && !t.bit && !is_integer(t.type) &&
-                            (components == 1 || (components == 3 && options_.vector_magnitudes));
+                         Where where, const char* what, std::string reason = {}) {
         if (components == 0 || components > 1 << 16) fail(std::string(what) + ": bad component count");
         if (tuples > kMaxCount / components) fail(std::string(what) + ": absurd size");
-        if (!wanted) {
+        const bool integer = !t.bit && is_integer(t.type);
+        if (reason.empty() && t.bit) reason = "bit values";
+        if (reason.empty() && where == Where::kDataset) reason = "a FIELD array outside POINT_DATA and CELL_DATA";
+        if (reason.empty())
+            reason = where == Where::kPoints
+                         ? unreadable_point_array_reason(integer, components, options_.vector_magnitudes)
+                         : unreadable_array_reason(integer, components);
+        // Cell fields are named once every point field is known (name_cell_fields).
+        const std::string field_name = where == Where::kCells ? name : components == 1 ? name : name + "_magnitude";
+        if (reason.empty() && where == Where::kPoints &&
+            std::any_of(fields_.begin(), fields_.end(), [&](const ReadArray& f) {
+                return f.field.centre == FieldCentre::vertex && f.field.name == field_name;
+            }))
+            reason = "a second point array named '" + field_name + "'";
+        if (!reason.empty()) {
+            skipped_.push_back({std::string(where == Where::kPoints ? "point" : where == Where::kCells ? "cell" : "dataset") +
+                                    " array '" + name + "'",
+                                reason});
             skip(t, tuples * components, what);
             skip_metadata();
             return;
         }
-        if (have_points_ && tuples != vertices_.size())
+        const std::size_t expected = where == Where::kPoints ? vertices_.size() : cells_.types.size();
+        if ((where == Where::kPoints ? have_points_ : have_types_) && tuples != expected)
             fail(std::string(what) + " '" + name + "' has " + std::to_string(tuples) + " values but the file has " +
-                 std::to_string(vertices_.size()) + " points");
-        std::vector<float> field;
-        if (components == 1) {
-            field = values<float>(t, tuples, what);
+                 std::to_string(expected) + (where == Where::kPoints ? " points" : " cells"));
+        ReadArray read;
+        read.field.name = field_name;
+        read.field.centre = where == Where::kPoints ? FieldCentre::vertex : FieldCentre::cell;
+        read.array = name;
+        if (where == Where::kCells) {
+            read.field.components = static_cast<std::uint32_t>(components);
+            read.values = values<float>(t, tuples * components, what);
+        } else if (components == 1) {
+            read.values = values<float>(t, tuples, what);
         } else {
             const std::vector<double> v = values<double>(t, tuples * 3, what);
-            field.resize(static_cast<std::size_t>(tuples));
-            for (std::size_t i = 0; i < field.size(); ++i)
-                field[i] = static_cast<float>(std::sqrt(v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] +
-                                                        v[3 * i + 2] * v[3 * i + 2]));
+            read.values.resize(static_cast<std::size_t>(tuples));
+            for (std::size_t i = 0; i < read.values.size(); ++i)
+                read.values[i] = static_cast<float>(std::sqrt(v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] +
+                                                              v[3 * i + 2] * v[3 * i + 2]));
         }
-        const std::string field_name = components == 1 ? name : name + "_magnitude";
-        const bool duplicate = std::any_of(fields_.begin(), fields_.end(), [&](const auto& f) { return f.first == field_name; });
-        if (!duplicate) fields_.emplace_back(field_name, std::move(field));
+        fields_.push_back(std::move(read));
         skip_metadata();
+    }
+
+    // Point fields first, then cell fields, each in file order (CELL_DATA may come first), and a
+    // cell field that shares a point field's name renamed (cell_field_name).
+    void name_cell_fields() {
+        std::stable_partition(fields_.begin(), fields_.end(),
+                              [](const ReadArray& f) { return f.field.centre == FieldCentre::vertex; });
+        std::vector<std::string> taken;
+        for (ReadArray& f : fields_) {
+            if (f.field.centre == FieldCentre::cell) f.field.name = cell_field_name(f.field.name, taken);
+            taken.push_back(f.field.name);
+        }
     }
 
     void header() {
@@ -311,6 +357,9 @@ private:
                 if (point_data && have_points_ && attribute_count != vertices_.size())
                     fail("POINT_DATA " + std::to_string(attribute_count) + " does not match the " +
                          std::to_string(vertices_.size()) + " points");
+                if (!point_data && have_types_ && attribute_count != cells_.types.size())
+                    fail("CELL_DATA " + std::to_string(attribute_count) + " does not match the " +
+                         std::to_string(cells_.types.size()) + " cells");
             } else if (key == "field") {
                 if (k.size() < 3) fail("FIELD needs a name and an array count");
                 const std::uint64_t arrays = count(k[2], "array count");
@@ -318,9 +367,10 @@ private:
                     const auto a = keyword_line();
                     if (a.size() < 4) fail("a FIELD array needs 'name components tuples type'");
                     if (lower(a[3]) == "string") fail("string arrays are not supported");
-                    // FIELD data outside POINT_DATA (dataset-level TIME, say) is never a point field.
+                    // FIELD data outside POINT_DATA and CELL_DATA (dataset-level TIME, say) is no field.
                     attribute_array(std::string(a[0]), type(a[3]), count(a[2], "tuple count"), count(a[1], "component count"),
-                                    in_attributes && point_data, "FIELD array");
+                                    !in_attributes ? Where::kDataset : point_data ? Where::kPoints : Where::kCells,
+                                    "FIELD array");
                 }
             } else if (key == "scalars") {
                 if (!in_attributes) fail("SCALARS outside POINT_DATA or CELL_DATA");
@@ -328,23 +378,27 @@ private:
                 const std::uint64_t comps = k.size() > 3 ? count(k[3], "component count") : 1;
                 const LegacyType t = type(k[2]);
                 if (peek_keyword() == "lookup_table") keyword_line();
-                attribute_array(std::string(k[1]), t, attribute_count, comps, point_data, "SCALARS");
+                attribute_array(std::string(k[1]), t, attribute_count, comps, where_of(point_data), "SCALARS");
             } else if (key == "vectors" || key == "normals" || key == "tensors" || key == "tensors6") {
                 if (!in_attributes) fail(key + " outside POINT_DATA or CELL_DATA");
                 if (k.size() < 3) fail(key + " needs a name and a type");
                 const std::uint64_t comps = key == "tensors" ? 9 : key == "tensors6" ? 6 : 3;
-                attribute_array(std::string(k[1]), type(k[2]), attribute_count, comps, point_data && key == "vectors",
-                                "attribute");
+                attribute_array(std::string(k[1]), type(k[2]), attribute_count, comps, where_of(point_data), "attribute",
+                                key == "normals" ? "normals (unit vectors)" : "");
             } else if (key == "texture_coordinates") {
                 if (!in_attributes || k.size() < 4) fail("bad TEXTURE_COORDINATES");
-                attribute_array(std::string(k[1]), type(k[3]), attribute_count, count(k[2], "dimension"), false, "attribute");
+                attribute_array(std::string(k[1]), type(k[3]), attribute_count, count(k[2], "dimension"), where_of(point_data),
+                                "attribute", "texture coordinates");
             } else if (key == "global_ids" || key == "pedigree_ids") {
                 if (!in_attributes || k.size() < 3) fail("bad " + key);
-                attribute_array(std::string(k[1]), type(k[2]), attribute_count, 1, false, "attribute");
+                attribute_array(std::string(k[1]), type(k[2]), attribute_count, 1, where_of(point_data), "attribute",
+                                "ids (" + key + ")");
             } else if (key == "color_scalars") {
                 if (!in_attributes || k.size() < 3) fail("bad COLOR_SCALARS");
                 const std::uint64_t comps = count(k[2], "component count");
                 if (comps > 1 << 16) fail("bad COLOR_SCALARS component count");
+                skipped_.push_back({std::string(point_data ? "point" : "cell") + " array '" + std::string(k[1]) + "'",
+                                    "colour scalars"});
                 // Floats in ASCII files, unsigned chars in binary ones.
                 skip({VtkScalarType::Float32, false}, attribute_count * comps, "COLOR_SCALARS", 1);
             } else if (key == "lookup_table") {
@@ -357,6 +411,7 @@ private:
                 fail("unknown keyword '" + std::string(k[0]) + "'");
             }
         }
+        name_cell_fields();
     }
 
     MappedFile map_;
@@ -369,7 +424,16 @@ private:
     bool have_points_ = false, have_cells_ = false, have_types_ = false;
     std::vector<Vec3d> vertices_;
     CellArrays cells_;
-    std::vector<std::pair<std::string, std::vector<float>>> fields_;
+    // One array read as a field: its values as the file holds them (a cell field for every
+    // input cell, read_field drops those --skip-non-hex drops).
+    struct ReadArray {
+        MeshFileField field;
+        std::string array;  // the name in the file
+        std::vector<float> values;
+    };
+    static Where where_of(bool point_data) { return point_data ? Where::kPoints : Where::kCells; }
+    std::vector<ReadArray> fields_;
+    std::vector<SkippedArray> skipped_;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "preprocess/mesh/vtu_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -62,13 +63,26 @@ public:
 
     std::vector<std::string> field_names() const override {
         std::vector<std::string> names;
-        for (const Source& s : fields_) names.push_back(s.field);
+        for (const Source& s : fields_) names.push_back(s.field.name);
         return names;
     }
+    std::vector<MeshFileField> fields() const override {
+        std::vector<MeshFileField> out;
+        for (const Source& s : fields_) out.push_back(s.field);
+        return out;
+    }
+    std::vector<SkippedArray> skipped_arrays() const override { return skipped_; }
 
     std::vector<float> read_field(const std::string& name) override {
         for (const Source& s : fields_) {
-            if (s.field != name) continue;
+            if (s.field.name != name) continue;
+            if (s.field.centre == FieldCentre::cell) {
+                const std::size_t n = s.field.components;
+                const std::vector<float> all = decode_array<float>(s.array, encoding_, cell_count_ * n, subject_);
+                const std::vector<std::int64_t> types = decode_array<std::int64_t>(types_, encoding_, cell_count_, subject_);
+                return gather_cell_values(all, kept_cell_indices(types), cell_count_, s.field.components, s.array.name,
+                                          subject_);
+            }
             if (s.array.components == 1) return decode_array<float>(s.array, encoding_, point_count_, subject_);
             const std::vector<double> v = decode_array<double>(s.array, encoding_, point_count_ * 3, subject_);
             std::vector<float> out(point_count_);
@@ -77,12 +91,12 @@ public:
                                                       v[3 * i + 2] * v[3 * i + 2]));
             return out;
         }
-        throw InputError(subject_, "has no point field '" + name + "'");
+        throw InputError(subject_, "has no field '" + name + "'");
     }
 
 private:
     struct Source {
-        std::string field;  // the cylacc field name
+        MeshFileField field;  // the cylacc field: its name, centre and components
         VtkXmlArray array;
     };
 
@@ -161,16 +175,35 @@ private:
         const pugi::xml_node point_data = piece.child("PointData");
         // Normals are unit vectors by definition: their magnitude is no field.
         const std::string normals = point_data.attribute("Normals").as_string();
+        std::vector<std::string> taken;
         for (const pugi::xml_node a : point_data.children("DataArray")) {
             VtkXmlArray array = parse_data_array(a, subject_);
-            if (array.name.empty() || is_integer(array.type) || array.name == normals) continue;
-            std::string field;
-            if (array.components == 1) field = array.name;
-            else if (array.components == 3 && options_.vector_magnitudes) field = array.name + "_magnitude";
-            else continue;
-            bool duplicate = false;
-            for (const Source& s : fields_) duplicate = duplicate || s.field == field;
-            if (!duplicate) fields_.push_back({field, std::move(array)});
+            if (array.name.empty()) continue;
+            std::string reason = unreadable_point_array_reason(is_integer(array.type), array.components,
+                                                               options_.vector_magnitudes);
+            if (reason.empty() && array.name == normals) reason = "the Normals attribute (unit vectors)";
+            const std::string field = array.components == 1 ? array.name : array.name + "_magnitude";
+            if (reason.empty() && std::find(taken.begin(), taken.end(), field) != taken.end())
+                reason = "a second point array named '" + field + "'";
+            if (!reason.empty()) {
+                skipped_.push_back({"point array '" + array.name + "'", reason});
+                continue;
+            }
+            taken.push_back(field);
+            fields_.push_back({{field, FieldCentre::vertex, 1}, std::move(array)});
+        }
+        for (const pugi::xml_node a : piece.child("CellData").children("DataArray")) {
+            VtkXmlArray array = parse_data_array(a, subject_);
+            if (array.name.empty()) continue;
+            std::string reason = unreadable_array_reason(is_integer(array.type), array.components);
+            if (!reason.empty()) {
+                skipped_.push_back({"cell array '" + array.name + "'", reason});
+                continue;
+            }
+            const std::string field = cell_field_name(array.name, taken);
+            taken.push_back(field);
+            const auto components = static_cast<std::uint32_t>(array.components);
+            fields_.push_back({{field, FieldCentre::cell, components}, std::move(array)});
         }
     }
 
@@ -183,6 +216,7 @@ private:
     std::size_t cell_count_ = 0;
     VtkXmlArray points_, connectivity_, offsets_, types_;
     std::vector<Source> fields_;
+    std::vector<SkippedArray> skipped_;
 };
 
 }  // namespace

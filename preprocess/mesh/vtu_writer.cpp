@@ -112,8 +112,20 @@ void write_vtu(const HexMesh& mesh, const std::filesystem::path& path, const Vtu
         if (options.frame >= f.frame_count)
             throw InputError(subject, "frame " + std::to_string(options.frame) + " requested but field '" + f.name +
                                           "' has " + std::to_string(f.frame_count) + " frames");
-        frames.push_back(f.frame(options.frame, nv));
+        frames.push_back(f.frame(options.frame, nv, nc));
     }
+    // Point fields go to <PointData>, cell fields to <CellData>, each in mesh order.
+    std::vector<std::size_t> point_fields, cell_fields;
+    for (std::size_t i = 0; i < mesh.fields.size(); ++i)
+        (mesh.fields[i].centre == FieldCentre::cell ? cell_fields : point_fields).push_back(i);
+    const auto field_array = [&](std::size_t i) {
+        const Field& f = mesh.fields[i];
+        const std::vector<float>& v = frames[i];
+        const std::string components =
+            f.components == 1 ? std::string() : " NumberOfComponents=\"" + std::to_string(f.components) + "\"";
+        return ArrayOut{"type=\"Float32\" Name=\"" + xml_escape(f.name) + "\"" + components, std::uint64_t{v.size()} * 4,
+                        [&v](const Sink& sink) { sink(reinterpret_cast<const char*>(v.data()), v.size() * 4); }, {}, 0};
+    };
 
     std::vector<ArrayOut> arrays;
     const bool has_time = options.frame < mesh.frame_times.size();
@@ -122,11 +134,7 @@ void write_vtu(const HexMesh& mesh, const std::filesystem::path& path, const Vtu
         arrays.push_back({"type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\"", 8,
                           [t](const Sink& sink) { sink(reinterpret_cast<const char*>(&t), 8); }, {}, 0});
     }
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-        const std::vector<float>& v = frames[i];
-        arrays.push_back({"type=\"Float32\" Name=\"" + xml_escape(mesh.fields[i].name) + "\"", std::uint64_t{nv} * 4,
-                          [&v](const Sink& sink) { sink(reinterpret_cast<const char*>(v.data()), v.size() * 4); }, {}, 0});
-    }
+    for (std::size_t i : point_fields) arrays.push_back(field_array(i));
     arrays.push_back({"type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", std::uint64_t{nv} * 24,
                       [&mesh](const Sink& sink) {
                           sink(reinterpret_cast<const char*>(mesh.vertices.data()), mesh.vertices.size() * 24);
@@ -140,6 +148,7 @@ void write_vtu(const HexMesh& mesh, const std::filesystem::path& path, const Vtu
                           const std::vector<char> types(nc, static_cast<char>(kVtkHexahedron));
                           sink(types.data(), types.size());
                       }, {}, 0});
+    for (std::size_t i : cell_fields) arrays.push_back(field_array(i));
 
     std::uint64_t offset = 0;
     for (ArrayOut& a : arrays) {
@@ -160,11 +169,17 @@ void write_vtu(const HexMesh& mesh, const std::filesystem::path& path, const Vtu
     if (has_time) xml += "    <FieldData>\n" + element(arrays[k++], "      ") + "    </FieldData>\n";
     xml += "    <Piece NumberOfPoints=\"" + std::to_string(nv) + "\" NumberOfCells=\"" + std::to_string(nc) + "\">\n";
     xml += "      <PointData>\n";
-    for (std::size_t i = 0; i < frames.size(); ++i) xml += element(arrays[k++], "        ");
+    for (std::size_t n = 0; n < point_fields.size(); ++n) xml += element(arrays[k++], "        ");
     xml += "      </PointData>\n      <Points>\n" + element(arrays[k++], "        ") + "      </Points>\n";
     xml += "      <Cells>\n";
     for (int i = 0; i < 3; ++i) xml += element(arrays[k++], "        ");
-    xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
+    xml += "      </Cells>\n";
+    if (!cell_fields.empty()) {
+        xml += "      <CellData>\n";
+        for (std::size_t n = 0; n < cell_fields.size(); ++n) xml += element(arrays[k++], "        ");
+        xml += "      </CellData>\n";
+    }
+    xml += "    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
 
     AtomicFile out(path);
     out.write(xml.data(), xml.size());

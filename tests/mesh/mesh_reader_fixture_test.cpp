@@ -41,7 +41,8 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
         }
 
     const auto& fields = expected["fields"];
-    CHECK(mesh.fields.size() == fields.size());
+    const auto& cell_fields = expected["cell_fields"];
+    CHECK(mesh.fields.size() == fields.size() + cell_fields.size());
     for (const auto& [field_name, values] : fields.items()) {
         INFO("field " << field_name);
         const Field* f = mesh.find_field(field_name);
@@ -66,7 +67,40 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
             }
         }
     }
+    // Cell fields: one tuple per kept cell, components adjacent, per frame.
+    for (const auto& [field_name, want] : cell_fields.items()) {
+        INFO("cell field " << field_name);
+        const Field* f = mesh.find_field(field_name);
+        REQUIRE(f != nullptr);
+        CHECK(f->centre == FieldCentre::cell);
+        REQUIRE(f->components == want["components"].get<std::uint32_t>());
+        const auto& values = want["values"];
+        const bool series = values.size() > 0 && values[0].size() > 0 && values[0][0].is_array();
+        const std::size_t frames = series ? values.size() : 1;
+        REQUIRE(f->frame_count == frames);
+        for (std::size_t k = 0; k < frames; ++k) {
+            const auto& tuples = series ? values[k] : values;
+            const std::vector<float> got = f->frame(k, mesh.vertices.size(), mesh.hexes.size());
+            REQUIRE(got.size() == tuples.size() * f->components);
+            for (std::size_t c = 0; c < tuples.size(); ++c)
+                for (std::size_t j = 0; j < f->components; ++j) {
+                    INFO("frame " << k << " cell " << c << " component " << j);
+                    CHECK(got[c * f->components + j] == static_cast<float>(tuples[c][j].get<double>()));
+                }
+        }
+    }
     for (const auto& absent : expected["absent_fields"]) CHECK(mesh.find_field(absent.get<std::string>()) == nullptr);
+    // Every array not read is reported with its reason.
+    std::vector<std::string> skipped;
+    for (const SkippedArray& a : mesh.skipped_arrays) {
+        INFO("skipped " << a.name);
+        CHECK_FALSE(a.reason.empty());
+        skipped.push_back(a.name);
+    }
+    std::vector<std::string> want_skipped = expected["skipped_arrays"].get<std::vector<std::string>>();
+    std::sort(skipped.begin(), skipped.end());
+    std::sort(want_skipped.begin(), want_skipped.end());
+    CHECK(skipped == want_skipped);
 
     std::map<int, std::size_t> types;
     for (const auto& [type, count] : expected["input_cell_types"].items()) types[std::stoi(type)] = count.get<std::size_t>();
@@ -93,6 +127,34 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
 
     if (expected.contains("error_without_skip"))
         test::require_input_error([&] { read_mesh(path); }, path, expected["error_without_skip"].get<std::string>());
+}
+
+// Cell fields against a sidecar's "cell_data" (VTK's reading: components, per-component sums,
+// sampled tuples verbatim); `names` maps the file's array names to cylacc's field names.
+void check_cell_data(const HexMesh& mesh, const nlohmann::json& cell_data,
+                     const std::map<std::string, std::string>& names) {
+    for (const auto& [array, want] : cell_data.items()) {
+        const std::string name = names.count(array) ? names.at(array) : array;
+        INFO("cell array " << array << " as field " << name);
+        const Field* f = mesh.find_field(name);
+        REQUIRE(f != nullptr);
+        CHECK(f->centre == FieldCentre::cell);
+        const std::size_t n = want["components"].get<std::size_t>();
+        REQUIRE(f->components == n);
+        const std::vector<float> values = f->frame(0, mesh.vertices.size(), mesh.hexes.size());
+        REQUIRE(values.size() == mesh.hexes.size() * n);
+        for (std::size_t j = 0; j < n; ++j) {
+            double sum = 0;
+            for (std::size_t c = 0; c < mesh.hexes.size(); ++c) sum += values[c * n + j];
+            // The same float32 values summed in double in another order than numpy's.
+            CHECK(sum == Approx(want["sum"][j].get<double>()).epsilon(1e-12).margin(1e-12));
+        }
+        for (const auto& [index, tuple] : want["samples"].items())
+            for (std::size_t j = 0; j < n; ++j) {
+                INFO("cell " << index << " component " << j);
+                CHECK(values.at(std::stoul(index) * n + j) == static_cast<float>(tuple[j].get<double>()));
+            }
+    }
 }
 
 }  // namespace
@@ -174,7 +236,8 @@ TEST_CASE("pvd series read eagerly gives the same frames as read lazily", "[fixt
     REQUIRE(a.fields.size() == b.fields.size());
     for (std::size_t i = 0; i < a.fields.size(); ++i)
         for (std::size_t k = 0; k < 3; ++k)
-            CHECK(a.fields[i].frame(k, a.vertices.size()) == b.find_field(a.fields[i].name)->frame(k, b.vertices.size()));
+            CHECK(a.fields[i].frame(k, a.vertices.size(), a.hexes.size()) ==
+                  b.find_field(a.fields[i].name)->frame(k, b.vertices.size(), b.hexes.size()));
 }
 
 TEST_CASE("vector point arrays are skipped when magnitudes are off", "[fixture]") {
@@ -234,7 +297,10 @@ TEST_CASE("fixture openfoam_mixer.vtu (foamToVTK) reads as VTK reads it", "[fixt
         for (std::size_t k = 0; k < 8; ++k) CHECK(h[k] == corners[k].get<std::uint32_t>());
     }
 
-    REQUIRE(mesh.fields.size() == expected["fields"].size());
+    // foamToVTK writes p and Urel at the points and at the cells; the cell p is read as p_cell.
+    const std::map<std::string, std::string> cell_names = {{"p", "p_cell"}, {"Urel", "Urel"}};
+    REQUIRE(mesh.fields.size() == expected["fields"].size() + expected["cell_data"].size());
+    check_cell_data(mesh, expected["cell_data"], cell_names);
     for (const auto& [name, want] : expected["fields"].items()) {
         INFO("field " << name);
         const Field* f = mesh.find_field(name);
@@ -259,4 +325,21 @@ TEST_CASE("fixture openfoam_mixer.vtu (foamToVTK) reads as VTK reads it", "[fixt
             CHECK(values.at(std::stoul(index)) == Approx(value.get<double>()).epsilon(tolerance).margin(tolerance));
         }
     }
+}
+
+// Solver output as OpenFOAM writes it: cell data only (foamToVTK -no-point-data of the 3-D
+// icoFoam cavity, data/make_openfoam_cavity_cells.sh), held to what VTK's reader finds in it
+// (data/make_openfoam_cavity_cells_sidecar.py): p and U become cell fields, U a vector stored once.
+TEST_CASE("fixture openfoam_cavity_cells.vtu (foamToVTK cell data) reads as VTK reads it", "[fixture]") {
+    const nlohmann::json expected = nlohmann::json::parse(test::slurp(fixture("openfoam_cavity_cells.vtu.json")));
+    const HexMesh mesh = read_mesh(fixture("openfoam_cavity_cells.vtu"));
+    REQUIRE(mesh.vertices.size() == expected["points"].get<std::size_t>());
+    REQUIRE(mesh.hexes.size() == expected["cells"].get<std::size_t>());
+    REQUIRE(expected["point_data"].get<int>() == 0);
+    REQUIRE(mesh.fields.size() == 2);
+    CHECK(mesh.fields[0].name == "p");
+    CHECK(mesh.fields[1].name == "U");
+    CHECK(mesh.fields[1].components == 3);
+    CHECK(mesh.skipped_arrays.empty());
+    check_cell_data(mesh, expected["cell_data"], {});
 }

@@ -10,7 +10,11 @@ here from the arrays handed to the writer (never from cylacc):
   fields            {name: [value per point]} for one frame, or {name: [[frame 0], [frame 1], ...]}
                     for a series; float32-rounded where the file stores float32; 3-component
                     arrays appear as "<name>_magnitude"
-  absent_fields     point arrays a reader must skip (integer arrays, normals)
+  cell_fields       {name: {"components": n, "values": [[tuple per kept cell], ...]}} per frame as
+                    `fields` (one frame: the list of tuples); the cells --skip-non-hex keeps only
+  absent_fields     field names a reader must not produce
+  skipped_arrays    the arrays it must report as skipped (integer arrays, normals, 2-component
+                    cell arrays), each as "point array 'NAME'" or "cell array 'NAME'"
   input_cell_types  {"vtk type id": count}, skipped_cells, frame_times
   read_options      {"skip_non_hex": true} where the fixture needs it
 Coordinates and values are binary fractions with short decimal forms, so ASCII files hold them
@@ -108,22 +112,47 @@ def vtk_grid(pts, cells, point_double=True, frame=0, with_data=True):
     pd.SetNormals(nrm)  # legacy: NORMALS, skipped by cylacc
     pd.AddArray(b)      # legacy: FIELD array
     pd.AddArray(i)      # integer: skipped
+    cellval, cellvel = cell_arrays(len(cells), frame)
     c = vtkDoubleArray(); c.SetName("cellval")
-    for k in range(len(cells)): c.InsertNextValue(k + 0.5)
-    ug.GetCellData().SetScalars(c)
+    for x in cellval: c.InsertNextValue(float(x))
+    cv = vtkFloatArray(); cv.SetName("cellvel"); cv.SetNumberOfComponents(3)
+    for row in cellvel: cv.InsertNextTuple3(*[float(x) for x in row])
+    cid = vtkIntArray(); cid.SetName("cellid")
+    for k in range(len(cells)): cid.InsertNextValue(100 + k)
+    pair = vtkFloatArray(); pair.SetName("cellpair"); pair.SetNumberOfComponents(2)
+    for k in range(len(cells)): pair.InsertNextTuple2(k * 0.25, -k * 0.5)
+    cd = ug.GetCellData()
+    cd.SetScalars(c)      # legacy: CELL_DATA SCALARS
+    cd.SetVectors(cv)     # legacy: CELL_DATA VECTORS, a 3-component cell field
+    cd.AddArray(cid)      # integer ids: skipped, and reported
+    cd.AddArray(pair)     # 2 components: skipped, and reported
     return ug
 
 
-def expected_vtk(pts, hexes, frame=0, point_double=True, cell_types=None, skipped=0):
+def cell_arrays(n, frame=0):
+    """A cell scalar (double) and a cell vector (float32) that differ per cell and per frame."""
+    cellval = np.arange(n, dtype=np.float64) + 0.5 + 100.0 * frame
+    k = np.arange(n, dtype=np.float64)
+    cellvel = np.stack([0.5 * k - 1.0, 0.125 * k + frame, -0.25 * k], axis=1).astype(np.float32)
+    return cellval, cellvel
+
+
+def expected_vtk(pts, hexes, frame=0, point_double=True, cell_types=None, skipped=0, cells=None, kept=None):
+    """`cells` input cells of which the indices `kept` are hexahedra (default: all `hexes`)."""
     n = len(pts)
     pressure, temperature, velocity, _ = point_arrays(n, frame)
+    cellval, cellvel = cell_arrays(len(hexes) if cells is None else cells, frame)
+    kept = list(range(len(hexes))) if kept is None else kept
     p = pts if point_double else np.asarray(pts, dtype=np.float32).astype(np.float64)
     return {
         "points": p.tolist(),
         "hexes": np.asarray(hexes).tolist(),
         "fields": {"pressure": f32(pressure), "temperature": f32(temperature),
                    "velocity_magnitude": f32(magnitude(velocity, np.float64))},
-        "absent_fields": ["ids", "nrm", "nrm_magnitude", "cellval", "velocity"],
+        "cell_fields": {"cellval": {"components": 1, "values": [[v] for v in f32(cellval[kept])]},
+                        "cellvel": {"components": 3, "values": [f32(row) for row in cellvel[kept]]}},
+        "absent_fields": ["ids", "nrm", "nrm_magnitude", "velocity", "cellid", "cellpair", "cellpair_magnitude"],
+        "skipped_arrays": ["point array 'nrm'", "point array 'ids'", "cell array 'cellid'", "cell array 'cellpair'"],
         "input_cell_types": cell_types or {str(VTK_HEXAHEDRON): len(hexes)},
         "skipped_cells": skipped,
     }
@@ -201,7 +230,8 @@ def main():
     for name, writer in (("vtk_xml_mixed.vtu", "xml"), ("vtk_legacy_mixed.vtk", "legacy")):
         ug = vtk_grid(mixed_pts, mixed)
         xml(name, ug, "appended") if writer == "xml" else legacy(name, ug, True, 42)
-        data = expected_vtk(mixed_pts, hexes, cell_types=types, skipped=3)
+        data = expected_vtk(mixed_pts, hexes, cell_types=types, skipped=3, cells=len(mixed),
+                            kept=[i for i, (t, _) in enumerate(mixed) if t == VTK_HEXAHEDRON])
         data["read_options"] = {"skip_non_hex": True}
         data["error_without_skip"] = "3 cells are not hexahedra: 2 VTK_TETRA (10), 1 VTK_WEDGE (13); use --skip-non-hex to drop them"
         write_json(os.path.join(HERE, name), data)
@@ -209,6 +239,7 @@ def main():
     # A .pvd series of three appended-raw frames, pressure and temperature varying per frame.
     times = [0.0, 0.5, 1.25]
     series = {"pressure": [], "temperature": [], "velocity_magnitude": []}
+    cell_series = {"cellval": {"components": 1, "values": []}, "cellvel": {"components": 3, "values": []}}
     entries = []
     for f, t in enumerate(times):
         frame = f"series_{f}.vtu"
@@ -216,6 +247,8 @@ def main():
         e = expected_vtk(pts, hexes, frame=f)
         for k in series:
             series[k].append(e["fields"][k])
+        for k in cell_series:
+            cell_series[k]["values"].append(e["cell_fields"][k]["values"])
         entries.append(f'    <DataSet timestep="{t}" group="" part="0" file="{frame}"/>')
     pvd = '<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1" byte_order="LittleEndian">\n' \
           '  <Collection>\n' + "\n".join(entries) + "\n  </Collection>\n</VTKFile>\n"
@@ -223,6 +256,7 @@ def main():
         f.write(pvd)
     e = expected_vtk(pts, hexes)
     e["fields"] = series
+    e["cell_fields"] = cell_series
     e["frame_times"] = times
     write_json(os.path.join(HERE, "series.pvd"), e)
 
@@ -240,6 +274,8 @@ def main():
                     point_data={"pressure": pressure, "temperature": temperature, "velocity": velocity, "ids": ids})
     meshio_expected = expected_vtk(pts, hexes)
     meshio_expected["absent_fields"] = ["ids", "velocity"]
+    meshio_expected["cell_fields"] = {}
+    meshio_expected["skipped_arrays"] = ["point array 'ids'"]
     for name, kw in (("meshio_zlib.vtu", dict(file_format="vtu")),
                      ("meshio_raw.vtu", dict(file_format="vtu", compression=None)),
                      ("meshio_ascii.vtu", dict(file_format="vtu", binary=False)),

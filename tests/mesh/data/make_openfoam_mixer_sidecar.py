@@ -48,6 +48,18 @@ def main(path):
         "connectivity_checksum": int((conn * weights).sum()),
         "cell_samples": {str(k): conn[k].tolist() for k in pick_cells},
         "fields": fields,
+        # The cell data foamToVTK also writes (the solver's own values): per array its component
+        # count, per-component sums and 64 cells' tuples verbatim.
+        "cell_data": {
+            grid.GetCellData().GetArrayName(i): {
+                "components": vtk_to_numpy(grid.GetCellData().GetArray(i)).reshape(n_cells, -1).shape[1],
+                "sum": vtk_to_numpy(grid.GetCellData().GetArray(i)).reshape(n_cells, -1).astype(np.float64)
+                .sum(axis=0).tolist(),
+                "samples": {str(k): [float(v) for v in vtk_to_numpy(grid.GetCellData().GetArray(i))
+                                     .reshape(n_cells, -1)[k]] for k in pick_cells},
+            }
+            for i in range(grid.GetCellData().GetNumberOfArrays())
+        },
     }
     assert all(math.isfinite(v) for v in sidecar["point_sums"])
     with open(path + ".json", "w") as f:
