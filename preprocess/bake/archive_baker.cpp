@@ -130,13 +130,26 @@ std::vector<BuiltStructure> build_structures(const BakeConfig& config, std::span
     return built;
 }
 
-// ---- Step 5: field values, each frame read over the input's vertices and gathered to the
-// stored ones.
+// ---- Step 5: field values, each frame read over the input's vertices (or cells) and gathered to
+// the stored ones. Point scalars go to field_names and field_values as in version 1.0; cell
+// fields and vectors or tensors to field_tuple_names and field_tuples (version 1.2).
 
 struct FieldSections {
-    std::vector<FieldNameEntry> names;
-    std::vector<std::vector<float>> values;  // one section each
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> ids;  // (field id, frame id) of values[i]
+    std::vector<FieldNameEntry> names;        // field_names: point scalars
+    std::vector<FieldNameEntry> tuple_names;  // field_tuple_names: cell fields, vectors, tensors
+    struct Frame {
+        bool tuples = false;  // a field_tuples section, else field_values
+        std::uint32_t field = 0, frame = 0;  // the field id in its table, the frame id
+        std::vector<float> values;
+    };
+    std::vector<Frame> frames;  // one section each
+
+    // Both tables, for the metadata's "fields".
+    std::vector<FieldNameEntry> all() const {
+        std::vector<FieldNameEntry> out = names;
+        out.insert(out.end(), tuple_names.begin(), tuple_names.end());
+        return out;
+    }
 };
 
 FieldSections gather_fields(const HexMesh& input, const std::vector<FieldSelection>& selection,
@@ -144,23 +157,40 @@ FieldSections gather_fields(const HexMesh& input, const std::vector<FieldSelecti
     FieldSections out;
     std::size_t total = 0, done = 0;
     for (const FieldSelection& s : selection) total += s.frames.size();
-    std::vector<float> full(input.vertices.size());
     for (const FieldSelection& s : selection) {
         const Field& f = input.fields[s.field];
         FieldNameEntry entry;
         entry.name = f.name;
-        const auto field_id = static_cast<std::uint32_t>(out.names.size());
+        entry.association = f.centre == FieldCentre::cell ? "cell" : "point";
+        entry.components = f.components;
+        const bool tuples = !in_field_names(entry);
+        std::vector<FieldNameEntry>& table = tuples ? out.tuple_names : out.names;
+        const auto field_id = static_cast<std::uint32_t>(table.size());
+        const std::size_t n = f.components;
+        std::vector<float> full(f.value_count(input.vertices.size(), input.hexes.size()));
         for (std::size_t k : s.frames) {
             f.read(k, full);
-            std::vector<float> stored(kept.size());
-            for (std::size_t i = 0; i < stored.size(); ++i) stored[i] = full[kept[i]];
-            out.values.push_back(std::move(stored));
-            out.ids.emplace_back(field_id, static_cast<std::uint32_t>(k));
+            std::vector<float> stored;
+            if (f.centre == FieldCentre::cell) {
+                stored = full;  // the bake keeps every cell, in order
+            } else {
+                stored.resize(kept.size() * n);
+                for (std::size_t i = 0; i < kept.size(); ++i)
+                    for (std::size_t c = 0; c < n; ++c) stored[i * n + c] = full[kept[i] * n + c];
+            }
+            // Version 1.2's tuples are finite (K038); a point scalar keeps 1.0's NaN for "no value".
+            if (tuples)
+                for (std::size_t i = 0; i < stored.size(); ++i)
+                    if (!std::isfinite(stored[i]))
+                        throw InputError(input.name, "field '" + f.name + "' frame " + std::to_string(k) + ": " +
+                                                         (f.centre == FieldCentre::cell ? "cell " : "vertex ") +
+                                                         std::to_string(i / n) + " holds a non-finite value");
+            out.frames.push_back({tuples, field_id, static_cast<std::uint32_t>(k), std::move(stored)});
             entry.frames.push_back({static_cast<std::uint32_t>(k),
                                     k < input.frame_times.size() ? input.frame_times[k] : double(k)});
             step.update(double(++done) / double(std::max<std::size_t>(total, 1)));
         }
-        out.names.push_back(std::move(entry));
+        table.push_back(std::move(entry));
     }
     return out;
 }
@@ -212,7 +242,7 @@ nlohmann::json archive_metadata(const HexMesh& input, const BakeConfig& config, 
         {"name", input.name},
         {"description", "cylacc archive of '" + input.name + "'"},
         {"structures", structures},
-        {"fields", field_names_json(contents.fields.names)},
+        {"fields", field_names_json(contents.fields.all())},
         {"views", config.views},
     };
 }
@@ -323,6 +353,7 @@ std::vector<BakedSection> write_archive(const BakeContents& contents, const std:
     }
     const FieldSections& fields = contents.fields;
     const std::string names = field_names_json(fields.names).dump();
+    const std::string tuple_names = field_names_json(fields.tuple_names).dump();
 
     LabelledWriter writer(mesh.frame);
     writer.add_text(SectionKind::kMetadata, metadata, "metadata");
@@ -334,11 +365,12 @@ std::vector<BakedSection> write_archive(const BakeContents& contents, const std:
     if (cylindrical)
         writer.add(SectionKind::kCellCylBoxes, std::span<const CellCylBoxRecord>(cyl_boxes), "cell_cyl_boxes");
     if (!fields.names.empty()) writer.add_text(SectionKind::kFieldNames, names, "field_names");
-    for (std::size_t i = 0; i < fields.values.size(); ++i) {
-        const auto [field, frame] = fields.ids[i];
-        writer.add(SectionKind::kFieldValues, std::span<const float>(fields.values[i]),
-                   "field_values " + fields.names[field].name + " frame " + std::to_string(frame),
-                   {.frame_id = frame, .field_id = field});
+    if (!fields.tuple_names.empty()) writer.add_text(SectionKind::kFieldTupleNames, tuple_names, "field_tuple_names");
+    for (const FieldSections::Frame& f : fields.frames) {
+        const char* kind = f.tuples ? "field_tuples " : "field_values ";
+        const std::string& name = (f.tuples ? fields.tuple_names : fields.names)[f.field].name;
+        writer.add(f.tuples ? SectionKind::kFieldTuples : SectionKind::kFieldValues, std::span<const float>(f.values),
+                   kind + name + " frame " + std::to_string(f.frame), {.frame_id = f.frame, .field_id = f.field});
     }
     for (const BuiltStructure& s : contents.structures) writer.add_structure(s);
     if (!contents.boundary.empty())
@@ -434,6 +466,8 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
     {  // 5: the requested (field, frame) pairs.
         Step step(report, "fields", options.progress);
         contents.fields = gather_fields(input, selection, contents.mesh.kept, step);
+        report.fields = contents.fields.all();
+        report.skipped_arrays = input.skipped_arrays;
     }
     if (config.boundary || options.export_boundary) {  // 6: the boundary surface.
         Step step(report, "boundary", options.progress);

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "format/archive/archive_layout.h"
+#include "format/archive/content_layout.h"
 #include "preprocess/cli/bake_config.h"
 #include "preprocess/structures/space_choice.h"
 #include "preprocess/mesh/hex_mesh.h"
@@ -61,6 +62,8 @@ struct BakeReport {
     std::uint64_t linked_faces = 0;  // cell faces with a neighbour in cell_neighbours (each side counted)
     std::optional<SpaceChoice> space_choice;  // --structures auto: the figures and the space chosen
     std::vector<BakedSection> sections;
+    std::vector<FieldNameEntry> fields;        // the fields stored, both tables
+    std::vector<SkippedArray> skipped_arrays;  // input arrays the reader did not read as fields, and why
     std::vector<StructureStats> stats;  // one per structure built, in kAllStructures order
     std::uint64_t file_size = 0;
     // Wall seconds of each step: "mesh", "bounds", "cart-grid", ..., "fields", "boundary", "write".
@@ -71,6 +74,8 @@ struct BakeReport {
     std::uint64_t structure_bytes(StructureKind kind) const;
     nlohmann::json to_json() const;
     nlohmann::json space_choice_json() const;
+    nlohmann::json fields_json() const;          // [{"name", "association", "components", "frames"}]
+    nlohmann::json skipped_arrays_json() const;  // [{"array", "reason"}]
     bool stores_neighbours() const;  // the archive has a cell_neighbours section  // null unless the space was chosen
     // The sections one per line with sizes, the size per structure and the total.
     std::string to_text() const;

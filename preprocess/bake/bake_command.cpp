@@ -38,9 +38,12 @@ const ToolSpec kBake{
         "SCALE the fraction of the paper's cell counts (1 = 3.4M / 0.86M / 2.1M hexahedra). A scene\n"
         "file (--scene) may name INPUT and every option below; the command line overrides it.\n"
         "The archive holds only the structures, fields and frames asked for, and is written\n"
-        "atomically: a failed or interrupted bake leaves an existing OUT as it was. It stores vertex\n"
-        "scalar fields: cell-centred fields and vectors of .vtkhdf and .cgns files are named as not\n"
-        "stored. The periodicity CGNS zones declare (Periodic_t) is reported by the bake and --dry-run.\n"
+        "atomically: a failed or interrupted bake leaves an existing OUT as it was.\n"
+        "Point arrays of floats become point fields (a 3-component one its magnitude, NAME_magnitude);\n"
+        "cell arrays (CELL_DATA, <CellData>: finite-volume solver output) of 1, 3, 6 or 9 float\n"
+        "components become cell fields, a vector or tensor stored once. The report lists the fields\n"
+        "stored and every array skipped, with the reason (integer ids, other component counts).\n"
+        "The periodicity CGNS zones declare (Periodic_t) is reported by the bake and --dry-run.\n"
         "\n"
         "Examples:\n"
         "  cylacc-bake synthetic:rotor:0.01 --dry-run          statistics of a small rotor\n"
@@ -49,7 +52,8 @@ const ToolSpec kBake{
         "  cylacc-bake stage.vtkhdf -o stage.cylacc --skip-non-hex  a VTKHDF series, non-hexahedra dropped\n"
         "  cylacc-bake synthetic:inlet --export-mesh inlet.vtu  write the part for ParaView\n"
         "  cylacc-bake synthetic:rotor -o rotor.cylacc --structures cyl-bvh --fields pressure --frames 0\n"
-        "  cylacc-bake --scene pump.json -o pump.cylacc --stats",
+        "  cylacc-bake --scene pump.json -o pump.cylacc --stats\n"
+        "  cylacc-bake cavity.vtu -o cavity.cylacc                  foamToVTK cell data p and U",
     .options =
         {
             option::text("--output", "FILE.cylacc", "Write the archive to FILE.").with_alias("-o"),
@@ -60,7 +64,10 @@ const ToolSpec kBake{
                                 choice_names(kAllStructures, structure_name))
                 .with_words({"all", "auto"})
                 .with_default("all"),
-            option::text_list("--fields", "LIST", "Point fields to store.").with_words({"all"}).with_default("all"),
+            option::text_list("--fields", "LIST",
+                              "Fields to store, point or cell (a cell array named like a point array is NAME_cell).")
+                .with_words({"all"})
+                .with_default("all"),
             option::text("--frames", "LIST", "Frames to store, e.g. 0,5,10-19, or all.").with_default("all"),
             option::number("--lambda1", "X", "Top-level grid density, cells per mesh cell (the paper's eq. 1 and 2).",
                            NumberSign::positive)

@@ -35,7 +35,8 @@ nlohmann::json sections_json(const std::vector<BakedSection>& sections) {
 void write_section_lines(std::ostream& os, const std::vector<BakedSection>& sections) {
     for (std::size_t i = 0; i < sections.size();) {
         const BakedSection& b = sections[i];
-        if (b.kind == static_cast<std::uint32_t>(SectionKind::kFieldValues)) {
+        if (b.kind == static_cast<std::uint32_t>(SectionKind::kFieldValues) ||
+            b.kind == static_cast<std::uint32_t>(SectionKind::kFieldTuples)) {
             const std::string field = b.name.substr(0, b.name.rfind(" frame "));
             std::size_t j = i;
             std::uint64_t bytes = 0;
@@ -50,6 +51,13 @@ void write_section_lines(std::ostream& os, const std::vector<BakedSection>& sect
         os << "\n";
         ++i;
     }
+}
+
+// "p (cell)", "U (cell, 3 components)", "pressure (point)".
+std::string field_text(const FieldNameEntry& f) {
+    std::string out = f.name + " (" + f.association;
+    if (f.components != 1) out += ", " + std::to_string(f.components) + " components";
+    return out + ")";
 }
 
 }  // namespace
@@ -78,6 +86,7 @@ nlohmann::json BakeReport::to_json() const {
             {"cells", cells},                 {"vertices", vertices},
             {"dropped_vertices", dropped_vertices}, {"skipped_cells", skipped_cells}, {"file_bytes", file_size},
             {"sections", sections_json(sections)}, {"structures", structures},
+            {"fields", fields_json()},        {"skipped_arrays", skipped_arrays_json()},
             {"seconds", timings},             {"total_seconds", total_seconds},
             {"seam", {{"turn_degrees", seam_turn * 180 / std::numbers::pi},
                       {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}},
@@ -100,6 +109,20 @@ nlohmann::json BakeReport::space_choice_json() const {
             {"cylindrical_boxes_per_point", space_choice->cylindrical_boxes_per_point}};
 }
 
+nlohmann::json BakeReport::fields_json() const {
+    nlohmann::json j = nlohmann::json::array();
+    for (const FieldNameEntry& f : fields)
+        j.push_back({{"name", f.name}, {"association", f.association}, {"components", f.components},
+                     {"frames", f.frames.size()}});
+    return j;
+}
+
+nlohmann::json BakeReport::skipped_arrays_json() const {
+    nlohmann::json j = nlohmann::json::array();
+    for (const SkippedArray& a : skipped_arrays) j.push_back({{"array", a.name}, {"reason", a.reason}});
+    return j;
+}
+
 std::string BakeReport::to_text() const {
     std::ostringstream s;
     s.setf(std::ios::fixed);
@@ -120,6 +143,11 @@ std::string BakeReport::to_text() const {
         s << "  cell_neighbours: " << linked_faces << " of " << cells * 6 << " cell faces shared with a neighbour ("
           << (cells == 0 ? 0.0 : 100.0 * double(linked_faces) / double(cells * 6))
           << "%), walked by coherent location\n";
+    s << "  fields:";
+    if (fields.empty()) s << " none stored";
+    for (std::size_t i = 0; i < fields.size(); ++i) s << (i ? ", " : " ") << field_text(fields[i]);
+    s << "\n";
+    for (const SkippedArray& a : skipped_arrays) s << "  skipped " << a.name << ": " << a.reason << "\n";
     write_section_lines(s, sections);
     for (const StructureStats& st : stats) {
         const std::uint64_t bytes = structure_bytes(st.kind);

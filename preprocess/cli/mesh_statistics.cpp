@@ -32,7 +32,9 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
     s.hexahedra = mesh.hexes.size();
     s.input_cell_types = mesh.input_cell_types;
     s.skipped_cells = mesh.skipped_cells;
-    for (const Field& f : mesh.fields) s.fields.push_back({f.name, f.frame_count, f.centre, f.components});
+    for (const Field& f : mesh.fields)
+        s.fields.push_back({f.name, f.frame_count, f.centre == FieldCentre::cell, f.components});
+    s.skipped_arrays = mesh.skipped_arrays;
     s.periodicity = mesh.periodicity;
 
     std::vector<bool> used(mesh.vertices.size(), false);
@@ -100,10 +102,10 @@ nlohmann::json to_json(const MeshStatistics& s) {
     for (const auto& [type, count] : s.input_cell_types) types[cell_type_label(type)] = count;
     nlohmann::json fields = nlohmann::json::array();
     for (const auto& f : s.fields)
-        fields.push_back({{"name", f.name},
-                          {"frames", f.frames},
-                          {"centre", f.centre == FieldCentre::cell ? "cell" : "vertex"},
+        fields.push_back({{"name", f.name}, {"frames", f.frames}, {"association", f.per_cell ? "cell" : "point"},
                           {"components", f.components}});
+    nlohmann::json skipped = nlohmann::json::array();
+    for (const SkippedArray& a : s.skipped_arrays) skipped.push_back({{"array", a.name}, {"reason", a.reason}});
     const auto vec = [](const Vec3d& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
     const CylBoxD& c = s.cylindrical_extent;
     return {
@@ -129,6 +131,7 @@ nlohmann::json to_json(const MeshStatistics& s) {
         {"seam_turn_degrees", s.seam_turn * 180 / std::numbers::pi},
         {"fields", fields},
         {"periodicity", periodicity_json(s.periodicity)},
+        {"skipped_arrays", skipped},
         {"seconds", s.seconds},
     };
 }
@@ -156,12 +159,12 @@ std::string to_text(const MeshStatistics& s) {
         << s.degenerate_cells << "\n  fields        ";
     if (s.fields.empty()) out << " none";
     for (const auto& f : s.fields) {
-        out << ' ' << f.name << " (" << f.frames << " frames";
-        if (f.centre == FieldCentre::cell) out << ", cell-centred";
-        if (f.components != 1) out << ", " << f.components << " components";
-        out << ")";
+        out << ' ' << f.name << " (" << (f.per_cell ? "cell, " : "");
+        if (f.components != 1) out << f.components << " components, ";
+        out << f.frames << " frames)";
     }
     out << "\n" << periodicity_text(s.periodicity);
+    for (const SkippedArray& a : s.skipped_arrays) out << "  skipped        " << a.name << ": " << a.reason << "\n";
     return out.str();
 }
 

@@ -38,11 +38,12 @@ struct MeshStatistics {
     struct FieldInfo {
         std::string name;
         std::size_t frames = 0;
-        FieldCentre centre = FieldCentre::vertex;
+        bool per_cell = false;
         std::uint32_t components = 1;
     };
     std::vector<FieldInfo> fields;
     std::vector<DeclaredPeriodicity> periodicity;  // as the input declares it (CGNS Periodic_t)
+    std::vector<SkippedArray> skipped_arrays;  // input arrays not read as fields, and why
     double seconds = 0;               // time to compute these statistics (bounds included)
 };
 

@@ -4,6 +4,7 @@
 // containment) must pass the reader and fail the validator.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <functional>
 
 #include "format/archive/archive_reader.h"
@@ -64,8 +65,8 @@ ValidationReport validate_bytes(const std::vector<std::byte>& file, const std::s
 
 // Mutates a copy, reseals it, and checks both the reader and the validator.
 void check_damage(const std::string& name, const std::string& code, const std::function<void(std::vector<std::byte>&)>& damage,
-                  bool reader_refuses = true) {
-    std::vector<std::byte> file = pristine();
+                  bool reader_refuses = true, const std::vector<std::byte>& source = pristine()) {
+    std::vector<std::byte> file = source;
     damage(file);
     reseal(file);
     INFO(name << ", expecting " << code);
@@ -81,7 +82,74 @@ void check_damage(const std::string& name, const std::string& code, const std::f
     }
 }
 
+// The small part with a cell scalar, a cell vector and a point vector (version 1.2 sections).
+const std::vector<std::byte>& pristine_tuples() {
+    static const std::vector<std::byte> bytes = read_bytes(baked("corpus-tuples", {}, small_part_with_cell_fields()));
+    return bytes;
+}
+
+// The table index of the `n`-th field_tuples section of `file`.
+std::size_t tuple_section(const std::vector<std::byte>& file, std::size_t n) {
+    const Archive a = Archive::from_bytes(file, "sample");
+    for (std::size_t i = 0; i < a.sections().size(); ++i)
+        if (a.sections()[i].kind == static_cast<std::uint32_t>(SectionKind::kFieldTuples) && n-- == 0) return i;
+    FAIL("no such field_tuples section");
+    return 0;
+}
+
 }  // namespace
+
+TEST_CASE("the undamaged archive with cell and vector fields is valid for the reader and the validator") {
+    const ValidationReport report = validate_bytes(pristine_tuples(), "pristine-tuples");
+    INFO(report.to_text());
+    CHECK(report.ok());
+    CHECK_NOTHROW(SceneArchive::from_bytes(pristine_tuples(), "pristine-tuples"));
+}
+
+TEST_CASE("field tuples a field of the table does not list: K035; a listed frame without its section: K037") {
+    check_damage("first field_tuples section's field_id = 9", "K035", [](auto& f) {
+        const std::size_t i = tuple_section(f, 0);
+        archive::SectionEntry e = entry_of(f, i);
+        e.field_id = 9;
+        set_entry(f, i, e);
+    }, true, pristine_tuples());
+    check_damage("first field_tuples section's frame_id = 50", "K035", [](auto& f) {
+        const std::size_t i = tuple_section(f, 0);
+        archive::SectionEntry e = entry_of(f, i);
+        e.frame_id = 50;
+        set_entry(f, i, e);
+    }, true, pristine_tuples());
+    // The same section made a kind this version does not know (optional, so ignored): the frame
+    // field_tuple_names lists has no section left.
+    check_damage("first field_tuples section's kind = 0x0034", "K037", [](auto& f) {
+        const std::size_t i = tuple_section(f, 0);
+        archive::SectionEntry e = entry_of(f, i);
+        e.kind = 0x0034;
+        set_entry(f, i, e);
+    }, true, pristine_tuples());
+}
+
+TEST_CASE("field tuples of another field's count (a cell scalar read as a cell vector): K036") {
+    // Sections 0-2 are cellp's frames, 3-5 cellv's: swapping a frame of each gives both the
+    // other's count.
+    check_damage("cellp frame 0 and cellv frame 0 swap field ids", "K036", [](auto& f) {
+        const std::size_t a = tuple_section(f, 0), b = tuple_section(f, 3);
+        archive::SectionEntry ea = entry_of(f, a), eb = entry_of(f, b);
+        REQUIRE(ea.field_id != eb.field_id);
+        std::swap(ea.field_id, eb.field_id);
+        set_entry(f, a, ea);
+        set_entry(f, b, eb);
+    }, true, pristine_tuples());
+}
+
+TEST_CASE("a non-finite field tuple value: K038") {
+    check_damage("cellv frame 1 value 7 = NaN", "K038", [](auto& f) {
+        const Archive a = Archive::from_bytes(f, "sample");
+        const auto& e = a.sections()[tuple_section(f, 4)];
+        float* values = reinterpret_cast<float*>(f.data() + e.offset);
+        values[7] = std::nanf("");
+    }, true, pristine_tuples());
+}
 
 TEST_CASE("the undamaged corpus source is valid for the reader and the validator") {
     const ValidationReport report = validate_bytes(pristine(), "pristine");
