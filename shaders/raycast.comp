@@ -103,12 +103,27 @@ uint locate_cell(vec3 p) {
     return cell;
 }
 
+// The value of a piecewise-constant cell field (kInterpolationCellConstant: one value per cell)
+// in `cell`; false when the field is shorter than the cell index.
+bool cell_constant_value(uint cell, out float value) {
+    value = 0.0f;
+    if (!section_has(P.field, cell)) {
+        ++W.invalid_references;
+        return false;
+    }
+    value = section_f32(P.field, cell);
+    return true;
+}
+
 // The field at p, if some cell contains it; with `shading`, also the gradient of the trilinear
-// interpolant in that cell (whatever the interpolation, as the CPU reference takes it).
+// interpolant in that cell (whatever the interpolation, as the CPU reference takes it). A
+// piecewise-constant cell field has no gradient inside a cell: zero, as on the CPU.
 bool sample_value(vec3 p, bool shading, out float value, out vec3 gradient) {
     value = 0.0f;
     gradient = vec3(0.0f);
-    if (locate_cell(p) == kNoCell) return false;
+    uint cell = locate_cell(p);
+    if (cell == kNoCell) return false;
+    if (kInterpolation == kInterpolationCellConstant) return cell_constant_value(cell, value);
     float values[8];
     if (!mesh_cell_values(values)) return false;
     if (kInterpolation == kInterpolationInverseDistance) {
@@ -128,7 +143,9 @@ void locate_point(uint index) {
     g_hint = floatBitsToUint(input_point.w);
     float value = 0.0f;
     uint cell = locate_cell(p);
-    if (cell != kNoCell) {
+    if (cell != kNoCell && kInterpolation == kInterpolationCellConstant) {
+        cell_constant_value(cell, value);
+    } else if (cell != kNoCell) {
         float values[8];
         if (mesh_cell_values(values)) {
             value = kInterpolation == kInterpolationInverseDistance ? mesh_interpolate_inverse_distance(values, p)

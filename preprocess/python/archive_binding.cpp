@@ -40,7 +40,7 @@ std::optional<StructureKind> structure_option(const std::optional<std::string>& 
 
 Interpolation interpolation_option(const std::string& name) {
     if (const std::optional<Interpolation> i = parse_interpolation_name(name)) return *i;
-    throw InputError("interpolation", "expected trilinear or idw, got '" + name + "'");
+    throw InputError("interpolation", "expected trilinear, idw or constant, got '" + name + "'");
 }
 
 // The (N, 3) float64 array as world points (Vec3d is three doubles, as a row is).
@@ -101,11 +101,13 @@ nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::s
 nb::object field_view(nb::handle self, const std::string& field, std::uint32_t frame) {
     ArchiveHandle& a = nb::cast<ArchiveHandle&>(self);
     std::span<const float> values;
+    std::size_t components = 1;
     {
         const std::lock_guard lock(a.cold_frames);
         values = a.scene.field_values(field, frame);
+        components = a.scene.field(field).components;
     }
-    return nb::cast(mapped_view<float>(values.data(), values.size(), 1, self));
+    return nb::cast(mapped_view<float>(values.data(), values.size() / components, components, self));
 }
 
 std::string fields_json(const SceneArchive& s) {
@@ -118,7 +120,8 @@ std::string fields_json(const SceneArchive& s) {
                 section && s.archive().sections()[*section].codec == static_cast<std::uint8_t>(archive::Codec::kNone);
             frames.push_back({{"id", fr.id}, {"time", fr.time}, {"mapped", hot}});
         }
-        out.push_back({{"name", f.name}, {"frames", frames}});
+        out.push_back({{"name", f.name}, {"association", f.association}, {"components", f.components},
+                       {"frames", frames}});
     }
     return out.dump();
 }

@@ -51,6 +51,7 @@ namespace {
 double probe_one(const CellMeshView& mesh, std::span<const float> values, std::uint32_t cell, Vec3f p, Vec3f uvw,
                  Interpolation interpolation) {
     if (cell == kNoCell) return std::numeric_limits<double>::quiet_NaN();
+    if (interpolation == Interpolation::kCellConstant) return values[cell];  // one value per cell
     const Hex& hex = mesh.hexes[cell];
     std::array<double, 8> corner_values;
     for (std::size_t k = 0; k < 8; ++k) corner_values[k] = values[hex[k]];
@@ -73,8 +74,15 @@ std::vector<double> probe_values(const SceneArchive& archive, const AxisFramePoi
                                  const PointLocations& locations, std::span<const ProbeField> fields,
                                  Interpolation interpolation, unsigned threads) {
     // Every field frame is looked up (and a cold one decoded) before any thread starts.
+    // A field spec ("U:radial") is evaluated once per stored value; a cell field is averaged to the
+    // vertices unless it is probed piecewise constant (format/archive/field_spec.h).
+    std::vector<SampledField> sampled;
+    for (const ProbeField& f : fields) {
+        const FieldSpec spec = resolve_field_spec(archive, f.name, "field");
+        sampled.push_back(sample_field(archive, archive.field(spec.name), spec, f.frame, interpolation));
+    }
     std::vector<std::span<const float>> columns;
-    for (const ProbeField& f : fields) columns.push_back(archive.field_values(f.name, f.frame));
+    for (const SampledField& s : sampled) columns.push_back(s.values());
     const CellMeshView mesh = archive.mesh();
     const std::size_t n = std::min(points.size(), locations.cells.size());
     std::vector<double> values(n * fields.size());

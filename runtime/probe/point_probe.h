@@ -11,7 +11,10 @@
 //
 // A probed value is the field interpolated in the found cell (docs/DESIGN.md §1.1): trilinearly
 // at the predicate's float (u, v, w) clamped to the unit cube, or by the paper's inverse distance
-// weights, both in double from the float32 corner values. A point in no cell gets NaN.
+// weights, both in double from the float32 corner values; with kCellConstant, a cell field's
+// value in the found cell as stored. A cell field probed otherwise is first averaged to the
+// vertices, and a vector's or tensor's part (ProbeField::name "U:radial", format/archive/
+// field_spec.h) taken per stored value. A point in no cell gets NaN.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -21,6 +24,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "format/archive/field_spec.h"
 #include "format/archive/scene_archive.h"
 #include "format/archive/structure_kind.h"
 #include "format/geometry/interpolation.h"
@@ -92,7 +96,7 @@ PointLocations locate_points(const SceneArchive& archive, const AxisFramePoints&
 
 // One field at one frame.
 struct ProbeField {
-    std::string name;
+    std::string name;  // a field spec: "p", "U:x", "U:tangential"
     std::uint32_t frame = 0;
 };
 

@@ -75,9 +75,10 @@ GpuScene GpuScene::upload_scene(VulkanContext& context, const CellMeshView& mesh
                                 const Config& config) {
     if (mesh.positions.empty() || mesh.hexes.empty())
         throw InputError("scene", "the mesh has no cells or no vertices");
-    if (field.size() != mesh.positions.size())
+    const std::size_t expected = config.per_cell_field ? mesh.hexes.size() : mesh.positions.size();
+    if (field.size() != expected)
         throw InputError("scene", "the field frame has " + std::to_string(field.size()) + " values for " +
-                                      std::to_string(mesh.positions.size()) + " vertices");
+                                      std::to_string(expected) + (config.per_cell_field ? " cells" : " vertices"));
     GpuScene s;
     s.structure_ = structure;
     s.part_bounds_ = config.part_bounds ? *config.part_bounds : positions_box(mesh);

@@ -53,9 +53,13 @@ public:
         // A cell_neighbours section (6 u32 per cell), for coherent location; empty: none, and
         // renders ask the structure for every sample.
         std::span<const std::uint32_t> neighbours;
+        // The field holds one value per cell (rendered with kInterpolationCellConstant), not one
+        // per vertex.
+        bool per_cell_field = false;
     };
 
-    // Throws InputError("scene", ...) when the field does not have one value per vertex, the
+    // Throws InputError("scene", ...) when the field does not have one value per vertex (or per
+    // cell, with per_cell_field), the
     // structure's space is unknown, or the mesh is empty. Structure contents are not validated
     // here (that is cylacc-validate's job): the shader range-checks every index.
     static GpuScene upload(VulkanContext& context, const CellMeshView& mesh, std::span<const float> field,

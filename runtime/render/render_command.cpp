@@ -43,7 +43,9 @@ const ToolSpec kRender{
         "  cylacc-render rotor.cylacc -o rotor.exr --png rotor.png --stats\n"
         "  cylacc-render rotor.cylacc -o top.exr --camera azimuth=0:elevation=89 --tf coolwarm\n"
         "  cylacc-render rotor.cylacc -o ref.exr --device cpu --structure cyl-grid --json ref.json\n"
-        "  cylacc-render rotor.cylacc --sweep --size 128x128 --structures cyl-bvh,cart-grid --out-dir sweep",
+        "  cylacc-render rotor.cylacc --sweep --size 128x128 --structures cyl-bvh,cart-grid --out-dir sweep\n"
+        "  cylacc-render cavity.cylacc -o u.exr --field U:x --interpolation constant\n"
+        "  cylacc-render cavity.cylacc --sweep --field U --interpolations trilinear,constant --out-dir sweep",
     .options =
         {
             option::text("--output", "OUT.exr",
@@ -59,7 +61,10 @@ const ToolSpec kRender{
             option::choice("--structure", "The acceleration structure samples are located through.",
                            choice_names(kAllStructures, structure_name))
                 .with_default_text("the best stored (cyl-bvh first)"),
-            option::text("--field", "NAME", "The field to render.").with_default_text("the archive's first"),
+            option::text("--field", "NAME[:PART]",
+                         "The field to render; a vector's PART: magnitude (its default), x, y, z, or its radial, "
+                         "tangential or axial component in the archive's axis frame; a tensor's xx ... zz.")
+                .with_default_text("the archive's first"),
             option::text("--frame", "K|A-B",
                          "The frame (time step) to render; A-B renders frames A to B into numbered images.")
                 .with_default_text("the field's first stored frame"),
@@ -84,7 +89,10 @@ const ToolSpec kRender{
             option::choice("--device", "Vulkan device or the CPU reference renderer.", choice_names(kDevices, device_name))
                 .with_default(device_name(kDefaults.device)),
             option::text("--gpu", "NAME", "Use the Vulkan device whose name contains NAME.").with_default_text("the best device"),
-            option::choice("--interpolation", "Trilinear, or the paper's inverse distance weighting.",
+            option::choice("--interpolation",
+                           "Trilinear, or the paper's inverse distance weighting; a cell field is averaged to the "
+                           "vertices first (ParaView's Cell Data to Point Data). constant: a cell field's value in "
+                           "the located cell, piecewise constant as the solver holds it.",
                            choice_names(kInterpolations, interpolation_name))
                 .with_default(interpolation_name(kDefaults.settings.interpolation)),
             option::flag("--shading",
@@ -112,7 +120,7 @@ const ToolSpec kRender{
                 .with_words({"all"})
                 .with_distinct_items()
                 .with_default_text("all stored"),
-            option::choice_list("--interpolations", "LIST", "Sweep: interpolations.", choice_names(kInterpolations, interpolation_name))
+            option::choice_list("--interpolations", "LIST", "Sweep: interpolations (trilinear,constant compares a cell field averaged and as stored).", choice_names(kInterpolations, interpolation_name))
                 .with_distinct_items()
                 .with_default(interpolation_name(kDefaults.settings.interpolation)),
             option::number("--reference-step", "D", "Sweep: the reference render's sampling distance.", NumberSign::positive)

@@ -10,14 +10,18 @@ RenderContext::RenderContext(const SceneArchive& archive, const VulkanContext::C
     : archive_(archive), vulkan_(device), renderer_(vulkan_) {}
 
 const GpuScene& RenderContext::scene(StructureKind structure, const std::string& field, std::uint32_t frame,
-                                     const AabbD& part_bounds) {
-    SceneKey key{structure, field, frame, part_bounds};
+                                     const AabbD& part_bounds, Interpolation interpolation) {
+    const bool per_cell = interpolation == Interpolation::kCellConstant;
+    SceneKey key{structure, field, frame, part_bounds, per_cell};
     if (scene_ && scene_key_ == key) return *scene_;
     scene_.reset();  // its device memory goes before the next scene's is allocated
     scene_key_.reset();
     const CellMeshView mesh = archive_.mesh();
-    const std::span<const float> values = archive_.field_values(field, frame);
+    const FieldSpec spec = resolve_field_spec(archive_, field);
+    sampled_ = sample_field(archive_, archive_.field(spec.name), spec, frame, interpolation);
+    const std::span<const float> values = sampled_.values();
     GpuScene::Config config;
+    config.per_cell_field = sampled_.per_cell;
     config.upload.enclosing = archive_.archive().bytes();  // sections import zero-copy where allowed
     config.part_bounds = part_bounds;
     config.neighbours = archive_.cell_neighbours();
@@ -35,7 +39,8 @@ const GpuScene& RenderContext::scene(StructureKind structure, const std::string&
 RenderResult RenderContext::render(StructureKind structure, const std::string& field, std::uint32_t frame,
                                    const AabbD& part_bounds, const Camera& camera, const TransferFunction& tf,
                                    const GpuRenderConfig& config) {
-    return renderer_.render(scene(structure, field, frame, part_bounds), camera, tf, config);
+    return renderer_.render(scene(structure, field, frame, part_bounds, config.settings.interpolation), camera, tf,
+                            config);
 }
 
 }  // namespace cylacc

@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 
+#include "format/archive/field_spec.h"
 #include "format/archive/scene_archive.h"
 #include "format/archive/structure_kind.h"
 #include "runtime/render/gpu_renderer.h"
@@ -29,11 +30,12 @@ public:
     const SceneArchive& archive() const { return archive_; }
     VulkanContext& vulkan() { return vulkan_; }
 
-    // The scene of `structure` (stored in the archive) with frame `frame` of `field`, rays clipped
-    // to `part_bounds`: the one already on the device when it is the same, else uploaded in its
-    // place.
+    // The scene of `structure` (stored in the archive) with frame `frame` of `field` (a field
+    // spec, format/archive/field_spec.h: "p", "U:radial"), rays clipped to `part_bounds`: the one
+    // already on the device when it is the same, else uploaded in its place. A cell field goes up
+    // one value per cell for kCellConstant, averaged to the vertices otherwise.
     const GpuScene& scene(StructureKind structure, const std::string& field, std::uint32_t frame,
-                          const AabbD& part_bounds);
+                          const AabbD& part_bounds, Interpolation interpolation = Interpolation::kTrilinear);
 
     // Scenes uploaded so far: one per change of structure, field frame or part bounds.
     std::size_t uploads() const { return uploads_; }
@@ -50,6 +52,7 @@ private:
         std::string field;
         std::uint32_t frame;
         AabbD part_bounds;
+        bool per_cell;  // the field went up one value per cell
         bool operator==(const SceneKey&) const = default;
     };
 
@@ -58,6 +61,7 @@ private:
     GpuRenderer renderer_;
     std::optional<SceneKey> scene_key_;
     std::optional<GpuScene> scene_;
+    SampledField sampled_;  // the values scene_ was uploaded from
     std::size_t uploads_ = 0;
 };
 

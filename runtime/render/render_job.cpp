@@ -15,17 +15,18 @@
 namespace cylacc {
 namespace {
 
-const FieldNameEntry& choose_field(const SceneArchive& archive, const std::optional<std::string>& requested) {
+// The field spec a request renders (format/archive/field_spec.h): --field, or the archive's
+// first field as a whole (a vector's magnitude).
+FieldSpec choose_field_spec(const SceneArchive& archive, const std::optional<std::string>& requested) {
     const auto& fields = archive.fields();
     if (fields.empty())
         throw InputError(archive.subject(), "the archive holds no field to render (bake it with --fields)");
-    if (!requested) return fields.front();
-    std::string names;
-    for (const FieldNameEntry& f : fields) {
-        if (f.name == *requested) return f;
-        names += (names.empty() ? "" : ", ") + f.name;
-    }
-    throw InputError("--field", "the archive has no field '" + *requested + "'; it has " + names);
+    if (!requested) return FieldSpec{fields.front().name, FieldPart::kDefault, 0, {}};
+    return resolve_field_spec(archive, *requested);
+}
+
+const FieldNameEntry& choose_field(const SceneArchive& archive, const std::optional<std::string>& requested) {
+    return archive.field(choose_field_spec(archive, requested).name);
 }
 
 std::uint32_t choose_frame(const FieldNameEntry& field, const std::optional<std::uint32_t>& requested) {
@@ -79,6 +80,11 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
         counters.add(work);
         if (cell == kNoCell) return std::nullopt;
         const Hex& hex = mesh.hexes[cell];
+        // A piecewise-constant cell field: the cell's value, and no gradient inside the cell.
+        if (interpolation == Interpolation::kCellConstant) {
+            if (counters.gradient_wanted) counters.gradient = {0, 0, 0};
+            return double(values[cell]);
+        }
         std::array<Vec3d, 8> corners;
         std::array<double, 8> corner_values;
         for (int k = 0; k < 8; ++k) {
@@ -108,7 +114,8 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
 // values (the transfer function with its range is the outcome's).
 struct ResolvedRender {
     RenderOutcome outcome;
-    std::span<const float> values;
+    SampledField sampled;  // the values: the archive's, or evaluated from a field spec
+    std::span<const float> values() const { return sampled.values(); }
 };
 
 ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request) {
@@ -116,15 +123,16 @@ ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request
     ResolvedRender r;
     RenderOutcome& out = r.outcome;
     out.structure = choose_structure(archive, request.structure);
-    const FieldNameEntry& field = choose_field(archive, request.field);
-    out.field = field.name;
+    const FieldSpec spec = choose_field_spec(archive, request.field);
+    const FieldNameEntry& field = archive.field(spec.name);
+    out.field = request.field ? *request.field : field.name;
     out.frame = choose_frame(field, request.frame);
     const bool timed = std::any_of(field.frames.begin(), field.frames.end(),
                                    [](const FieldFrame& f) { return f.time != double(f.id); });
     for (const FieldFrame& f : field.frames)
         if (timed && f.id == out.frame) out.frame_time = f.time;
-    r.values = archive.field_values(out.field, out.frame);
-    out.range = request.range ? *request.range : value_range(r.values);
+    r.sampled = sample_field(archive, field, spec, out.frame, request.settings.interpolation);
+    out.range = request.range ? *request.range : value_range(r.values());
 
     out.tf = transfer_function_from_option(request.tf);
     if (request.opacity) out.tf.opacity = opacity_preset(*request.opacity);
@@ -146,7 +154,7 @@ RenderOutcome render_on_cpu(const SceneArchive& archive, const RenderRequest& re
     const std::span<const std::uint32_t> neighbours =
         request.settings.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
     out.result.image = render_cpu(out.camera, out.part_bounds, out.tf,
-                                  cpu_sample_function(archive, out.structure, r.values, request.settings.interpolation,
+                                  cpu_sample_function(archive, out.structure, r.values(), request.settings.interpolation,
                                                       neighbours),
                                   config, &out.result.stats.frame);
     out.result.stats.frame.coherent = !neighbours.empty();

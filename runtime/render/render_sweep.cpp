@@ -147,7 +147,9 @@ SweepReport run_sweep(const SceneArchive& archive, const SweepConfig& config) {
         report.range = o.range;
         report.camera = o.camera;
         report.reference_device = o.result.device;
-        report.references.push_back({interpolation, o.result.wall_seconds, o.result.stats.frame});
+        report.references.push_back({interpolation, o.result.wall_seconds, o.result.stats.frame, std::nullopt});
+        if (!reference_images.empty())
+            report.references.back().versus_first = compare_images(o.result.image, reference_images.front());
         reference_images.push_back(std::move(o.result.image));
         advance();
     }
@@ -205,9 +207,14 @@ nlohmann::json to_json(const SweepReport& report) {
     const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
     nlohmann::json references = nlohmann::json::array();
     for (const SweepReference& r : report.references)
-        references.push_back({{"interpolation", interpolation_name(r.interpolation)},
-                              {"wall_seconds", r.wall_seconds},
-                              {"samples", r.stats.samples}});
+        references.push_back(
+            {{"interpolation", interpolation_name(r.interpolation)},
+             {"wall_seconds", r.wall_seconds},
+             {"samples", r.stats.samples},
+             {"versus_first", r.versus_first ? nlohmann::json{{"rmse", r.versus_first->rmse},
+                                                              {"max_error", r.versus_first->max_error},
+                                                              {"psnr", optional(r.versus_first->psnr)}}
+                                             : nlohmann::json(nullptr)}});
     nlohmann::json rows = nlohmann::json::array();
     for (const SweepRow& r : report.rows)
         rows.push_back({{"structure", structure_name(r.structure)},
@@ -275,6 +282,11 @@ std::string to_text(const SweepReport& report) {
       << " on the " << report.reference_device << ":";
     for (const SweepReference& r : report.references)
         s << " " << interpolation_name(r.interpolation) << " " << fixed(r.wall_seconds, "%.3f") << " s";
+    for (const SweepReference& r : report.references)
+        if (r.versus_first)
+            s << "\nreferences   " << interpolation_name(r.interpolation) << " against "
+              << interpolation_name(report.references.front().interpolation) << ": rmse "
+              << fixed(r.versus_first->rmse, "%.6f") << ", max error " << fixed(r.versus_first->max_error, "%.6f");
     s << "\nopacity per  " << fixed(report.opacity_step) << " (the same for every render)\n"
       << "front        * marks the Pareto front over " << (report.uses_gpu_seconds ? "GPU" : "wall") << " time and RMSE\n\n";
     char line[256];

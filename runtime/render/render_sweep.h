@@ -66,6 +66,9 @@ struct SweepReference {
     Interpolation interpolation = Interpolation::kTrilinear;
     double wall_seconds = 0;
     RenderStats stats;
+    // This reference image against the first reference's (unset for the first): how far apart
+    // the interpolations are, e.g. a cell field piecewise constant and averaged to the vertices.
+    std::optional<ImageError> versus_first;
 };
 
 struct SweepReport {

@@ -29,11 +29,14 @@ const ToolSpec kProbe{
         "\n"
         "Examples:\n"
         "  cylacc-probe rotor.cylacc line.csv -o line_values.csv --fields pressure\n"
-        "  cylacc-probe rotor.cylacc seeds.npy -o seeds.npy --fields pressure,velocity --frames 0,10",
+        "  cylacc-probe rotor.cylacc seeds.npy -o seeds.npy --fields pressure,velocity --frames 0,10\n"
+        "  cylacc-probe cavity.cylacc line.csv -o u.csv --fields p,U:x,U:tangential --interpolation constant",
     .options =
         {
             // What goes into the table, the table, then how the points are located.
-            option::text_list("--fields", "LIST", "Fields to probe.").with_words({"all"}).with_default("all"),
+            option::text_list("--fields", "LIST",
+                              "Fields to probe, each NAME or NAME:PART of a vector (magnitude, x, y, z, radial, "
+                              "tangential, axial) or tensor (xx ... zz).").with_words({"all"}).with_default("all"),
             option::text_list("--frames", "LIST", "Frames to probe, e.g. 0,10,20, or all.")
                 .with_words({"all"})
                 .with_default_text("each field's first stored frame"),
@@ -41,7 +44,9 @@ const ToolSpec kProbe{
             option::choice("--structure", "The acceleration structure points are located through.",
                            choice_names(kAllStructures, structure_name))
                 .with_default_text("the best stored (cyl-bvh first)"),
-            option::choice("--interpolation", "Trilinear, or the paper's inverse distance weighting.",
+            option::choice("--interpolation",
+                           "Trilinear, or the paper's inverse distance weighting, of point fields and of cell fields "
+                           "averaged to the vertices; constant: a cell field's value in the found cell.",
                            choice_names(kInterpolations, interpolation_name))
                 .with_default(interpolation_name(Interpolation::kTrilinear)),
             option::flag("--no-coherence",
@@ -61,13 +66,10 @@ std::uint32_t parse_frame(const std::string& text) {
     return static_cast<std::uint32_t>(v);
 }
 
-// The archive's entry for `name`; a name that is no field's is refused as field_values refuses it,
-// listing the fields the archive holds.
+// The archive's entry for the field spec `name` ("p", "U:radial"); one that names no field, or a
+// part its field lacks, is refused listing what the archive holds.
 const FieldNameEntry& field_entry(const SceneArchive& archive, const std::string& name) {
-    for (const FieldNameEntry& f : archive.fields())
-        if (f.name == name) return f;
-    archive.field_values(name, 0);
-    throw std::logic_error("field_values accepted a field the archive does not list");
+    return archive.field(resolve_field_spec(archive, name, "--fields").name);
 }
 
 // The (field, frame) pairs the options name, in the order given: each field at each frame.

@@ -13,6 +13,9 @@ DATA = Path(os.environ.get("CYLACC_TEST_DATA", BUILD / "tests" / "python" / "dat
 TOOLS = {"bake": BUILD / "preprocess" / "cylacc-bake", "validate": BUILD / "preprocess" / "cylacc-validate",
          "render": BUILD / "runtime" / "cylacc-render", "probe": BUILD / "runtime" / "cylacc-probe"}
 ROTOR = DATA / "rotor.cylacc"  # synthetic rotor, 1% of the paper's cells, frames 0-3, all structures
+# OpenFOAM's foamToVTK output with cell data p and U only (tests/mesh/data/make_openfoam_cavity_cells.sh)
+CAVITY_VTU = Path(__file__).resolve().parents[1] / "mesh" / "data" / "openfoam_cavity_cells.vtu"
+CAVITY = DATA / "cavity.cylacc"
 
 
 def bake_archives() -> None:
@@ -20,6 +23,8 @@ def bake_archives() -> None:
     if not ROTOR.exists():
         subprocess.run([str(TOOLS["bake"]), "synthetic:rotor:0.01", "-o", str(ROTOR), "--frames", "0-3", "--quiet"],
                        check=True)
+    if not CAVITY.exists():
+        subprocess.run([str(TOOLS["bake"]), str(CAVITY_VTU), "-o", str(CAVITY), "--quiet"], check=True)
 
 
 def run_tool(tool: str, *args: str, check: bool = True) -> subprocess.CompletedProcess:
@@ -44,6 +49,13 @@ try:
         import cylacc
 
         return cylacc.open(rotor_path)
+
+    @pytest.fixture(scope="session")
+    def cavity():
+        import cylacc
+
+        bake_archives()
+        return cylacc.open(CAVITY)
 except ImportError:  # run as a script without pytest
     pass
 

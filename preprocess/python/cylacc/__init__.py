@@ -97,6 +97,14 @@ class Archive:
         return {f["name"]: [fr["id"] for fr in f["frames"]] for f in json.loads(self._core.fields_json())}
 
     @property
+    def field_info(self) -> dict[str, dict[str, Any]]:
+        """Each field's ``association`` (``"point"``: one value per vertex, ``"cell"``: one per cell,
+        as finite-volume solvers store them) and ``components`` (1, or 3 for a vector, 6 or 9 for
+        a tensor)."""
+        return {f["name"]: {"association": f["association"], "components": f["components"]}
+                for f in json.loads(self._core.fields_json())}
+
+    @property
     def frames(self) -> dict[str, list[dict[str, Any]]]:
         """Each field's frames: id, time and whether the values are mapped in place (not zstd)."""
         return {f["name"]: f["frames"] for f in json.loads(self._core.fields_json())}
@@ -128,8 +136,10 @@ class Archive:
         return f["origin"] + p[:, :1] * f["e1"] + p[:, 1:2] * f["e2"] + p[:, 2:] * f["e3"]
 
     def field(self, name: str, frame: Optional[int] = None) -> np.ndarray:
-        """(vertex_count,) float32 values of field ``name`` at ``frame`` (default: its first), a
-        read-only view of the map (a zstd-compressed frame is decoded once and kept)."""
+        """Float32 values of field ``name`` at ``frame`` (default: its first) as stored: (n,) for a
+        scalar, (n, components) for a vector or tensor, n the vertex count of a point field or the
+        cell count of a cell field (``field_info``); a read-only view of the map (a
+        zstd-compressed frame is decoded once and kept)."""
         if frame is None:
             frame = self.fields.get(name, [0])[0]
         return self._core.field_values(name, frame)
@@ -151,10 +161,14 @@ class Archive:
               interpolation: str = "trilinear", structure: Optional[str] = None, hint: bool = True,
               threads: int = 0) -> np.ndarray:
         """Values of ``field`` at world ``points`` (n, 3): float64 (n,) for one field name, (n, k)
-        for a sequence of k names (``("u", "v", "w")`` gives vectors). NaN outside the mesh.
+        for a sequence of k names (``("U:x", "U:y", "U:z")`` gives vectors). NaN outside the mesh.
 
-        ``interpolation`` is ``"trilinear"`` (at the predicate's (u, v, w)) or ``"idw"`` (the
-        paper's inverse distance weights). Equal bit for bit to ``cylacc-probe``'s values.
+        A name is a field or ``NAME:PART`` of a vector (``magnitude``, ``x``, ``y``, ``z``, and
+        ``radial``, ``tangential``, ``axial`` in the archive's axis frame) or tensor (``xx`` ...
+        ``zz``). ``interpolation`` is ``"trilinear"`` (at the predicate's (u, v, w)) or ``"idw"``
+        (the paper's inverse distance weights), a cell field averaged to the vertices first as
+        ParaView's Cell Data to Point Data does, or ``"constant"``: a cell field's value in the
+        found cell. Equal bit for bit to ``cylacc-probe``'s values.
         """
         names = [field] if isinstance(field, str) else list(field)
         values, _ = self._core.probe(_points(points), names, frame, interpolation, structure, hint, threads)
