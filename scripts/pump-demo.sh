@@ -7,8 +7,12 @@
 #              and the picture of the part: shaded, isosurface-like bands, with the colour legend
 #              -> out/pump/PART.png, shown in the report
 #   4. sweep   the sampling distance with every structure: error against time (cylacc-render --sweep)
+# then, for cell data as finite-volume solvers write it, OpenFOAM's foamToVTK output of its cavity
+# (tests/mesh/data/openfoam_cavity_cells.vtu, 1728 cells, cell arrays p and U): bake, validate,
+# render U:x averaged to the vertices and piecewise constant, and sweep the two against each other;
 # and writes out/pump/REPORT.md: sizes, validation, and per structure the paper's counters and
-# frame times, with the cylindrical/Cartesian ratios, and the error against time of each part.
+# frame times, with the cylindrical/Cartesian ratios, the error against time of each part, and the
+# cell-data pictures.
 #   scripts/pump-demo.sh [SCALE [SIZE]]   SCALE: fraction of the paper's cell counts (default 0.05;
 #                                         1 = the full 6.4 million hexahedra); SIZE: image side (256)
 # With CYLACC_BIN=DIR it runs the tools installed in DIR (the Debian package's: /usr/bin) and
@@ -52,6 +56,20 @@ for part in diffuser inlet rotor; do
     --out-dir "$out/sweep-$part" > "$out/sweep-$part.txt"
   echo "   error against time: $out/sweep-$part/sweep.{csv,json,svg}"
 done
+
+# Cell data: a solver's own per-cell values, rendered both ways (a second or two at this size).
+echo "== cell data: OpenFOAM cavity (foamToVTK, cell arrays p and U)"
+"$bake" tests/mesh/data/openfoam_cavity_cells.vtu -o "$out/cavity.cylacc" | grep -E "fields|skipped"
+"$validate" "$out/cavity.cylacc" --exact --oracle "$oracle_points" --json \
+  > "$out/cavity.validate.json" || { cat "$out/cavity.validate.json"; exit 1; }
+for interpolation in trilinear constant; do
+  "$render" "$out/cavity.cylacc" --field U:x --interpolation "$interpolation" --range=-0.25,0.75 --size "${size}x${size}" \
+    -o "$out/cavity.$interpolation.exr" --png "$out/cavity.$interpolation.png"
+done
+echo "   rendered $out/cavity.{trilinear,constant}.png"
+"$render" "$out/cavity.cylacc" --sweep --field U:x --interpolations trilinear,constant --structures cart-grid \
+  --size "$(( size / 8 ))x$(( size / 8 ))" --out-dir "$out/sweep-cavity" > "$out/sweep-cavity.txt"
+grep "references   constant" "$out/sweep-cavity.txt"
 
 "$python" scripts/pump_report.py "$out" "$scale" "$size" > "$out/REPORT.md"
 cat "$out/REPORT.md"

@@ -1,6 +1,7 @@
 """Summarises scripts/pump-demo.sh's outputs as markdown: a picture of each part, archive sizes,
 validation results and, per part and structure, the paper's counters and frame times with
-cylindrical/Cartesian ratios, and per part the error against time of the sampling-distance sweep."""
+cylindrical/Cartesian ratios, and per part the error against time of the sampling-distance sweep;
+then the cell-data example's two pictures and how far apart its two samplings are."""
 import json
 import os
 import sys
@@ -59,3 +60,16 @@ for part in parts:
         psnr = "inf" if r["psnr"] is None else f"{r['psnr']:.1f}"
         print(f"| {part} | {r['structure']} | {r['step']:.3g} | {t * 1e3:.1f} | {r['rmse']:.2e} | "
               f"{r['max_error']:.2e} | {psnr} | {'*' if r['pareto'] else ''} |")
+
+cavity = os.path.join(out, "sweep-cavity", "sweep.json")
+if os.path.exists(cavity):
+    sweep = load(cavity)
+    versus = sweep["reference"]["renders"][1]["versus_first"]
+    valid = load(os.path.join(out, "cavity.validate.json")).get("ok")
+    print("\nCell data (OpenFOAM's foamToVTK output of its cavity, `tests/mesh/data/openfoam_cavity_cells.vtu`;"
+          f" archive {'valid' if valid else 'INVALID'}): `U:x` averaged to the vertices (ParaView's Cell Data to"
+          " Point Data) and piecewise constant (`--interpolation constant`), one range, [-0.25, 0.75] m/s."
+          f" The two references differ by RMSE {versus['rmse']:.2e} (max {versus['max_error']:.2e}).\n")
+    print("| averaged (trilinear) | piecewise constant |")
+    print("|---|---|")
+    print("| ![averaged](cavity.trilinear.png) | ![constant](cavity.constant.png) |")
