@@ -39,7 +39,8 @@ const ToolSpec kBake{
         "file (--scene) may name INPUT and every option below; the command line overrides it.\n"
         "The archive holds only the structures, fields and frames asked for, and is written\n"
         "atomically: a failed or interrupted bake leaves an existing OUT as it was.\n"
-        "Point arrays of floats become point fields (a 3-component one its magnitude, NAME_magnitude);\n"
+        "Point arrays of floats become point fields (a 3-component one its magnitude, NAME_magnitude,\n"
+        "or with --point-vectors the vector NAME);\n"
         "cell arrays (CELL_DATA, <CellData>: finite-volume solver output) of 1, 3, 6 or 9 float\n"
         "components become cell fields, a vector or tensor stored once. The report lists the fields\n"
         "stored and every array skipped, with the reason (integer ids, other component counts).\n"
@@ -92,6 +93,9 @@ const ToolSpec kBake{
                          "cell that is valid in the input (cells thinner than float32's spacing, e.g. wall cells "
                          "of 1e-9 m at 0.1 m from the axis); without it the bake warns and stores them."),
             option::flag("--skip-non-hex", "Drop cells that are not hexahedra (and say how many) instead of failing."),
+            option::flag("--point-vectors",
+                         "Keep 3-component point arrays as vectors (NAME, stored once; render NAME:x, NAME:radial, "
+                         "...) instead of their magnitude NAME_magnitude."),
             option::text("--export-mesh", "FILE.vtu", "Also write the mesh as VTU (frame 0 of every field), e.g. for ParaView."),
         },
     .min_positionals = 0,
@@ -137,6 +141,7 @@ int run_bake(const ParsedArgs& args, std::ostream& out) {
 
     InputOptions options;
     options.skip_non_hex = args.has("--skip-non-hex");
+    options.point_vectors = args.has("--point-vectors");
     Progress load_progress("reading " + input.text, !quiet && Progress::stderr_is_terminal());
     options.progress = [&](double f) { load_progress.update(f); };
     const HexMesh mesh = load_input(input, options);

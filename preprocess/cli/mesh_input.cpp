@@ -46,6 +46,7 @@ HexMesh load_input(const InputSpec& spec, const InputOptions& options) {
     }
     ReadOptions read;
     read.skip_non_hex = options.skip_non_hex;
+    read.point_vectors = options.point_vectors;
     return read_mesh(spec.path, read);
 }
 

@@ -29,6 +29,7 @@ InputSpec parse_input_spec(const std::string& text);
 
 struct InputOptions {
     bool skip_non_hex = false;            // drop non-hexahedral cells instead of failing
+    bool point_vectors = false;           // keep 3-component point arrays as vectors, not magnitudes
     std::size_t synthetic_frames = 80;    // frames of the synthetic fields, as in the pump data
     std::function<void(double)> progress; // called with the fraction done during long loads
 };

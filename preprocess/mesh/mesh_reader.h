@@ -6,9 +6,11 @@
 // readers' headers for what each accepts; every malformed or hostile file ends in one InputError
 // naming the file.
 //
-// Point arrays of .vtk/.vtu/.pvd: a 1-component Float32/Float64 array becomes a field of the
-// same name; a 3-component one (velocity, say) becomes the field "<name>_magnitude" when
-// `vector_magnitudes` is set, because the renderer works on scalars; others are skipped.
+// Point arrays of .vtk/.vtu/.pvd: a 1-component Float32/Float64 array becomes a field of the same name; a
+// 3-component one (velocity, say) becomes the field "<name>_magnitude" when
+// `vector_magnitudes` is set, or with `point_vectors` the 3-component field "<name>" (its parts
+// are chosen at render time); others are skipped. Cell arrays of 1, 3, 6 or 9 float components
+// become cell fields. Arrays not read are listed in HexMesh::skipped_arrays with the reason.
 // The .vtkhdf and .cgns readers hand their point and cell arrays over as they are, with their
 // centre (vertex or cell) and component count (1, 3, 6 or 9).
 #include <filesystem>
@@ -23,6 +25,9 @@ struct ReadOptions {
     bool skip_non_hex = false;
     // Turn 3-component point arrays into "<name>_magnitude" scalar fields.
     bool vector_magnitudes = true;
+    // Keep 3-component point arrays as vectors, "<name>" with 3 components stored once, instead
+    // of their magnitude.
+    bool point_vectors = false;
     // For .pvd series, read a frame's values from its file when asked (Field::read) instead of
     // holding every frame of every field in memory; the frame files must then stay in place.
     bool lazy_frames = true;

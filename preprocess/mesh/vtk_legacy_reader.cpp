@@ -216,10 +216,13 @@ private:
         if (reason.empty() && where == Where::kDataset) reason = "a FIELD array outside POINT_DATA and CELL_DATA";
         if (reason.empty())
             reason = where == Where::kPoints
-                         ? unreadable_point_array_reason(integer, components, options_.vector_magnitudes)
+                         ? unreadable_point_array_reason(integer, components,
+                                                         options_.vector_magnitudes || options_.point_vectors)
                          : unreadable_array_reason(integer, components);
         // Cell fields are named once every point field is known (name_cell_fields).
-        const std::string field_name = where == Where::kCells ? name : components == 1 ? name : name + "_magnitude";
+        const bool point_vector = where == Where::kPoints && components == 3 && options_.point_vectors;
+        const std::string field_name =
+            where == Where::kCells || components == 1 || point_vector ? name : name + "_magnitude";
         if (reason.empty() && where == Where::kPoints &&
             std::any_of(fields_.begin(), fields_.end(), [&](const ReadArray& f) {
                 return f.field.centre == FieldCentre::vertex && f.field.name == field_name;
@@ -241,7 +244,7 @@ private:
         read.field.name = field_name;
         read.field.centre = where == Where::kPoints ? FieldCentre::vertex : FieldCentre::cell;
         read.array = name;
-        if (where == Where::kCells) {
+        if (where == Where::kCells || point_vector) {
             read.field.components = static_cast<std::uint32_t>(components);
             read.values = values<float>(t, tuples * components, what);
         } else if (components == 1) {

@@ -83,7 +83,8 @@ public:
                 return gather_cell_values(all, kept_cell_indices(types), cell_count_, s.field.components, s.array.name,
                                           subject_);
             }
-            if (s.array.components == 1) return decode_array<float>(s.array, encoding_, point_count_, subject_);
+            if (s.array.components == 1 || s.field.components == 3)
+                return decode_array<float>(s.array, encoding_, point_count_ * s.field.components, subject_);
             const std::vector<double> v = decode_array<double>(s.array, encoding_, point_count_ * 3, subject_);
             std::vector<float> out(point_count_);
             for (std::size_t i = 0; i < point_count_; ++i)
@@ -180,9 +181,10 @@ private:
             VtkXmlArray array = parse_data_array(a, subject_);
             if (array.name.empty()) continue;
             std::string reason = unreadable_point_array_reason(is_integer(array.type), array.components,
-                                                               options_.vector_magnitudes);
+                                                               options_.vector_magnitudes || options_.point_vectors);
             if (reason.empty() && array.name == normals) reason = "the Normals attribute (unit vectors)";
-            const std::string field = array.components == 1 ? array.name : array.name + "_magnitude";
+            const bool vector = array.components == 3 && options_.point_vectors;
+            const std::string field = array.components == 1 || vector ? array.name : array.name + "_magnitude";
             if (reason.empty() && std::find(taken.begin(), taken.end(), field) != taken.end())
                 reason = "a second point array named '" + field + "'";
             if (!reason.empty()) {
@@ -190,7 +192,7 @@ private:
                 continue;
             }
             taken.push_back(field);
-            fields_.push_back({{field, FieldCentre::vertex, 1}, std::move(array)});
+            fields_.push_back({{field, FieldCentre::vertex, vector ? 3u : 1u}, std::move(array)});
         }
         for (const pugi::xml_node a : piece.child("CellData").children("DataArray")) {
             VtkXmlArray array = parse_data_array(a, subject_);

@@ -175,3 +175,35 @@ TEST_CASE("cylacc-render --sweep compares a cell field piecewise constant with i
     }
     CHECK(constant_rows == report["rows"].size() / 2);
 }
+
+TEST_CASE("cylacc-bake --point-vectors keeps a point vector whole, and its axis-frame parts render") {
+    TempDir dir;
+    // foamToVTK's mixer: p and Urel at the points (interpolated by foamToVTK) and at the cells.
+    const auto mixer = data_file("openfoam_mixer.vtu");
+    const auto plain = run_tool(kBake, shell_quote(mixer) + " --structures cyl-bvh -o " + shell_quote(dir / "m.cylacc"));
+    REQUIRE(plain.exit_code == 0);
+    CHECK(plain.out.find("fields: p (point), Urel_magnitude (point), p_cell (cell), Urel (cell, 3 components)\n") !=
+          std::string::npos);
+    const auto vectors = run_tool(kBake, shell_quote(mixer) + " --point-vectors --structures cyl-bvh -o " +
+                                             shell_quote(dir / "v.cylacc"));
+    INFO(vectors.err);
+    REQUIRE(vectors.exit_code == 0);
+    CHECK(vectors.out.find("fields: p (point), Urel (point, 3 components), p_cell (cell), Urel_cell (cell, 3 components)\n") !=
+          std::string::npos);
+    const auto validate = run_tool(kValidate, shell_quote(dir / "v.cylacc") + " --exact --oracle 200");
+    INFO(validate.out);
+    CHECK(validate.exit_code == 0);
+    // The magnitude of the stored vector renders as the old magnitude field did.
+    const auto render = [&](const std::filesystem::path& archive, const std::string& field, const std::string& name) {
+        const auto run = run_tool(kRender, shell_quote(archive) + " --device cpu --size 24x24 --field " + field + " -o " +
+                                               shell_quote(dir / (name + ".exr")) + " --json " +
+                                               shell_quote(dir / (name + ".json")));
+        INFO(field << "\n" << run.err);
+        REQUIRE(run.exit_code == 0);
+        return nlohmann::json::parse(slurp(dir / (name + ".json")));
+    };
+    const auto old_magnitude = render(dir / "m.cylacc", "Urel_magnitude", "old");
+    const auto new_magnitude = render(dir / "v.cylacc", "Urel:magnitude", "new");
+    CHECK(new_magnitude["range"] == old_magnitude["range"]);
+    for (const char* part : {"Urel:tangential", "Urel:radial", "Urel:axial", "Urel_cell:tangential"}) render(dir / "v.cylacc", part, "part");
+}

@@ -147,6 +147,52 @@ TEST_CASE("legacy: point data count differs from the points", "[bad-input]") {
     expect_legacy_error("pdcount", replace_once(kCube, "POINT_DATA 8", "POINT_DATA 9"), "does not match the 8 points");
 }
 
+// The cube without its POINT_DATA, for cell data cases.
+std::string cube_cells(const std::string& cell_data) { return kCube.substr(0, kCube.find("POINT_DATA")) + cell_data; }
+
+TEST_CASE("legacy: cell data count differs from the cells", "[bad-input]") {
+    expect_legacy_error("cdcount", cube_cells("CELL_DATA 2\nSCALARS c float 1\nLOOKUP_TABLE default\n1 2\n"),
+                        "line 13: CELL_DATA 2 does not match the 1 cells");
+    expect_legacy_error("cdfield", cube_cells("CELL_DATA 1\nFIELD f 1\nq 3 2 float\n1 2 3 4 5 6\n"),
+                        "FIELD array 'q' has 2 values but the file has 1 cells");
+}
+
+TEST_CASE("legacy: a cell vector cut short", "[bad-input]") {
+    expect_legacy_error("cdshort", cube_cells("CELL_DATA 1\nVECTORS u float\n1 2\n"),
+                        "line 14: attribute has 2 values where 3 are expected");
+}
+
+TEST_CASE("legacy: a cell tensor is a 9-component cell field, a 4-component array is skipped", "[bad-input]") {
+    ScratchDir dir("cdtensor");
+    test::spit(dir / "t.vtk", cube_cells("CELL_DATA 1\nTENSORS t float\n1 2 3 4 5 6 7 8 9\n"
+                                         "FIELD f 1\nq 4 1 float\n1 2 3 4\n"));
+    const HexMesh mesh = read_mesh(dir / "t.vtk");
+    REQUIRE(mesh.fields.size() == 1);
+    CHECK(mesh.fields[0].centre == FieldCentre::cell);
+    CHECK(mesh.fields[0].components == 9);
+    CHECK(mesh.fields[0].frame(0, 8, 1) == std::vector<float>{1, 2, 3, 4, 5, 6, 7, 8, 9});
+    REQUIRE(mesh.skipped_arrays.size() == 1);
+    CHECK(mesh.skipped_arrays[0] == SkippedArray{"cell array 'q'", "4 components (a cell field has 1, 3, 6 or 9)"});
+}
+
+TEST_CASE("vtu: a cell array shorter than its components say", "[bad-input]") {
+    expect_fixture_edit_error("cdcomp", "vtk_xml_ascii.vtu", "Name=\"cellvel\" NumberOfComponents=\"3\"",
+                              "Name=\"cellvel\" NumberOfComponents=\"9\"",
+                              "DataArray 'cellvel' has 24 values where 72 are expected");
+}
+
+TEST_CASE("pvd: a frame whose cell fields differ from the first frame's is named", "[bad-input]") {
+    ScratchDir dir("pvdcells");
+    const std::string frame = test::slurp(fixture("series_0.vtu"));
+    test::spit(dir / "a.vtu", frame);
+    test::spit(dir / "b.vtu", replace_once(frame, "Name=\"cellvel\"", "Name=\"cellspeed\""));
+    test::spit(dir / "s.pvd", "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\"><Collection>\n"
+                              "<DataSet timestep=\"0\" file=\"a.vtu\"/><DataSet timestep=\"1\" file=\"b.vtu\"/>\n"
+                              "</Collection></VTKFile>\n");
+    require_input_error([&] { read_mesh(dir / "s.pvd"); }, dir / "b.vtu",
+                        "cellspeed (cell, 3 components)] differ from the first frame's");
+}
+
 TEST_CASE("legacy: unknown keyword", "[bad-input]") {
     expect_legacy_error("keyword", kCube + "BANANAS 3\n", "unknown keyword 'BANANAS'");
 }

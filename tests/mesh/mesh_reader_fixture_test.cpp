@@ -125,6 +125,26 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
         CHECK(mesh.periodicity.empty());
     }
 
+    // With point_vectors a 3-component point array is one 3-component field of its own name.
+    if (expected.contains("point_vectors") && !expected.contains("frame_times")) {
+        ReadOptions vectors = options;
+        vectors.point_vectors = true;
+        const HexMesh with = read_mesh(path, vectors);
+        for (const auto& [field_name, rows] : expected["point_vectors"].items()) {
+            INFO("point vector " << field_name);
+            const Field* f = with.find_field(field_name);
+            REQUIRE(f != nullptr);
+            CHECK(with.find_field(field_name + "_magnitude") == nullptr);
+            CHECK(f->centre == FieldCentre::vertex);
+            REQUIRE(f->components == 3);
+            const std::vector<float> got = f->frame(0, with.vertices.size(), with.hexes.size());
+            REQUIRE(got.size() == rows.size() * 3);
+            for (std::size_t i = 0; i < rows.size(); ++i)
+                for (std::size_t k = 0; k < 3; ++k) CHECK(got[3 * i + k] == static_cast<float>(rows[i][k].get<double>()));
+        }
+        CHECK(with.fields.size() == mesh.fields.size());  // the vector in place of its magnitude
+    }
+
     if (expected.contains("error_without_skip"))
         test::require_input_error([&] { read_mesh(path); }, path, expected["error_without_skip"].get<std::string>());
 }

@@ -12,6 +12,8 @@ here from the arrays handed to the writer (never from cylacc):
                     arrays appear as "<name>_magnitude"
   cell_fields       {name: {"components": n, "values": [[tuple per kept cell], ...]}} per frame as
                     `fields` (one frame: the list of tuples); the cells --skip-non-hex keeps only
+  point_vectors     {name: [[x, y, z] per point]}: the 3-component point arrays as read with
+                    point_vectors (one frame; float32-rounded where the file stores float32)
   absent_fields     field names a reader must not produce
   skipped_arrays    the arrays it must report as skipped (integer arrays, normals, 2-component
                     cell arrays), each as "point array 'NAME'" or "cell array 'NAME'"
@@ -149,6 +151,7 @@ def expected_vtk(pts, hexes, frame=0, point_double=True, cell_types=None, skippe
         "hexes": np.asarray(hexes).tolist(),
         "fields": {"pressure": f32(pressure), "temperature": f32(temperature),
                    "velocity_magnitude": f32(magnitude(velocity, np.float64))},
+        "point_vectors": {"velocity": [f32(row) for row in velocity]},
         "cell_fields": {"cellval": {"components": 1, "values": [[v] for v in f32(cellval[kept])]},
                         "cellvel": {"components": 3, "values": [f32(row) for row in cellvel[kept]]}},
         "absent_fields": ["ids", "nrm", "nrm_magnitude", "velocity", "cellid", "cellpair", "cellpair_magnitude"],
