@@ -125,3 +125,32 @@ TEST_CASE("field names give a frame without a time its id, and refuse what the e
     CHECK_THROWS_WITH(parse_field_names(R"([{"name": "p", "association": "cell", "frames": []}])", "names"),
                       Catch::Contains(".association must be \"point\""));
 }
+
+TEST_CASE("field tuple names (1.2) read back with their association and components, and refuse the rest") {
+    const std::vector<FieldNameEntry> fields = {
+        {"p", "cell", {{0, 0.5}}, 1},
+        {"U", "cell", {{0, 0.5}, {2, 1.0}}, 3},
+        {"sigma", "point", {{0, 0.5}}, 6},
+        {"grad", "cell", {}, 9},
+    };
+    const std::string text = field_names_json(fields).dump();
+    CHECK(parse_field_names(text, "tuples", FieldTable::kTuples) == fields);
+    // The encoder writes "components" only when it is not 1.
+    CHECK(field_names_json({fields[0]})[0].contains("components") == false);
+    CHECK(field_names_json({fields[1]})[0]["components"] == 3);
+    // field_names keeps to point scalars: a 1.1 reader must not meet anything else there.
+    CHECK_THROWS_WITH(parse_field_names(text, "names"), Catch::Contains(".association must be \"point\""));
+    CHECK_THROWS_WITH(parse_field_names(R"([{"name": "U", "components": 3, "frames": []}])", "names"),
+                      Catch::Contains("field_names[0].components must be 1"));
+    CHECK_THROWS_WITH(
+        parse_field_names(R"([{"name": "U", "components": 4, "frames": []}])", "t", FieldTable::kTuples),
+        "t: field_tuple_names[0].components must be 1, 3, 6 or 9");
+    CHECK_THROWS_WITH(
+        parse_field_names(R"([{"name": "U", "components": -3, "frames": []}])", "t", FieldTable::kTuples),
+        Catch::Contains("components must be 1, 3, 6 or 9"));
+    CHECK_THROWS_WITH(
+        parse_field_names(R"([{"name": "U", "association": "face", "frames": []}])", "t", FieldTable::kTuples),
+        Catch::Contains("field_tuple_names[0].association must be \"point\" or \"cell\""));
+    CHECK_THROWS_WITH(parse_field_names("[1]", "t", FieldTable::kTuples),
+                      Catch::Contains("field_tuple_names[0] needs \"name\""));
+}
