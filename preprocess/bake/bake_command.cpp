@@ -155,13 +155,13 @@ int run_bake(const HexMesh& mesh, const std::string& input_text, const std::opti
     const unsigned threads = args.integer<unsigned>("--threads");
     const bool quiet = args.has("--quiet");
     const bool json = args.has("--json");
-    // Cell-centred fields and vectors are read but not stored yet: the bake names them.
+    // A field of a component count the archive does not hold is read but not stored: the bake names it.
     const FieldStoragePlan storage = plan_field_storage(mesh, config.fields);
 
     if (args.has("--export-mesh")) {
         if (storage.unstored.empty()) {
             write_vtu(mesh, args.text("--export-mesh"), VtuWriteOptions{});
-        } else {  // the VTU writer writes vertex scalars
+        } else {  // the fields the archive would not hold are left out of the VTU too
             HexMesh exported;
             exported.name = mesh.name;
             exported.vertices = mesh.vertices;

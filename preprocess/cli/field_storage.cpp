@@ -7,11 +7,9 @@
 namespace cylacc {
 
 std::string unstorable_reason(const Field& field) {
-    std::string reason;
-    if (field.centre == FieldCentre::cell) reason = "cell-centred";
-    if (field.components != 1)
-        reason += (reason.empty() ? "" : ", ") + std::to_string(field.components) + " components";
-    return reason;
+    const std::uint32_t c = field.components;
+    if (c == 1 || c == 3 || c == 6 || c == 9) return "";
+    return std::to_string(c) + " components";
 }
 
 FieldStoragePlan plan_field_storage(const HexMesh& mesh, const std::optional<std::vector<std::string>>& asked) {
@@ -27,7 +25,7 @@ FieldStoragePlan plan_field_storage(const HexMesh& mesh, const std::optional<std
             const Field* f = mesh.find_field(name);
             if (f && !unstorable_reason(*f).empty())
                 throw InputError("--fields", "field '" + name + "' is " + unstorable_reason(*f) +
-                                                 "; archives store vertex scalar fields so far");
+                                                 "; archives store fields of 1, 3, 6 or 9 components");
         }
         plan.fields = asked;
     } else if (!plan.unstored.empty()) {
@@ -44,7 +42,7 @@ nlohmann::json unstored_fields_json(const std::vector<UnstoredField>& unstored) 
 
 std::string unstored_fields_text(const std::vector<UnstoredField>& unstored) {
     if (unstored.empty()) return "";
-    std::string text = "  fields not stored (archives hold vertex scalar fields so far):";
+    std::string text = "  fields not stored (archives hold fields of 1, 3, 6 or 9 components):";
     for (std::size_t i = 0; i < unstored.size(); ++i)
         text += (i ? ", " : " ") + unstored[i].name + " (" + unstored[i].reason + ")";
     return text + "\n";

@@ -1,8 +1,9 @@
 #pragma once
 // Which of a mesh's fields a bake stores, and how the bake and the dry run speak of what solver
-// files carry beyond that: the archive holds vertex scalar fields, so cell-centred fields and
-// vectors and tensors (which the VTKHDF and CGNS readers hand over as they are) are named as
-// not stored instead of being dropped unsaid; and the periodicity CGNS zones declare.
+// files carry beyond that: the archive holds vertex and cell fields of 1, 3, 6 or 9 components
+// (scalars, vectors, symmetric and full tensors: schemas/ARCHIVE.md, field_tuples), so a field of
+// another component count (which the VTKHDF and CGNS readers could hand over) is named as not
+// stored instead of being dropped unsaid; and the periodicity CGNS zones declare.
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ namespace cylacc {
 
 struct UnstoredField {
     std::string name;
-    std::string reason;  // "cell-centred", "3 components", "cell-centred, 3 components"
+    std::string reason;  // "2 components"
 };
 
 struct FieldStoragePlan {

@@ -1,7 +1,7 @@
 // The solver formats as a user meets them: VTKHDF and CGNS files made by third-party writers
 // (tests/mesh/data/make_solver_fixtures.py) bake, validate with the exact and oracle passes and
-// render; what the archive cannot store yet (cell-centred fields, vectors) is named, and the
-// periodicity CGNS zones declare is reported.
+// render, cell-centred solutions and vectors included, and the periodicity CGNS zones declare is
+// reported.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -77,17 +77,18 @@ TEST_CASE("a CGNS series of one file per step bakes its frames in step order, va
     bake_validate_render("cgns_series_*.cgns", "Pressure", 0, "cgns_series_STAR.cgns");
 }
 
-TEST_CASE("cylacc-bake names the cell-centred and vector fields it does not store, and reports CGNS periodicity") {
+TEST_CASE("a CGNS file's cell-centred solution and its vector bake, validate and render, and its periodicity is reported") {
     TempDir dir;
-    const auto input = shell_quote(solver_fixture("cgns_structured_transient.cgns"));
+    const std::string name = "cgns_structured_transient.cgns";
+    const auto input = shell_quote(solver_fixture(name));
     const auto dry = run_tool(kBake, input + " --dry-run --json");
     INFO(dry.err);
     REQUIRE(dry.exit_code == 0);
     const auto d = nlohmann::json::parse(dry.out);
     REQUIRE(d["fields"].size() == 2);
-    CHECK(d["fields"][0] == nlohmann::json({{"name", "Pressure"}, {"frames", 2}, {"centre", "cell"}, {"components", 1}}));
-    CHECK(d["fields"][1] == nlohmann::json({{"name", "Velocity"}, {"frames", 2}, {"centre", "cell"}, {"components", 3}}));
-    const auto expected = sidecar("cgns_structured_transient.cgns")["periodicity"];
+    CHECK(d["fields"][0] == nlohmann::json({{"name", "Pressure"}, {"frames", 2}, {"association", "cell"}, {"components", 1}}));
+    CHECK(d["fields"][1] == nlohmann::json({{"name", "Velocity"}, {"frames", 2}, {"association", "cell"}, {"components", 3}}));
+    const auto expected = sidecar(name)["periodicity"];
     CHECK(d["periodicity"] == expected);
     CHECK(d["hexahedra"] == 16);
 
@@ -96,27 +97,45 @@ TEST_CASE("cylacc-bake names the cell-centred and vector fields it does not stor
     INFO(bake.err);
     REQUIRE(bake.exit_code == 0);
     const auto b = nlohmann::json::parse(bake.out);
-    CHECK(b["unstored_fields"] == nlohmann::json::array({{{"name", "Pressure"}, {"reason", "cell-centred"}},
-                                                         {{"name", "Velocity"}, {"reason", "cell-centred, 3 components"}}}));
+    CHECK(b["unstored_fields"] == nlohmann::json::array());
     CHECK(b["periodicity"] == expected);
-    CHECK(std::none_of(b["sections"].begin(), b["sections"].end(),
-                       [](const nlohmann::json& s) { return s["kind"] == "field_values"; }));
-    CHECK(run_tool(kValidate, shell_quote(archive)).exit_code == 0);
+    CHECK(std::count_if(b["sections"].begin(), b["sections"].end(),
+                        [](const nlohmann::json& s) { return s["kind"] == "field_tuples"; }) == 4);  // 2 fields × 2 frames
+    const auto validate = run_tool(kValidate, shell_quote(archive) + " --exact --oracle 10000");
+    INFO(validate.out << validate.err);
+    CHECK(validate.exit_code == 0);
+
+    // Piecewise constant, the render's range is that of the cell values VTK's reader read.
+    const auto values = sidecar(name)["fields"]["Pressure"][1].get<std::vector<float>>();
+    const auto report = dir / "p.json";
+    const auto render = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "p.exr") + " --json " +
+                                              shell_quote(report) + " --size 48x32 --field Pressure --frame 1 --interpolation constant");
+    INFO(render.err);
+    REQUIRE(render.exit_code == 0);
+    const auto r = nlohmann::json::parse(slurp(report));
+    CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
+    CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
+    const auto radial = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "u.exr") +
+                                              " --size 48x32 --field Velocity:radial --interpolation constant");
+    INFO(radial.err);
+    CHECK(radial.exit_code == 0);
 
     const auto text = run_tool(kBake, input + " -o " + shell_quote(dir / "text.cylacc"));
     CHECK(text.exit_code == 0);
-    CHECK(text.out.find("fields not stored (archives hold vertex scalar fields so far): Pressure (cell-centred), "
-                        "Velocity (cell-centred, 3 components)") != std::string::npos);
+    CHECK(text.out.find("fields: Pressure (cell), Velocity (cell, 3 components)") != std::string::npos);
+    CHECK(text.out.find("fields not stored") == std::string::npos);
     CHECK(text.out.find("periodic       zone 'blade_1' to 'blade_2' (Periodic_blade_1): rotation (0, 0, 0.698132)") !=
           std::string::npos);
 
-    const auto asked = run_tool(kBake, input + " -o " + shell_quote(dir / "asked.cylacc") + " --fields Velocity");
-    CHECK(asked.exit_code == 1);
-    CHECK(asked.err.find("--fields: field 'Velocity' is cell-centred, 3 components") != std::string::npos);
-    CHECK(!std::filesystem::exists(dir / "asked.cylacc"));
+    const auto asked = run_tool(kBake, input + " -o " + shell_quote(dir / "asked.cylacc") + " --fields Velocity --json");
+    INFO(asked.err);
+    CHECK(asked.exit_code == 0);
+    const auto a = nlohmann::json::parse(asked.out);
+    CHECK(std::count_if(a["sections"].begin(), a["sections"].end(),
+                        [](const nlohmann::json& s) { return s["kind"] == "field_tuples"; }) == 2);
 }
 
-TEST_CASE("cylacc-bake --export-mesh of a VTKHDF file writes the vertex scalar fields it would store") {
+TEST_CASE("cylacc-bake --export-mesh of a VTKHDF file writes its point and cell fields, vectors included") {
     TempDir dir;
     const auto vtu = dir / "export.vtu";
     const auto run = run_tool(kBake, shell_quote(solver_fixture("vtk_hdf_transient.vtkhdf")) + " --export-mesh " + shell_quote(vtu));
@@ -125,8 +144,8 @@ TEST_CASE("cylacc-bake --export-mesh of a VTKHDF file writes the vertex scalar f
     const std::string xml = slurp(vtu);
     CHECK(xml.find("Name=\"pressure\"") != std::string::npos);
     CHECK(xml.find("Name=\"temperature\"") != std::string::npos);
-    CHECK(xml.find("Name=\"velocity\"") == std::string::npos);
-    CHECK(xml.find("Name=\"cell_pressure\"") == std::string::npos);
+    CHECK(xml.find("Name=\"velocity\" NumberOfComponents=\"3\"") != std::string::npos);
+    CHECK(xml.find("<CellData>") != std::string::npos);
 }
 
 TEST_CASE("cylacc-bake reads a CGNS zone with mixed sections only with --skip-non-hex, as it reads VTK files") {
