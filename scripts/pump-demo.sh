@@ -10,6 +10,8 @@
 # then, for cell data as finite-volume solvers write it, OpenFOAM's foamToVTK output of its cavity
 # (tests/mesh/data/openfoam_cavity_cells.vtu, 1728 cells, cell arrays p and U): bake, validate,
 # render U:x averaged to the vertices and piecewise constant, and sweep the two against each other;
+# then a CGNS file (two structured blocks, cell-centred Pressure and Velocity): bake, validate,
+# render the velocity's radial part piecewise constant;
 # and writes out/pump/REPORT.md: sizes, validation, and per structure the paper's counters and
 # frame times, with the cylindrical/Cartesian ratios, the error against time of each part, and the
 # cell-data pictures.
@@ -70,6 +72,16 @@ echo "   rendered $out/cavity.{trilinear,constant}.png"
 "$render" "$out/cavity.cylacc" --sweep --field U:x --interpolations trilinear,constant --structures cart-grid \
   --size "$(( size / 8 ))x$(( size / 8 ))" --out-dir "$out/sweep-cavity" > "$out/sweep-cavity.txt"
 grep "references   constant" "$out/sweep-cavity.txt"
+
+# CGNS: two structured blocks of a blade-row sector with a cell-centred solution, a declared
+# rotational periodicity, and two time steps (tests/mesh/data/cgns_structured_transient.cgns).
+echo "== CGNS: a two-block structured sector, cell-centred Pressure and Velocity"
+"$bake" tests/mesh/data/cgns_structured_transient.cgns -o "$out/cgns-sector.cylacc" | grep -E "fields|periodic"
+"$validate" "$out/cgns-sector.cylacc" --exact --oracle "$oracle_points" --json \
+  > "$out/cgns-sector.validate.json" || { cat "$out/cgns-sector.validate.json"; exit 1; }
+"$render" "$out/cgns-sector.cylacc" --field Velocity:radial --interpolation constant --frame 1 \
+  --size "${size}x${size}" -o "$out/cgns-sector.exr" --png "$out/cgns-sector.png"
+echo "   rendered $out/cgns-sector.png"
 
 "$python" scripts/pump_report.py "$out" "$scale" "$size" > "$out/REPORT.md"
 cat "$out/REPORT.md"

@@ -73,3 +73,12 @@ if os.path.exists(cavity):
     print("| averaged (trilinear) | piecewise constant |")
     print("|---|---|")
     print("| ![averaged](cavity.trilinear.png) | ![constant](cavity.constant.png) |")
+
+cgns = os.path.join(out, "cgns-sector.validate.json")
+if os.path.exists(cgns):
+    valid = load(cgns).get("ok")
+    print("\nCGNS (`tests/mesh/data/cgns_structured_transient.cgns`: two structured blocks of a sector, a"
+          " cell-centred solution at two time steps, a declared rotational periodicity;"
+          f" archive {'valid' if valid else 'INVALID'}): the velocity's radial part in the axis frame,"
+          " `--field Velocity:radial --interpolation constant --frame 1`.\n")
+    print("![CGNS sector](cgns-sector.png)")
