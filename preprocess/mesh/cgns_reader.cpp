@@ -609,6 +609,12 @@ private:
         bool any_pointers = false;
         for (std::size_t z = 0; z < zones_.size(); ++z) {
             all[z] = read_solutions(zones_[z]);
+            // Integer arrays (ids, labels) are no field; each is named once, whatever its zones.
+            for (const Solution& s : all[z])
+                for (const SolutionArray& a : s.arrays)
+                    if (!a.floating && std::none_of(mesh.skipped_arrays.begin(), mesh.skipped_arrays.end(),
+                                                    [&](const SkippedArray& k) { return k.name == a.name; }))
+                        mesh.skipped_arrays.push_back({a.name, unreadable_array_reason(true, 1)});
             if (times) pointers[z] = read_pointers(zones_[z], times->size());
             any_pointers = any_pointers || pointers[z].has_value();
         }

@@ -188,7 +188,11 @@ private:
             const std::string path = dir + "/" + array;
             const auto shape = file_->shape(path);
             const std::uint64_t components = shape.columns();
-            if (shape.number_class != H5NumberClass::floating || !is_field_component_count(components)) continue;
+            if (shape.number_class != H5NumberClass::floating || !is_field_component_count(components)) {
+                const std::string reason = unreadable_array_reason(shape.number_class != H5NumberClass::floating, components);
+                mesh.skipped_arrays.push_back({array, reason.empty() ? "not a float array" : reason});
+                continue;
+            }
             const std::string name = centre == FieldCentre::cell && mesh.find_field(array) ? array + "_cell" : array;
             const std::size_t rows = centre == FieldCentre::vertex ? input_points_ : input_cells_;
             std::vector<std::uint64_t> starts;

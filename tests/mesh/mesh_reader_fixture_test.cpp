@@ -41,7 +41,7 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
         }
 
     const auto& fields = expected["fields"];
-    const auto& cell_fields = expected["cell_fields"];
+    const nlohmann::json cell_fields = expected.value("cell_fields", nlohmann::json::object());
     CHECK(mesh.fields.size() == fields.size() + cell_fields.size());
     for (const auto& [field_name, values] : fields.items()) {
         INFO("field " << field_name);
@@ -97,7 +97,9 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
         CHECK_FALSE(a.reason.empty());
         skipped.push_back(a.name);
     }
-    std::vector<std::string> want_skipped = expected["skipped_arrays"].get<std::vector<std::string>>();
+    // The VTKHDF and CGNS sidecars list the arrays a reader must skip as absent_fields.
+    std::vector<std::string> want_skipped =
+        expected.value("skipped_arrays", expected.value("absent_fields", nlohmann::json::array())).get<std::vector<std::string>>();
     std::sort(skipped.begin(), skipped.end());
     std::sort(want_skipped.begin(), want_skipped.end());
     CHECK(skipped == want_skipped);

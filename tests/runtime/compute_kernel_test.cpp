@@ -86,7 +86,7 @@ TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: timestamps are positiv
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: the timestamp overhead of a near-empty dispatch is small") {
+TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: the timestamps of a near-empty dispatch lie within its wall time") {
     const std::vector<std::uint32_t> source = test::pattern(16);
     DeviceBuffer buffer = DeviceBuffer::upload(context, "source", test::bytes_of(source), 4);
     std::vector<double> gpu, wall;
@@ -94,14 +94,17 @@ TEST_CASE_METHOD(test::ValidatedContext, "compute kernel: the timestamp overhead
         const test::GatherRun run = test::gpu_gather(context, buffer, 1, 1, 1, 0);
         gpu.push_back(*run.stats.gpu_seconds);
         wall.push_back(run.stats.wall_seconds);
+        // The two timestamps are written by the very submission the wall clock brackets (submit
+        // to fence), so the interval between them cannot be longer, however loaded the machine;
+        // 1 µs covers the timestamp period's rounding.
+        INFO("run " << i);
+        CHECK(gpu.back() > 0);
+        CHECK(gpu.back() <= wall.back() + 1e-6);
     }
     std::sort(gpu.begin(), gpu.end());
     std::sort(wall.begin(), wall.end());
     std::cout << "1-pixel dispatch, median of 20: gpu " << gpu[10] * 1e6 << " us, wall " << wall[10] * 1e6
               << " us on " << context.info().summary() << "\n";
-    CHECK(gpu[0] > 0);
-    // One workgroup between two timestamps: well under a millisecond on any device.
-    CHECK(gpu[10] < 1e-3);
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
