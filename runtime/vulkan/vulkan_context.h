@@ -24,7 +24,7 @@ struct ValidationMessage {
     std::string text;
 };
 
-// What a report prints next to every figure (docs/DESIGN.md §5.7).
+// What a report prints next to every figure (docs/DESIGN.md §5.8).
 struct DeviceInfo {
     std::string name;         // "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string type;         // "discrete", "integrated", "virtual", "cpu", "other"
