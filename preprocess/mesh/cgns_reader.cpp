@@ -1,10 +1,12 @@
 #include "preprocess/mesh/cgns_reader.h"
 
+#include <cgns_io.h>
 #include <cgnslib.h>
 #include <hdf5.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -116,6 +118,7 @@ public:
         file_bytes_ = std::filesystem::file_size(path, ec);
         int file_type = 0;
         if (cg_is_cgns(subject_.c_str(), &file_type) != CG_OK) fail("is not a CGNS file (or is truncated or damaged)");
+        check_library_version();
         if (cg_open(subject_.c_str(), CG_MODE_READ, &fn_) != CG_OK) {
             fn_ = -1;
             fail(std::string("the CGNS library cannot open the file (") + cg_get_error() + ")");
@@ -154,6 +157,36 @@ private:
     static constexpr int kBase = 1;
 
     [[noreturn]] void fail(const std::string& problem) const { throw InputError(subject_, problem); }
+
+    // The CGNS library refuses files that a library of a newer major version wrote (4.x files
+    // may hold nodes 3.x does not know, ElementStartOffset of MIXED sections among them), with
+    // a message that names neither version; the file's CGNSLibraryVersion node is read through
+    // the library's node layer, which opens such files, to name both.
+    void check_library_version() const {
+        int cgio = 0;
+        if (cgio_open_file(subject_.c_str(), CGIO_MODE_READ, CGIO_FILE_NONE, &cgio) != CG_OK) return;  // cg_open says why
+        double root = 0, node = 0;
+        float version = 0;
+        char type[CGIO_MAX_DATATYPE_LENGTH + 1] = {};
+        int dims = 0;
+        cgsize_t size[CGIO_MAX_DIMENSIONS] = {};
+        const bool found = cgio_get_root_id(cgio, &root) == CG_OK &&
+                           cgio_get_node_id(cgio, root, "CGNSLibraryVersion", &node) == CG_OK &&
+                           cgio_get_data_type(cgio, node, type) == CG_OK && std::strcmp(type, "R4") == 0 &&
+                           cgio_get_dimensions(cgio, node, &dims, size) == CG_OK && dims == 1 && size[0] == 1 &&
+                           cgio_read_all_data_type(cgio, node, "R4", &version) == CG_OK;
+        cgio_close_file(cgio);
+        if (!found || !std::isfinite(version)) return;  // cg_open judges a file without a readable version
+        const int file_major = static_cast<int>(std::floor(version + 1e-3f));
+        const int library_major = CGNS_VERSION / 1000;
+        if (file_major > library_major) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%g", static_cast<double>(version));
+            fail(std::string("was written by version ") + text + " of the CGNS library; cylacc is built with version " +
+                 std::to_string(library_major) + "." + std::to_string(CGNS_VERSION / 100 % 10) +
+                 ", which reads files of version " + std::to_string(library_major) + ".x and older");
+        }
+    }
     void check(int status, const std::string& what) const {
         if (status != CG_OK) fail(what + " (" + cg_get_error() + ")");
     }
