@@ -58,7 +58,7 @@ cylacc_test_suite(synthetic  cylacc_synthetic cylacc_bounds)
 cylacc_test_suite(bounds     cylacc_bounds cylacc_synthetic cylacc_exact cylacc_test_corpus)
 cylacc_test_suite(structures cylacc_structures cylacc_synthetic cylacc_test_corpus)
 cylacc_test_suite(oracles    cylacc_oracles cylacc_structures cylacc_synthetic cylacc_mesh cylacc_test_corpus)
-cylacc_test_suite(cli        cylacc_cli cylacc_runtime)
+cylacc_test_suite(cli        cylacc_cli cylacc_runtime cylacc_cgns)  # cgns: which CGNS files the bake reads
 cylacc_test_suite(bake       cylacc_bake cylacc_probe)
 cylacc_test_suite(validate   cylacc_validate_passes)
 cylacc_test_suite(runtime    cylacc_runtime cylacc_shader_reflection)

@@ -3,6 +3,7 @@
 // render, cell-centred solutions and vectors included, and the periodicity CGNS zones declare is
 // reported.
 #include <catch2/catch.hpp>
+#include <cgnslib.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -133,6 +134,47 @@ TEST_CASE("a CGNS file's cell-centred solution and its vector bake, validate and
     const auto a = nlohmann::json::parse(asked.out);
     CHECK(std::count_if(a["sections"].begin(), a["sections"].end(),
                         [](const nlohmann::json& s) { return s["kind"] == "field_tuples"; }) == 2);
+}
+
+// ParaView 5.11's writer stamps its files CGNS 4.2 (data/make_paraview_cgns.py). Built with a
+// CGNS 4 library, the bake reads its cell solution and vector; with Debian 12's CGNS 3.4 it
+// names both versions in one line and writes nothing.
+TEST_CASE("a CGNS file from ParaView's writer bakes, validates and renders its cell field, or is refused by version") {
+    TempDir dir;
+    const std::string name = "paraview_sector.cgns";
+    const auto input = shell_quote(solver_fixture(name));
+    const auto archive = dir / "sector.cylacc";
+    const auto bake = run_tool(kBake, input + " -o " + shell_quote(archive) + " --json");
+    INFO(bake.err);
+    if constexpr (CGNS_VERSION < 4000) {
+        CHECK(bake.exit_code == 1);
+        CHECK(bake.err == "cylacc-bake: error: " + solver_fixture(name).string() +
+                              ": was written by version 4.2 of the CGNS library; cylacc is built with version " +
+                              std::to_string(CGNS_VERSION / 1000) + "." + std::to_string(CGNS_VERSION / 100 % 10) +
+                              ", which reads files of version 3.x and older\n");
+        CHECK_FALSE(std::filesystem::exists(archive));
+        return;
+    }
+    REQUIRE(bake.exit_code == 0);
+    const auto b = nlohmann::json::parse(bake.out);
+    CHECK(b["unstored_fields"] == nlohmann::json::array());
+
+    const auto validate = run_tool(kValidate, shell_quote(archive) + " --exact --oracle 10000 --json");
+    INFO(validate.out << validate.err);
+    REQUIRE(validate.exit_code == 0);
+    const auto v = nlohmann::json::parse(validate.out);
+    CHECK(v["ok"] == true);
+    CHECK(v["details"]["exact"]["violations"] == 0);
+
+    const auto values = sidecar(name)["fields"]["Pressure"][0].get<std::vector<float>>();
+    const auto report = dir / "p.json";
+    const auto render = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "p.exr") + " --json " +
+                                              shell_quote(report) + " --size 48x32 --field Pressure --interpolation constant");
+    INFO(render.err);
+    REQUIRE(render.exit_code == 0);
+    const auto r = nlohmann::json::parse(slurp(report));
+    CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
+    CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
 }
 
 TEST_CASE("cylacc-bake --export-mesh of a VTKHDF file writes its point and cell fields, vectors included") {

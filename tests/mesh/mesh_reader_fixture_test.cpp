@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 
+#include <cgnslib.h>
 #include <nlohmann/json.hpp>
 
 #include "mesh_test_support.h"
@@ -41,6 +42,7 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
         }
 
     const auto& fields = expected["fields"];
+    // Optional members through value(): operator[] of a const json on a missing key is undefined.
     const nlohmann::json cell_fields = expected.value("cell_fields", nlohmann::json::object());
     CHECK(mesh.fields.size() == fields.size() + cell_fields.size());
     for (const auto& [field_name, values] : fields.items()) {
@@ -89,7 +91,7 @@ void check_fixture(const std::string& name, const std::string& sidecar = "") {
                 }
         }
     }
-    for (const auto& absent : expected["absent_fields"]) CHECK(mesh.find_field(absent.get<std::string>()) == nullptr);
+    for (const auto& absent : expected.value("absent_fields", nlohmann::json::array())) CHECK(mesh.find_field(absent.get<std::string>()) == nullptr);
     // Every array not read is reported with its reason.
     std::vector<std::string> skipped;
     for (const SkippedArray& a : mesh.skipped_arrays) {
@@ -232,6 +234,20 @@ FIXTURE_CASE("vtk_hdf_partitioned.vtkhdf")  // two parts, the second with a wedg
 FIXTURE_CASE("cgns_structured_transient.cgns")
 FIXTURE_CASE("cgns_structured_vertex.cgns")
 FIXTURE_CASE("cgns_unstructured_mixed.cgns")
+
+// ParaView 5.11's vtkCGNSWriter (data/make_paraview_cgns.py): two blocks as HEXA_8 zones, cell
+// scalar and vector, point scalar, in a file stamped CGNS 4.2, which a CGNS 3.x library refuses.
+TEST_CASE("fixture paraview_sector.cgns", "[fixture]") {
+    if constexpr (CGNS_VERSION >= 4000) {
+        check_fixture("paraview_sector.cgns");
+    } else {
+        const auto path = fixture("paraview_sector.cgns");
+        test::require_input_error([&] { read_mesh(path); }, path,
+                                  "was written by version 4.2 of the CGNS library; cylacc is built with version " +
+                                      std::to_string(CGNS_VERSION / 1000) + "." + std::to_string(CGNS_VERSION / 100 % 10) +
+                                      ", which reads files of version 3.x and older");
+    }
+}
 
 TEST_CASE("fixture cgns_series_*.cgns: one CGNS file per step, in step order", "[fixture]") {
     // cgns_series_9.cgns and cgns_series_10.cgns: step 9 first, though "10" sorts before "9".
