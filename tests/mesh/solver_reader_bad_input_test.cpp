@@ -268,7 +268,7 @@ TEST_CASE("damaged VTKHDF and CGNS fixtures give InputError or a mesh, never any
     std::mt19937 rng(2024);
     std::size_t errors = 0, reads = 0;
     for (const std::string& name : {kHdf, std::string("vtk_hdf_partitioned.vtkhdf"), kStructured, kUnstructured,
-                                    std::string("cgns_structured_vertex.cgns")}) {
+                                    std::string("cgns_structured_vertex.cgns"), std::string("paraview_sector.cgns")}) {
         const std::string bytes = test::slurp(fixture(name));
         const auto path = dir / name;
         auto attempt = [&](const std::string& content) {
