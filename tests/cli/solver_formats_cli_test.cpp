@@ -73,6 +73,10 @@ TEST_CASE("a multi-zone structured CGNS file bakes, validates --exact --oracle a
     bake_validate_render("cgns_structured_vertex.cgns", "Pressure", 0);
 }
 
+TEST_CASE("a two-zone structured CGNS file from pyCGNS with a cell-centred solution bakes, validates and renders") {
+    bake_validate_render("pycgns_sector.cgns", "Pressure", 0);
+}
+
 TEST_CASE("a CGNS series of one file per step bakes its frames in step order, validates and renders") {
     bake_validate_render("cgns_series_*.cgns", "Temperature", 1, "cgns_series_STAR.cgns");
     bake_validate_render("cgns_series_*.cgns", "Pressure", 0, "cgns_series_STAR.cgns");

@@ -233,6 +233,7 @@ FIXTURE_CASE("vtk_hdf_transient.vtkhdf")
 FIXTURE_CASE("vtk_hdf_partitioned.vtkhdf")  // two parts, the second with a wedge
 FIXTURE_CASE("cgns_structured_transient.cgns")
 FIXTURE_CASE("cgns_structured_vertex.cgns")
+FIXTURE_CASE("pycgns_sector.cgns")  // pyCGNS, an independent writer: two structured zones, cell-centred
 FIXTURE_CASE("cgns_unstructured_mixed.cgns")
 
 // ParaView 5.11's vtkCGNSWriter (data/make_paraview_cgns.py): two blocks as HEXA_8 zones, cell

@@ -7,6 +7,8 @@ compiler and Debian's libcgns-dev (the CGNS files are written by cgns_writer.c t
 library's own mid-level API, since neither VTK's wheel nor meshio nor Debian's cgns-convert
 offer a CGNS writer that makes structured multi-zone files with cell-centred solutions).
   .venv/bin/python tests/mesh/data/make_solver_fixtures.py
+The structured, cell-centred CGNS fixture from an independent writer, pycgns_sector.cgns, comes
+from pyCGNS through make_pycgns_sector.py, which reuses this script's sidecar code as well.
 One more CGNS fixture, paraview_sector.cgns, comes from an independent writer, ParaView 5.11's
 vtkCGNSWriter, through make_paraview_cgns.py (run by pvpython), which reuses this script's
 sidecar code on what vtkCGNSReader reads from that file.
