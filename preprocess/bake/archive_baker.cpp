@@ -439,7 +439,7 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         report.seam_turn = seam.turn;
         report.seam_gap = seam.gap;
         report.storage_rounding =
-            check_storage_rounding(input, contents.mesh.cells.frame, contents.mesh.cells.view(), options.threads);
+            check_storage_rounding(input, contents.mesh.cells.frame, contents.bounds, options.threads);
         if (options.strict && report.storage_rounding.cells != 0)
             throw InputError(options.input_text.empty() ? input.name : options.input_text,
                              report.storage_rounding.summary() + " (--strict)");

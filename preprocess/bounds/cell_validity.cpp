@@ -50,7 +50,11 @@ CellValidity certify_cell_validity(const std::array<std::array<double, 3>, 8>& c
             certify_validity<double>(corners, [&](double v) { return double_sign_beyond(v, margin); }, 0);
         if (filtered != CellValidity::kUndecided) return filtered;  // certain either way
     }
-    // Certified: CGAL's intervals under upward rounding (Interval_nt<false> relies on the guard).
+    return certify_validity_by_intervals(corners);
+}
+
+CellValidity certify_validity_by_intervals(const std::array<std::array<double, 3>, 8>& corners) {
+    // Under upward rounding, which Interval_nt<false> relies on the guard for.
     using Interval = CGAL::Interval_nt<false>;
     CGAL::Protect_FPU_rounding<true> upward;
     std::array<std::array<Interval, 3>, 8> bounds;

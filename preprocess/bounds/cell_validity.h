@@ -41,6 +41,11 @@ const char* validity_name(CellValidity v);
 // arithmetic every other (both certified; preprocess/bounds/cell_validity.cpp says why).
 CellValidity certify_cell_validity(const std::array<std::array<double, 3>, 8>& corners);
 
+// The certificate in CGAL's interval arithmetic alone: every sign it reads is the exact sign or
+// unknown, so a kValid or kInvalid answer is certain (the validator's exact pass settles a
+// kUndecided one in rationals).
+CellValidity certify_validity_by_intervals(const std::array<std::array<double, 3>, 8>& corners);
+
 inline constexpr int kValidityDepth = 4;  // at most 8⁴ boxes per cell; only cells near a fold go deep
 inline constexpr int kSignUnknown = 2;
 

@@ -8,22 +8,23 @@
 
 namespace cylacc {
 
-StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& frame, const CellMeshView& stored,
-                                       unsigned threads) {
-    const std::size_t n = std::min(mesh.hexes.size(), stored.hexes.size());
+StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& frame,
+                                       std::span<const CellBounds<float>> stored_bounds, unsigned threads) {
+    const std::size_t n = std::min(mesh.hexes.size(), stored_bounds.size());
     const unsigned workers = resolve_thread_count(threads);
     std::vector<StorageRounding> per_worker(workers);
     parallel_chunks(n, workers, 4096, [&](std::size_t begin, std::size_t end, unsigned worker) {
         StorageRounding& local = per_worker[worker];
         for (std::size_t c = begin; c < end; ++c) {
+            const bool stored_degenerate = (stored_bounds[c].flags & kCellDegenerate) != 0;
+            const bool stored_not_valid = (stored_bounds[c].flags & kCellInverted) != 0;
+            // A stored cell that is valid and not degenerate cannot have got worse.
+            if (!stored_degenerate && !stored_not_valid) continue;
             std::array<Vec3d, 8> exact;
             for (int k = 0; k < 8; ++k) exact[k] = frame.to_local(mesh.vertices[mesh.hexes[c][k]]);
-            const CellQuality as_stored = assess_cell(cell_corners(stored, c));
-            // A stored cell that is valid and not degenerate cannot have got worse: skip the double one.
-            if (as_stored.validity == CellValidity::kValid && !as_stored.degenerate) continue;
             const CellQuality input = assess_cell(exact);
-            const bool collapsed = as_stored.degenerate && !input.degenerate;
-            const bool lost = as_stored.validity != CellValidity::kValid && input.validity == CellValidity::kValid;
+            const bool collapsed = stored_degenerate && !input.degenerate;
+            const bool lost = stored_not_valid && input.validity == CellValidity::kValid;
             local.collapsed += collapsed;
             local.validity_lost += lost;
             if (collapsed || lost) {

@@ -7,12 +7,13 @@
 // the same frame without rounding) and reports those whose class got worse; `--strict` refuses
 // to store them.
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "format/geometry/axis_frame.h"
-#include "format/geometry/cell_mesh.h"
+#include "format/geometry/cell_bounds.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc {
@@ -29,8 +30,10 @@ struct StorageRounding {
     std::string summary() const;
 };
 
-// `stored` holds `mesh`'s cells in order (their vertices may be renumbered), in `frame`, float32.
-StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& frame, const CellMeshView& stored,
-                                       unsigned threads = 0);
+// `stored_bounds` are compute_stored_bounds of `mesh`'s cells as stored in `frame` (float32, in
+// order): their kCellInverted and kCellDegenerate flags are the stored cells' classes, so only
+// the flagged cells are classed again, in double.
+StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& frame,
+                                       std::span<const CellBounds<float>> stored_bounds, unsigned threads = 0);
 
 }  // namespace cylacc

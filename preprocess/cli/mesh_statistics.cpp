@@ -6,7 +6,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "format/common/parallel.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/bounds/seam_placement.h"
 #include "preprocess/cli/field_storage.h"
@@ -58,23 +57,18 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
     const SeamPlacement seam = place_seam(bounds, frame);
     const CellMesh stored = make_cell_mesh(mesh, seam.frame);
     if (seam.turn != 0) bounds = compute_stored_bounds(stored.view());
-    // The validity classes of the cells as stored (float32 positions), on every thread.
-    const unsigned threads = resolve_thread_count(0);
-    std::vector<std::array<std::size_t, 4>> classes(threads, {0, 0, 0, 0});
-    parallel_chunks(stored.hexes.size(), threads, 4096, [&](std::size_t begin, std::size_t end, unsigned worker) {
-        for (std::size_t c = begin; c < end; ++c) {
-            const CellQuality q = assess_cell(cell_corners(stored.view(), c));
-            ++classes[worker][static_cast<int>(q.validity)];
-            classes[worker][3] += q.nine_point_valid && q.validity != CellValidity::kValid;
-        }
-    });
-    s.storage_rounding = check_storage_rounding(mesh, seam.frame, stored.view());
-    for (const auto& k : classes) {
-        s.valid_cells += k[static_cast<int>(CellValidity::kValid)];
-        s.invalid_cells += k[static_cast<int>(CellValidity::kInvalid)];
-        s.undecided_cells += k[static_cast<int>(CellValidity::kUndecided)];
-        s.nine_point_only += k[3];
+    // The validity classes of the cells as stored: the bounds flag every cell not certified valid
+    // (kCellInverted), and only those are classed again, to tell invalid from undecided.
+    s.valid_cells = stored.hexes.size();
+    for (std::size_t c = 0; c < bounds.size(); ++c) {
+        if (!(bounds[c].flags & kCellInverted)) continue;
+        const CellQuality q = assess_cell(cell_corners(stored.view(), c));
+        --s.valid_cells;
+        s.invalid_cells += q.validity == CellValidity::kInvalid;
+        s.undecided_cells += q.validity == CellValidity::kUndecided;
+        s.nine_point_only += q.nine_point_valid;
     }
+    s.storage_rounding = check_storage_rounding(mesh, seam.frame, bounds);
     s.seam_turn = seam.turn;
     s.cylindrical_extent = {kInf, -kInf, kInf, -kInf, kInf, -kInf};
     for (const CellBounds<float>& b : bounds) {

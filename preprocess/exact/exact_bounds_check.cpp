@@ -3,7 +3,6 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
-#include <CGAL/Interval_nt.h>
 
 #include <algorithm>
 #include <array>
@@ -117,16 +116,9 @@ bool box_and_h_hold(const std::array<Vec3f, 8>& cf, const CellBounds<float>& b, 
 // can (a sign they give is the exact sign), its exact rationals the rest; the bake's own
 // floating-point filter is not used here.
 CellValidity exact_validity(const std::array<Vec3f, 8>& c) {
-    {
-        using Interval = CGAL::Interval_nt<false>;
-        CGAL::Protect_FPU_rounding<true> upward;
-        std::array<std::array<Interval, 3>, 8> corners;
-        for (int i = 0; i < 8; ++i) corners[i] = {Interval(c[i].x), Interval(c[i].y), Interval(c[i].z)};
-        const CellValidity v = certify_validity<Interval>(corners, [](const Interval& x) {
-            return x.inf() > 0 ? 1 : x.sup() < 0 ? -1 : x.inf() == 0 && x.sup() == 0 ? 0 : kSignUnknown;
-        });
-        if (v != CellValidity::kUndecided) return v;
-    }
+    std::array<std::array<double, 3>, 8> d;
+    for (int i = 0; i < 8; ++i) d[i] = {c[i].x, c[i].y, c[i].z};
+    if (const CellValidity v = certify_validity_by_intervals(d); v != CellValidity::kUndecided) return v;
     using Q = CGAL::Exact_rational;
     std::array<std::array<Q, 3>, 8> corners;
     for (int i = 0; i < 8; ++i) corners[i] = {Q(c[i].x), Q(c[i].y), Q(c[i].z)};

@@ -93,26 +93,9 @@ def write_with_paraview(path):
 
 def write_sidecar(path):
     sys.path.insert(0, HERE)
-    from make_solver_fixtures import unstructured_sidecar, vtk_cgns_blocks, write_json
-    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
-    from vtkmodules.vtkIOCGNSReader import vtkCGNSReader
+    from make_solver_fixtures import write_one_step_cgns_sidecar
 
-    reader = vtkCGNSReader()
-    reader.SetFileName(path)
-    reader.UpdateInformation()
-    reader.EnableAllPointArrays()
-    reader.EnableAllCellArrays()
-    info = reader.GetOutputInformation(0)
-    times = [float(t) for t in info.Get(SDDP.TIME_STEPS())] if info.Has(SDDP.TIME_STEPS()) else []
-    if times:
-        reader.UpdateTimeStep(times[0])
-    else:
-        reader.Update()
-    blocks = vtk_cgns_blocks(reader)
-    expected = unstructured_sidecar([blocks], times if len(times) == 1 else None, len(blocks))
-    expected["periodicity"] = []
-    write_json(path, expected)
-    print("wrote", os.path.basename(path) + ".json from", len(blocks), "blocks")
+    write_one_step_cgns_sidecar(path)
 
 
 def main():

@@ -63,20 +63,9 @@ def write_with_pycgns(path):
 
 def write_sidecar(path):
     sys.path.insert(0, HERE)
-    from make_solver_fixtures import unstructured_sidecar, vtk_cgns_blocks, write_json
-    from vtkmodules.vtkIOCGNSReader import vtkCGNSReader
+    from make_solver_fixtures import write_one_step_cgns_sidecar
 
-    reader = vtkCGNSReader()
-    reader.SetFileName(path)
-    reader.UpdateInformation()
-    reader.EnableAllPointArrays()
-    reader.EnableAllCellArrays()
-    reader.Update()
-    blocks = vtk_cgns_blocks(reader)
-    expected = unstructured_sidecar([blocks], None, len(blocks))
-    expected["periodicity"] = []
-    write_json(path, expected)
-    print("wrote", os.path.basename(path) + ".json from", len(blocks), "blocks")
+    write_one_step_cgns_sidecar(path, declared_times=False)
 
 
 def main():

@@ -257,6 +257,29 @@ SECTOR_PERIODICITY = [{"zone": "blade_1", "connection": "Periodic_blade_1", "don
                        "translation": [0.0, 0.0, 0.0]}]
 
 
+def write_one_step_cgns_sidecar(path, declared_times=True):
+    """The sidecar of a CGNS file of one step (or none) from another writer, from what
+    vtkCGNSReader reads in it (make_paraview_cgns.py, make_pycgns_sector.py). Without
+    declared_times the file declares no BaseIterativeData, and the time 0 vtkCGNSReader offers
+    for it anyway is left out."""
+    reader = vtkCGNSReader()
+    reader.SetFileName(path)
+    reader.UpdateInformation()
+    reader.EnableAllPointArrays()
+    reader.EnableAllCellArrays()
+    info = reader.GetOutputInformation(0)
+    times = [float(t) for t in info.Get(SDDP.TIME_STEPS())] if declared_times and info.Has(SDDP.TIME_STEPS()) else []
+    if times:
+        reader.UpdateTimeStep(times[0])
+    else:
+        reader.Update()
+    blocks = vtk_cgns_blocks(reader)
+    expected = unstructured_sidecar([blocks], times if len(times) == 1 else None, len(blocks))
+    expected["periodicity"] = []
+    write_json(path, expected)
+    print("wrote", os.path.basename(path) + ".json from", len(blocks), "blocks")
+
+
 def make_cgns():
     with tempfile.TemporaryDirectory() as tmp:
         exe = os.path.join(tmp, "cgns_writer")
