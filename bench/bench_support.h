@@ -110,9 +110,11 @@ inline double run_peak_mib() { return std::max(g_run_peak_mib, peak_mib()); }
 // Sampling distances of the paper's section 7.3 (metres, as the pump's coordinates).
 inline double paper_step(PumpPart part) {
     switch (part) {
-        case PumpPart::diffuser: return 1.12e-3;
+        case PumpPart::diffuser:
+        case PumpPart::diffuser_passage: return 1.12e-3;
         case PumpPart::inlet: return 3.8e-4;
-        case PumpPart::rotor: return 1.5e-3;
+        case PumpPart::rotor:
+        case PumpPart::rotor_passage: return 1.5e-3;
     }
     return 1e-3;
 }

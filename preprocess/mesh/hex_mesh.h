@@ -52,10 +52,11 @@ enum VtkCellType : int {
     kVtkVoxel = 11, kVtkHexahedron = 12, kVtkWedge = 13, kVtkPyramid = 14,
 };
 
-// A periodic connection a CGNS zone declares (GridConnectivity with a Periodic_t property), as
-// the file states it: the rotation about `rotation_centre` by `rotation_angle` (one angle per
-// axis, in the file's angle unit, radians unless it says otherwise) and the translation that
-// carry the zone's interface onto its donor's.
+// A periodic connection a mesh declares, as its source states it: a CGNS zone's GridConnectivity
+// with a Periodic_t property, or a synthetic passage part (connection "passage", the zone its
+// own donor). The rotation about `rotation_centre` by `rotation_angle` (one angle per axis, in
+// the file's angle unit, radians unless it says otherwise; the synthetic parts' are radians)
+// and the translation carry the zone's interface onto its donor's.
 struct DeclaredPeriodicity {
     std::string zone, connection, donor;
     std::array<double, 3> rotation_centre{}, rotation_angle{}, translation{};
@@ -80,7 +81,9 @@ struct HexMesh {
     // VTK_VOXEL cells are counted under 11 and appear in `hexes` reordered.
     std::map<int, std::size_t> input_cell_types;
     std::size_t skipped_cells = 0;     // non-hexahedral cells dropped by --skip-non-hex
-    std::vector<DeclaredPeriodicity> periodicity;  // reported at bake, not used yet
+    // As declared: reported by the dry run and the bake, and what rotational periodicity
+    // folds θ by at locate and render time, so one period stands for the whole wheel.
+    std::vector<DeclaredPeriodicity> periodicity;
     std::vector<SkippedArray> skipped_arrays;  // input arrays not read as fields
 
     const Field* find_field(const std::string& field_name) const {

@@ -35,12 +35,20 @@ std::vector<double> radial_nodes(const BladeRowShape& s, const BladeRowResolutio
 
 }  // namespace
 
-PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolution& res, unsigned threads,
-                             const ProgressSlice& progress) {
+PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolution& res, BladeRowExtent extent,
+                             unsigned threads, const ProgressSlice& progress) {
     const int ni = res.radial() + 1;
-    const int nj = res.around();  // periodic: node nj is node 0
     const int nk = res.height + 1;
-    const int pitch_cells = res.across_blade + res.across_passage;
+    const int pitch_cells = res.pitch();
+    // Node columns n = 0 .. nj - 1 are the annulus's columns j = j_first + n. The annulus is
+    // periodic (column nj is column 0); one pitch starts and ends mid-passage, past the first
+    // pitch's blade, so it holds the second blade whole and j never wraps.
+    const bool annulus = extent == BladeRowExtent::annulus;
+    const int j_first = annulus ? 0 : res.across_blade + res.across_passage / 2;
+    const int nj = annulus ? res.around() : pitch_cells + 1;
+    const int cell_columns = annulus ? nj : pitch_cells;
+    const std::size_t vertex_count = annulus ? res.vertex_count() : res.passage_vertex_count();
+    const std::size_t cell_count = annulus ? res.cell_count() : res.passage_cell_count();
     const int i_lead = res.radial_inner;
     const int i_trail = res.radial_inner + res.radial_blade;
     const double pitch = 2 * pump::kPi / res.blades;
@@ -95,16 +103,16 @@ PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolutio
     std::vector<std::uint32_t> layer_index(idx(ni, 0, nj));
     std::uint32_t per_layer = 0;
     for (int i = 0; i < ni; ++i)
-        for (int j = 0; j < nj; ++j) {
-            const int jl = j % pitch_cells;
+        for (int n = 0; n < nj; ++n) {
+            const int jl = (j_first + n) % pitch_cells;
             const bool hidden = i > i_lead && i < i_trail && jl > 0 && jl < res.across_blade;
-            layer_index[idx(i, j, nj)] = hidden ? kHidden : per_layer++;
+            layer_index[idx(i, n, nj)] = hidden ? kHidden : per_layer++;
         }
-    assert(static_cast<std::size_t>(per_layer) * static_cast<std::size_t>(nk) == res.vertex_count());
+    assert(static_cast<std::size_t>(per_layer) * static_cast<std::size_t>(nk) == vertex_count);
 
     PartGeometry out;
-    out.mesh.vertices.resize(res.vertex_count());
-    out.wall.resize(res.vertex_count());
+    out.mesh.vertices.resize(vertex_count);
+    out.wall.resize(vertex_count);
     parallel_slices(static_cast<std::size_t>(nk), threads, [&](std::size_t begin, std::size_t end, unsigned worker) {
         for (std::size_t kk = begin; kk < end; ++kk) {
             const int k = static_cast<int>(kk);
@@ -116,9 +124,10 @@ PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolutio
                 const double z = hub[iu] + height * gk;
                 const double wall_k = 1 - std::exp(-std::min(gk, 1 - gk) * height / shape.boundary_layer);
                 const double base = shape.camber(ri, gk) + shape.lean * (gk - 0.5);
-                for (int j = 0; j < nj; ++j) {
-                    const std::uint32_t local = layer_index[idx(i, j, nj)];
+                for (int n = 0; n < nj; ++n) {
+                    const std::uint32_t local = layer_index[idx(i, n, nj)];
                     if (local == kHidden) continue;
+                    const int j = j_first + n;
                     const int jl = j % pitch_cells;
                     const double theta = base + pitch * (j / pitch_cells) + offset[idx(i, jl, pitch_cells + 1)];
                     const std::size_t v = kk * per_layer + local;
@@ -131,21 +140,21 @@ PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolutio
     });
 
     // Cells in (u, v, w) = (radius, angle, height): e_r × e_θ = e_z, so VTK order is positive.
-    std::vector<std::pair<int, int>> active;  // (i, j) of the fluid cells of one layer
+    std::vector<std::pair<int, int>> active;  // (i, n) of the fluid cells of one layer
     for (int i = 0; i < res.radial(); ++i)
-        for (int j = 0; j < nj; ++j)
-            if (!(i >= i_lead && i < i_trail && j % pitch_cells < res.across_blade)) active.emplace_back(i, j);
-    assert(active.size() * static_cast<std::size_t>(res.height) == res.cell_count());
-    out.mesh.hexes.resize(res.cell_count());
+        for (int n = 0; n < cell_columns; ++n)
+            if (!(i >= i_lead && i < i_trail && (j_first + n) % pitch_cells < res.across_blade)) active.emplace_back(i, n);
+    assert(active.size() * static_cast<std::size_t>(res.height) == cell_count);
+    out.mesh.hexes.resize(cell_count);
     parallel_slices(static_cast<std::size_t>(res.height), threads, [&](std::size_t begin, std::size_t end, unsigned worker) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t below = static_cast<std::uint32_t>(k * per_layer);
             const std::uint32_t above = static_cast<std::uint32_t>((k + 1) * per_layer);
             Hex* cell = out.mesh.hexes.data() + k * active.size();
-            for (const auto& [i, j] : active) {
-                const int j1 = (j + 1) % nj;
-                const std::uint32_t a = layer_index[idx(i, j, nj)], b = layer_index[idx(i + 1, j, nj)];
-                const std::uint32_t c = layer_index[idx(i + 1, j1, nj)], d = layer_index[idx(i, j1, nj)];
+            for (const auto& [i, n] : active) {
+                const int n1 = (n + 1) % nj;  // wraps only in the annulus
+                const std::uint32_t a = layer_index[idx(i, n, nj)], b = layer_index[idx(i + 1, n, nj)];
+                const std::uint32_t c = layer_index[idx(i + 1, n1, nj)], d = layer_index[idx(i, n1, nj)];
                 assert(a != kHidden && b != kHidden && c != kHidden && d != kHidden);
                 *cell++ = {below + a, below + b, below + c, below + d, above + a, above + b, above + c, above + d};
             }

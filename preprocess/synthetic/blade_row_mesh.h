@@ -11,6 +11,13 @@
 // Node angles follow the camber line; across a passage they are clustered toward both blade
 // surfaces (tanh stretching), and across the height toward hub and shroud. Away from the
 // blades (in the rings) the angular clustering blends smoothly into uniform spacing.
+//
+// One pitch of it (a passage part) is the same grid cut along the angular node line in the
+// middle of a passage, on both sides of one blade: its nodes are the annulus's nodes, computed
+// by the same expressions, so its `blades` rotations by the pitch are the annulus bit for bit
+// up to the rotation's rounding. That node line follows the camber line, the lean and the
+// height-varying sweep, so the two periodic boundaries are twisted surfaces, not planes of
+// constant θ; neither is shared with the other, as the part is not periodic in itself.
 #include <functional>
 
 #include "preprocess/synthetic/part_geometry.h"
@@ -30,7 +37,12 @@ struct BladeRowShape {
     double boundary_layer = 0.0015;  // metres, for the wall factor
 };
 
+enum class BladeRowExtent {
+    annulus,    // the full circle, periodic in j
+    one_pitch,  // node columns j0 .. j0 + pitch, j0 = across_blade + across_passage / 2
+};
+
 PartGeometry build_blade_row(const BladeRowShape& shape, const BladeRowResolution& resolution,
-                             unsigned threads, const ProgressSlice& progress);
+                             BladeRowExtent extent, unsigned threads, const ProgressSlice& progress);
 
 }  // namespace cylacc

@@ -36,14 +36,16 @@ void evaluate(const VertexState& s, std::size_t v, double alpha, double tip_spee
     const double head = kDensity * tip_speed * tip_speed;  // ρU², the pressure scale
     double p = 0, u = 0;
     switch (s.part) {
-    case PumpPart::rotor: {
+    case PumpPart::rotor:
+    case PumpPart::rotor_passage: {
         const double rn = r / pump::kBladeTrailRadius;
         const double w = wake(theta - alpha - pump::rotor_camber(r, 0.5));
         p = kBasePressure + head * (0.45 * rn * rn - 0.08 * rn * rn * w);
         u = tip_speed * (0.2 + 0.8 * std::pow(rn, 1.2)) * (1 - 0.35 * w) * wall;
         break;
     }
-    case PumpPart::diffuser: {
+    case PumpPart::diffuser:
+    case PumpPart::diffuser_passage: {
         const double ratio = pump::kBladeTrailRadius / r;
         const double fade = std::exp(-(r - pump::kBladeTrailRadius) / 0.04);
         const double w = fade * wake(theta - alpha - pump::rotor_camber(r, 0.5));

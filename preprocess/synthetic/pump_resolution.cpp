@@ -28,6 +28,15 @@ std::size_t BladeRowResolution::vertex_count() const {
     return (sz(radial() + 1) * sz(around()) - hidden) * sz(height + 1);
 }
 
+std::size_t BladeRowResolution::passage_cell_count() const {
+    return (sz(radial()) * sz(pitch()) - sz(radial_blade) * sz(across_blade)) * sz(height);
+}
+
+std::size_t BladeRowResolution::passage_vertex_count() const {
+    const std::size_t hidden = sz(radial_blade - 1) * sz(across_blade - 1);
+    return (sz(radial() + 1) * sz(pitch() + 1) - hidden) * sz(height + 1);
+}
+
 std::size_t PipeResolution::section_cells() const { return sz(core) * sz(core) + 4 * sz(core) * sz(radial); }
 std::size_t PipeResolution::section_vertices() const {
     return sz(core + 1) * sz(core + 1) + 4 * sz(core) * sz(radial);

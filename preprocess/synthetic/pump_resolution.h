@@ -10,6 +10,7 @@ namespace cylacc {
 // A row of blades (rotor) or vanes (diffuser) in a full annulus: radially three rings (inside
 // the blades, along them, outside them), angularly per pitch the blade's own cells (solid
 // between the blade's leading and trailing radii, fluid elsewhere) and the passage's cells.
+// The passage counts are those of one pitch of the same grid (BladeRowExtent::one_pitch).
 struct BladeRowResolution {
     int blades = 0;
     int radial_inner = 0;    // r_min .. leading edge
@@ -20,9 +21,14 @@ struct BladeRowResolution {
     int height = 0;          // hub to shroud
 
     int radial() const { return radial_inner + radial_blade + radial_outer; }
-    int around() const { return blades * (across_blade + across_passage); }
+    int pitch() const { return across_blade + across_passage; }  // angular cells per pitch
+    int around() const { return blades * pitch(); }
     std::size_t cell_count() const;
     std::size_t vertex_count() const;
+    // One pitch holds 1/blades of the cells; its two cut node columns are both its own, so
+    // `blades` copies hold the annulus's vertices plus one cut column each.
+    std::size_t passage_cell_count() const;
+    std::size_t passage_vertex_count() const;
 };
 
 // An O-grid pipe: a core block of core × core cells and four blocks of core × radial cells

@@ -63,12 +63,24 @@ PipeShape inlet_shape() {
 
 std::string subject(PumpPart part) { return "synthetic:" + std::string(pump_part_name(part)); }
 
+// The passage's two cut boundaries are each other's images under one pitch of rotation about z.
+DeclaredPeriodicity passage_periodicity(PumpPart part, const BladeRowResolution& res) {
+    DeclaredPeriodicity p;
+    p.zone = std::string(pump_part_name(part));
+    p.connection = "passage";
+    p.donor = p.zone;
+    p.rotation_angle = {0, 0, 2 * pump::kPi / res.blades};
+    return p;
+}
+
 }  // namespace
 
 std::optional<PumpPart> parse_pump_part(std::string_view name) {
     if (name == "diffuser") return PumpPart::diffuser;
     if (name == "inlet") return PumpPart::inlet;
     if (name == "rotor") return PumpPart::rotor;
+    if (name == "rotor-passage") return PumpPart::rotor_passage;
+    if (name == "diffuser-passage") return PumpPart::diffuser_passage;
     return std::nullopt;
 }
 
@@ -77,8 +89,21 @@ std::string_view pump_part_name(PumpPart part) {
     case PumpPart::diffuser: return "diffuser";
     case PumpPart::inlet: return "inlet";
     case PumpPart::rotor: return "rotor";
+    case PumpPart::rotor_passage: return "rotor-passage";
+    case PumpPart::diffuser_passage: return "diffuser-passage";
     }
     return "?";
+}
+
+PumpPart pump_whole_part(PumpPart part) {
+    switch (part) {
+    case PumpPart::rotor_passage: return PumpPart::rotor;
+    case PumpPart::diffuser_passage: return PumpPart::diffuser;
+    case PumpPart::diffuser:
+    case PumpPart::inlet:
+    case PumpPart::rotor: return part;
+    }
+    return part;
 }
 
 std::size_t pump_part_cell_count(PumpPart part, double scale) {
@@ -86,6 +111,8 @@ std::size_t pump_part_cell_count(PumpPart part, double scale) {
     case PumpPart::diffuser: return diffuser_resolution(scale).cell_count();
     case PumpPart::inlet: return inlet_resolution(scale).cell_count();
     case PumpPart::rotor: return rotor_resolution(scale).cell_count();
+    case PumpPart::rotor_passage: return rotor_resolution(scale).passage_cell_count();
+    case PumpPart::diffuser_passage: return diffuser_resolution(scale).passage_cell_count();
     }
     return 0;
 }
@@ -95,6 +122,8 @@ std::size_t pump_part_vertex_count(PumpPart part, double scale) {
     case PumpPart::diffuser: return diffuser_resolution(scale).vertex_count();
     case PumpPart::inlet: return inlet_resolution(scale).vertex_count();
     case PumpPart::rotor: return rotor_resolution(scale).vertex_count();
+    case PumpPart::rotor_passage: return rotor_resolution(scale).passage_vertex_count();
+    case PumpPart::diffuser_passage: return diffuser_resolution(scale).passage_vertex_count();
     }
     return 0;
 }
@@ -111,14 +140,20 @@ HexMesh make_pump_part(PumpPart part, const PumpConfig& config, const std::funct
 
     const unsigned threads = resolve_thread_count(config.threads);
     const ProgressSlice geometry{&progress, 0.0, config.fields ? 0.9 : 1.0};
+    constexpr BladeRowExtent kAnnulus = BladeRowExtent::annulus, kPitch = BladeRowExtent::one_pitch;
+    const BladeRowResolution rotor = rotor_resolution(config.scale), diffuser = diffuser_resolution(config.scale);
     PartGeometry built;
     switch (part) {
-    case PumpPart::diffuser: built = build_blade_row(diffuser_shape(), diffuser_resolution(config.scale), threads, geometry); break;
+    case PumpPart::diffuser: built = build_blade_row(diffuser_shape(), diffuser, kAnnulus, threads, geometry); break;
     case PumpPart::inlet: built = build_pipe(inlet_shape(), inlet_resolution(config.scale), threads, geometry); break;
-    case PumpPart::rotor: built = build_blade_row(rotor_shape(), rotor_resolution(config.scale), threads, geometry); break;
+    case PumpPart::rotor: built = build_blade_row(rotor_shape(), rotor, kAnnulus, threads, geometry); break;
+    case PumpPart::rotor_passage: built = build_blade_row(rotor_shape(), rotor, kPitch, threads, geometry); break;
+    case PumpPart::diffuser_passage: built = build_blade_row(diffuser_shape(), diffuser, kPitch, threads, geometry); break;
     }
     HexMesh mesh = std::move(built.mesh);
     mesh.name = std::string(pump_part_name(part));
+    if (part == PumpPart::rotor_passage) mesh.periodicity.push_back(passage_periodicity(part, rotor));
+    if (part == PumpPart::diffuser_passage) mesh.periodicity.push_back(passage_periodicity(part, diffuser));
     mesh.input_cell_types[kVtkHexahedron] = mesh.hexes.size();
     const double seconds_per_turn = 60.0 / config.rpm;
     mesh.frame_times.resize(config.frame_count);

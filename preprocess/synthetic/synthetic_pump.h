@@ -2,7 +2,8 @@
 // The built-in synthetic centrifugal pump: a deterministic stand-in for the IEEE VIS 2011
 // contest data set the paper uses (its section 3, Table 1, Figures 1 and 3), in three parts of
 // about the paper's sizes, so that every structure can be built, validated and measured
-// without the original files. `cylacc-bake synthetic:PART[:SCALE]` reads it.
+// without the original files, and one-passage parts of the two bladed ones for rotational
+// periodicity. `cylacc-bake synthetic:PART[:SCALE]` reads it.
 //
 // Dimensions (metres; axis = world z through the origin; pump_dimensions.h has them all)
 //   rotor     r 0.035 .. 0.190, z from hub to shroud: 0.015 .. 0.072 at the eye, 0 .. 0.022 at
@@ -38,6 +39,16 @@
 //   All three are full circles whose angular node lines miss θ = 0, so a column of cells
 //   straddles the seam θ = 0/2π. Twist (lean, height-varying sweep, the inlet's rotation)
 //   makes many faces non-planar.
+//   rotor-passage, diffuser-passage  one pitch (2π/7, 2π/12) of the rotor's or diffuser's grid,
+//             cut along the angular node line in the middle of a passage on either side of one
+//             blade: its vertices are the whole part's nodes bit for bit, and its 7 (12) rotations
+//             by the pitch about z give the whole part's vertices and cells, each cell once. The
+//             two cut boundaries follow the camber line's sweep and twist, so they are not planes
+//             of constant θ. The mesh declares the periodicity (HexMesh::periodicity: zone and
+//             donor the part's name, connection "passage", rotation (0, 0, 2π/B) about the
+//             origin). Its fields are the whole part's at the same nodes, so a rotor passage's
+//             are one period of the rotor's; the diffuser's carry the rotor's 7 wakes and are
+//             not periodic over its 12 vanes.
 //
 // Resolutions and counts (pump_resolution.h). Cells per direction at scale 1:
 //   rotor     radial 24 + 128 + 28, per pitch 4 (blade) + 52 (passage) × 7, height 32
@@ -46,6 +57,8 @@
 //             → 3,438,720 cells (3,444,324), 3,607,836 vertices (3,551,244)
 //   inlet     core 40 × 40, ring 44 layers × 160 around, 99 sections deep
 //             → 855,360 cells (856,492), 872,100 vertices (892,086)
+//   A passage has the same cells per direction as its whole part at the same scale, one pitch
+//   around: 306,176 (rotor-passage) and 286,560 (diffuser-passage) cells at scale 1.
 // At scale s each direction gets round(n · s^(1/3)) cells, with a floor (1 cell across a
 // blade, 4 across a passage, 10-12 along a blade, 3 in height) so that every feature survives
 // and every cell stays valid at any scale. Totals grow about as s: scale 0.001 gives 800
@@ -66,11 +79,14 @@
 
 namespace cylacc {
 
-enum class PumpPart { diffuser, inlet, rotor };
+enum class PumpPart { diffuser, inlet, rotor, rotor_passage, diffuser_passage };
 
-// "diffuser" | "inlet" | "rotor"; nullopt for anything else.
+// "diffuser" | "inlet" | "rotor" | "rotor-passage" | "diffuser-passage"; nullopt for anything else.
 std::optional<PumpPart> parse_pump_part(std::string_view name);
 std::string_view pump_part_name(PumpPart part);
+
+// The full part a passage is one pitch of (rotor for rotor-passage); a full part is its own.
+PumpPart pump_whole_part(PumpPart part);
 
 struct PumpConfig {
     double scale = 1.0;             // cell count as a fraction of the paper's Table 1

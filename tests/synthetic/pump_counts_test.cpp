@@ -28,7 +28,7 @@ TEST_CASE("pump part counts at scale 1 are within 5% of the paper's Table 1") {
 }
 
 TEST_CASE("pump part counts computed without building equal the built mesh") {
-    for (PumpPart part : test::kAllParts)
+    for (PumpPart part : test::kEveryPart)
         for (double scale : {0.001, 0.004, 0.01, 0.03}) {
             INFO(pump_part_name(part) << " at scale " << scale);
             const HexMesh& mesh = test::pump_mesh(part, scale);
@@ -61,10 +61,15 @@ TEST_CASE("pump parts at scale 0.001 are small but whole meshes") {
 }
 
 TEST_CASE("pump part names parse and print") {
-    for (PumpPart part : test::kAllParts) CHECK(parse_pump_part(pump_part_name(part)) == part);
+    for (PumpPart part : test::kEveryPart) CHECK(parse_pump_part(pump_part_name(part)) == part);
     CHECK(pump_part_name(PumpPart::diffuser) == "diffuser");
     CHECK(pump_part_name(PumpPart::inlet) == "inlet");
     CHECK(pump_part_name(PumpPart::rotor) == "rotor");
+    CHECK(pump_part_name(PumpPart::rotor_passage) == "rotor-passage");
+    CHECK(pump_part_name(PumpPart::diffuser_passage) == "diffuser-passage");
+    CHECK_FALSE(parse_pump_part("rotor-passag").has_value());
+    CHECK_FALSE(parse_pump_part("inlet-passage").has_value());
+    CHECK_FALSE(parse_pump_part("rotor_passage").has_value());
     CHECK_FALSE(parse_pump_part("Rotor").has_value());
     CHECK_FALSE(parse_pump_part("").has_value());
     CHECK_FALSE(parse_pump_part("rotor ").has_value());

@@ -155,7 +155,7 @@ TEST_CASE("rotor blades are swept backward and diffuser vanes forward") {
 }
 
 TEST_CASE("every pump part has twisted, non-planar faces") {
-    for (PumpPart part : test::kAllParts) {
+    for (PumpPart part : test::kEveryPart) {
         INFO(pump_part_name(part));
         const HexMesh& mesh = test::pump_mesh(part, kScale);
         std::size_t twisted = 0;

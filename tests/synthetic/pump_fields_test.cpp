@@ -20,7 +20,7 @@ std::vector<float> frame_of(const HexMesh& mesh, const std::string& name, std::s
 }
 
 TEST_CASE("pump parts carry pressure and velocity over 80 frames") {
-    for (PumpPart part : test::kAllParts) {
+    for (PumpPart part : test::kEveryPart) {
         INFO(pump_part_name(part));
         const HexMesh& mesh = test::pump_mesh(part, kScale);
         REQUIRE(mesh.fields.size() == 2);

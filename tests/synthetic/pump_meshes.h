@@ -15,6 +15,10 @@ inline const HexMesh& pump_mesh(PumpPart part, double scale) {
     return it->second;
 }
 
+// The three parts of the pump (full circles), the one-passage parts of its bladed two, and all five.
 inline constexpr PumpPart kAllParts[] = {PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor};
+inline constexpr PumpPart kPassageParts[] = {PumpPart::rotor_passage, PumpPart::diffuser_passage};
+inline constexpr PumpPart kEveryPart[] = {PumpPart::diffuser, PumpPart::inlet, PumpPart::rotor,
+                                          PumpPart::rotor_passage, PumpPart::diffuser_passage};
 
 }  // namespace cylacc::test

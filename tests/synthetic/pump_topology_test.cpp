@@ -16,7 +16,7 @@ namespace {
 constexpr double kScale = 0.01;
 
 TEST_CASE("pump part faces are shared by at most two cells") {
-    for (PumpPart part : test::kAllParts) {
+    for (PumpPart part : test::kEveryPart) {
         INFO(pump_part_name(part));
         const HexMesh& mesh = test::pump_mesh(part, kScale);
         const auto faces = test::sorted_faces(mesh);
@@ -40,7 +40,7 @@ TEST_CASE("pump part faces are shared by at most two cells") {
 TEST_CASE("pump part boundary is closed, so no face has a hanging node") {
     // A hanging node leaves a boundary-face edge that only one boundary face uses; a closed
     // boundary surface has every boundary edge in exactly two boundary faces.
-    for (PumpPart part : test::kAllParts) {
+    for (PumpPart part : test::kEveryPart) {
         INFO(pump_part_name(part));
         const HexMesh& mesh = test::pump_mesh(part, kScale);
         const auto boundary = test::boundary_faces(test::sorted_faces(mesh));
@@ -64,7 +64,7 @@ TEST_CASE("pump part boundary is closed, so no face has a hanging node") {
 }
 
 TEST_CASE("pump part vertices are distinct and all used") {
-    for (PumpPart part : test::kAllParts) {
+    for (PumpPart part : test::kEveryPart) {
         INFO(pump_part_name(part));
         const HexMesh& mesh = test::pump_mesh(part, kScale);
         std::vector<std::size_t> order(mesh.vertices.size());
@@ -85,7 +85,7 @@ TEST_CASE("pump part vertices are distinct and all used") {
 }
 
 TEST_CASE("pump part cells have positive Jacobians at corners and centre") {
-    for (PumpPart part : test::kAllParts) {
+    for (PumpPart part : test::kEveryPart) {
         INFO(pump_part_name(part));
         const HexMesh& mesh = test::pump_mesh(part, kScale);
         std::size_t bad = 0;
@@ -96,7 +96,7 @@ TEST_CASE("pump part cells have positive Jacobians at corners and centre") {
 }
 
 TEST_CASE("pump part cells stay valid at the smallest and a larger scale") {
-    for (PumpPart part : test::kAllParts)
+    for (PumpPart part : test::kEveryPart)
         for (double scale : {0.001, 0.05}) {
             INFO(pump_part_name(part) << " at scale " << scale);
             const HexMesh& mesh = test::pump_mesh(part, scale);
@@ -108,7 +108,7 @@ TEST_CASE("pump part cells stay valid at the smallest and a larger scale") {
 }
 
 TEST_CASE("pump part generation is deterministic whatever the thread count") {
-    for (PumpPart part : test::kAllParts) {
+    for (PumpPart part : test::kEveryPart) {
         INFO(pump_part_name(part));
         const HexMesh a = make_pump_part(part, {.scale = kScale, .threads = 1});
         const HexMesh b = make_pump_part(part, {.scale = kScale, .threads = 2});
