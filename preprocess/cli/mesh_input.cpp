@@ -22,7 +22,7 @@ InputSpec parse_input_spec(const std::string& text) {
     const std::string part_name = rest.substr(0, colon);
     const auto part = parse_pump_part(part_name);
     if (!part)
-        throw InputError(text, "unknown synthetic part '" + part_name + "'; expected diffuser, inlet or rotor");
+        throw InputError(text, "unknown synthetic part '" + part_name + "'; expected diffuser, inlet, rotor, rotor-passage or diffuser-passage");
     spec.part = *part;
     if (colon != std::string::npos) {
         const std::string scale_text = rest.substr(colon + 1);

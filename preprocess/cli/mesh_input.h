@@ -1,7 +1,8 @@
 #pragma once
 // What the INPUT argument of cylacc-bake and cylacc-validate names: a mesh file (.vtk, .vtu,
 // .pvd) or the built-in synthetic pump, `synthetic:PART[:SCALE]` with PART one of diffuser,
-// inlet, rotor and SCALE the fraction of the paper's cell counts (default 1).
+// inlet, rotor, rotor-passage, diffuser-passage and SCALE the fraction of the paper's cell
+// counts (default 1; a passage has 1/blades of its whole part's cells at the same scale).
 #include <cstddef>
 #include <filesystem>
 #include <functional>

@@ -62,6 +62,8 @@ TEST_CASE("cylacc-bake --help teaches the input forms and exits 0") {
     const auto run = run_tool(kBake, "--help");
     CHECK(run.exit_code == 0);
     CHECK(run.out.find("synthetic:PART[:SCALE]") != std::string::npos);
+    CHECK(run.out.find("rotor-passage") != std::string::npos);
+    CHECK(run.out.find("diffuser-passage") != std::string::npos);
     CHECK(run.out.find(".vtkhdf VTK HDF5") != std::string::npos);
     CHECK(run.out.find(".cgns structured or unstructured zones") != std::string::npos);
     CHECK(run.out.find("rotor.cgns --dry-run") != std::string::npos);
@@ -90,6 +92,12 @@ TEST_CASE("cylacc-bake rejects impossible synthetic inputs naming them") {
     const auto part = run_tool(kBake, "synthetic:impeller --dry-run");
     CHECK(part.exit_code == 1);
     CHECK(part.err.find("synthetic:impeller: unknown synthetic part 'impeller'") != std::string::npos);
+    TempDir dir;
+    const auto passage = run_tool(kBake, "synthetic:rotor-passag -o " + shell_quote(dir / "x.cylacc"));
+    CHECK(passage.exit_code == 1);
+    CHECK(passage.err == "cylacc-bake: error: synthetic:rotor-passag: unknown synthetic part 'rotor-passag'; "
+                         "expected diffuser, inlet, rotor, rotor-passage or diffuser-passage\n");
+    CHECK_FALSE(std::filesystem::exists(dir / "x.cylacc"));
     for (const char* scale : {"0", "-1", "nan", "1e9", "abc"}) {
         const auto run = run_tool(kBake, std::string("synthetic:rotor:") + scale + " --dry-run");
         INFO(scale << ": " << run.err);

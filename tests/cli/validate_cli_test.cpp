@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <numbers>
+#include <utility>
 
 #include "tests/cli/run_tool.h"
 
@@ -81,6 +83,30 @@ TEST_CASE("cylacc-validate --exact --oracle 2000 passes on the small synthetic p
         }
         // The four structures, and coherent location over each (the bake stores cell_neighbours).
         CHECK(j["details"]["oracle"]["structures"].size() == 8);
+    }
+}
+
+TEST_CASE("a synthetic passage bakes with its declared periodicity and passes cylacc-validate --exact") {
+    TempDir dir;
+    for (const auto& [part, pitch] : {std::pair{"rotor-passage", 2 * std::numbers::pi / 7},
+                                      std::pair{"diffuser-passage", 2 * std::numbers::pi / 12}}) {
+        INFO(part);
+        const auto archive = dir / (std::string(part) + ".cylacc");
+        const auto bake = run_tool_ok(kBake, std::string("synthetic:") + part + ":0.01 -o " + shell_quote(archive) + " --json");
+        const auto b = nlohmann::json::parse(bake.out);
+        REQUIRE(b["periodicity"].size() == 1);
+        const auto& p = b["periodicity"][0];
+        CHECK(p["zone"] == part);
+        CHECK(p["donor"] == part);
+        CHECK(p["connection"] == "passage");
+        CHECK(p["rotation_angle"][2].get<double>() == Approx(pitch).epsilon(1e-15));
+        const auto run = run_tool(kValidate, shell_quote(archive) + " --exact --json");
+        INFO(run.out << run.err);
+        CHECK(run.exit_code == 0);
+        const auto j = nlohmann::json::parse(run.out);
+        CHECK(j["ok"] == true);
+        CHECK(j["details"]["exact"]["violations"] == 0);
+        CHECK(j["details"]["exact"]["cells_checked"] == j["details"]["exact"]["cells"]);
     }
 }
 
