@@ -142,6 +142,7 @@ types:
             'section_kind::positions': position_array
             'section_kind::hexes': hex_array
             'section_kind::cell_neighbours': cell_neighbours_array
+            'section_kind::periodic_turns': periodic_turn_array
             'section_kind::cell_aabbs': cell_aabb_array
             'section_kind::cell_cyl_boxes': cell_cyl_box_array
             'section_kind::field_values': f32_array
@@ -190,6 +191,11 @@ types:
     seq:
       - id: records
         type: cell_neighbours
+        repeat: eos
+  periodic_turn_array:
+    seq:
+      - id: records
+        type: periodic_turn
         repeat: eos
   cell_aabb_array:
     seq:
@@ -252,6 +258,17 @@ types:
         type: u4
         repeat: expr
         repeat-expr: 6
+  periodic_turn:
+    doc: copy k's turn by k·2π/N about the axis, (cos, sin) rounded to f32, and the fold's reach
+    seq:
+      - id: cos_turn
+        type: f4
+      - id: sin_turn
+        type: f4
+      - id: reach
+        type: u4
+      - id: reserved
+        type: u4
   cell_aabb:
     seq:
       - id: lo
@@ -393,6 +410,7 @@ enums:
     0x0010: positions
     0x0011: hexes
     0x0012: cell_neighbours
+    0x0013: periodic_turns
     0x0020: cell_aabbs
     0x0021: cell_cyl_boxes
     0x0030: field_values

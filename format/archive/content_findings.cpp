@@ -45,6 +45,7 @@ std::span<const FindingCode> content_finding_codes() {
         FindingCode{"K061", Severity::kError, kContent, "boundary surface malformed"},               // R
         FindingCode{"K062", Severity::kError, kContent, "cell neighbours malformed"},                // R
         FindingCode{"K063", Severity::kError, kContent, "cell neighbours differ from the mesh's shared faces"},
+        FindingCode{"K064", Severity::kError, kContent, "periodic turns malformed"},                 // R
     };
     return kCodes;
 }

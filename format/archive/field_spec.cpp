@@ -185,8 +185,41 @@ std::vector<float> average_cells_to_vertices(const CellMeshView& mesh, std::span
     return out;
 }
 
+namespace {
+
+// The parts of a world component j of 3-vectors u (`components` = 3 per value) that turn with the
+// copy: with u1 = u·e1, u2 = u·e2 in the axis frame, copy k's component is u_j + (cos kα − 1)·P +
+// sin kα·Q, P = u1·e1_j + u2·e2_j and Q = u1·e2_j − u2·e1_j.
+void add_turn_parts(const AxisFrame& frame, std::span<const float> vectors, std::uint32_t j, SampledField& out) {
+    const std::size_t count = vectors.size() / 3;
+    out.turn_cos_part.resize(count);
+    out.turn_sin_part.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const Vec3d u{vectors[3 * i], vectors[3 * i + 1], vectors[3 * i + 2]};
+        const double u1 = dot(u, frame.e1), u2 = dot(u, frame.e2);
+        out.turn_cos_part[i] = static_cast<float>(u1 * frame.e1[int(j)] + u2 * frame.e2[int(j)]);
+        out.turn_sin_part[i] = static_cast<float>(u1 * frame.e2[int(j)] - u2 * frame.e1[int(j)]);
+    }
+}
+
+}  // namespace
+
 SampledField sample_field(const SceneArchive& archive, const FieldNameEntry& field, const FieldSpec& spec,
                           std::uint32_t frame, Interpolation interpolation) {
+    SampledField out = sample_field_of_sector(archive, field, spec, frame, interpolation);
+    if (archive.periodic_turns().empty() || spec.part != FieldPart::kComponent) return out;
+    if (field.components != 3)
+        throw InputError("--field", "'" + field_spec_label(field, spec) + "' is a tensor component, which turns with "
+                                        "each copy of this periodic archive; sample '" + field.name + "' (its magnitude)");
+    const CellMeshView mesh = archive.mesh();
+    const std::span<const float> stored = archive.field_values(field.name, frame);
+    if (!field.per_cell() || out.per_cell) add_turn_parts(mesh.frame, stored, spec.component, out);
+    else add_turn_parts(mesh.frame, average_cells_to_vertices(mesh, stored, 3), spec.component, out);
+    return out;
+}
+
+SampledField sample_field_of_sector(const SceneArchive& archive, const FieldNameEntry& field, const FieldSpec& spec,
+                                    std::uint32_t frame, Interpolation interpolation) {
     SampledField out;
     out.label = field_spec_label(field, spec);
     if (interpolation == Interpolation::kCellConstant && !field.per_cell())

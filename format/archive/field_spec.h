@@ -63,17 +63,29 @@ std::vector<float> average_cells_to_vertices(const CellMeshView& mesh, std::span
 // A field frame ready to sample: the archive's mapping for a stored point scalar (no copy), else
 // the evaluated scalars it owns. `per_cell` (one value per cell) with Interpolation::kCellConstant
 // only; otherwise one value per vertex.
+//
+// In an N-fold periodic archive (SceneArchive::periodic_turns) copy k's vectors are the sector's
+// turned by k·2π/N: a scalar, a magnitude and the radial, tangential and axial parts are the same
+// in every copy, but a world component x, y or z is not. For those, value_k = value +
+// (cos kα − 1)·turn_cos_part + sin kα·turn_sin_part, each interpolated like the value (all three
+// are linear in the vector); both parts are empty where the value does not depend on the copy.
 struct SampledField {
     std::string label;   // field_spec_label
     bool per_cell = false;
     std::span<const float> mapped;
     std::vector<float> owned;
+    std::vector<float> turn_cos_part, turn_sin_part;
+    bool turns_with_copy() const { return !turn_cos_part.empty(); }
     std::span<const float> values() const { return owned.empty() ? mapped : std::span<const float>(owned); }
 };
 
 // Throws InputError("--interpolation", ...) when `interpolation` is kCellConstant and the field
-// is a point field (it has no cell values).
+// is a point field (it has no cell values), and InputError("--field", ...) for a tensor's
+// component in a periodic archive (turned as R·T·Rᵀ, which no path evaluates: use its magnitude).
 SampledField sample_field(const SceneArchive& archive, const FieldNameEntry& field, const FieldSpec& spec,
                           std::uint32_t frame, Interpolation interpolation);
+// The same without the turn parts: the values as the stored sector holds them.
+SampledField sample_field_of_sector(const SceneArchive& archive, const FieldNameEntry& field, const FieldSpec& spec,
+                                    std::uint32_t frame, Interpolation interpolation);
 
 }  // namespace cylacc

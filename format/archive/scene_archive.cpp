@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <numbers>
 
 #include "format/geometry/cylindrical.h"
 #include "format/common/error.h"
@@ -198,6 +200,7 @@ void SceneArchive::index(ValidationReport& report, const ContentChecks& checks) 
     if (checks.geometry) check_vertices(archive_, mesh_, mesh->positions, report);
     index_cell_bounds(report, checks);
     index_cell_neighbours(report, checks);
+    index_periodic_turns(report, checks);
     index_fields(report, checks);
     index_structures(report, checks);
     index_cold_extras(report, checks);
@@ -362,6 +365,54 @@ void SceneArchive::index_cell_neighbours(ValidationReport& report, const Content
         if (bad.count() != 0) return;
     }
     neighbours_ = n;
+}
+
+// K064: N records, kPeriodicMinCopies ≤ N ≤ kPeriodicMaxCopies, each the float turn
+// make_periodic_turns gives bit for bit with a reach from 1 to kPeriodicMaxReach, and (with the
+// geometry checks) every vertex within the reach: θ within (R + ½)·α of π, so that the fold's
+// tries cover the stored sector. Checked whatever else the options skip: a fold by a wrong turn
+// would put samples in the wrong copy without any index going out of range.
+void SceneArchive::index_periodic_turns(ValidationReport& report, const ContentChecks& checks) {
+    const Archive& a = archive_;
+    const auto s = a.find(SectionKind::kPeriodicTurns);
+    if (!s) return;
+    const std::span<const PeriodicTurn> turns = a.view<PeriodicTurn>(*s);
+    if (turns.size() < kPeriodicMinCopies || turns.size() > kPeriodicMaxCopies) {
+        add_content_finding(report, "K064", label(a, *s) + ": " + num(turns.size()) + " copies; a periodic archive has " +
+                                                num(kPeriodicMinCopies) + " to " + num(kPeriodicMaxCopies), *s);
+        return;
+    }
+    const auto copies = static_cast<std::uint32_t>(turns.size());
+    const std::uint32_t reach = turns[0].reach;
+    if (reach < 1 || reach > kPeriodicMaxReach) {
+        add_content_finding(report, "K064", label(a, *s) + ": reach " + num(reach) + "; it is 1 to " +
+                                                num(kPeriodicMaxReach), *s);
+        return;
+    }
+    const std::vector<PeriodicTurn> expected = make_periodic_turns(copies, reach);
+    for (std::size_t k = 0; k < turns.size(); ++k) {
+        if (std::memcmp(&turns[k], &expected[k], sizeof(PeriodicTurn)) == 0) continue;
+        add_content_finding(report, "K064", label(a, *s) + ": copy " + num(k) + " turns by (" +
+                                                std::to_string(turns[k].cos_turn) + ", " + std::to_string(turns[k].sin_turn) +
+                                                ") with reach " + num(turns[k].reach) + ", not by " + num(k) + " · 2π/" +
+                                                num(copies) + " with reach " + num(reach), *s);
+        return;
+    }
+    if (checks.content && checks.geometry) {
+        const double alpha = 2 * std::numbers::pi / copies, allowed = (reach + 0.5) * alpha;
+        for (std::size_t v = 0; v < mesh_.positions.size(); ++v) {
+            const Vec3f p = mesh_.positions[v];
+            if (p.x == 0 && p.y == 0) continue;  // on the axis: in every copy
+            const double off = std::abs(double(to_cylindrical(p).theta) - std::numbers::pi);
+            if (off <= allowed) continue;
+            add_content_finding(report, "K064", label(a, *s) + ": vertex " + num(v) + " lies " +
+                                                    std::to_string(off * 180 / std::numbers::pi) +
+                                                    "° from θ = 180°, beyond the fold's reach of " +
+                                                    std::to_string(allowed * 180 / std::numbers::pi) + "°", *s);
+            return;
+        }
+    }
+    periodic_turns_ = turns;
 }
 
 // K060, K061: the bake metadata and the boundary surface, cold extras checked when present.

@@ -10,6 +10,8 @@
 //     count, positions are finite and every vertex is used by some cell;
 //   - per-cell bounds: one AABB per cell, one or two cylindrical boxes per cell in ascending cell
 //     order, each containing its cell's corners (converted to (r, θ, h) as the shader does);
+//   - periodic_turns: 2 to 4096 copies, each turn the float make_periodic_turns gives, every
+//     vertex within the fold's reach;
 //   - fields: each field_values section is listed in field_names and holds one value per vertex;
 //     each field_tuples section is listed in field_tuple_names and holds its field's components
 //     for every vertex or cell, all finite;
@@ -48,6 +50,7 @@
 #include "format/archive/content_layout.h"
 #include "format/archive/field_names_section.h"
 #include "format/geometry/grid_layout.h"
+#include "format/geometry/periodic_fold.h"
 #include "format/archive/structure_kind.h"
 
 namespace cylacc {
@@ -88,6 +91,13 @@ public:
     // The cell_neighbours section as 6 u32 per cell (format/geometry/cell_neighbours.h); empty when
     // the archive does not store it. Every entry is kNoCell or another cell's index (K062).
     std::span<const std::uint32_t> cell_neighbours() const { return neighbours_; }
+    // The periodic_turns section of an N-fold periodic sector (format/geometry/periodic_fold.h), one
+    // turn per copy; empty when the archive holds the whole mesh. Exactly make_periodic_turns(N, R) (K064).
+    std::span<const PeriodicTurn> periodic_turns() const { return periodic_turns_; }
+    // N, or 1 for an archive that is not periodic.
+    std::uint32_t periodic_copies() const {
+        return periodic_turns_.empty() ? 1u : static_cast<std::uint32_t>(periodic_turns_.size());
+    }
 
     std::vector<StructureKind> structures() const;  // the ones stored, in kAllStructures order
     std::optional<GridView> grid(StructureKind kind) const;  // nullopt for a BVH kind or an absent grid
@@ -135,6 +145,7 @@ private:
     void index_metadata(ValidationReport& report, const ContentChecks& checks);
     void index_cell_bounds(ValidationReport& report, const ContentChecks& checks);
     void index_cell_neighbours(ValidationReport& report, const ContentChecks& checks);
+    void index_periodic_turns(ValidationReport& report, const ContentChecks& checks);
     void index_fields(ValidationReport& report, const ContentChecks& checks);
     void index_structures(ValidationReport& report, const ContentChecks& checks);
     void index_cold_extras(ValidationReport& report, const ContentChecks& checks);
@@ -144,6 +155,7 @@ private:
     std::span<const AabbF> aabbs_;
     std::span<const CellCylBoxRecord> cyl_boxes_;
     std::span<const std::uint32_t> neighbours_;
+    std::span<const PeriodicTurn> periodic_turns_;
     std::optional<GridView> grids_[2];  // cart, cyl
     std::optional<BvhView> bvhs_[2];    // cart, cyl
     std::vector<FieldNameEntry> fields_;

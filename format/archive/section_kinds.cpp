@@ -7,6 +7,7 @@
 #include "format/geometry/bvh_layout.h"
 #include "format/geometry/cell_bounds.h"
 #include "format/geometry/grid_layout.h"
+#include "format/geometry/periodic_fold.h"
 
 namespace cylacc {
 namespace {
@@ -25,6 +26,7 @@ constexpr std::array kKinds = {
     SectionKindInfo{K::kPositions, "positions", ElementType::kF32, 12, S::kGpu, false, true, "format/geometry/cell_mesh.h"},
     SectionKindInfo{K::kHexes, "hexes", ElementType::kU32, 32, S::kGpu, false, true, "format/geometry/hex.h"},
     SectionKindInfo{K::kCellNeighbours, "cell_neighbours", ElementType::kU32, 24, S::kGpu, false, false, "format/geometry/cell_neighbours.h"},
+    SectionKindInfo{K::kPeriodicTurns, "periodic_turns", ElementType::kRecord, sizeof(PeriodicTurn), S::kGpu, false, true, "format/geometry/periodic_fold.h"},
     SectionKindInfo{K::kCellAabbs, "cell_aabbs", ElementType::kRecord, sizeof(AabbF), S::kGpu, false, true, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kCellCylBoxes, "cell_cyl_boxes", ElementType::kRecord, 32, S::kGpu, false, true, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kFieldValues, "field_values", ElementType::kF32, 4, S::kAny, true, false, "schemas/ARCHIVE.md"},

@@ -27,6 +27,7 @@
 #include "format/geometry/grid_layout.h"
 #include "format/common/counters.h"
 #include "format/geometry/hex_predicate.h"
+#include "format/geometry/periodic_fold.h"
 #include "format/common/parallel.h"
 #include "format/geometry/vec3.h"
 
@@ -53,6 +54,9 @@ struct LocateCounters {
     std::uint64_t walk_steps = 0;
     std::uint64_t fallbacks = 0;
     std::uint64_t walk_estimates = 0;  // linear estimates in a cell (not containment tests: no cell tested)
+    // Rotational periodicity (locate_periodic): structure queries of a point in a copy beside its
+    // window's, after the window's copy did not hold it (counted once in `queries` all the same).
+    std::uint64_t fold_retries = 0;
 
     static constexpr auto fields() {
         using C = LocateCounters;
@@ -60,7 +64,7 @@ struct LocateCounters {
                           &C::leaf_nodes_visited, &C::not_converged, &C::invalid_references,
                           &C::cells_inside, &C::cells_outside_box, &C::cells_outside_newton,
                           &C::walks,        &C::hint_hits,      &C::walk_steps,           &C::fallbacks,
-                          &C::walk_estimates};
+                          &C::walk_estimates, &C::fold_retries};
     }
     LocateCounters& operator+=(const LocateCounters& o) { return add_counters(*this, o); }
     friend bool operator==(const LocateCounters&, const LocateCounters&) = default;
@@ -273,6 +277,52 @@ std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::spa
     return locate(view, mesh, p, c, uvw);
 }
 
+// A point's cell in a periodic archive: the cell of the stored sector and the copy k whose cell
+// holds the point (the sector's cell turned by k·2π/N).
+struct PeriodicCell {
+    std::uint32_t cell = kNoCell;
+    std::uint32_t copy = 0;
+    friend bool operator==(const PeriodicCell&, const PeriodicCell&) = default;
+};
+
+// Location through the stored sector of an N-fold periodic archive (format/geometry/periodic_fold.h,
+// `turns` its periodic_turns section; empty: the archive is the whole mesh and this is
+// locate_hinted, copy 0). With a hint and `neighbours`, the walk starts at the hint's cell with p
+// turned into the hint's copy; when it gives up (or without a hint), the structure is asked for p
+// turned by its window's copy, then by the next and the previous copy's, out to the reach. The shaders run the same
+// steps (shaders/raycast.comp, locate_cell). Counted as one query.
+template <class View>
+PeriodicCell locate_periodic(const View& view, const CellMeshView& mesh, std::span<const PeriodicTurn> turns,
+                             std::span<const std::uint32_t> neighbours, Vec3f p, PeriodicCell hint, LocateCounters& c,
+                             Vec3f* uvw = nullptr) {
+    if (turns.empty()) return {locate_hinted(view, mesh, neighbours, p, hint.cell, c, uvw), 0};
+    const auto copies = static_cast<std::uint32_t>(turns.size());
+    if (hint.cell != kNoCell && hint.copy < copies && !neighbours.empty()) {
+        ++c.walks;
+        const Vec3f q = periodic_unturn(p, turns[hint.copy]);
+        const std::uint32_t cell = locate_detail::HintedWalk(mesh, neighbours, c, uvw).walk_locate(q, hint.cell);
+        if (cell != kNoCell) {
+            ++c.queries;
+            ++c.found;
+            return {cell, hint.copy};
+        }
+        ++c.fallbacks;
+    }
+    const std::uint32_t first = periodic_window_copy(to_cylindrical(p).theta, copies);
+    const std::uint32_t tries = periodic_tries(turns[0].reach);
+    for (std::uint32_t attempt = 0; attempt < tries; ++attempt) {
+        const std::uint32_t k = periodic_try_copy(first, attempt, copies);
+        if (k == kNoCell) continue;
+        if (attempt != 0) {
+            ++c.fold_retries;
+            --c.queries;  // locate counts one query per call; a sample is one query
+        }
+        const std::uint32_t cell = locate(view, mesh, periodic_unturn(p, turns[k]), c, uvw);
+        if (cell != kNoCell) return {cell, k};
+    }
+    return {};
+}
+
 // Batch location's guard against points that are not coherent (uniform in a box, shuffled): after a
 // walk gives up, the next points go straight to the structure, one after the first failure and
 // twice as many after each further one in a row (at most kMaxSkipped), so that incoherent input
@@ -311,12 +361,17 @@ class CoherenceBackoff {
 // With `uvw` (one slot per point), a found point's parametric coordinates in its cell go there,
 // NaN for a point found in no cell.
 //
+// With `turns` (a periodic archive's periodic_turns section) every point is located through
+// locate_periodic, the hint carrying its copy, and `copies` (one slot per point, or empty) gets the
+// copy each found point lies in (0 for a point found in no cell).
+//
 // Points is a span or vector of Vec3f, or any sized sequence whose operator[] gives one (a view
 // that converts points as they are read, say).
 template <class View, class Points>
 void locate_batch(const View& view, const CellMeshView& mesh, const Points& points,
                   std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0,
-                  std::span<const std::uint32_t> neighbours = {}, std::span<Vec3f> uvw = {}) {
+                  std::span<const std::uint32_t> neighbours = {}, std::span<Vec3f> uvw = {},
+                  std::span<const PeriodicTurn> turns = {}, std::span<std::uint32_t> copies = {}) {
     constexpr std::size_t kChunk = 1024;
     constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     const std::size_t n = std::min(points.size(), out.size());
@@ -325,11 +380,22 @@ void locate_batch(const View& view, const CellMeshView& mesh, const Points& poin
     parallel_chunks(n, workers, kChunk, [&](std::size_t begin, std::size_t end, unsigned worker) {
         LocateCounters local;
         std::uint32_t hint = kNoCell;
+        PeriodicCell periodic_hint;
         CoherenceBackoff backoff;
         for (std::size_t i = begin; i < end; ++i) {
             Vec3f* const uvw_slot = uvw.empty() ? nullptr : &uvw[i];
             const Vec3f p = points[i];
-            if (neighbours.empty() || !backoff.walk_next()) {
+            if (!turns.empty()) {
+                const bool walk = !neighbours.empty() && backoff.walk_next();
+                const std::uint64_t fallbacks = local.fallbacks;
+                periodic_hint = locate_periodic(view, mesh, turns, walk ? neighbours : std::span<const std::uint32_t>{}, p,
+                                                walk ? periodic_hint : PeriodicCell{}, local, uvw_slot);
+                if (walk) backoff.walked(local.fallbacks == fallbacks);
+                out[i] = periodic_hint.cell;
+                if (i < copies.size()) copies[i] = periodic_hint.copy;
+                if (uvw_slot && out[i] == kNoCell) *uvw_slot = Vec3f{kNaN, kNaN, kNaN};
+                continue;
+            } else if (neighbours.empty() || !backoff.walk_next()) {
                 out[i] = locate(view, mesh, p, local, uvw_slot);
             } else {
                 const std::uint64_t fallbacks = local.fallbacks;

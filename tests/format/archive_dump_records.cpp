@@ -28,6 +28,7 @@ json row(std::uint32_t v) { return v; }
 json row(Vec3f v) { return vec(v); }
 json row(const Hex& h) { return json::array({json(h)}); }
 json row(const CellNeighbourRow& n) { return json::array({json(n)}); }
+json row(const PeriodicTurn& t) { return json::array({t.cos_turn, t.sin_turn, t.reach, t.reserved}); }
 json row(const AabbF& b) { return json::array({vec(b.lo), vec(b.hi)}); }
 json row(const CellCylBoxRecord& r) {
     const CylBoxF& b = r.box;
@@ -83,6 +84,7 @@ json section(const Archive& a, std::size_t i, const std::optional<SceneArchive>&
     case K::kPositions: return records<Vec3f>(a, i);
     case K::kHexes: return records<Hex>(a, i);
     case K::kCellNeighbours: return records<CellNeighbourRow>(a, i);
+    case K::kPeriodicTurns: return records<PeriodicTurn>(a, i);
     case K::kCellAabbs: return records<AabbF>(a, i);
     case K::kCellCylBoxes: return records<CellCylBoxRecord>(a, i);
     case K::kFieldValues:

@@ -28,7 +28,7 @@ check = result.check
 
 # The record table of each record section kind, by the .ksy's kind name; None: u32 or f32 values.
 RECORD_TABLES = {
-    "positions": "Position", "hexes": "Hex", "cell_neighbours": "CellNeighbours", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
+    "positions": "Position", "hexes": "Hex", "cell_neighbours": "CellNeighbours", "periodic_turns": "PeriodicTurn", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
     "field_values": None,
     "field_tuples": None,
     "cart_grid_header": "GridHeader", "cart_grid_top_cells": "GridTopCell", "cart_grid_leaf_ranges": "GridLeaf",
@@ -154,7 +154,10 @@ def main():
                    "--frames", "0"]),
              # Cell fields and a vector (field_tuples, version 1.2): OpenFOAM's foamToVTK output.
              bake(args.bake_exe, archives / "baked_cavity.cylacc",
-                  [str(src / "tests/mesh/data/openfoam_cavity_cells.vtu"), "--structures", "cart-grid"])]
+                  [str(src / "tests/mesh/data/openfoam_cavity_cells.vtu"), "--structures", "cart-grid"]),
+             # One blade passage folded 7-fold (periodic_turns, version 1.3).
+             bake(args.bake_exe, archives / "baked_passage.cylacc",
+                  ["synthetic:rotor-passage:0.002", "--structures", "cyl-bvh", "--frames", "0"])]
     subprocess.run([args.dump_exe, str(archives), *[str(p) for p in baked]], check=True)
 
     spec_text = (src / "schemas/ARCHIVE.md").read_text()

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "format/geometry/bvh_layout.h"
+#include "format/geometry/periodic_fold.h"
 #include "format/geometry/cell_bounds.h"
 #include "format/archive/content_layout.h"
 #include "format/geometry/cyl_atan2.h"
@@ -67,6 +68,10 @@ TEST_CASE("position and hex records match the spec tables") {
     check_layout("Hex", {{"vertices", {0, sizeof(Hex), SpecType<Hex>::name()}}}, sizeof(Hex));
     check_layout("CellNeighbours", {{"across", {0, sizeof(CellNeighbourRow), SpecType<CellNeighbourRow>::name()}}},
                  sizeof(CellNeighbourRow));
+    check_layout("PeriodicTurn",
+                 {FIELD(PeriodicTurn, cos_turn), FIELD(PeriodicTurn, sin_turn), FIELD(PeriodicTurn, reach),
+                  FIELD(PeriodicTurn, reserved)},
+                 sizeof(PeriodicTurn));
 }
 
 TEST_CASE("grid records match the spec tables") {
