@@ -18,7 +18,8 @@ cylacc_library(cylacc_bounds     bounds     DEPS cylacc_format cylacc_mesh CGAL:
 cylacc_library(cylacc_structures structures DEPS cylacc_bounds)
 cylacc_library(cylacc_exact      exact      DEPS cylacc_bounds CGAL::CGAL)
 cylacc_library(cylacc_oracles    oracles    DEPS cylacc_bounds embree OpenMeshCore)
-cylacc_library(cylacc_cli        cli        DEPS cylacc_mesh cylacc_synthetic cylacc_bounds cylacc_structures)
+cylacc_library(cylacc_periodic   periodic   DEPS cylacc_mesh)
+cylacc_library(cylacc_cli        cli        DEPS cylacc_mesh cylacc_synthetic cylacc_bounds cylacc_structures cylacc_periodic)
 
 cylacc_library(cylacc_bake       bake       DEPS cylacc_cli cylacc_oracles)
 cylacc_library(cylacc_validate_passes validate DEPS cylacc_bake cylacc_exact cylacc_oracles)

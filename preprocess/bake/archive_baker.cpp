@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <numbers>
 
 #include "format/archive/archive_writer.h"
 #include "format/archive/boundary_layout.h"
@@ -218,6 +219,7 @@ struct BakeContents {
     FieldSections fields;
     std::vector<std::byte> boundary;  // empty: not stored
     std::vector<CellNeighbourRow> neighbours;  // empty: not stored
+    std::vector<PeriodicTurn> periodic_turns;  // empty: not periodic
 
     bool has_space(StructureSpace space) const {
         return std::any_of(structures.begin(), structures.end(),
@@ -231,11 +233,12 @@ nlohmann::json axis_json(const AxisFrame& f) {
 }
 
 // The metadata section: what the archive holds, for any reader.
-nlohmann::json archive_metadata(const HexMesh& input, const BakeConfig& config, const BakeContents& contents) {
+nlohmann::json archive_metadata(const HexMesh& input, const BakeConfig& config, const BakeContents& contents,
+                                const BakeReport& report) {
     nlohmann::json structures = nlohmann::json::array();
     for (StructureKind k : config.structures) structures.push_back(structure_name(k));
     const CellMesh& mesh = contents.mesh.cells;
-    return {
+    nlohmann::json j = {
         {"cells", mesh.hexes.size()},
         {"vertices", mesh.positions.size()},
         {"axis", axis_json(mesh.frame)},
@@ -245,6 +248,12 @@ nlohmann::json archive_metadata(const HexMesh& input, const BakeConfig& config, 
         {"fields", field_names_json(contents.fields.all())},
         {"views", config.views},
     };
+    if (report.periodic)
+        j["periodic"] = {{"copies", report.periodic->copies},
+                         {"face_pairs", report.periodic->face_pairs},
+                         {"max_mismatch_m", report.periodic->worst_mismatch},
+                         {"declared_by", report.periodic_source}};
+    return j;
 }
 
 // The input as the bake metadata records it: the text given, counts, and a file's size, time
@@ -361,6 +370,8 @@ std::vector<BakedSection> write_archive(const BakeContents& contents, const std:
     writer.add(SectionKind::kHexes, std::span<const Hex>(mesh.hexes), "hexes");
     if (!contents.neighbours.empty())
         writer.add(SectionKind::kCellNeighbours, std::span<const CellNeighbourRow>(contents.neighbours), "cell_neighbours");
+    if (!contents.periodic_turns.empty())
+        writer.add(SectionKind::kPeriodicTurns, std::span<const PeriodicTurn>(contents.periodic_turns), "periodic_turns");
     if (cartesian) writer.add(SectionKind::kCellAabbs, std::span<const AabbF>(aabbs), "cell_aabbs");
     if (cylindrical)
         writer.add(SectionKind::kCellCylBoxes, std::span<const CellCylBoxRecord>(cyl_boxes), "cell_cyl_boxes");
@@ -424,25 +435,49 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
     // Fail on names before any expensive step.
     const std::vector<FieldSelection> selection = select_fields(input, config);
     BakeContents contents;
+    const std::string subject = options.input_text.empty() ? input.name : options.input_text;
+    // 0: a periodic sector is checked against the mesh before anything is built, and stored with
+    // θ = 0 in the middle of the arc it leaves empty, so that it is centred on θ = π, where the
+    // fold's copy 0 is (format/geometry/periodic_fold.h).
+    const std::uint32_t copies =
+        config.periodic == kPeriodicAuto ? declared_periodic_copies(input, config.axis) : config.periodic;
+    if (copies >= kPeriodicMinCopies) {
+        Step step(report, "periodicity", options.progress);
+        report.periodic = check_periodicity(input, config.axis, copies, config.periodic_tolerance);
+        report.periodic_source = config.periodic == kPeriodicAuto ? "the input" : "--periodic";
+        if (!report.periodic->ok())
+            throw InputError(subject, (config.periodic == kPeriodicAuto
+                                           ? "the input declares " + std::to_string(copies) +
+                                                 "-fold periodicity, which the mesh contradicts (--periodic none "
+                                                 "bakes it whole): "
+                                           : "--periodic " + std::to_string(copies) + ": ") +
+                                          report.periodic->problem);
+        contents.periodic_turns = make_periodic_turns(copies, report.periodic->reach);
+    }
     {  // 1 and 2: the used vertices only, in the axis frame, float32.
         Step step(report, "mesh", options.progress);
-        contents.mesh = store_mesh(input, config.axis);
+        contents.mesh = store_mesh(input, report.periodic ? turn_about_axis(config.axis, report.periodic->gap_middle)
+                                                          : config.axis);
     }
     {  // 3: the stored cell bounds, after turning θ = 0 into the widest arc no cell covers.
         Step step(report, "bounds", options.progress);
         contents.bounds = compute_stored_bounds(contents.mesh.cells.view(), options.threads);
-        const SeamPlacement seam = place_seam(contents.bounds, contents.mesh.cells.frame);
-        if (seam.turn != 0) {
-            contents.mesh = store_mesh(input, seam.frame);
-            contents.bounds = compute_stored_bounds(contents.mesh.cells.view(), options.threads);
+        if (report.periodic) {
+            report.seam_turn = report.periodic->gap_middle;
+            report.seam_gap = 2 * std::numbers::pi - report.periodic->extent;
+        } else {
+            const SeamPlacement seam = place_seam(contents.bounds, contents.mesh.cells.frame);
+            if (seam.turn != 0) {
+                contents.mesh = store_mesh(input, seam.frame);
+                contents.bounds = compute_stored_bounds(contents.mesh.cells.view(), options.threads);
+            }
+            report.seam_turn = seam.turn;
+            report.seam_gap = seam.gap;
         }
-        report.seam_turn = seam.turn;
-        report.seam_gap = seam.gap;
         report.storage_rounding =
             check_storage_rounding(input, contents.mesh.cells.frame, contents.bounds, options.threads);
         if (options.strict && report.storage_rounding.cells != 0)
-            throw InputError(options.input_text.empty() ? input.name : options.input_text,
-                             report.storage_rounding.summary() + " (--strict)");
+            throw InputError(subject, report.storage_rounding.summary() + " (--strict)");
     }
     const CellMeshView mesh = contents.mesh.cells.view();
     report.cells = mesh.hexes.size();
@@ -474,7 +509,7 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         contents.boundary = boundary_section(mesh, config, options);
     }
     // 7: the sections, with metadata that records the steps before it.
-    const std::string metadata = archive_metadata(input, built, contents).dump();
+    const std::string metadata = archive_metadata(input, built, contents, report).dump();
     const std::string bake = bake_metadata(input, built, options, report).dump();
     {
         Step step(report, "write", options.progress);

@@ -26,6 +26,7 @@
 #include "preprocess/cli/bake_config.h"
 #include "preprocess/structures/space_choice.h"
 #include "preprocess/mesh/hex_mesh.h"
+#include "preprocess/periodic/periodicity_check.h"
 #include "preprocess/bounds/storage_rounding.h"
 #include "preprocess/structures/structure_stats.h"
 
@@ -59,6 +60,10 @@ struct BakeReport {
     // middle of an empty arc seam_gap radians wide (both 0 when the cells cover the circle).
     double seam_turn = 0, seam_gap = 0;
     StorageRounding storage_rounding;  // cells float32 storage collapses or folds
+    // An N-fold periodic sector: the check the bake folded by, and who declared it ("--periodic",
+    // "the input"); unset when the archive holds the whole mesh.
+    std::optional<PeriodicityCheck> periodic;
+    std::string periodic_source;
     std::uint64_t linked_faces = 0;  // cell faces with a neighbour in cell_neighbours (each side counted)
     std::optional<SpaceChoice> space_choice;  // --structures auto: the figures and the space chosen
     std::vector<BakedSection> sections;

@@ -10,6 +10,7 @@
 #include "preprocess/cli/field_storage.h"
 #include "preprocess/cli/mesh_statistics.h"
 #include "preprocess/mesh/vtu_writer.h"
+#include "preprocess/periodic/periodicity_check.h"
 #include "preprocess/structures/structure_params.h"
 #include "preprocess/structures/structure_stats.h"
 
@@ -47,6 +48,10 @@ const ToolSpec kBake{
         "components become cell fields, a vector or tensor stored once. The report lists the fields\n"
         "stored and every array skipped, with the reason (integer ids, other component counts).\n"
         "The periodicity CGNS zones declare (Periodic_t) is reported by the bake and --dry-run.\n"
+        "A mesh that is one of N copies of a sector turned about the axis (one blade passage, a\n"
+        "sector with periodic sides) bakes as that sector alone with --periodic N: the bake checks\n"
+        "that its periodic boundaries match when turned by 360°/N, and the tools fold every sample\n"
+        "into the sector, so the archive answers for the whole wheel at 1/N of its size.\n"
         "\n"
         "Examples:\n"
         "  cylacc-bake synthetic:rotor:0.01 --dry-run          statistics of a small rotor\n"
@@ -56,7 +61,9 @@ const ToolSpec kBake{
         "  cylacc-bake synthetic:inlet --export-mesh inlet.vtu  write the part for ParaView\n"
         "  cylacc-bake synthetic:rotor -o rotor.cylacc --structures cyl-bvh --fields pressure --frames 0\n"
         "  cylacc-bake --scene pump.json -o pump.cylacc --stats\n"
-        "  cylacc-bake cavity.vtu -o cavity.cylacc                  foamToVTK cell data p and U",
+        "  cylacc-bake cavity.vtu -o cavity.cylacc                  foamToVTK cell data p and U\n"
+        "  cylacc-bake mixer.vtu -o mixer.cylacc --periodic 4       a 90° sector standing for the whole mixer\n"
+        "  cylacc-bake synthetic:rotor-passage -o passage.cylacc    one of 7 rotor passages (declared by the part)",
     .options =
         {
             option::text("--output", "FILE.cylacc", "Write the archive to FILE.").with_alias("-o"),
@@ -82,6 +89,16 @@ const ToolSpec kBake{
             option::flag("--no-neighbours",
                          "Leave out the cell_neighbours section (24 bytes per cell) that coherent location walks: "
                          "renders and batch location then ask the structure for every sample."),
+            option::text("--periodic", "N|auto|none",
+                         "The mesh is one of N copies of a sector turned by 360°/N about the axis: checked "
+                         "against the mesh (refused when its periodic boundaries do not match), stored once, "
+                         "folded at every sample. auto: as the input declares (a synthetic passage, a CGNS zone "
+                         "periodic onto itself); none: never fold.")
+                .with_default("auto"),
+            option::number("--periodic-tolerance", "METRES",
+                           "Largest vertex mismatch between the periodic boundaries; 0: 1e-6 of the largest radius.",
+                           NumberSign::non_negative)
+                .with_default(0.0),
             option::text("--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."),
             option::flag("--stats", "Print the paper's statistics per structure (Tables 2 and 3)."),
             option::threads("Threads for bounds and structures; 0 = all.", kStructureDefaults.threads),
@@ -121,6 +138,8 @@ BakeConfig make_bake_config(const ParsedArgs& args) {
     if (args.has("--axis")) config.axis = parse_axis_option(args.text("--axis"));
     if (args.has("--boundary")) config.boundary = true;
     if (args.has("--no-neighbours")) config.neighbours = false;
+    if (args.has("--periodic")) config.periodic = parse_periodic(args.text("--periodic"), "--periodic");
+    if (args.has("--periodic-tolerance")) config.periodic_tolerance = args.number("--periodic-tolerance");
     check_bake_config(config, "command line");
     return config;
 }
@@ -177,8 +196,22 @@ int run_bake(const HexMesh& mesh, const std::string& input_text, const std::opti
     }
     if (args.has("--dry-run")) {
         const MeshStatistics stats = compute_mesh_statistics(mesh, config.axis);
-        if (json) out << to_json(stats).dump(2) << "\n";
-        else out << to_text(stats);
+        // The periodicity a bake would fold by, checked as the bake checks it.
+        const std::uint32_t copies =
+            config.periodic == kPeriodicAuto ? declared_periodic_copies(mesh, config.axis) : config.periodic;
+        std::optional<PeriodicityCheck> periodic;
+        if (copies >= kPeriodicMinCopies) periodic = check_periodicity(mesh, config.axis, copies, config.periodic_tolerance);
+        if (json) {
+            nlohmann::json j = to_json(stats);
+            j["periodic"] = periodic ? periodic->to_json() : nlohmann::json(nullptr);
+            out << j.dump(2) << "\n";
+        } else {
+            out << to_text(stats);
+            if (periodic)
+                out << "periodic       " << (periodic->ok() ? periodic->summary() : "refused: " + periodic->problem) << "\n";
+        }
+        if (periodic && !periodic->ok())
+            throw InputError(input_text, "--periodic " + std::to_string(copies) + ": " + periodic->problem);
         return kExitOk;
     }
     if (!output) return kExitOk;

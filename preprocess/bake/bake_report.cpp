@@ -92,6 +92,12 @@ nlohmann::json BakeReport::to_json() const {
                       {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}},
             {"space_choice", space_choice_json()},
             {"float32_storage", storage_rounding.to_json()},
+            {"periodic", periodic ? [&] {
+                 nlohmann::json j = periodic->to_json();
+                 j["declared_by"] = periodic_source;
+                 return j;
+             }()
+                                  : nlohmann::json(nullptr)},
             {"neighbours", stores_neighbours() ? nlohmann::json{{"linked_faces", linked_faces}, {"faces", cells * 6}}
                                                : nlohmann::json(nullptr)}};
 }
@@ -132,6 +138,9 @@ std::string BakeReport::to_text() const {
     s << "\n";
     if (skipped_cells != 0) s << "  " << skipped_cells << " cells that are not hexahedra skipped (--skip-non-hex)\n";
     if (storage_rounding.cells != 0) s << "  warning: " << storage_rounding.summary() << "\n";
+    if (periodic)
+        s << "  periodic: " << periodic->summary() << " (declared by " << periodic_source
+          << "); the archive holds one sector and answers for the whole wheel\n";
     if (seam_turn != 0)
         s << "  θ = 0 turned by " << seam_turn * 180 / std::numbers::pi << "° into an empty arc of "
           << seam_gap * 180 / std::numbers::pi << "°: no cell crosses it\n";

@@ -1,12 +1,14 @@
 #include "preprocess/cli/bake_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "format/common/error.h"
+#include "format/geometry/periodic_fold.h"
 
 namespace cylacc {
 namespace {
@@ -75,8 +77,24 @@ std::optional<std::vector<std::size_t>> parse_frame_list(const std::string& text
     return std::vector<std::size_t>(frames.begin(), frames.end());
 }
 
+std::uint32_t parse_periodic(const std::string& text, const std::string& option) {
+    if (text == "auto") return kPeriodicAuto;
+    if (text == "none") return kPeriodicNone;
+    std::size_t n = 0;
+    if (!parse_index(text, n) || n < kPeriodicMinCopies || n > kPeriodicMaxCopies)
+        throw InputError(option, "expected a copy count from " + std::to_string(kPeriodicMinCopies) + " to " +
+                                     std::to_string(kPeriodicMaxCopies) + ", auto or none, got '" + text + "'");
+    return static_cast<std::uint32_t>(n);
+}
+
+std::string periodic_text(std::uint32_t periodic) {
+    return periodic == kPeriodicAuto ? "auto" : periodic == kPeriodicNone ? "none" : std::to_string(periodic);
+}
+
 void check_bake_config(const BakeConfig& c, const std::string& subject) {
     check_structure_params(c.structure_params, subject);
+    if (!(c.periodic_tolerance >= 0) || !std::isfinite(c.periodic_tolerance))
+        throw InputError(subject, "the periodic tolerance must be a finite number of metres ≥ 0");
     if (c.structures.empty()) throw InputError(subject, "no structure selected");
 }
 
@@ -84,7 +102,7 @@ void apply_scene_json(const nlohmann::json& scene, const std::string& subject, B
     if (!scene.is_object()) throw InputError(subject, "a scene file must hold a JSON object");
     static const std::set<std::string> kKeys = {"input",   "structures", "fields",   "frames", "lambda1",
                                                 "lambda2", "leaf_size",  "axis",     "boundary", "neighbours",
-                                                "views",   "$schema"};
+                                                "views",   "periodic", "periodic_tolerance", "$schema"};
     for (const auto& [key, value] : scene.items())
         if (!kKeys.count(key)) throw InputError(subject, "unknown key '" + key + "'");
     const auto list_text = [&](const char* key) {
@@ -140,6 +158,13 @@ void apply_scene_json(const nlohmann::json& scene, const std::string& subject, B
         if (!scene["neighbours"].is_boolean()) throw InputError(subject, "'neighbours' must be true or false");
         c.neighbours = scene["neighbours"].get<bool>();
     }
+    if (scene.contains("periodic")) {
+        const nlohmann::json& v = scene["periodic"];
+        if (v.is_string()) c.periodic = parse_periodic(v.get<std::string>(), where + " 'periodic'");
+        else if (v.is_number_unsigned()) c.periodic = parse_periodic(std::to_string(v.get<std::uint64_t>()), where + " 'periodic'");
+        else throw InputError(subject, "'periodic' must be a copy count, \"auto\" or \"none\"");
+    }
+    if (scene.contains("periodic_tolerance")) c.periodic_tolerance = number("periodic_tolerance");
     if (scene.contains("views")) {
         if (!scene["views"].is_array()) throw InputError(subject, "'views' must be a list of view objects");
         c.views = scene["views"];
@@ -171,6 +196,8 @@ nlohmann::json to_json(const BakeConfig& c) {
                   {"direction", {c.axis.e3.x, c.axis.e3.y, c.axis.e3.z}}}},
         {"boundary", c.boundary},
         {"neighbours", c.neighbours},
+        {"periodic", c.periodic >= kPeriodicMinCopies ? nlohmann::json(c.periodic) : nlohmann::json(periodic_text(c.periodic))},
+        {"periodic_tolerance", c.periodic_tolerance},
         {"views", c.views},
     };
     j["fields"] = c.fields ? nlohmann::json(*c.fields) : nlohmann::json("all");

@@ -16,6 +16,9 @@
 
 namespace cylacc {
 
+inline constexpr std::uint32_t kPeriodicAuto = 0;
+inline constexpr std::uint32_t kPeriodicNone = 1;
+
 struct BakeConfig {
     std::optional<std::string> input;              // a scene file may name its mesh
     std::vector<StructureKind> structures{std::begin(kAllStructures), std::end(kAllStructures)};
@@ -32,6 +35,12 @@ struct BakeConfig {
     // Store the cell_neighbours section, which coherent location walks (format/geometry/hinted_walk.glsl):
     // 24 bytes per cell that make consecutive samples cost about one predicate call each.
     bool neighbours = true;
+    // Rotational periodicity (preprocess/periodic/periodicity_check.h): kPeriodicAuto folds by the
+    // periodicity the input declares (a synthetic passage, a CGNS zone periodic onto itself) when it
+    // declares one; kPeriodicNone never folds; N ≥ 2 declares an N-fold sector, checked against the
+    // mesh. JSON key "periodic": N, "auto" or "none"; "periodic_tolerance": metres (0: the default).
+    std::uint32_t periodic = kPeriodicAuto;
+    double periodic_tolerance = 0;
     // The scene file's views, a list kept as given and recorded in the archive's metadata
     // ("views") and bake metadata; no tool renders them yet: cylacc-render takes its view from
     // its own options.
@@ -46,6 +55,12 @@ void apply_structure_list(const std::string& text, const std::string& option, Ba
 std::optional<std::vector<std::string>> parse_field_list(const std::string& text, const std::string& option);
 // "0,5,10-19" or "all" (nullopt); ranges inclusive, duplicates removed, sorted.
 std::optional<std::vector<std::size_t>> parse_frame_list(const std::string& text, const std::string& option);
+
+// "auto" (kPeriodicAuto), "none" (kPeriodicNone) or a copy count N in [2, 4096]. Throws
+// InputError(option, ...) otherwise.
+std::uint32_t parse_periodic(const std::string& text, const std::string& option);
+// "auto", "none" or N.
+std::string periodic_text(std::uint32_t periodic);
 
 // Reads a scene file into `config`. Unknown keys, wrong types and out-of-range values are
 // InputErrors naming the file and the key.
