@@ -60,6 +60,7 @@ struct RaycastWork {
     uint hint_hits;
     uint walk_steps;
     uint fallbacks;
+    uint fold_retries;
     // Loop iterations of this invocation (samples, BVH steps, cells of a leaf, Newton steps),
     // against the pass's budget; not carried between passes.
     uint loop_iterations;
@@ -67,8 +68,13 @@ struct RaycastWork {
 
 RenderParams P;
 RaycastWork W;
-// The cell the ray's last sample was found in (kNoCell: none), where the next walk starts.
+// The cell the ray's last sample was found in (kNoCell: none), where the next walk starts; in a
+// periodic archive, the copy it was found in.
 uint g_hint = kNoCell;
+uint g_hint_copy = 0u;
+// The last sample located: the copy it lies in and its position turned into the stored sector.
+uint g_copy = 0u;
+vec3 g_sector_point = vec3(0.0f);
 
 #include "shaders/raycast_mesh.glsl"
 #include "shaders/raycast_grid.glsl"
@@ -87,20 +93,75 @@ vec3 structure_coordinates(vec3 p) {
     return p;
 }
 
+// The structure's answer for p (locate of format/geometry/locate.h).
+uint structure_locate(vec3 p) {
+    vec3 q = structure_coordinates(p);
+    return kIsGrid ? grid_locate(p, q) : bvh_locate(p, q);
+}
+
+// A periodic archive's copy count, 0 when nothing is folded (format/geometry/periodic_fold.h).
+uint periodic_copies() {
+    uint64_t n = section_element_count(P.periodic);
+    return n < uint64_t(kPeriodicMinCopies) || n > uint64_t(kPeriodicMaxCopies) ? 0u : uint(n);
+}
+
 // locate, or with kCoherent locate_hinted, of format/geometry/locate.h; the answer becomes the hint.
+// In a periodic archive locate_periodic: the walk in the hint's copy, then the structure in the
+// window's copy and the two beside it.
 uint locate_cell(vec3 p) {
-    if (kCoherent != 0u && g_hint != kNoCell) {
-        uint cell = walk_locate(p, g_hint);
+    g_copy = 0u;
+    g_sector_point = p;
+    uint copies = periodic_copies();
+    if (copies == 0u) {
+        if (kCoherent != 0u && g_hint != kNoCell) {
+            uint cell = walk_locate(p, g_hint);
+            if (cell != kNoCell) {
+                g_hint = cell;
+                return cell;
+            }
+            ++W.fallbacks;
+        }
+        g_hint = structure_locate(p);
+        return g_hint;
+    }
+    if (kCoherent != 0u && g_hint != kNoCell && g_hint_copy < copies) {
+        vec3 q = periodic_unturn(p, section_periodic_turn(P.periodic, g_hint_copy));
+        uint cell = walk_locate(q, g_hint);
         if (cell != kNoCell) {
             g_hint = cell;
+            g_copy = g_hint_copy;
+            g_sector_point = q;
             return cell;
         }
         ++W.fallbacks;
     }
-    vec3 q = structure_coordinates(p);
-    uint cell = kIsGrid ? grid_locate(p, q) : bvh_locate(p, q);
-    g_hint = cell;
-    return cell;
+    uint first = periodic_window_copy(cyl_atan2(p.y, p.x), copies);
+    uint tries = periodic_tries(section_periodic_turn(P.periodic, 0u).reach);
+    for (uint attempt = 0u; attempt < tries; ++attempt) {
+        uint k = periodic_try_copy(first, attempt, copies);
+        if (k == kNoCell) continue;
+        if (attempt != 0u) ++W.fold_retries;
+        vec3 q = periodic_unturn(p, section_periodic_turn(P.periodic, k));
+        uint cell = structure_locate(q);
+        if (cell != kNoCell) {
+            g_hint = cell;
+            g_hint_copy = k;
+            g_copy = k;
+            g_sector_point = q;
+            return cell;
+        }
+    }
+    g_hint = kNoCell;
+    return kNoCell;
+}
+
+// Copy g_copy's value of stored slot i (a vertex, or a cell): the sector's, or a world vector
+// component turned with the copy (format/archive/field_spec.h's SampledField turn parts).
+float copy_value(uint i, float value) {
+    if (g_copy == 0u || !section_has(P.turn_cos, i) || !section_has(P.turn_sin, i)) return value;
+    PeriodicTurn t = section_periodic_turn(P.periodic, g_copy);
+    precise float turned = value + (t.cos_turn - 1.0f) * section_f32(P.turn_cos, i) + t.sin_turn * section_f32(P.turn_sin, i);
+    return turned;
 }
 
 // The value of a piecewise-constant cell field (kInterpolationCellConstant: one value per cell)
@@ -111,7 +172,7 @@ bool cell_constant_value(uint cell, out float value) {
         ++W.invalid_references;
         return false;
     }
-    value = section_f32(P.field, cell);
+    value = copy_value(cell, section_f32(P.field, cell));
     return true;
 }
 
@@ -126,12 +187,16 @@ bool sample_value(vec3 p, bool shading, out float value, out vec3 gradient) {
     if (kInterpolation == kInterpolationCellConstant) return cell_constant_value(cell, value);
     float values[8];
     if (!mesh_cell_values(values)) return false;
+    for (int k = 0; k < 8; ++k) values[k] = copy_value(g_cell_vertices[k], values[k]);
     if (kInterpolation == kInterpolationInverseDistance) {
-        value = mesh_interpolate_inverse_distance(values, p);
+        value = mesh_interpolate_inverse_distance(values, g_sector_point);
     } else {
         value = interpolate_trilinear(values, g_cell_uvw);
     }
-    if (shading) gradient = hex_trilinear_gradient(g_cell_corners, values, clamp(g_cell_uvw, vec3(0.0f), vec3(1.0f)));
+    if (shading) {
+        gradient = hex_trilinear_gradient(g_cell_corners, values, clamp(g_cell_uvw, vec3(0.0f), vec3(1.0f)));
+        if (g_copy != 0u) gradient = periodic_turn(gradient, section_periodic_turn(P.periodic, g_copy));
+    }
     return true;
 }
 
@@ -141,6 +206,7 @@ void locate_point(uint index) {
     vec4 input_point = Vec4InRef(P.tables.y).v[index];
     vec3 p = input_point.xyz;
     g_hint = floatBitsToUint(input_point.w);
+    g_hint_copy = 0u;
     float value = 0.0f;
     uint cell = locate_cell(p);
     if (cell != kNoCell && kInterpolation == kInterpolationCellConstant) {
@@ -148,7 +214,8 @@ void locate_point(uint index) {
     } else if (cell != kNoCell) {
         float values[8];
         if (mesh_cell_values(values)) {
-            value = kInterpolation == kInterpolationInverseDistance ? mesh_interpolate_inverse_distance(values, p)
+            for (int k = 0; k < 8; ++k) values[k] = copy_value(g_cell_vertices[k], values[k]);
+            value = kInterpolation == kInterpolationInverseDistance ? mesh_interpolate_inverse_distance(values, g_sector_point)
                                                                     : interpolate_trilinear(values, g_cell_uvw);
         }
     }
@@ -157,7 +224,7 @@ void locate_point(uint index) {
         CountersOutRef(P.outputs.y).v[index] = RaycastCounters(
             uvec4(cell, W.cells_tested, W.internal_nodes, W.leaf_nodes),
             uvec4(cell == kNoCell ? 0u : 1u, W.invalid_references, W.not_converged, 0u),
-            uvec4(g_hint, W.hint_hits, W.walk_steps, W.fallbacks));
+            uvec4(g_hint, W.hint_hits, W.walk_steps, W.fallbacks), uvec4(g_copy, W.fold_retries, 0u, 0u));
     }
 }
 
@@ -166,7 +233,7 @@ void main() {
     // a member access of a reference constructed in the same expression.
     RenderParamsRef params_ref = RenderParamsRef(push.params.x);
     P = params_ref.params;
-    W = RaycastWork(0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    W = RaycastWork(0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     // gl_GlobalInvocationID includes the tile's base workgroup (vkCmdDispatchBase), so it is the
     // pixel itself; edge tiles overhang the image.
     uvec2 pixel = gl_GlobalInvocationID.xy;
@@ -188,9 +255,10 @@ void main() {
     uint samples = state.work.x;
     uint found = state.misc.x;
     W = RaycastWork(state.work.y, state.work.z, state.work.w, state.misc.z, state.misc.y, state.walk.y, state.walk.z,
-                    state.walk.w, 0u);
+                    state.walk.w, state.fold.y, 0u);
     // Zero before the first pass means cell 0 only if a sample was taken.
     g_hint = samples == 0u ? kNoCell : state.walk.x;
+    g_hint_copy = state.fold.x;
 
     // 1. The ray and its interval inside the part's box, recomputed each pass (the same floats).
     RaySetup ray = generate_ray(pixel.x, pixel.y);
@@ -254,5 +322,6 @@ void main() {
     rgba_ref.v[index] = acc;
     counters_ref.v[index] = RaycastCounters(uvec4(samples, W.cells_tested, W.internal_nodes, W.leaf_nodes),
                                             uvec4(found, W.invalid_references, W.not_converged, status),
-                                            uvec4(g_hint, W.hint_hits, W.walk_steps, W.fallbacks));
+                                            uvec4(g_hint, W.hint_hits, W.walk_steps, W.fallbacks),
+                                            uvec4(g_hint_copy, W.fold_retries, 0u, 0u));
 }

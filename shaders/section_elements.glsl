@@ -11,6 +11,7 @@
 #include "format/geometry/bvh_layout.h"
 #include "format/geometry/gpu_mesh.h"
 #include "format/geometry/grid_layout.h"
+#include "format/geometry/periodic_fold.h"
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer U32Ref { uint value; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer F32Ref { float value; };
@@ -19,6 +20,7 @@ layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Mes
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer GridTopCellRef { GridTopCell value; };
 layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer GridLeafRef { GridLeaf value; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer BvhNodeRef { BvhNode value; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer PeriodicTurnRef { PeriodicTurn value; };
 
 // Whether `i` indexes a section; element counts may exceed 32 bits, indices never do.
 bool section_has(SectionBinding b, uint i) { return uint64_t(i) < section_element_count(b); }
@@ -30,5 +32,6 @@ MeshHex section_hex(SectionBinding b, uint i) { return MeshHexRef(section_elemen
 GridTopCell section_top_cell(SectionBinding b, uint i) { return GridTopCellRef(section_element_address(b, i)).value; }
 GridLeaf section_leaf(SectionBinding b, uint i) { return GridLeafRef(section_element_address(b, i)).value; }
 BvhNode section_bvh_node(SectionBinding b, uint i) { return BvhNodeRef(section_element_address(b, i)).value; }
+PeriodicTurn section_periodic_turn(SectionBinding b, uint i) { return PeriodicTurnRef(section_element_address(b, i)).value; }
 
 #endif  // CYLACC_SHADERS_SECTION_ELEMENTS_GLSL

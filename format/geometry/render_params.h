@@ -3,7 +3,7 @@
 // device buffer; the push constant is only its address (RaycastPush), since the block is larger
 // than the 128 bytes of push constants Vulkan guarantees.
 //
-// RenderParams (464 B, 29 rows)
+// RenderParams (560 B, 35 rows)
 //   row 0   eye_step        eye.xyz (f32)            step (f32): sampling distance
 //   row 1   forward_sor     forward.xyz              step / reference step
 //   row 2   right_term      right_extent.xyz         termination alpha (≤ 2; > 1: never)
@@ -30,6 +30,12 @@
 //                           shading with the kShading* terms, 0: none), reserved
 //   rows 27-28  neighbours  SectionBinding, u32: the cell_neighbours section as 6 entries per
 //                           cell (format/geometry/cell_neighbours.h); read only with kCoherent = 1
+//   rows 29-30  periodic    SectionBinding, PeriodicTurn (8 B) per copy: a periodic archive's
+//                           periodic_turns section (format/geometry/periodic_fold.h); no elements:
+//                           the archive holds the whole mesh and nothing is folded
+//   rows 31-32  turn_cos    SectionBinding, f32 per field value: the part of a world vector
+//   rows 33-34  turn_sin    component that turns with the copy (format/archive/field_spec.h's
+//                           SampledField); no elements: the field is the same in every copy
 //
 // Resumable marching. lavapipe (Mesa 22.3 gallivm) ends every loop of an invocation once all its
 // loops together have run 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter shared by
@@ -54,6 +60,7 @@
 #include "format/geometry/gpu_mesh.h"
 #include "format/geometry/gpu_shared.h"
 #include "format/geometry/grid_layout.h"
+#include "format/geometry/periodic_fold.h"
 
 CYLACC_GPU_NAMESPACE_BEGIN
 
@@ -144,8 +151,11 @@ CYLACC_GPU_STRUCT(RenderParams) {
     u64vec2 outputs;
     uvec4 march;
     SectionBinding neighbours;
+    SectionBinding periodic;
+    SectionBinding turn_cos;
+    SectionBinding turn_sin;
 }
-CYLACC_GPU_STRUCT_END(RenderParams, 29);
+CYLACC_GPU_STRUCT_END(RenderParams, 35);
 
 // Per pixel, with counters on (saturating at 2^32 − 1).
 //   row 0  work   samples taken, cells tested, internal nodes visited, leaf nodes visited
@@ -156,12 +166,16 @@ CYLACC_GPU_STRUCT_END(RenderParams, 29);
 //                 between passes, so a resumed ray walks as an uninterrupted one), samples whose
 //                 hint cell contained them, steps to a neighbour, walks that gave up (the
 //                 structure answered); zero with kCoherent = 0
+//   row 3  fold   a periodic archive's copy: the hint's (render mode; carried between passes
+//                 with the hint), the found point's (locate mode); structure queries in a copy
+//                 beside the window's (LocateCounters::fold_retries); reserved, zero (×2)
 CYLACC_GPU_STRUCT(RaycastCounters) {
     uvec4 work;
     uvec4 misc;
     uvec4 walk;
+    uvec4 fold;
 }
-CYLACC_GPU_STRUCT_END(RaycastCounters, 3);
+CYLACC_GPU_STRUCT_END(RaycastCounters, 4);
 
 CYLACC_GPU_STRUCT(RaycastPush) {
     u64vec2 params;  // x: device address of the RenderParams; y: reserved, zero

@@ -37,6 +37,7 @@ namespace cylacc {
 // starts from and updates (locate_hinted).
 struct SampleCounters : LocateCounters {
     std::uint32_t hint = kNoCell;
+    std::uint32_t hint_copy = 0;  // a periodic archive's copy the hint cell was found in
     // With shading the renderer sets `gradient_wanted`, and the sample function stores in
     // `gradient` the field's gradient at the point it returned a value for (the trilinear
     // interpolant's in the located cell, trilinear_gradient of format/geometry/hex_predicate.h).

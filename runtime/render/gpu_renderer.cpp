@@ -95,6 +95,18 @@ GpuScene GpuScene::upload_scene(VulkanContext& context, const CellMeshView& mesh
         s.add(context, s.neighbours_, {"cell neighbours", bytes_of(config.neighbours), sizeof(std::uint32_t)}, config);
         s.has_neighbours_ = true;
     }
+    if (!config.periodic_turns.empty()) {
+        s.add(context, s.periodic_turns_, {"periodic turns", bytes_of(config.periodic_turns), sizeof(PeriodicTurn)}, config);
+        s.periodic_ = true;
+        if (!config.field_turn_cos.empty()) {
+            if (config.field_turn_cos.size() != field.size() || config.field_turn_sin.size() != field.size())
+                throw InputError("scene", "the field's turn parts have " + std::to_string(config.field_turn_cos.size()) +
+                                              " values for " + std::to_string(field.size()));
+            s.add(context, s.field_turn_cos_, {"field turn cos", bytes_of(config.field_turn_cos), sizeof(float)}, config);
+            s.add(context, s.field_turn_sin_, {"field turn sin", bytes_of(config.field_turn_sin), sizeof(float)}, config);
+            s.field_turns_ = true;
+        }
+    }
     return s;
 }
 
@@ -148,6 +160,9 @@ void GpuScene::fill(gpu::RenderParams& p) const {
     p.refs = refs_.binding();
     // No section: a binding of no elements, which the walk never reads past.
     p.neighbours = has_neighbours_ ? neighbours_.binding() : gpu::SectionBinding{};
+    p.periodic = periodic_ ? periodic_turns_.binding() : gpu::SectionBinding{};
+    p.turn_cos = field_turns_ ? field_turn_cos_.binding() : gpu::SectionBinding{};
+    p.turn_sin = field_turns_ ? field_turn_sin_.binding() : gpu::SectionBinding{};
 }
 
 // --- GpuRenderer ------------------------------------------------------------------------
@@ -351,6 +366,8 @@ std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::spa
         r.hint_hits = c[i].walk[1];
         r.walk_steps = c[i].walk[2];
         r.fallbacks = c[i].walk[3];
+        r.copy = c[i].fold[0];
+        r.fold_retries = c[i].fold[1];
         r.uvw = {v[i][0], v[i][1], v[i][2]};
         r.value = v[i][3];
     }

@@ -56,6 +56,11 @@ public:
         // The field holds one value per cell (rendered with kInterpolationCellConstant), not one
         // per vertex.
         bool per_cell_field = false;
+        // A periodic archive's periodic_turns section (format/geometry/periodic_fold.h): every sample
+        // is folded into the stored sector; empty: nothing is folded. With it, a world vector
+        // component's turn parts (SampledField), one per field value, or empty.
+        std::span<const PeriodicTurn> periodic_turns;
+        std::span<const float> field_turn_cos, field_turn_sin;
     };
 
     // Throws InputError("scene", ...) when the field does not have one value per vertex (or per
@@ -94,7 +99,9 @@ private:
     AabbD part_bounds_{};
     GridHeader grid_header_{};
     DeviceBuffer positions_, hexes_, field_, nodes_, leaves_, refs_, neighbours_;
+    DeviceBuffer periodic_turns_, field_turn_cos_, field_turn_sin_;
     bool has_neighbours_ = false;
+    bool periodic_ = false, field_turns_ = false;
     std::vector<SectionLoad> loads_;
 };
 
@@ -117,6 +124,8 @@ struct GpuRenderConfig {
 // One point located by the kernel as a sample of the render would locate it.
 struct GpuLocateResult {
     std::uint32_t cell = gpu::kNoCell;
+    std::uint32_t copy = 0;          // a periodic archive's copy the point was found in
+    std::uint32_t fold_retries = 0;  // structure queries in a copy beside the window's
     std::uint32_t hint_hits = 0, walk_steps = 0, fallbacks = 0;  // with hints
     Vec3f uvw{};  // the predicate's parametric coordinates in `cell`
     float value = 0;

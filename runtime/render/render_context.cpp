@@ -25,6 +25,9 @@ const GpuScene& RenderContext::scene(StructureKind structure, const std::string&
     config.upload.enclosing = archive_.archive().bytes();  // sections import zero-copy where allowed
     config.part_bounds = part_bounds;
     config.neighbours = archive_.cell_neighbours();
+    config.periodic_turns = archive_.periodic_turns();
+    config.field_turn_cos = sampled_.turn_cos_part;
+    config.field_turn_sin = sampled_.turn_sin_part;
     const std::optional<GridView> grid = archive_.grid(structure);
     const std::optional<BvhView> bvh = archive_.bvh(structure);
     if (!grid && !bvh)

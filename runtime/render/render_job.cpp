@@ -65,32 +65,57 @@ void check_request(const RenderRequest& r) {
 // positions and bounds, format/geometry/locate.h), then the parametric coordinates are recomputed in
 // double on that cell and the field interpolated in double.
 // With `neighbours` (empty: none) each sample walks from the ray's hint first (locate_hinted).
-SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind kind, std::span<const float> values,
+// In a periodic archive the sample is folded into the stored sector as the shader folds it
+// (locate_periodic, in float), and the double recomputation takes the point turned back by its
+// copy's angle in double; a gradient is turned forward again, and so is a world vector component
+// (SampledField's turn parts).
+SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind kind, const SampledField& field,
                                    Interpolation interpolation, std::span<const std::uint32_t> neighbours) {
     const CellMeshView mesh = archive.mesh();
     const std::optional<GridView> grid = archive.grid(kind);
     const std::optional<BvhView> bvh = archive.bvh(kind);
-    return [mesh, grid, bvh, values, interpolation, neighbours](const Vec3d& p,
-                                                                SampleCounters& counters) -> std::optional<double> {
+    const std::span<const PeriodicTurn> turns = archive.periodic_turns();
+    const auto copies = static_cast<std::uint32_t>(turns.size());
+    const std::span<const float> values = field.values();
+    const std::span<const float> cos_part = field.turn_cos_part, sin_part = field.turn_sin_part;
+    return [mesh, grid, bvh, turns, copies, values, cos_part, sin_part, interpolation, neighbours](
+               const Vec3d& p_copy, SampleCounters& counters) -> std::optional<double> {
         LocateCounters work;
-        const Vec3f pf{float(p.x), float(p.y), float(p.z)};
-        const std::uint32_t cell = grid ? locate_hinted(*grid, mesh, neighbours, pf, counters.hint, work)
-                                        : locate_hinted(*bvh, mesh, neighbours, pf, counters.hint, work);
+        const Vec3f pf{float(p_copy.x), float(p_copy.y), float(p_copy.z)};
+        const PeriodicCell hint{counters.hint, counters.hint_copy};
+        const PeriodicCell found = grid ? locate_periodic(*grid, mesh, turns, neighbours, pf, hint, work)
+                                        : locate_periodic(*bvh, mesh, turns, neighbours, pf, hint, work);
+        const std::uint32_t cell = found.cell;
         counters.hint = cell;
+        counters.hint_copy = found.copy;
         counters.add(work);
         if (cell == kNoCell) return std::nullopt;
+        const Vec3d p = copies == 0 ? p_copy : periodic_unturn_exact(p_copy, found.copy, copies);
+        const Vec3f pf_sector = copies == 0 ? pf : periodic_unturn(pf, turns[found.copy]);
+        double turn_cos = 1, turn_sin = 0;
+        if (copies != 0) {
+            const double a = periodic_turn_angle(found.copy, copies);
+            turn_cos = std::cos(a);
+            turn_sin = std::sin(a);
+        }
+        // copy k's value of one stored slot: the sector's, or a world component turned with the copy
+        const auto value_at = [&](std::size_t i) {
+            double v = values[i];
+            if (!cos_part.empty()) v += (turn_cos - 1) * double(cos_part[i]) + turn_sin * double(sin_part[i]);
+            return v;
+        };
         const Hex& hex = mesh.hexes[cell];
         // A piecewise-constant cell field: the cell's value, and no gradient inside the cell.
         if (interpolation == Interpolation::kCellConstant) {
             if (counters.gradient_wanted) counters.gradient = {0, 0, 0};
-            return double(values[cell]);
+            return value_at(cell);
         }
         std::array<Vec3d, 8> corners;
         std::array<double, 8> corner_values;
         for (int k = 0; k < 8; ++k) {
             const Vec3f& v = mesh.positions[hex[k]];
             corners[k] = {v.x, v.y, v.z};
-            corner_values[k] = values[hex[k]];
+            corner_values[k] = value_at(hex[k]);
         }
         if (interpolation == Interpolation::kInverseDistance && !counters.gradient_wanted)
             return interpolate_inverse_distance(corners, corner_values, p);
@@ -99,11 +124,14 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
             // The float predicate accepted p; take its coordinates rather than drop the sample.
             std::array<Vec3f, 8> cf;
             for (int k = 0; k < 8; ++k) cf[k] = mesh.positions[hex[k]];
-            const HexLocation<float> lf = locate_in_hex(cf, pf);
+            const HexLocation<float> lf = locate_in_hex(cf, pf_sector);
             loc.uvw = {lf.uvw.x, lf.uvw.y, lf.uvw.z};
         }
         for (int a = 0; a < 3; ++a) loc.uvw[a] = std::clamp(loc.uvw[a], 0.0, 1.0);
-        if (counters.gradient_wanted) counters.gradient = trilinear_gradient(corners, corner_values, loc.uvw);
+        if (counters.gradient_wanted) {
+            counters.gradient = trilinear_gradient(corners, corner_values, loc.uvw);
+            if (copies != 0) counters.gradient = periodic_turn_exact(counters.gradient, found.copy, copies);
+        }
         // Shading takes the trilinear gradient whatever the interpolation (the shader does too).
         if (interpolation == Interpolation::kInverseDistance) return interpolate_inverse_distance(corners, corner_values, p);
         return interpolate_trilinear(corner_values, loc.uvw);
@@ -139,10 +167,11 @@ ResolvedRender resolve(const SceneArchive& archive, const RenderRequest& request
     if (request.range || !out.tf.has_range) out.tf.set_range(out.range.first, out.range.second);
     out.range = {out.tf.lo, out.tf.hi};
 
-    out.part_bounds = part_bounds(archive.mesh());
+    out.part_bounds = part_bounds(archive);
     out.camera = resolve_camera(request.camera, out.part_bounds,
                                 double(request.settings.width) / double(request.settings.height),
-                                archive.mesh().positions);
+                                // a periodic sector's vertices are not the wheel's: framed by its box
+                                archive.periodic_turns().empty() ? archive.mesh().positions : std::span<const Vec3f>{});
     return r;
 }
 
@@ -154,7 +183,7 @@ RenderOutcome render_on_cpu(const SceneArchive& archive, const RenderRequest& re
     const std::span<const std::uint32_t> neighbours =
         request.settings.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
     out.result.image = render_cpu(out.camera, out.part_bounds, out.tf,
-                                  cpu_sample_function(archive, out.structure, r.values(), request.settings.interpolation,
+                                  cpu_sample_function(archive, out.structure, r.sampled, request.settings.interpolation,
                                                       neighbours),
                                   config, &out.result.stats.frame);
     out.result.stats.frame.coherent = !neighbours.empty();
@@ -175,6 +204,16 @@ RenderOutcome render_on_gpu(RenderContext& context, const RenderRequest& request
 
 std::uint32_t choose_frame(const SceneArchive& archive, const RenderRequest& request) {
     return choose_frame(choose_field(archive, request.field), request.frame);
+}
+
+AabbD part_bounds(const SceneArchive& archive) {
+    const AabbD sector = part_bounds(archive.mesh());
+    if (archive.periodic_turns().empty()) return sector;
+    // The whole wheel: every copy lies within the largest radius of the sector's vertices, between
+    // its lowest and highest h; the box of that cylinder holds them all.
+    double r_max = 0;
+    for (const Vec3f& p : archive.mesh().positions) r_max = std::max(r_max, std::hypot(double(p.x), double(p.y)));
+    return {{-r_max, -r_max, sector.lo.z}, {r_max, r_max, sector.hi.z}};
 }
 
 AabbD part_bounds(const CellMeshView& mesh) {

@@ -65,6 +65,8 @@ std::uint32_t choose_frame(const SceneArchive& archive, const RenderRequest& req
 
 // The axis-frame box of the mesh positions: what rays are clipped to.
 AabbD part_bounds(const CellMeshView& mesh);
+// The archive's: the mesh's, or for a periodic sector the box of the whole wheel.
+AabbD part_bounds(const SceneArchive& archive);
 
 // The Vulkan device a request names: its gpu_name and validation.
 VulkanContext::Config vulkan_config(const RenderRequest& request);
