@@ -295,22 +295,39 @@ void count_oracle_disagreements(const OracleAnswers& answers, const AgreementCon
 // Newton run without its box test, its (u, v, w) clamped to the unit cube and mapped back in
 // double; that image is a point of the cell, so the distance to it bounds the distance to the
 // cell from above, and an excuse based on it is never too generous.
-double distance_outside(const CellMeshView& mesh, std::uint32_t cell, Vec3f q) {
+}  // namespace
+
+double distance_outside(const CellMeshView& mesh, std::uint32_t cell, Vec3d q) {
     const std::array<Vec3d, 8> c = corners_of(mesh, cell);
-    const HexLocation<double> loc = locate_in_hex(c, to_double(q), HexMode::kNewtonOnly);
+    const HexLocation<double> loc = locate_in_hex(c, q, HexMode::kNewtonOnly);
     Vec3d at;
     for (int k = 0; k < 3; ++k) at[k] = std::isfinite(loc.uvw[k]) ? std::clamp(loc.uvw[k], 0.0, 1.0) : 0.5;
     const std::array<double, 8> n = hex_detail::trilinear_weights(at);
     Vec3d x{};
     for (int i = 0; i < 8; ++i) x += n[i] * c[i];
-    return length(to_double(q) - x);
+    return length(q - x);
+}
+
+namespace {
+
+double distance_outside(const CellMeshView& mesh, std::uint32_t cell, Vec3f q) {
+    return distance_outside(mesh, cell, to_double(q));
 }
 
 // The locator's answer `a` for q against the oracle's containing cells `list`, by the rules of
 // agreement.h; `excused` gets the distance (metres) and the allowance of a face tie.
 Outcome classify(const CellMeshView& mesh, Vec3f q, std::optional<std::uint32_t> a,
-                 std::span<const std::uint32_t> list, std::array<double, 2>& excused) {
-    if (!a) return list.empty() ? Outcome::both_none : Outcome::missed;
+                 std::span<const std::uint32_t> list, const AgreementConfig& config, std::array<double, 2>& excused) {
+    if (!a && list.empty()) return Outcome::both_none;
+    if (!a && config.wheel_miss_distance) {
+        for (std::uint32_t cell : list) {
+            const double distance = config.wheel_miss_distance(q, cell);
+            if (!(distance <= config.wheel_rounding)) continue;
+            excused = {distance, config.wheel_rounding};
+            return Outcome::face_tie;
+        }
+    }
+    if (!a) return Outcome::missed;
     if (!list.empty() && *a == list.front()) return Outcome::same_cell;
     if (std::binary_search(list.begin(), list.end(), *a)) return Outcome::other_containing;
     const Outcome wrong = list.empty() ? Outcome::spurious : Outcome::wrong_cell;
@@ -337,7 +354,11 @@ LocatorReport judge_locator(const NamedLocator& locator, const CellMeshView& mes
     for (std::size_t i = 0; i < n; ++i) {
         const std::optional<std::uint32_t> a = located[i];
         std::array<double, 2> excused{0, 0};
-        const Outcome o = classify(mesh, answers.p[i], a, answers.cells_of(i), excused);
+        const Outcome o = classify(mesh, answers.p[i], a, answers.cells_of(i), config, excused);
+        if (o == Outcome::face_tie && !a) {
+            ++lr.wheel_ties;
+            lr.max_wheel_tie_distance = std::max(lr.max_wheel_tie_distance, excused[0]);
+        }
         if (o == Outcome::face_tie) {
             lr.max_excused_distance = std::max(lr.max_excused_distance, excused[0]);
             lr.max_excused_share = std::max(lr.max_excused_share, excused[0] / excused[1]);

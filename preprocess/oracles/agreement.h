@@ -21,7 +21,8 @@
 //     excused one is reported, in metres and as a share of its allowance.
 // A miss is never excused: the float predicate's tolerance exceeds the double one's and its own
 // error, so a point the double predicate puts in a cell is one the float predicate accepts there,
-// and a structure whose stored bounds hold every such point finds it. Anything else is a
+// and a structure whose stored bounds hold every such point finds it. (On a periodic archive's
+// wheel, whose cells are rounded copies, by that rounding alone: see wheel_miss_distance.) Anything else is a
 // mismatch: missed (none, the oracle has a cell), wrong_cell (a cell that does not contain p),
 // spurious (a cell where the oracle has none). And against the surface
 // oracle, on points it judges (outside the band, votes decided): found ⟺ inside.
@@ -66,6 +67,13 @@ struct AgreementConfig {
     double boundary_max_offset = 1e-1;
     std::size_t max_listed = 50;       // mismatches listed per locator (all are counted)
     unsigned oracle_threads = 0;       // threads of the oracles' batch queries; 0 = all
+    // A periodic archive's wheel (preprocess/periodic/periodic_wheel.h): its cells are the sector's
+    // turned in double and rounded to float once, so the cell oracle may hold a point the exactly
+    // turned cell does not, by up to that rounding. A miss is excused as a face tie when, for one
+    // of the oracle's cells, wheel_miss_distance (p turned back exactly into the sector, its
+    // distance outside that cell there, metres) is at most wheel_rounding.
+    std::function<double(Vec3f p, std::uint32_t oracle_cell)> wheel_miss_distance;
+    double wheel_rounding = 0;
 };
 
 struct SamplePoint {
@@ -113,6 +121,23 @@ Locate coherent_locator(View view, CellMeshView mesh, std::span<const std::uint3
     };
 }
 
+// A periodic archive's structure as a locator of its whole wheel (preprocess/periodic/periodic_wheel.h):
+// locate_periodic in the stored sector (`turns` its periodic_turns section), the answer (cell c,
+// copy k) named as wheel cell k·M + c for M sector cells; with `neighbours`, coherently, the hint
+// carrying its copy. The spans must outlive the locator.
+template <class View>
+Locate periodic_locator(View view, CellMeshView sector, std::span<const PeriodicTurn> turns,
+                        std::span<const std::uint32_t> neighbours = {}) {
+    auto hint = std::make_shared<PeriodicCell>();
+    return [view, sector, turns, neighbours, hint](Vec3f p) -> std::optional<std::uint32_t> {
+        LocateCounters counters;
+        const PeriodicCell found = locate_periodic(view, sector, turns, neighbours, p, *hint, counters);
+        *hint = found;
+        if (found.cell == kNoCell) return std::nullopt;
+        return static_cast<std::uint32_t>(found.copy * sector.hexes.size() + found.cell);
+    };
+}
+
 struct Mismatch {
     std::size_t index = 0;  // into the points
     SampleKind kind = SampleKind::uniform;
@@ -132,6 +157,8 @@ struct LocatorReport {
     std::vector<Mismatch> listed;  // the first max_listed mismatches of either sort
     double max_excused_distance = 0;  // metres: the farthest a face_tie lay outside its cell
     double max_excused_share = 0;     // the largest face_tie distance over its allowance (≤ 1)
+    std::uint64_t wheel_ties = 0;     // of the face ties: misses excused by wheel_miss_distance
+    double max_wheel_tie_distance = 0;  // metres
     double seconds = 0;            // wall time of the locate calls alone, one thread
     double queries_per_second = 0;
 
@@ -158,6 +185,9 @@ struct AgreementReport {
     std::vector<Mismatch> oracle_listed;
     std::vector<LocatorReport> locators;
 };
+
+// How far (metres) q lies outside `cell` at most, in double (the face-tie measure above).
+double distance_outside(const CellMeshView& mesh, std::uint32_t cell, Vec3d q);
 
 AgreementReport run_agreement(const CellOracle& cells, const SurfaceOracle& surface, std::span<const SamplePoint> points,
                               std::span<const NamedLocator> locators, const AgreementConfig& config = {});

@@ -1,6 +1,9 @@
 #include "preprocess/validate/oracle_pass.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -8,6 +11,7 @@
 #include "preprocess/oracles/boundary_surface.h"
 #include "preprocess/oracles/cell_oracle.h"
 #include "preprocess/oracles/surface_oracle.h"
+#include "preprocess/periodic/periodic_wheel.h"
 #include "preprocess/validate/validate_codes.h"
 
 namespace cylacc {
@@ -44,7 +48,13 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
         add_validate_finding(report, "O007", "the archive holds no acceleration structure; nothing to compare");
         return nlohmann::json::object();
     }
-    const CellMeshView mesh = scene.mesh();
+    // A periodic archive is judged on its whole wheel, replicated without folding; the structures
+    // answer through the fold, in the stored sector.
+    const CellMeshView sector = scene.mesh();
+    const std::span<const PeriodicTurn> turns = scene.periodic_turns();
+    std::optional<PeriodicWheel> wheel;
+    if (!turns.empty()) wheel = replicate_sector(sector, static_cast<std::uint32_t>(turns.size()));
+    const CellMeshView mesh = wheel ? wheel->mesh.view() : sector;
     const BoundarySurface surface = extract_boundary_surface(mesh);
     if (!surface.stats.closed())
         add_validate_finding(report, "O005",
@@ -58,16 +68,22 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
     const SurfaceOracle rays(mesh, surface, surface_config);
 
     std::vector<NamedLocator> locators;
+    const auto plain = [&](const auto& view) {
+        return wheel ? periodic_locator(view, sector, turns) : structure_locator(view, sector);
+    };
+    const auto walking = [&](const auto& view, std::span<const std::uint32_t> neighbours) {
+        return wheel ? periodic_locator(view, sector, turns, neighbours) : coherent_locator(view, sector, neighbours);
+    };
     for (StructureKind k : kinds) {
-        if (const auto g = scene.grid(k)) locators.push_back({structure_name(k), structure_locator(*g, mesh)});
-        if (const auto b = scene.bvh(k)) locators.push_back({structure_name(k), structure_locator(*b, mesh)});
+        if (const auto g = scene.grid(k)) locators.push_back({structure_name(k), plain(*g)});
+        if (const auto b = scene.bvh(k)) locators.push_back({structure_name(k), plain(*b)});
     }
     // Coherent location over each structure, when the archive stores the neighbours it walks.
     if (const std::span<const std::uint32_t> neighbours = scene.cell_neighbours(); !neighbours.empty()) {
         for (StructureKind k : kinds) {
             const std::string name = std::string(structure_name(k)) + "+walk";
-            if (const auto g = scene.grid(k)) locators.push_back({name, coherent_locator(*g, mesh, neighbours)});
-            if (const auto b = scene.bvh(k)) locators.push_back({name, coherent_locator(*b, mesh, neighbours)});
+            if (const auto g = scene.grid(k)) locators.push_back({name, walking(*g, neighbours)});
+            if (const auto b = scene.bvh(k)) locators.push_back({name, walking(*b, neighbours)});
         }
     }
     AgreementConfig agreement;
@@ -75,6 +91,20 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
     agreement.seed = config.seed;
     agreement.oracle_threads = config.threads;
     agreement.max_listed = config.max_listed;
+    if (wheel) {
+        // How far a wheel vertex may lie from its copy's exact turn: the rounding to float (half an
+        // ulp per coordinate at the largest coordinate), or the weld that moved it, as measured.
+        double largest = 0;
+        for (const Vec3f& p : sector.positions)
+            largest = std::max({largest, std::hypot(double(p.x), double(p.y)), std::abs(double(p.z))});
+        agreement.wheel_rounding = std::max(std::sqrt(3.0) * 0x1p-24 * largest, wheel->max_weld_shift);
+        agreement.wheel_miss_distance = [&](Vec3f p, std::uint32_t oracle_cell) {
+            const auto copy = static_cast<std::uint32_t>(oracle_cell / sector.hexes.size());
+            const auto cell = static_cast<std::uint32_t>(oracle_cell % sector.hexes.size());
+            const Vec3d q = periodic_unturn_exact({p.x, p.y, p.z}, copy, wheel->copies);
+            return distance_outside(sector, cell, q);
+        };
+    }
     const auto points = draw_agreement_points(mesh, surface, agreement);
     const AgreementReport r = run_agreement(cells, rays, points, locators, agreement);
 
@@ -104,6 +134,10 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
                 << " queries/s (one thread each); " << lr.count(Outcome::face_tie)
                 << " face ties excused, the farthest " << lr.max_excused_distance << " m outside its cell ("
                 << lr.max_excused_share * 100.0 << "% of the error model's allowance)";
+        if (wheel)
+            summary << "; on the wheel, " << lr.wheel_ties << " misses within " << agreement.wheel_rounding
+                    << " m of their copy's cell excused (the copies' rounding), the farthest " << lr.max_wheel_tie_distance
+                    << " m";
         add_validate_finding(report, "O004", summary.str());
         nlohmann::json outcomes = nlohmann::json::object();
         for (std::size_t o = 0; o < kOutcomeCount; ++o)
@@ -117,7 +151,9 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
                               {"outcomes", outcomes},
                               {"excused", {{"face_ties", lr.count(Outcome::face_tie)},
                                            {"max_distance_m", lr.max_excused_distance},
-                                           {"max_share_of_allowance", lr.max_excused_share}}},
+                                           {"max_share_of_allowance", lr.max_excused_share},
+                                           {"wheel_seam_misses", lr.wheel_ties},
+                                           {"max_wheel_seam_distance_m", lr.max_wheel_tie_distance}}},
                               {"seconds", lr.seconds},
                               {"queries_per_second", lr.queries_per_second},
                               {"mismatches", listed}});
@@ -126,6 +162,12 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
     for (std::size_t k = 0; k < kSampleKindCount; ++k)
         per_kind[sample_kind_name(static_cast<SampleKind>(k))] = r.points_per_kind[k];
     return {{"points", r.points},
+            {"periodic_wheel", wheel ? nlohmann::json{{"copies", wheel->copies},
+                                                      {"cells", wheel->mesh.hexes.size()},
+                                                      {"welded_vertices", wheel->welded_vertices},
+                                                      {"max_weld_shift_m", wheel->max_weld_shift},
+                                                      {"miss_allowance_m", agreement.wheel_rounding}}
+                                     : nlohmann::json(nullptr)},
             {"points_per_kind", per_kind},
             {"seed", config.seed},
             {"oracle_threads", r.oracle_threads},
