@@ -65,6 +65,7 @@ cylacc_test_suite(runtime    cylacc_runtime cylacc_shader_reflection)
 cylacc_test_suite(render     cylacc_runtime)
 cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic)
 cylacc_test_suite(install    cylacc_format)
+cylacc_test_suite(periodic   cylacc_validate_passes cylacc_runtime)
 
 # The layering tests compile one-line sources with the include flags each library's own sources
 # get: one flags file per library, written at generate time.
