@@ -60,7 +60,7 @@ PointLocations locate_world(const ArchiveHandle& a, const Points& points, const 
 // -1 there) while every id fits, else converted to int64.
 nb::object cell_ids(const SceneArchive& scene, OutputArray<std::uint32_t>&& cells, unsigned threads) {
     const std::size_t n = cells.size();
-    if (scene.cell_count() <= std::size_t{std::numeric_limits<std::int32_t>::max()})
+    if (std::uint64_t{scene.cell_count()} * scene.periodic_copies() <= std::uint64_t{std::numeric_limits<std::int32_t>::max()})
         return nb::cast(owned_array<std::int32_t>(std::move(cells), {n}));
     std::vector<std::int64_t> ids(n);
     {
@@ -76,6 +76,7 @@ nb::tuple locate(const ArchiveHandle& a, const Points& points, const std::option
                  unsigned threads) {
     PointLocations located = locate_world(a, points, {structure_option(structure), hint, threads});
     const std::size_t n = located.cells.size();
+    name_wheel_cells(a.scene, located, threads);
     return nb::make_tuple(cell_ids(a.scene, std::move(located.cells), threads),
                           owned_array<float>(std::move(located.uvw), {n, 3}), structure_name(located.structure));
 }
@@ -94,6 +95,7 @@ nb::tuple probe(ArchiveHandle& a, const Points& points, const std::vector<std::s
         values = probe_values(a.scene, AxisFramePoints(a.scene, world_points(points)), located, probed, how, threads);
     }
     const std::size_t n = located.cells.size();
+    name_wheel_cells(a.scene, located, threads);
     return nb::make_tuple(owned_array<double>(std::move(values), {n, probed.size()}),
                           cell_ids(a.scene, std::move(located.cells), threads));
 }

@@ -37,17 +37,31 @@ PointLocations locate_points(const SceneArchive& archive, const AxisFramePoints&
     const std::span<const std::uint32_t> neighbours =
         request.coherent ? archive.cell_neighbours() : std::span<const std::uint32_t>{};
     const CellMeshView mesh = archive.mesh();
+    const std::span<const PeriodicTurn> turns = archive.periodic_turns();
+    if (!turns.empty()) out.copies = OutputArray<std::uint32_t>(points.size());
     if (const std::optional<GridView> grid = archive.grid(out.structure))
         locate_batch(*grid, mesh, points, std::span<std::uint32_t>(out.cells), out.counters, request.threads, neighbours,
-                     std::span<Vec3f>(out.uvw));
+                     std::span<Vec3f>(out.uvw), turns, std::span<std::uint32_t>(out.copies));
     else
         locate_batch(*archive.bvh(out.structure), mesh, points, std::span<std::uint32_t>(out.cells), out.counters,
-                     request.threads, neighbours, std::span<Vec3f>(out.uvw));
+                     request.threads, neighbours, std::span<Vec3f>(out.uvw), turns, std::span<std::uint32_t>(out.copies));
     return out;
+}
+
+void name_wheel_cells(const SceneArchive& archive, PointLocations& locations, unsigned threads) {
+    if (locations.copies.size() == 0) return;
+    const std::size_t cells = archive.cell_count();
+    parallel_chunks(locations.cells.size(), resolve_thread_count(threads), 1 << 16,
+                    [&](std::size_t begin, std::size_t end, unsigned) {
+                        for (std::size_t i = begin; i < end; ++i)
+                            if (locations.cells[i] != kNoCell)
+                                locations.cells[i] = static_cast<std::uint32_t>(locations.copies[i] * cells + locations.cells[i]);
+                    });
 }
 
 namespace {
 
+// `values` at p in `cell` (p in the stored sector's frame).
 double probe_one(const CellMeshView& mesh, std::span<const float> values, std::uint32_t cell, Vec3f p, Vec3f uvw,
                  Interpolation interpolation) {
     if (cell == kNoCell) return std::numeric_limits<double>::quiet_NaN();
@@ -84,15 +98,27 @@ std::vector<double> probe_values(const SceneArchive& archive, const AxisFramePoi
     std::vector<std::span<const float>> columns;
     for (const SampledField& s : sampled) columns.push_back(s.values());
     const CellMeshView mesh = archive.mesh();
+    const std::span<const PeriodicTurn> turns = archive.periodic_turns();
+    const auto copies = static_cast<std::uint32_t>(turns.size());
+    const bool periodic = copies != 0 && locations.copies.size() == locations.cells.size();
     const std::size_t n = std::min(points.size(), locations.cells.size());
     std::vector<double> values(n * fields.size());
     constexpr std::size_t kChunk = 4096;
     parallel_chunks(n, resolve_thread_count(threads), kChunk, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t i = begin; i < end; ++i) {
-            const Vec3f p = points[i];
-            for (std::size_t k = 0; k < columns.size(); ++k)
-                values[i * columns.size() + k] =
-                    probe_one(mesh, columns[k], locations.cells[i], p, locations.uvw[i], interpolation);
+            const std::uint32_t cell = locations.cells[i];
+            const std::uint32_t copy = periodic && cell != kNoCell ? locations.copies[i] : 0;
+            // In copy k the point is turned back into the sector, and a world vector component
+            // turned with the copy (SampledField's turn parts), as the renderers do.
+            const Vec3f p = copy == 0 ? points[i] : periodic_unturn(points[i], turns[copy]);
+            const double a = copy == 0 ? 0.0 : periodic_turn_angle(copy, copies);
+            for (std::size_t k = 0; k < columns.size(); ++k) {
+                double v = probe_one(mesh, columns[k], cell, p, locations.uvw[i], interpolation);
+                if (copy != 0 && sampled[k].turns_with_copy())
+                    v += (std::cos(a) - 1) * probe_one(mesh, sampled[k].turn_cos_part, cell, p, locations.uvw[i], interpolation) +
+                         std::sin(a) * probe_one(mesh, sampled[k].turn_sin_part, cell, p, locations.uvw[i], interpolation);
+                values[i * columns.size() + k] = v;
+            }
         }
     });
     return values;

@@ -66,8 +66,16 @@ struct PointLocations {
     StructureKind structure = StructureKind::cyl_bvh;
     OutputArray<std::uint32_t> cells;  // kNoCell where no cell contains the point
     OutputArray<Vec3f> uvw;            // the point's parametric coordinates in its cell; NaN outside
+    // A periodic archive's copy of each point's cell (format/geometry/periodic_fold.h): the stored
+    // cell turned by copy·2π/N holds it. Empty for an archive that is not periodic.
+    OutputArray<std::uint32_t> copies;
     LocateCounters counters;
 };
+
+// The cells as users see them: in a periodic archive copy k's cell c is the whole wheel's cell
+// k·M + c (M the stored cells), the id it has in the wheel replicated copy after copy; otherwise
+// the stored cells. Done in place, after any probe_values of the same locations.
+void name_wheel_cells(const SceneArchive& archive, PointLocations& locations, unsigned threads = 0);
 
 // World points as the structures see them: in the archive's axis frame, float32, each converted
 // when it is read (no second array of points, and no pass over them before location starts).

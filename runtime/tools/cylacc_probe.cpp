@@ -26,6 +26,9 @@ const ToolSpec kProbe{
         "interpolated there. OUT (.csv or .npy, written atomically) has one row per point: x, y, z,\n"
         "cell (-1 where no cell contains the point), found (1 or 0) and one column per field frame,\n"
         "NaN outside the mesh. The Python module's probe() gives the same values bit for bit.\n"
+        "A periodic archive (baked with --periodic N) answers for the whole wheel: a point in copy k\n"
+        "of stored cell c gets cell k·M + c (M the stored cells), its id in the wheel replicated copy\n"
+        "after copy, and vector components turned with the copy.\n"
         "\n"
         "Examples:\n"
         "  cylacc-probe rotor.cylacc line.csv -o line_values.csv --fields pressure\n"
@@ -108,8 +111,9 @@ int probe(const ParsedArgs& args) {
         named_value(args.text("--interpolation"), kInterpolations, interpolation_name);
 
     const AxisFramePoints points(archive, world);
-    const PointLocations located = locate_points(archive, points, request);
+    PointLocations located = locate_points(archive, points, request);
     const std::vector<double> values = probe_values(archive, points, located, fields, interpolation, request.threads);
+    name_wheel_cells(archive, located, request.threads);
     write_probe_table({world, located.cells, probe_column_names(fields), values}, args.text("-o"));
     if (!args.has("--quiet"))
         std::cout << located.counters.found << " of " << world.size() << " points found through "

@@ -323,3 +323,36 @@ TEST_CASE("cylacc-bake --skip-non-hex says how many cells it dropped, naming the
     const auto dry = run_tool_ok(kBake, shell_quote(mesh) + " --skip-non-hex --dry-run");
     CHECK(dry.out.find("VTK type") == std::string::npos);  // every type by its VTK name
 }
+
+TEST_CASE("cylacc-bake --periodic folds a sector, reports the check, and refuses a periodicity the mesh contradicts "
+          "in one line, writing nothing") {
+    TempDir dir;
+    const std::string mixer = shell_quote(std::string(CYLACC_SOURCE_DIR) + "/tests/mesh/data/openfoam_mixer.vtu");
+    const auto folded = run_tool(kBake, mixer + " -o " + shell_quote(dir / "m.cylacc") + " --periodic 4");
+    INFO(folded.out << folded.err);
+    REQUIRE(folded.exit_code == 0);
+    CHECK(folded.out.find("periodic: 4 copies of 90°: 1,600 face pairs") != std::string::npos);
+    CHECK(folded.out.find("periodic_turns") != std::string::npos);
+    const auto dry = run_tool(kBake, mixer + " --dry-run --periodic 4");
+    CHECK(dry.out.find("periodic       4 copies of 90°") != std::string::npos);
+    for (const auto& [n, says] : std::vector<std::pair<std::string, std::string>>{
+             {"3", "the mesh spans 90°, less than 360°/3 = 120°: 3 copies would leave gaps"},
+             {"5", "no boundary face lands on another when turned by 360°/5 = 72°"},
+             {"8", "the periodic boundaries do not match: turned by 360°/8 = 45°"},
+             {"1", "--periodic: expected a copy count from 2 to 4096, auto or none, got '1'"},
+             {"many", "--periodic: expected a copy count from 2 to 4096, auto or none, got 'many'"}}) {
+        const auto out = dir / ("refused-" + n + ".cylacc");
+        const auto run = run_tool(kBake, mixer + " -o " + shell_quote(out) + " --periodic " + n);
+        INFO("--periodic " << n << ": " << run.err);
+        CHECK(run.exit_code == 1);
+        CHECK(run.err.find(says) != std::string::npos);
+        CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+        CHECK_FALSE(std::filesystem::exists(out));
+    }
+    // A whole wheel has no sector to fold.
+    const auto wheel = run_tool(kBake, "synthetic:rotor:0.002 -o " + shell_quote(dir / "w.cylacc") + " --periodic 7");
+    CHECK(wheel.exit_code == 1);
+    CHECK(wheel.err == "cylacc-bake: error: synthetic:rotor:0.002: --periodic 7: the mesh covers the whole circle (no "
+                       "empty arc): there is no sector to fold\n");
+    CHECK_FALSE(std::filesystem::exists(dir / "w.cylacc"));
+}

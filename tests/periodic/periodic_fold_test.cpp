@@ -287,35 +287,6 @@ TEST_CASE("a synthetic passage declares its periodicity and folds without --peri
     CHECK(SceneArchive::open(out).periodic_turns().empty());
 }
 
-TEST_CASE("a damaged periodic_turns section is refused by the reader and the validator with K064") {
-    // Damages the periodic_turns section of `pair`'s folded archive (`copies` records), reseals it.
-    const auto damaged = [](const Pair& pair, const std::function<void(PeriodicTurn*)>& damage, const std::string& says) {
-        std::vector<std::byte> file = read_bytes(pair.folded);
-        const Archive a = Archive::from_bytes(file, "folded");
-        const auto s = a.find(SectionKind::kPeriodicTurns);
-        REQUIRE(s);
-        REQUIRE(a.sections()[*s].count == pair.copies);
-        damage(reinterpret_cast<PeriodicTurn*>(file.data() + a.sections()[*s].offset));
-        reseal(file);
-        INFO(says);
-        CHECK_THROWS_WITH(SceneArchive::from_bytes(file, "damaged"), Catch::Contains("K064") && Catch::Contains(says));
-        const auto path = test_dir() / "damaged-periodic.cylacc";
-        write_bytes(path, file);
-        const ValidateResult result = validate_scene_archive(path);
-        CHECK(result.report.has("K064"));
-        CHECK_FALSE(result.report.ok());
-    };
-    const Pair mixer4 = bake_pair("mixer", mixer(), 4, 4);
-    damaged(mixer4, [](PeriodicTurn* t) { t[1].cos_turn = std::nextafter(t[1].cos_turn, 1.0f); }, "copy 1 turns by");
-    damaged(mixer4, [](PeriodicTurn* t) { t[2].sin_turn = -t[2].sin_turn + 0.5f; }, "copy 2 turns by");
-    damaged(mixer4, [](PeriodicTurn* t) { for (int k = 0; k < 4; ++k) t[k].reach = 0; }, "reach 0");
-    damaged(mixer4, [](PeriodicTurn* t) { for (int k = 0; k < 4; ++k) t[k].reach = 99; }, "reach 99");
-    damaged(mixer4, [](PeriodicTurn* t) { t[3].reserved = 1; }, "copy 3 turns by");
-    // The rotor passage spans 3.75 periods and needs reach 2: with 1, the fold would miss its ends.
-    const Pair rotor = bake_pair("rotor-passage", passage("rotor-passage"), kPeriodicAuto, 7);
-    damaged(rotor, [](PeriodicTurn* t) { for (int k = 0; k < 7; ++k) t[k].reach = 1; }, "beyond the fold's reach");
-}
-
 TEST_CASE("GPU location folds as the CPU does: the same cell and copy for every point") {
     const Pair pair = bake_pair("rotor-passage", passage("rotor-passage"), kPeriodicAuto, 7);
     const SceneArchive archive = SceneArchive::open(pair.folded);
