@@ -12,6 +12,9 @@
 # render U:x averaged to the vertices and piecewise constant, and sweep the two against each other;
 # then a CGNS file (two structured blocks, cell-centred Pressure and Velocity): bake, validate,
 # render the velocity's radial part piecewise constant;
+# then the rotor and the diffuser as one blade passage each (synthetic:rotor-passage, 1/7 of the
+# wheel; synthetic:diffuser-passage, 1/12), folded by their declared periodicity: bake, validate
+# against the whole wheel's oracles, render the whole wheel from the one passage;
 # and writes out/pump/REPORT.md: sizes, validation, and per structure the paper's counters and
 # frame times, with the cylindrical/Cartesian ratios, the error against time of each part, and the
 # cell-data pictures.
@@ -82,6 +85,17 @@ echo "== CGNS: a two-block structured sector, cell-centred Pressure and Velocity
 "$render" "$out/cgns-sector.cylacc" --field Velocity:radial --interpolation constant --frame 1 \
   --size "${size}x${size}" -o "$out/cgns-sector.exr" --png "$out/cgns-sector.png"
 echo "   rendered $out/cgns-sector.png"
+
+# Rotational periodicity: one passage stands for the whole wheel (the tools fold every sample).
+for part in rotor diffuser; do
+  echo "== $part as one passage, folded"
+  "$bake" "synthetic:$part-passage:$scale" --frames 0 -o "$out/$part-passage.cylacc" | grep -E "periodic"
+  "$validate" "$out/$part-passage.cylacc" --exact --oracle "$oracle_points" --json \
+    > "$out/$part-passage.validate.json" || { cat "$out/$part-passage.validate.json"; exit 1; }
+  "$render" "$out/$part-passage.cylacc" --size "${size}x${size}" --shading --opacity bands \
+    -o "$out/$part-passage.exr" --png "$out/$part-passage.png"
+  echo "   the whole wheel from one passage: $out/$part-passage.png"
+done
 
 "$python" scripts/pump_report.py "$out" "$scale" "$size" > "$out/REPORT.md"
 cat "$out/REPORT.md"

@@ -82,3 +82,18 @@ if os.path.exists(cgns):
           f" archive {'valid' if valid else 'INVALID'}): the velocity's radial part in the axis frame,"
           " `--field Velocity:radial --interpolation constant --frame 1`.\n")
     print("![CGNS sector](cgns-sector.png)")
+
+passages = [part for part in ("rotor", "diffuser") if os.path.exists(os.path.join(out, f"{part}-passage.validate.json"))]
+if passages:
+    print("\nOne blade passage for the whole wheel (`synthetic:rotor-passage`, `synthetic:diffuser-passage`, folded"
+          " by their declared periodicity; the oracles judge on the wheel replicated from the passage):\n")
+    print("| part | copies | archive | wheel cells judged | agreement (worst structure) | picture |")
+    print("|---|---|---|---|---|---|")
+    for part in passages:
+        report = load(os.path.join(out, f"{part}-passage.validate.json"))
+        oracle = report.get("details", {}).get("oracle", {})
+        wheel = oracle.get("periodic_wheel") or {}
+        agreement = min((s["agreement"] for s in oracle.get("structures", [])), default=float("nan"))
+        size_mib = os.path.getsize(os.path.join(out, f"{part}-passage.cylacc")) / 2**20
+        print(f"| {part} | {wheel.get('copies', '?')} | {size_mib:.1f} MiB, {'valid' if report.get('ok') else 'INVALID'} |"
+              f" {wheel.get('cells', '?')} | {agreement * 100:.3f}% | ![{part} wheel]({part}-passage.png) |")

@@ -140,6 +140,7 @@ std::string statistics_json(const SceneArchive& s) {
                           {"file_size", s.archive().bytes().size()},
                           {"sections", s.archive().sections().size()},
                           {"has_neighbours", !s.cell_neighbours().empty()},
+                          {"periodic_copies", s.periodic_copies()},
                           {"structures", structures},
                           {"metadata", s.metadata()},
                           {"bake_metadata", s.bake_metadata()}}

@@ -152,7 +152,10 @@ class Archive:
         structure (default: the best stored, cyl-bvh first); with ``hint`` each point first walks
         from the previous point's cell across the stored cell neighbours, which makes lines,
         planes and particle tracks cheap. Runs on ``threads`` threads (0: all) without the GIL.
-        Returns ``Location(cells, uvw, structure)``, cells -1 and uvw NaN outside the mesh.
+        Returns ``Location(cells, uvw, structure)``, cells -1 and uvw NaN outside the mesh. In a
+        periodic archive (``statistics["periodic_copies"]`` = N > 1) a point in copy k of stored
+        cell c gets cell k·M + c (M the stored cells): its id in the wheel replicated copy after
+        copy, as ``cylacc-probe`` writes it.
         """
         cells, uvw, used = self._core.locate(_points(points), structure, hint, threads)
         return Location(cells, uvw, used)
