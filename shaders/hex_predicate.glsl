@@ -6,6 +6,11 @@
 // format/geometry/cyl_math.glsl, the single definition the C++ side also compiles. Keep the two
 // in lockstep: the stored bounds (format/geometry/error_model.h) are only valid for exactly this
 // arithmetic, and the GPU tests compare verdicts, (u, v, w) and counters bit for bit.
+//
+// Every intermediate is `precise` and every dot and cross product is spelled out in the C++
+// order (hex_dot, hex_cross), so that no driver fuses a multiply and an add where the C++ rounds
+// twice: C++ compiled as ISO C++ does not contract, and a GPU that fuses (most do, lavapipe
+// does not) would otherwise give other bits than the CPU the bounds were proven for.
 #ifndef CYLACC_HEX_PREDICATE_GLSL
 #define CYLACC_HEX_PREDICATE_GLSL
 
@@ -23,15 +28,32 @@ struct HexLocation {
 
 float hex_max_abs(vec3 a) { return max(abs(a.x), max(abs(a.y), abs(a.z))); }
 
+// dot and cross of format/geometry/vec3.h: (a.x b.x + a.y b.y) + a.z b.z, and each component a
+// difference of two products, rounded as the C++ rounds them.
+float hex_dot(vec3 a, vec3 b) {
+    precise float r = (a.x * b.x + a.y * b.y) + a.z * b.z;
+    return r;
+}
+vec3 hex_cross(vec3 a, vec3 b) {
+    precise vec3 r = vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+    return r;
+}
+
 // The trilinear shape functions N_i(u, v, w), hex_detail::trilinear_weights.
 float[8] hex_trilinear_weights(vec3 uvw) {
     float u = uvw.x, v = uvw.y, w = uvw.z;
-    float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
-    return float[8](iu * iv * iw, u * iv * iw, u * v * iw, iu * v * iw, iu * iv * w, u * iv * w, u * v * w, iu * v * w);
+    precise float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
+    precise float n[8] = float[8](iu * iv * iw, u * iv * iw, u * v * iw, iu * v * iw, iu * iv * w, u * iv * w, u * v * w,
+                                  iu * v * w);
+    return n;
 }
 
 // How far a lies outside the unit cube, on its worst coordinate (negative inside).
-float hex_cube_excess(vec3 a) { return hex_max_abs(a - vec3(0.5f)) - 0.5f; }
+float hex_cube_excess(vec3 a) {
+    precise vec3 centred = a - vec3(0.5f);
+    precise float excess = hex_max_abs(centred) - 0.5f;
+    return excess;
+}
 
 // Exit A's test: a coordinate on the clamp bound that the step pushes further out.
 bool hex_pushes_past_clamp(vec3 uvw, vec3 step) {
@@ -42,21 +64,23 @@ bool hex_pushes_past_clamp(vec3 uvw, vec3 step) {
 
 // Exit C's test: d beyond a slab of the corners' hull, grown by margin (hex_detail::outside_corner_hull).
 bool hex_outside_corner_hull(vec3 q[8], vec3 d, float margin) {
-    vec3 au = 0.25f * ((q[1] - q[0]) + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]));
-    vec3 av = 0.25f * ((q[3] - q[0]) + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]));
-    vec3 aw = 0.25f * ((q[4] - q[0]) + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]));
-    vec3 normals[3] = vec3[3](cross(av, aw), cross(aw, au), cross(au, av));
+    precise vec3 au = 0.25f * ((q[1] - q[0]) + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]));
+    precise vec3 av = 0.25f * ((q[3] - q[0]) + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]));
+    precise vec3 aw = 0.25f * ((q[4] - q[0]) + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]));
+    vec3 normals[3] = vec3[3](hex_cross(av, aw), hex_cross(aw, au), hex_cross(au, av));
     for (int k = 0; k < 3; ++k) {
         vec3 n = normals[k];
         float lo = 0.0f;  // n · q[0], q[0] = 0
         float hi = 0.0f;
         for (int i = 1; i < 8; ++i) {
-            lo = min(lo, dot(n, q[i]));
-            hi = max(hi, dot(n, q[i]));
+            lo = min(lo, hex_dot(n, q[i]));
+            hi = max(hi, hex_dot(n, q[i]));
         }
-        float grow = margin * (abs(n.x) + abs(n.y) + abs(n.z));
-        float t = dot(n, d);
-        if (t > hi + grow || t < lo - grow) return true;
+        precise float grow = margin * (abs(n.x) + abs(n.y) + abs(n.z));
+        float t = hex_dot(n, d);
+        precise float hi_grown = hi + grow;
+        precise float lo_grown = lo - grow;
+        if (t > hi_grown || t < lo_grown) return true;
     }
     return false;
 }
@@ -65,19 +89,24 @@ bool hex_outside_corner_hull(vec3 q[8], vec3 d, float margin) {
 // hex_detail::trilinear_derivatives on corner positions: the Jacobian's columns at uvw.
 void hex_jacobian(vec3 q[8], vec3 uvw, out vec3 ju, out vec3 jv, out vec3 jw) {
     float u = uvw.x, v = uvw.y, w = uvw.z;
-    float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
-    ju = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
-    jv = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
-    jw = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+    precise float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
+    precise vec3 a = (iv * iw) * (q[1] - q[0]) + (v * iw) * (q[2] - q[3]) + (iv * w) * (q[5] - q[4]) + (v * w) * (q[6] - q[7]);
+    precise vec3 b = (iu * iw) * (q[3] - q[0]) + (u * iw) * (q[2] - q[1]) + (iu * w) * (q[7] - q[4]) + (u * w) * (q[6] - q[5]);
+    precise vec3 c = (iu * iv) * (q[4] - q[0]) + (u * iv) * (q[5] - q[1]) + (u * v) * (q[6] - q[2]) + (iu * v) * (q[7] - q[3]);
+    ju = a;
+    jv = b;
+    jw = c;
 }
 
 vec3 hex_newton_step(vec3 q[8], vec3 uvw, vec3 res) {
     vec3 ju, jv, jw;
     hex_jacobian(q, uvw, ju, jv, jw);
-    vec3 c_vw = cross(jv, jw);
-    float det = dot(ju, c_vw);
-    float inv = 1.0f / det;
-    return vec3(dot(res, c_vw) * inv, dot(ju, cross(res, jw)) * inv, dot(ju, cross(jv, res)) * inv);
+    vec3 c_vw = hex_cross(jv, jw);
+    float det = hex_dot(ju, c_vw);
+    precise float inv = 1.0f / det;
+    precise vec3 step = vec3(hex_dot(res, c_vw) * inv, hex_dot(ju, hex_cross(res, jw)) * inv,
+                             hex_dot(ju, hex_cross(jv, res)) * inv);
+    return step;
 }
 
 HexLocation hex_decide(vec3 at, int it) {
@@ -90,16 +119,18 @@ HexLocation hex_decide(vec3 at, int it) {
 // hex_detail::direction_estimate: ½ + J(½)⁻¹ (p − X(½)) from the corners' mean and mean edges, the
 // walk's stride and face choice.
 vec3 hex_direction_estimate(vec3 c[8], vec3 p) {
-    vec3 q[8];
+    precise vec3 q[8];
     for (int i = 0; i < 8; ++i) q[i] = c[i] - c[0];
-    vec3 x = 0.125f * (q[1] + q[2] + q[3] + q[4] + q[5] + q[6] + q[7]);
-    vec3 eu = q[1] + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]);
-    vec3 ev = q[3] + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]);
-    vec3 ew = q[4] + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]);
-    vec3 res = (p - c[0]) - x;
-    vec3 c_vw = cross(ev, ew);
-    float scale = 4.0f / dot(eu, c_vw);
-    return vec3(0.5f) + scale * vec3(dot(res, c_vw), dot(eu, cross(res, ew)), dot(eu, cross(ev, res)));
+    precise vec3 x = 0.125f * (q[1] + q[2] + q[3] + q[4] + q[5] + q[6] + q[7]);
+    precise vec3 eu = q[1] + (q[2] - q[3]) + (q[5] - q[4]) + (q[6] - q[7]);
+    precise vec3 ev = q[3] + (q[2] - q[1]) + (q[7] - q[4]) + (q[6] - q[5]);
+    precise vec3 ew = q[4] + (q[5] - q[1]) + (q[6] - q[2]) + (q[7] - q[3]);
+    precise vec3 res = (p - c[0]) - x;
+    vec3 c_vw = hex_cross(ev, ew);
+    precise float scale = 4.0f / hex_dot(eu, c_vw);
+    precise vec3 estimate =
+        vec3(0.5f) + scale * vec3(hex_dot(res, c_vw), hex_dot(eu, hex_cross(res, ew)), hex_dot(eu, hex_cross(ev, res)));
+    return estimate;
 }
 
 // estimate_direction: HexMode::kWalk (only with box_reject).
@@ -113,10 +144,12 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject, bool estimate_directi
         lo = min(lo, c[i]);
         hi = max(hi, c[i]);
     }
-    vec3 extent = hi - lo;
+    precise vec3 extent = hi - lo;
     float size = max(extent.x, max(extent.y, extent.z));
-    float margin = kHexRejectMarginF * size;
-    if (box_reject && !(all(greaterThanEqual(p, lo - vec3(margin))) && all(lessThanEqual(p, hi + vec3(margin))))) {
+    precise float margin = kHexRejectMarginF * size;
+    precise vec3 lo_grown = lo - vec3(margin);
+    precise vec3 hi_grown = hi + vec3(margin);
+    if (box_reject && !(all(greaterThanEqual(p, lo_grown)) && all(lessThanEqual(p, hi_grown)))) {
         loc.converged = true;
         loc.outcome = kHexOutcomeOutsideBox;
         if (estimate_direction) loc.uvw = hex_direction_estimate(c, p);
@@ -124,15 +157,15 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject, bool estimate_directi
     }
 
     // 2. Relative coordinates.
-    vec3 q[8];
+    precise vec3 q[8];
     for (int i = 0; i < 8; ++i) q[i] = c[i] - c[0];
-    vec3 d = p - c[0];
-    float threshold = kHexConvergeF * size;
+    precise vec3 d = p - c[0];
+    precise float threshold = kHexConvergeF * size;
 
     // 3. Damped Newton from the centre.
-    vec3 uvw = vec3(0.5f);
+    precise vec3 uvw = vec3(0.5f);
     vec3 base_uvw = uvw;
-    vec3 step = vec3(0.0f);
+    precise vec3 step = vec3(0.0f);
     vec3 converged_uvw = vec3(0.0f);
     float base_norm = -1.0f;  // squared residual at base_uvw; negative before the first step
     float last_len = -1.0f;   // ‖δ‖∞ of the last full Newton step; negative before the first
@@ -144,9 +177,9 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject, bool estimate_directi
         if (it == kHexHullIterationF && hex_outside_corner_hull(q, d, margin))
             return HexLocation(false, true, kHexOutcomeOutsideEarly, loc.iterations, uvw);
         float n[8] = hex_trilinear_weights(uvw);
-        vec3 x = vec3(0.0f);
+        precise vec3 x = vec3(0.0f);
         for (int i = 0; i < 8; ++i) x += n[i] * q[i];
-        vec3 res = d - x;
+        precise vec3 res = d - x;
         bool small = hex_max_abs(res) <= threshold;
         // After the polishing step: its iterate if its residual still passes, else the one before.
         if (polished || (small && it == kHexMaxIterationsF)) return hex_decide(small ? uvw : converged_uvw, it);
@@ -164,7 +197,7 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject, bool estimate_directi
         }
 
         // Backtracking: a step that did not reduce the residual is halved instead of taken.
-        float norm = dot(res, res);
+        float norm = hex_dot(res, res);
         if (base_norm >= 0.0f && !(norm < base_norm) && halvings < kHexMaxHalvingsF) {
             ++halvings;
             step = 0.5f * step;
@@ -182,12 +215,14 @@ HexLocation hex_locate(vec3 c[8], vec3 p, bool box_reject, bool estimate_directi
             return loc;
         }
         if (len > kHexStepCapF) step = (kHexStepCapF / len) * step;
-        vec3 next = clamp(uvw + step, vec3(-kHexClampMarginF), vec3(1.0f + kHexClampMarginF));
+        precise vec3 next = clamp(uvw + step, vec3(-kHexClampMarginF), vec3(1.0f + kHexClampMarginF));
         // Early exits (hex_predicate.h says why each is safe). A: pinned on the clamp bound.
         pinned = hex_pushes_past_clamp(uvw, step) ? pinned + 1 : 0;
         if (pinned >= kHexPinnedStepsF) return HexLocation(false, true, kHexOutcomeOutsideEarly, loc.iterations, uvw);
         // B: contracting, and outside the cube by more than the remaining steps can cover.
-        if (len <= kHexContractionF * last_len && hex_cube_excess(next) > 2.0f * len + kHexTauF)
+        precise float contracted = kHexContractionF * last_len;
+        precise float reach = 2.0f * len + kHexTauF;
+        if (len <= contracted && hex_cube_excess(next) > reach)
             return HexLocation(false, true, kHexOutcomeOutsideEarly, loc.iterations, next);
         last_len = len;
         uvw = next;
@@ -207,8 +242,9 @@ HexLocation locate_in_hex_walk(vec3 c[8], vec3 p) { return hex_locate(c, p, true
 
 float interpolate_trilinear(float values[8], vec3 uvw) {
     float n[8] = hex_trilinear_weights(uvw);
-    return n[0] * values[0] + n[1] * values[1] + n[2] * values[2] + n[3] * values[3] + n[4] * values[4] +
-           n[5] * values[5] + n[6] * values[6] + n[7] * values[7];
+    precise float value = n[0] * values[0] + n[1] * values[1] + n[2] * values[2] + n[3] * values[3] +
+                          n[4] * values[4] + n[5] * values[5] + n[6] * values[6] + n[7] * values[7];
+    return value;
 }
 
 // trilinear_gradient of hex_predicate.h: ∇f = J⁻ᵀ ∂f/∂(u, v, w); zero for a singular Jacobian.
@@ -216,15 +252,16 @@ vec3 hex_trilinear_gradient(vec3 c[8], float f[8], vec3 uvw) {
     vec3 ju, jv, jw;
     hex_jacobian(c, uvw, ju, jv, jw);
     float u = uvw.x, v = uvw.y, w = uvw.z;
-    float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
-    float fu = (iv * iw) * (f[1] - f[0]) + (v * iw) * (f[2] - f[3]) + (iv * w) * (f[5] - f[4]) + (v * w) * (f[6] - f[7]);
-    float fv = (iu * iw) * (f[3] - f[0]) + (u * iw) * (f[2] - f[1]) + (iu * w) * (f[7] - f[4]) + (u * w) * (f[6] - f[5]);
-    float fw = (iu * iv) * (f[4] - f[0]) + (u * iv) * (f[5] - f[1]) + (u * v) * (f[6] - f[2]) + (iu * v) * (f[7] - f[3]);
-    vec3 c_vw = cross(jv, jw);
-    float det = dot(ju, c_vw);
+    precise float iu = 1.0f - u, iv = 1.0f - v, iw = 1.0f - w;
+    precise float fu = (iv * iw) * (f[1] - f[0]) + (v * iw) * (f[2] - f[3]) + (iv * w) * (f[5] - f[4]) + (v * w) * (f[6] - f[7]);
+    precise float fv = (iu * iw) * (f[3] - f[0]) + (u * iw) * (f[2] - f[1]) + (iu * w) * (f[7] - f[4]) + (u * w) * (f[6] - f[5]);
+    precise float fw = (iu * iv) * (f[4] - f[0]) + (u * iv) * (f[5] - f[1]) + (u * v) * (f[6] - f[2]) + (iu * v) * (f[7] - f[3]);
+    vec3 c_vw = hex_cross(jv, jw);
+    float det = hex_dot(ju, c_vw);
     if (!(abs(det) > 0.0f)) return vec3(0.0f);
-    float inv = 1.0f / det;
-    return (fu * inv) * c_vw + (fv * inv) * cross(jw, ju) + (fw * inv) * cross(ju, jv);
+    precise float inv = 1.0f / det;
+    precise vec3 gradient = (fu * inv) * c_vw + (fv * inv) * hex_cross(jw, ju) + (fw * inv) * hex_cross(ju, jv);
+    return gradient;
 }
 
 #endif  // CYLACC_HEX_PREDICATE_GLSL

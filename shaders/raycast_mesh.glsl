@@ -110,7 +110,8 @@ float mesh_interpolate_inverse_distance(float values[8], vec3 p) {
         weight_sum += wgt;
         sum += wgt * values[i];
     }
-    return sum / weight_sum;
+    precise float value = sum / weight_sum;
+    return value;
 }
 
 #endif  // CYLACC_SHADERS_RAYCAST_MESH_GLSL

@@ -109,15 +109,17 @@ void composite(inout vec4 acc, vec4 c, float alpha) {
 }
 
 // shade_headlight: the headlight Phong term on the gradient; a zero gradient leaves c as it is.
-// GLSL's pow and sqrt are within the Vulkan bounds of the CPU's, not bit for bit.
+// GLSL's pow and sqrt are within the Vulkan bounds of the CPU's, not bit for bit; the rest is
+// `precise`, or the optimiser fuses the lighting into multiply-adds.
 vec4 shade_headlight(vec4 c, vec3 gradient, vec3 direction) {
-    float len2 = dot(gradient, gradient);
+    precise float len2 = (gradient.x * gradient.x + gradient.y * gradient.y) + gradient.z * gradient.z;
     if (!(len2 > 0.0f)) return c;
-    float cosine = std_min(abs(dot(gradient, direction)) / sqrt(len2), 1.0f);
-    float lit = kShadingAmbient + kShadingDiffuse * cosine;
-    float highlight = kShadingSpecular * pow(cosine, kShadingShininess);
-    return vec4(std_min(c.x * lit + highlight, 1.0f), std_min(c.y * lit + highlight, 1.0f),
-                std_min(c.z * lit + highlight, 1.0f), c.w);
+    precise float along = (gradient.x * direction.x + gradient.y * direction.y) + gradient.z * direction.z;
+    precise float cosine = std_min(abs(along) / sqrt(len2), 1.0f);
+    precise float lit = kShadingAmbient + kShadingDiffuse * cosine;
+    precise float highlight = kShadingSpecular * pow(cosine, kShadingShininess);
+    precise vec3 shaded = vec3(c.x * lit + highlight, c.y * lit + highlight, c.z * lit + highlight);
+    return vec4(std_min(shaded.x, 1.0f), std_min(shaded.y, 1.0f), std_min(shaded.z, 1.0f), c.w);
 }
 
 #endif  // CYLACC_SHADERS_RAYCAST_SAMPLING_GLSL

@@ -48,7 +48,7 @@ CYLACC_GPU_FN int stride_cells(float e) {
 CYLACC_GPU_FN uint hex_exit_face(vec3 uvw) {
     float worst = 0.0f;
     uint face = kWalkLost;
-    float beyond[6] = {-uvw.z, uvw.z - 1.0f, -uvw.y, uvw.y - 1.0f, -uvw.x, uvw.x - 1.0f};
+    CYLACC_GPU_PRECISE float beyond[6] = {-uvw.z, uvw.z - 1.0f, -uvw.y, uvw.y - 1.0f, -uvw.x, uvw.x - 1.0f};
     for (uint f = 0u; f < kHexFaceCount; ++f) {
         if (beyond[f] > worst) {
             worst = beyond[f];

@@ -14,6 +14,15 @@
 #ifndef CYL_CONST
 #define CYL_CONST const
 #endif
+// GLSL's `precise` on every intermediate the C++ rounds once per operation: a driver may not fuse
+// them into multiply-adds (C++ compiled as ISO C++ does not contract). Empty in C++.
+#ifndef CYL_PRECISE
+#ifdef __cplusplus
+#define CYL_PRECISE
+#else
+#define CYL_PRECISE precise
+#endif
+#endif
 
 // float(π), float(π/2), float(2π): each rounds up, by at most 1.75e-7; the error bound below
 // includes that, and cyl_atan2 never returns kCylTwoPiF itself.
@@ -63,8 +72,8 @@ CYL_CONST int kHexOutcomeNotConverged = 4;      // singular step or iteration li
 
 // atan on [0, 1]: t · P(t²).
 CYL_INLINE float cyl_atan_unit(float t) {
-    float s = t * t;
-    float p = 0.0024567243563588964f;
+    CYL_PRECISE float s = t * t;
+    CYL_PRECISE float p = 0.0024567243563588964f;
     p = p * s - 0.01440135750543383f;
     p = p * s + 0.03978122390631768f;
     p = p * s - 0.0723485750754515f;
@@ -73,7 +82,8 @@ CYL_INLINE float cyl_atan_unit(float t) {
     p = p * s + 0.19985906780929244f;
     p = p * s - 0.3333259702963237f;
     p = p * s + 0.9999998863834926f;
-    return t * p;
+    CYL_PRECISE float a = t * p;
+    return a;
 }
 
 // θ = atan2(y, x) in [0, 2π) by octant reduction: t = min/max ∈ [0, 1], then reflections.
@@ -84,8 +94,8 @@ CYL_INLINE float cyl_atan2(float y, float x) {
     float ay = abs(y);
     float mx = max(ax, ay);
     float mn = min(ax, ay);
-    float t = mx > 0.0f ? mn / mx : 0.0f;
-    float a = cyl_atan_unit(t);
+    CYL_PRECISE float t = mx > 0.0f ? mn / mx : 0.0f;
+    CYL_PRECISE float a = cyl_atan_unit(t);
     if (ay > ax) a = kCylHalfPiF - a;
     if (x < 0.0f) a = kCylPiF - a;
     if (y < 0.0f) a = kCylTwoPiF - a;
@@ -93,6 +103,9 @@ CYL_INLINE float cyl_atan2(float y, float x) {
     return a;
 }
 
-CYL_INLINE float cyl_radius(float x, float y) { return sqrt(x * x + y * y); }
+CYL_INLINE float cyl_radius(float x, float y) {
+    CYL_PRECISE float r2 = x * x + y * y;
+    return sqrt(r2);
+}
 
 #endif  // CYLACC_CYL_MATH_GLSL
