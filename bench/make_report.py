@@ -407,6 +407,22 @@ def write_callgrind(w, cg):
              for s in rd["structures"]]))
 
 
+def write_periodic(w, pr):
+    """One blade passage folded against the whole wheel (bench/periodic_bench.py)."""
+    m = pr["machine"]
+    w("## One passage for the whole wheel (rotational periodicity)\n")
+    w(f"`bench/periodic_bench.py`: each bladed part baked whole (`synthetic:PART:S`) and as one passage folded by its "
+      f"periodicity (`synthetic:PART-passage:S`, exactly one pitch of it), same structures and frame, alternated, best "
+      f"of {pr['rounds']}; then the same view rendered from each on "
+      f"{'the Vulkan device (lavapipe without a GPU)' if m['render_device'] == 'gpu' else m['render_device']}. {m['cpu']}, "
+      f"{m['cores']} hardware threads, load {m['load_before'][0]:.2f} before and {m['load_after'][0]:.2f} after. "
+      "Ratios are within this run.\n")
+    w(table(["part", "copies N", "scale", "bake whole / folded", "N/2", "archive folded / whole", "1/N + 5%",
+             "frame folded / whole"],
+            [[e["part"], e["copies"], e["scale"], f"{e['bake_speedup']:.2f}", f"{e['copies'] / 2:.1f}",
+              f"{e['size_share']:.4f}", f"{e['size_allowed']:.4f}", f"{e['render_ratio']:.2f}"] for e in pr["results"]]))
+
+
 def write_notes(w):
     """The run's own notes (notes.txt, one a line), where there are any."""
     notes_path = os.path.join(RESULTS, "notes.txt")
@@ -438,6 +454,9 @@ def main():
     cg = load("callgrind.json")
     if cg:
         write_callgrind(w, cg)
+    pr = load("periodic.json")
+    if pr:
+        write_periodic(w, pr)
     write_notes(w)
     with open(os.path.join(RESULTS, "REPORT.md"), "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -54,6 +54,7 @@ def main() -> None:
     render = str(args.build / "runtime/cylacc-render")
     load_before = os.getloadavg()
     results = []
+    device_name = args.device
     with tempfile.TemporaryDirectory() as tmp:
         for part, copies in (("rotor", 7), ("diffuser", 12)):
             entry = {"part": part, "copies": copies, "scale": args.scale}
@@ -78,6 +79,7 @@ def main() -> None:
                         cmd += ["--device", "cpu"]
                     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
                     report = json.loads(report_path.read_text())
+                    device_name = report.get("device", args.device)
                     # the frame itself: the GPU's dispatches, or the CPU's wall time
                     render_seconds[kind].append(report["gpu_seconds"] if args.device == "gpu" else report["wall_seconds"])
             entry["bake_seconds"] = {k: min(v) for k, v in bake_seconds.items()}
@@ -95,7 +97,7 @@ def main() -> None:
                   f"{entry['render_seconds']['passage']:.3f} s folded vs {entry['render_seconds']['wheel']:.3f} s whole "
                   f"({entry['render_ratio']:.2f}x the time)")
     machine = {"cpu": cpu_name(), "cores": os.cpu_count(), "load_before": load_before, "load_after": os.getloadavg(),
-               "render_device": args.device}
+               "render_device": device_name}
     print(f"machine: {machine['cpu']}, {machine['cores']} hardware threads; load {load_before[0]:.2f} before, "
           f"{machine['load_after'][0]:.2f} after")
     if args.out:
