@@ -77,6 +77,29 @@ TEST_CASE("a two-zone structured CGNS file from pyCGNS with a cell-centred solut
     bake_validate_render("pycgns_sector.cgns", "Pressure", 0);
 }
 
+TEST_CASE("a CGNS zone periodic onto itself (Periodic_t, 45°) is folded 8-fold as the file declares, validated on "
+          "its wheel and rendered whole, and --periodic none bakes the sector alone") {
+    bake_validate_render("cgns_periodic_sector.cgns", "Pressure", 0);
+    TempDir dir;
+    const std::string input = shell_quote(solver_fixture("cgns_periodic_sector.cgns"));
+    const auto folded = run_tool(kBake, input + " -o " + shell_quote(dir / "f.cylacc") + " --json");
+    INFO(folded.err);
+    REQUIRE(folded.exit_code == 0);
+    const auto f = nlohmann::json::parse(folded.out);
+    CHECK(f["periodicity"] == sidecar("cgns_periodic_sector.cgns")["periodicity"]);
+    CHECK(f["periodic"]["copies"] == 8);
+    CHECK(f["periodic"]["declared_by"] == "the input");
+    CHECK(f["periodic"]["face_pairs"] == 6);  // the 3 x 2 cells of the zone's i = 1 face
+    CHECK(f["periodic"]["worst_mismatch_m"].get<double>() < 1e-12);
+    const auto validate = run_tool(kValidate, shell_quote(dir / "f.cylacc") + " --oracle 10000 --json");
+    INFO(validate.out << validate.err);
+    REQUIRE(validate.exit_code == 0);
+    CHECK(nlohmann::json::parse(validate.out)["details"]["oracle"]["periodic_wheel"]["cells"] == 8 * 30);
+    const auto whole = run_tool(kBake, input + " -o " + shell_quote(dir / "w.cylacc") + " --periodic none --json");
+    REQUIRE(whole.exit_code == 0);
+    CHECK(nlohmann::json::parse(whole.out)["periodic"].is_null());
+}
+
 TEST_CASE("a CGNS series of one file per step bakes its frames in step order, validates and renders") {
     bake_validate_render("cgns_series_*.cgns", "Temperature", 1, "cgns_series_STAR.cgns");
     bake_validate_render("cgns_series_*.cgns", "Pressure", 0, "cgns_series_STAR.cgns");

@@ -235,6 +235,7 @@ FIXTURE_CASE("cgns_structured_transient.cgns")
 FIXTURE_CASE("cgns_structured_vertex.cgns")
 FIXTURE_CASE("pycgns_sector.cgns")  // pyCGNS, an independent writer: two structured zones, cell-centred
 FIXTURE_CASE("cgns_unstructured_mixed.cgns")
+FIXTURE_CASE("cgns_periodic_sector.cgns")  // one zone periodic onto itself, 45°
 
 // ParaView 5.11's vtkCGNSWriter (data/make_paraview_cgns.py): two blocks as HEXA_8 zones, cell
 // scalar and vector, point scalar, in a file stamped CGNS 4.2, which a CGNS 3.x library refuses.

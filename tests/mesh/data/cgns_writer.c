@@ -15,6 +15,10 @@
  *  cgns_unstructured_mixed.cgns  one unstructured zone: a HEXA_8 section of 2 cells, a MIXED
  *      section of a hexahedron and a wedge, and a QUAD_4 boundary section; Pressure at the
  *      vertices and Density at the cell centres.
+ *  cgns_periodic_sector.cgns  one structured zone, a 45° sector (6x4x3 vertices) whose two sides
+ *      are connected to each other by a rotation of 45° about z (Periodic_t, the zone its own
+ *      donor): one of 8 copies of a wheel, as a single-passage turbomachinery run writes it;
+ *      Pressure at the vertices.
  */
 #include <cgnslib.h>
 #include <math.h>
@@ -229,6 +233,28 @@ static void unstructured_mixed(const char* dir) {
     CHECK(cg_close(fn));
 }
 
+/* One zone periodic onto itself: its i = 1 face (θ = 0) meets its i = imax face (θ = 45°) after a
+   rotation by 45° about z, vertex for vertex. */
+static void periodic_sector(const char* dir) {
+    char path[4096];
+    snprintf(path, sizeof path, "%s/cgns_periodic_sector.cgns", dir);
+    int fn, base, zone, conn;
+    const double sector_angle = 45.0 * kPi / 180.0;
+    CHECK(cg_open(path, CG_MODE_WRITE, &fn));
+    CHECK(cg_base_write(fn, "Stage", 3, 3, &base));
+    sector_zone(fn, base, "passage", 6, 4, 3, 0.0, sector_angle, &zone);
+    cgsize_t range[6] = {1, 1, 1, 1, 4, 3};
+    cgsize_t donor[6] = {6, 1, 1, 6, 4, 3};
+    int transform[3] = {1, 2, 3};
+    CHECK(cg_1to1_write(fn, base, zone, "Periodic_passage", "passage", range, donor, transform, &conn));
+    const float centre[3] = {0.0f, 0.0f, 0.0f};
+    const float angle[3] = {0.0f, 0.0f, (float)sector_angle};
+    const float translation[3] = {0.0f, 0.0f, 0.0f};
+    CHECK(cg_1to1_periodic_write(fn, base, zone, conn, centre, angle, translation));
+    vertex_solution(fn, base, zone, 0, 6 * 4 * 3, 0);
+    CHECK(cg_close(fn));
+}
+
 int main(int argc, char** argv) {
     if (argc != 2) {
         fprintf(stderr, "usage: %s DIR\n", argv[0]);
@@ -239,5 +265,6 @@ int main(int argc, char** argv) {
     series_step(argv[1], 9);
     series_step(argv[1], 10);
     unstructured_mixed(argv[1]);
+    periodic_sector(argv[1]);
     return 0;
 }

@@ -255,6 +255,11 @@ SECTOR_PERIODICITY = [{"zone": "blade_1", "connection": "Periodic_blade_1", "don
                        "rotation_centre": [0.0, 0.0, 0.0],
                        "rotation_angle": [0.0, 0.0, float(np.float32(40.0 * np.pi / 180.0))],
                        "translation": [0.0, 0.0, 0.0]}]
+# What it declares on the one zone of cgns_periodic_sector.cgns, periodic onto itself.
+PASSAGE_PERIODICITY = [{"zone": "passage", "connection": "Periodic_passage", "donor": "passage",
+                        "rotation_centre": [0.0, 0.0, 0.0],
+                        "rotation_angle": [0.0, 0.0, float(np.float32(45.0 * np.pi / 180.0))],
+                        "translation": [0.0, 0.0, 0.0]}]
 
 
 def write_one_step_cgns_sidecar(path, declared_times=True):
@@ -288,7 +293,8 @@ def make_cgns():
         subprocess.run([exe, HERE], check=True)
     for name, transient, zones in (("cgns_structured_transient.cgns", True, 2),
                                    ("cgns_structured_vertex.cgns", False, 2),
-                                   ("cgns_unstructured_mixed.cgns", False, 1)):
+                                   ("cgns_unstructured_mixed.cgns", False, 1),
+                                   ("cgns_periodic_sector.cgns", False, 1)):
         path = os.path.join(HERE, name)
         reader = vtkCGNSReader()
         reader.SetFileName(path)
@@ -301,7 +307,8 @@ def make_cgns():
             reader.UpdateTimeStep(t)
             frames.append(vtk_cgns_blocks(reader))
         expected = unstructured_sidecar(frames, times if transient else None, zones)
-        expected["periodicity"] = SECTOR_PERIODICITY if name.startswith("cgns_structured") else []
+        expected["periodicity"] = (SECTOR_PERIODICITY if name.startswith("cgns_structured") else
+                                   PASSAGE_PERIODICITY if name == "cgns_periodic_sector.cgns" else [])
         if expected["skipped_cells"]:
             expected["read_options"] = {"skip_non_hex": True}
             expected["error_without_skip"] = "not hexahedra: 1 VTK_WEDGE (13); use --skip-non-hex to drop them"
