@@ -106,7 +106,7 @@ TEST_CASE("the undamaged archive with cell and vector fields is valid for the re
     CHECK_NOTHROW(SceneArchive::from_bytes(pristine_tuples(), "pristine-tuples"));
 }
 
-TEST_CASE("field tuples a field of the table does not list: K035; a listed frame without its section: K037") {
+TEST_CASE("field tuples a field of the table does not list: K035, and a listed frame without its section: K037") {
     check_damage("first field_tuples section's field_id = 9", "K035", [](auto& f) {
         const std::size_t i = tuple_section(f, 0);
         archive::SectionEntry e = entry_of(f, i);
