@@ -4,10 +4,13 @@ frame time, in the same run.
 
 The built-in rotor and diffuser are whole wheels of 7 and 12 identical pitches, and their passage
 parts are exactly one pitch of them (tests/synthetic/pump_passage_test.cpp checks vertex for
-vertex): `synthetic:rotor:S` is the wheel that replicating `synthetic:rotor-passage:S` gives. Each
-pair is baked with the same structures and frames, alternated, best of --rounds; then rendered
-(lavapipe or --device cpu) from the same camera, alternated, best of --rounds. The figures are
-ratios wheel / passage measured in this run, with the machine and its load named.
+vertex): `synthetic:rotor:S` is the wheel that replicating `synthetic:rotor-passage:S` gives. The
+OpenFOAM mixer (tests/mesh/data/openfoam_mixer.vtu, a 90° sector) is folded by --periodic 4
+against its whole wheel, which this script writes with VTK (the sector turned by k·90°, vectors
+with it, appended) and the bake reads whole. Each pair is baked with the same structures and
+frames, alternated, best of --rounds; then rendered (lavapipe or --device cpu) from the same
+camera, alternated, best of --rounds. The figures are ratios wheel / folded measured in this run,
+with the machine and its load named.
 
     .venv/bin/python bench/periodic_bench.py --build build [--scale 0.25] [--rounds 3] [--out bench/results/periodic.json]
 """
@@ -39,6 +42,28 @@ def timed(cmd: list[str]) -> float:
     return time.perf_counter() - start
 
 
+def write_mixer_wheel(sector: Path, out: Path) -> None:
+    """The mixer's sector turned by k·90° about z (point and cell vectors with it), appended."""
+    import vtk
+
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(sector))
+    append = vtk.vtkAppendFilter()
+    for k in range(4):
+        turn = vtk.vtkTransform()
+        turn.RotateZ(90.0 * k)
+        copy = vtk.vtkTransformFilter()
+        copy.SetTransform(turn)
+        copy.TransformAllInputVectorsOn()
+        copy.SetInputConnection(reader.GetOutputPort())
+        append.AddInputConnection(copy.GetOutputPort())
+    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer.SetFileName(str(out))
+    writer.SetInputConnection(append.GetOutputPort())
+    writer.SetDataModeToBinary()
+    writer.Write()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", type=Path, default=Path("build"))
@@ -56,23 +81,29 @@ def main() -> None:
     results = []
     device_name = args.device
     with tempfile.TemporaryDirectory() as tmp:
-        for part, copies in (("rotor", 7), ("diffuser", 12)):
-            entry = {"part": part, "copies": copies, "scale": args.scale}
+        mixer = Path(__file__).resolve().parents[1] / "tests/mesh/data/openfoam_mixer.vtu"
+        mixer_wheel = Path(tmp) / "mixer-wheel.vtu"
+        write_mixer_wheel(mixer, mixer_wheel)
+        pairs = [("rotor", 7, [f"synthetic:rotor:{args.scale}"], [f"synthetic:rotor-passage:{args.scale}"], args.scale),
+                 ("diffuser", 12, [f"synthetic:diffuser:{args.scale}"], [f"synthetic:diffuser-passage:{args.scale}"],
+                  args.scale),
+                 ("mixer (OpenFOAM)", 4, [str(mixer_wheel), "--periodic", "none"], [str(mixer), "--periodic", "4"], 1)]
+        for part, copies, wheel_input, folded_input, scale in pairs:
+            entry = {"part": part, "copies": copies, "scale": scale}
             paths = {}
             bake_seconds = {"wheel": [], "passage": []}
             for _ in range(args.rounds):
-                for kind, spec in (("wheel", f"synthetic:{part}:{args.scale}"),
-                                   ("passage", f"synthetic:{part}-passage:{args.scale}")):
-                    paths[kind] = Path(tmp) / f"{part}-{kind}.cylacc"
-                    bake_seconds[kind].append(timed([bake, spec, "-o", str(paths[kind]), "--structures", args.structures,
+                for kind, spec in (("wheel", wheel_input), ("passage", folded_input)):
+                    paths[kind] = Path(tmp) / f"{part.split()[0]}-{kind}.cylacc"
+                    bake_seconds[kind].append(timed([bake, *spec, "-o", str(paths[kind]), "--structures", args.structures,
                                                      "--frames", "0", "--threads", str(args.threads), "--quiet"]))
             sizes = {k: paths[k].stat().st_size for k in paths}
             camera = "azimuth=30:elevation=40"
             render_seconds = {"wheel": [], "passage": []}
             for _ in range(args.rounds):
                 for kind in ("wheel", "passage"):
-                    out = Path(tmp) / f"{part}-{kind}.png"
-                    report_path = Path(tmp) / f"{part}-{kind}.json"
+                    out = Path(tmp) / f"{part.split()[0]}-{kind}.png"
+                    report_path = Path(tmp) / f"{part.split()[0]}-{kind}.json"
                     cmd = [render, str(paths[kind]), "-o", str(out), "--size", args.size, "--camera", camera,
                            "--json", str(report_path)]
                     if args.device == "cpu":
@@ -90,7 +121,7 @@ def main() -> None:
             entry["render_seconds"] = {k: min(v) for k, v in render_seconds.items()}
             entry["render_ratio"] = entry["render_seconds"]["passage"] / entry["render_seconds"]["wheel"]
             results.append(entry)
-            print(f"{part}: {copies} copies at scale {args.scale}: bake {entry['bake_seconds']['wheel']:.2f} s whole, "
+            print(f"{part}: {copies} copies at scale {scale}: bake {entry['bake_seconds']['wheel']:.2f} s whole, "
                   f"{entry['bake_seconds']['passage']:.2f} s folded ({entry['bake_speedup']:.2f}x faster, "
                   f"N/2 = {copies / 2:.1f}); archive {sizes['passage'] / 2**20:.2f} MiB of {sizes['wheel'] / 2**20:.2f} MiB "
                   f"({entry['size_share']:.4f}, allowed 1/N + 5% = {entry['size_allowed']:.4f}); frame "
