@@ -131,15 +131,26 @@ inline std::uint32_t periodic_reach(double extent, std::uint32_t copies) {
     return beyond <= 1.0 ? 1u : static_cast<std::uint32_t>(std::ceil(beyond));
 }
 
-// A point and a vector in double turned by ∓k·2π/N: the CPU reference's folded sample point and
-// its gradient turned back, where the float turn above decides only the cell.
-inline Vec3d periodic_unturn_exact(Vec3d p, std::uint32_t k, std::uint32_t copies) {
-    const double a = periodic_turn_angle(k, copies), c = std::cos(a), s = std::sin(a);
-    return {c * p.x + s * p.y, c * p.y - s * p.x, p.z};
+// Copy k's turn in double, (cos kα, sin kα): what the CPU reference turns its sample point back
+// and its gradient forward by, where the float turn above decides only the cell. Computed once
+// per archive (make_exact_turns), not per sample.
+struct ExactTurn {
+    double cos_turn = 1, sin_turn = 0;
+};
+inline std::vector<ExactTurn> make_exact_turns(std::uint32_t copies) {
+    std::vector<ExactTurn> turns(copies);
+    for (std::uint32_t k = 0; k < copies; ++k) {
+        const double a = periodic_turn_angle(k, copies);
+        turns[k] = {std::cos(a), std::sin(a)};
+    }
+    return turns;
 }
-inline Vec3d periodic_turn_exact(Vec3d v, std::uint32_t k, std::uint32_t copies) {
-    const double a = periodic_turn_angle(k, copies), c = std::cos(a), s = std::sin(a);
-    return {c * v.x - s * v.y, s * v.x + c * v.y, v.z};
+// p turned by −kα (into the sector), v turned by +kα (into copy k).
+inline Vec3d periodic_unturn(Vec3d p, ExactTurn t) {
+    return {t.cos_turn * p.x + t.sin_turn * p.y, t.cos_turn * p.y - t.sin_turn * p.x, p.z};
+}
+inline Vec3d periodic_turn(Vec3d v, ExactTurn t) {
+    return {t.cos_turn * v.x - t.sin_turn * v.y, t.sin_turn * v.x + t.cos_turn * v.y, v.z};
 }
 
 }  // namespace cylacc

@@ -38,13 +38,17 @@ PeriodicWheel replicate_sector(const CellMeshView& sector, std::uint32_t copies,
         throw InputError("periodic wheel", std::to_string(copies) + " copies of " + std::to_string(cells) +
                                                " cells do not fit 32-bit indices");
     std::vector<Vec3d> position(vertices);
-    double r_max = 0;
+    double r_max = 0, largest = 0;
     for (std::size_t v = 0; v < vertices; ++v) {
         const Vec3f p = sector.positions[v];
         position[v] = {p.x, p.y, p.z};
         r_max = std::max(r_max, std::hypot(position[v].x, position[v].y));
+        largest = std::max({largest, r_max, std::abs(position[v].z)});
     }
     if (!(tolerance > 0)) tolerance = 1e-6 * r_max;
+    PeriodicWheel wheel;
+    wheel.turns = make_exact_turns(copies);
+    const std::vector<ExactTurn>& turns = wheel.turns;
 
     // partner[u]: the vertex w with turn(u, α) within the tolerance of w, if any; then copy k + 1's
     // u is copy k's w. Candidates by x, the nearest kept.
@@ -54,7 +58,7 @@ PeriodicWheel replicate_sector(const CellMeshView& sector, std::uint32_t copies,
     constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
     std::vector<std::size_t> partner(vertices, kNone);
     for (std::size_t u = 0; u < vertices; ++u) {
-        const Vec3d t = periodic_turn_exact(position[u], 1, copies);
+        const Vec3d t = periodic_turn(position[u], turns[1]);
         auto it = std::lower_bound(by_x.begin(), by_x.end(), t.x - tolerance,
                                    [&](std::size_t v, double x) { return position[v].x < x; });
         double best = tolerance;
@@ -71,7 +75,6 @@ PeriodicWheel replicate_sector(const CellMeshView& sector, std::uint32_t copies,
         for (std::size_t u = 0; u < vertices; ++u)
             if (partner[u] != kNone) welds.join(((k + 1) % copies) * vertices + u, k * vertices + partner[u]);
 
-    PeriodicWheel wheel;
     wheel.copies = copies;
     wheel.sector_cells = cells;
     wheel.mesh.frame = sector.frame;
@@ -82,22 +85,24 @@ PeriodicWheel replicate_sector(const CellMeshView& sector, std::uint32_t copies,
         ++uses[root];
         if (root != id) continue;
         index[id] = static_cast<std::uint32_t>(wheel.mesh.positions.size());
-        const Vec3d p = periodic_turn_exact(position[id % vertices], static_cast<std::uint32_t>(id / vertices), copies);
+        const Vec3d p = periodic_turn(position[id % vertices], turns[id / vertices]);
         wheel.mesh.positions.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
     }
     for (std::size_t u : uses) wheel.welded_vertices += u > 1 ? 1 : 0;
     for (std::size_t id = 0; id < index.size(); ++id) {
         const std::size_t root = welds.find(id);
         if (root == id) continue;
-        const Vec3d own = periodic_turn_exact(position[id % vertices], static_cast<std::uint32_t>(id / vertices), copies);
+        const Vec3d own = periodic_turn(position[id % vertices], turns[id / vertices]);
         const Vec3f w = wheel.mesh.positions[index[root]];
         wheel.max_weld_shift = std::max(wheel.max_weld_shift, length(Vec3d{w.x, w.y, w.z} - own));
     }
+    // Rounding to float moves each coordinate by at most half an ulp of the largest one.
+    wheel.vertex_shift = std::max(std::sqrt(3.0) * 0x1p-24 * largest, wheel.max_weld_shift);
     wheel.copies_mesh.frame = sector.frame;
     wheel.copies_mesh.positions.reserve(copies * vertices);
     for (std::uint32_t k = 0; k < copies; ++k)
         for (std::size_t v = 0; v < vertices; ++v) {
-            const Vec3d p = periodic_turn_exact(position[v], k, copies);
+            const Vec3d p = periodic_turn(position[v], turns[k]);
             wheel.copies_mesh.positions.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
         }
     wheel.copies_mesh.hexes.reserve(copies * cells);

@@ -14,10 +14,12 @@
 //   copies  every copy with its own vertices, as a viewer that copies the sector N times has it:
 //           where copies meet, the two float images of a periodic boundary may miss each other by
 //           a rounding, as the fold's copies do.
-// Each welded vertex lies within max_weld_shift of its own copy's turned position.
+// Each welded vertex lies within max_weld_shift of its own copy's turned position, and every wheel
+// vertex within vertex_shift of its copy's exact turn (the rounding to float, or the weld).
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "format/geometry/cell_mesh.h"
 #include "format/geometry/periodic_fold.h"
@@ -31,6 +33,10 @@ struct PeriodicWheel {
     std::size_t sector_cells = 0;
     std::size_t welded_vertices = 0;  // wheel vertices that two or more copies share
     double max_weld_shift = 0;        // metres: the farthest a copy's vertex moved to its weld
+    // metres: max(√3·2⁻²⁴ of the largest coordinate, max_weld_shift), the most a wheel vertex lies
+    // from the sector's vertex turned exactly
+    double vertex_shift = 0;
+    std::vector<ExactTurn> turns;     // copy k's exact turn
 
     std::uint32_t wheel_cell(std::uint32_t sector_cell, std::uint32_t copy) const {
         return static_cast<std::uint32_t>(copy * sector_cells + sector_cell);

@@ -92,17 +92,11 @@ nlohmann::json run_oracle_pass(const SceneArchive& scene, const OraclePassConfig
     agreement.oracle_threads = config.threads;
     agreement.max_listed = config.max_listed;
     if (wheel) {
-        // How far a wheel vertex may lie from its copy's exact turn: the rounding to float (half an
-        // ulp per coordinate at the largest coordinate), or the weld that moved it, as measured.
-        double largest = 0;
-        for (const Vec3f& p : sector.positions)
-            largest = std::max({largest, std::hypot(double(p.x), double(p.y)), std::abs(double(p.z))});
-        agreement.wheel_rounding = std::max(std::sqrt(3.0) * 0x1p-24 * largest, wheel->max_weld_shift);
+        agreement.wheel_rounding = wheel->vertex_shift;
         agreement.wheel_miss_distance = [&](Vec3f p, std::uint32_t oracle_cell) {
-            const auto copy = static_cast<std::uint32_t>(oracle_cell / sector.hexes.size());
+            const std::size_t copy = oracle_cell / sector.hexes.size();
             const auto cell = static_cast<std::uint32_t>(oracle_cell % sector.hexes.size());
-            const Vec3d q = periodic_unturn_exact({p.x, p.y, p.z}, copy, wheel->copies);
-            return distance_outside(sector, cell, q);
+            return distance_outside(sector, cell, periodic_unturn(Vec3d{p.x, p.y, p.z}, wheel->turns[copy]));
         };
     }
     const auto points = draw_agreement_points(mesh, surface, agreement);

@@ -99,8 +99,8 @@ std::vector<double> probe_values(const SceneArchive& archive, const AxisFramePoi
     for (const SampledField& s : sampled) columns.push_back(s.values());
     const CellMeshView mesh = archive.mesh();
     const std::span<const PeriodicTurn> turns = archive.periodic_turns();
-    const auto copies = static_cast<std::uint32_t>(turns.size());
-    const bool periodic = copies != 0 && locations.copies.size() == locations.cells.size();
+    const std::vector<ExactTurn> exact = make_exact_turns(static_cast<std::uint32_t>(turns.size()));
+    const bool periodic = !turns.empty() && locations.copies.size() == locations.cells.size();
     const std::size_t n = std::min(points.size(), locations.cells.size());
     std::vector<double> values(n * fields.size());
     constexpr std::size_t kChunk = 4096;
@@ -111,12 +111,13 @@ std::vector<double> probe_values(const SceneArchive& archive, const AxisFramePoi
             // In copy k the point is turned back into the sector, and a world vector component
             // turned with the copy (SampledField's turn parts), as the renderers do.
             const Vec3f p = copy == 0 ? points[i] : periodic_unturn(points[i], turns[copy]);
-            const double a = copy == 0 ? 0.0 : periodic_turn_angle(copy, copies);
             for (std::size_t k = 0; k < columns.size(); ++k) {
                 double v = probe_one(mesh, columns[k], cell, p, locations.uvw[i], interpolation);
                 if (copy != 0 && sampled[k].turns_with_copy())
-                    v += (std::cos(a) - 1) * probe_one(mesh, sampled[k].turn_cos_part, cell, p, locations.uvw[i], interpolation) +
-                         std::sin(a) * probe_one(mesh, sampled[k].turn_sin_part, cell, p, locations.uvw[i], interpolation);
+                    v += (exact[copy].cos_turn - 1) *
+                             probe_one(mesh, sampled[k].turn_cos_part, cell, p, locations.uvw[i], interpolation) +
+                         exact[copy].sin_turn *
+                             probe_one(mesh, sampled[k].turn_sin_part, cell, p, locations.uvw[i], interpolation);
                 values[i * columns.size() + k] = v;
             }
         }

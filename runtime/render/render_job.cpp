@@ -75,10 +75,10 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
     const std::optional<GridView> grid = archive.grid(kind);
     const std::optional<BvhView> bvh = archive.bvh(kind);
     const std::span<const PeriodicTurn> turns = archive.periodic_turns();
-    const auto copies = static_cast<std::uint32_t>(turns.size());
+    const std::vector<ExactTurn> exact = make_exact_turns(static_cast<std::uint32_t>(turns.size()));
     const std::span<const float> values = field.values();
     const std::span<const float> cos_part = field.turn_cos_part, sin_part = field.turn_sin_part;
-    return [mesh, grid, bvh, turns, copies, values, cos_part, sin_part, interpolation, neighbours](
+    return [mesh, grid, bvh, turns, exact, values, cos_part, sin_part, interpolation, neighbours](
                const Vec3d& p_copy, SampleCounters& counters) -> std::optional<double> {
         LocateCounters work;
         const Vec3f pf{float(p_copy.x), float(p_copy.y), float(p_copy.z)};
@@ -90,18 +90,14 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
         counters.hint_copy = found.copy;
         counters.add(work);
         if (cell == kNoCell) return std::nullopt;
-        const Vec3d p = copies == 0 ? p_copy : periodic_unturn_exact(p_copy, found.copy, copies);
-        const Vec3f pf_sector = copies == 0 ? pf : periodic_unturn(pf, turns[found.copy]);
-        double turn_cos = 1, turn_sin = 0;
-        if (copies != 0) {
-            const double a = periodic_turn_angle(found.copy, copies);
-            turn_cos = std::cos(a);
-            turn_sin = std::sin(a);
-        }
+        const bool periodic = !exact.empty();
+        const ExactTurn turn = periodic ? exact[found.copy] : ExactTurn{};
+        const Vec3d p = periodic ? periodic_unturn(p_copy, turn) : p_copy;
+        const Vec3f pf_sector = periodic ? periodic_unturn(pf, turns[found.copy]) : pf;
         // copy k's value of one stored slot: the sector's, or a world component turned with the copy
         const auto value_at = [&](std::size_t i) {
             double v = values[i];
-            if (!cos_part.empty()) v += (turn_cos - 1) * double(cos_part[i]) + turn_sin * double(sin_part[i]);
+            if (!cos_part.empty()) v += (turn.cos_turn - 1) * double(cos_part[i]) + turn.sin_turn * double(sin_part[i]);
             return v;
         };
         const Hex& hex = mesh.hexes[cell];
@@ -130,7 +126,7 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
         for (int a = 0; a < 3; ++a) loc.uvw[a] = std::clamp(loc.uvw[a], 0.0, 1.0);
         if (counters.gradient_wanted) {
             counters.gradient = trilinear_gradient(corners, corner_values, loc.uvw);
-            if (copies != 0) counters.gradient = periodic_turn_exact(counters.gradient, found.copy, copies);
+            if (periodic) counters.gradient = periodic_turn(counters.gradient, turn);
         }
         // Shading takes the trilinear gradient whatever the interpolation (the shader does too).
         if (interpolation == Interpolation::kInverseDistance) return interpolate_inverse_distance(corners, corner_values, p);
