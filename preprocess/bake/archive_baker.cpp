@@ -439,20 +439,14 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
     // 0: a periodic sector is checked against the mesh before anything is built, and stored with
     // θ = 0 in the middle of the arc it leaves empty, so that it is centred on θ = π, where the
     // fold's copy 0 is (format/geometry/periodic_fold.h).
-    const std::uint32_t copies =
-        config.periodic == kPeriodicAuto ? declared_periodic_copies(input, config.axis) : config.periodic;
-    if (copies >= kPeriodicMinCopies) {
+    if (requested_copies(input, config.axis, config.periodic) != 0) {
         Step step(report, "periodicity", options.progress);
-        report.periodic = check_periodicity(input, config.axis, copies, config.periodic_tolerance);
-        report.periodic_source = config.periodic == kPeriodicAuto ? "the input" : "--periodic";
-        if (!report.periodic->ok())
-            throw InputError(subject, (config.periodic == kPeriodicAuto
-                                           ? "the input declares " + std::to_string(copies) +
-                                                 "-fold periodicity, which the mesh contradicts (--periodic none "
-                                                 "bakes it whole): "
-                                           : "--periodic " + std::to_string(copies) + ": ") +
-                                          report.periodic->problem);
-        contents.periodic_turns = make_periodic_turns(copies, report.periodic->reach);
+        const RequestedPeriodicity requested =
+            *requested_periodicity(input, config.axis, config.periodic, config.periodic_tolerance);
+        if (!requested.check.ok()) throw InputError(subject, requested.refusal());
+        report.periodic = requested.check;
+        report.periodic_source = requested.source();
+        contents.periodic_turns = make_periodic_turns(requested.check.copies, requested.check.reach);
     }
     {  // 1 and 2: the used vertices only, in the axis frame, float32.
         Step step(report, "mesh", options.progress);

@@ -197,21 +197,18 @@ int run_bake(const HexMesh& mesh, const std::string& input_text, const std::opti
     if (args.has("--dry-run")) {
         const MeshStatistics stats = compute_mesh_statistics(mesh, config.axis);
         // The periodicity a bake would fold by, checked as the bake checks it.
-        const std::uint32_t copies =
-            config.periodic == kPeriodicAuto ? declared_periodic_copies(mesh, config.axis) : config.periodic;
-        std::optional<PeriodicityCheck> periodic;
-        if (copies >= kPeriodicMinCopies) periodic = check_periodicity(mesh, config.axis, copies, config.periodic_tolerance);
+        const auto periodic = requested_periodicity(mesh, config.axis, config.periodic, config.periodic_tolerance);
         if (json) {
             nlohmann::json j = to_json(stats);
-            j["periodic"] = periodic ? periodic->to_json() : nlohmann::json(nullptr);
+            j["periodic"] = periodic ? periodic->check.to_json() : nlohmann::json(nullptr);
             out << j.dump(2) << "\n";
         } else {
             out << to_text(stats);
             if (periodic)
-                out << "periodic       " << (periodic->ok() ? periodic->summary() : "refused: " + periodic->problem) << "\n";
+                out << "periodic       "
+                    << (periodic->check.ok() ? periodic->check.summary() : "refused: " + periodic->check.problem) << "\n";
         }
-        if (periodic && !periodic->ok())
-            throw InputError(input_text, "--periodic " + std::to_string(copies) + ": " + periodic->problem);
+        if (periodic && !periodic->check.ok()) throw InputError(input_text, periodic->refusal());
         return kExitOk;
     }
     if (!output) return kExitOk;

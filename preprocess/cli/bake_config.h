@@ -12,12 +12,10 @@
 
 #include "format/geometry/axis_frame.h"
 #include "format/archive/structure_kind.h"  // StructureKind, structure_name, parse_structure_name
+#include "preprocess/periodic/periodicity_check.h"  // kPeriodicAuto, kPeriodicNone
 #include "preprocess/structures/structure_params.h"
 
 namespace cylacc {
-
-inline constexpr std::uint32_t kPeriodicAuto = 0;
-inline constexpr std::uint32_t kPeriodicNone = 1;
 
 struct BakeConfig {
     std::optional<std::string> input;              // a scene file may name its mesh

@@ -130,19 +130,9 @@ nlohmann::json PeriodicityCheck::to_json() const {
             {"problem", problem}};
 }
 
-double default_periodic_tolerance(const HexMesh& mesh, const AxisFrame& axis) {
-    double r_max = 0;
-    for (const Vec3d& v : mesh.vertices) {
-        const Vec3d q = axis.to_local(v);
-        r_max = std::max(r_max, std::hypot(q.x, q.y));
-    }
-    return 1e-6 * r_max;
-}
-
 PeriodicityCheck check_periodicity(const HexMesh& mesh, const AxisFrame& axis, std::uint32_t copies, double tolerance) {
     PeriodicityCheck out;
     out.copies = copies;
-    out.tolerance = tolerance > 0 ? tolerance : default_periodic_tolerance(mesh, axis);
     const double alpha = kTwoPi / copies;
     const std::string period = "360°/" + std::to_string(copies) + " = " + number_text(alpha * kDegrees, "%.6g") + "°";
 
@@ -152,6 +142,7 @@ PeriodicityCheck check_periodicity(const HexMesh& mesh, const AxisFrame& axis, s
         local[i] = axis.to_local(mesh.vertices[i]);
         r_max = std::max(r_max, std::hypot(local[i].x, local[i].y));
     }
+    out.tolerance = tolerance > 0 ? tolerance : kDefaultPeriodicTolerance * r_max;
     const EmptyArc arc = widest_empty_arc(local, mesh.hexes, r_max);
     if (!arc.any_vertex) {
         out.problem = "every vertex lies on the axis: there is no sector to fold";
@@ -250,6 +241,26 @@ PeriodicityCheck check_periodicity(const HexMesh& mesh, const AxisFrame& axis, s
                       " m (--periodic-tolerance)";
     }
     return out;
+}
+
+std::string RequestedPeriodicity::refusal() const {
+    const std::string n = std::to_string(check.copies);
+    return (declared_by_input ? "the input declares " + n +
+                                    "-fold periodicity, which the mesh contradicts (--periodic none bakes it whole): "
+                              : "--periodic " + n + ": ") +
+           check.problem;
+}
+
+std::uint32_t requested_copies(const HexMesh& mesh, const AxisFrame& axis, std::uint32_t periodic) {
+    const std::uint32_t copies = periodic == kPeriodicAuto ? declared_periodic_copies(mesh, axis) : periodic;
+    return copies >= kPeriodicMinCopies ? copies : 0;
+}
+
+std::optional<RequestedPeriodicity> requested_periodicity(const HexMesh& mesh, const AxisFrame& axis,
+                                                         std::uint32_t periodic, double tolerance) {
+    const std::uint32_t copies = requested_copies(mesh, axis, periodic);
+    if (copies == 0) return std::nullopt;
+    return RequestedPeriodicity{check_periodicity(mesh, axis, copies, tolerance), periodic == kPeriodicAuto};
 }
 
 std::uint32_t declared_periodic_copies(const HexMesh& mesh, const AxisFrame& axis) {

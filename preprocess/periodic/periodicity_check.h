@@ -15,6 +15,7 @@
 // mismatch above the tolerance. Either is refused with one line naming the worst place.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -44,14 +45,34 @@ struct PeriodicityCheck {
     nlohmann::json to_json() const;
 };
 
-// The default tolerance: 1e-6 of the largest radius of the mesh (float32 input files, as
+// The default tolerance, as a share of the largest radius of the mesh (float32 input files, as
 // OpenFOAM's foamToVTK writes, round vertices to about 6e-8 of it).
-double default_periodic_tolerance(const HexMesh& mesh, const AxisFrame& axis);
+inline constexpr double kDefaultPeriodicTolerance = 1e-6;
 
 // Checks `mesh` (world coordinates, double) for an N-fold periodicity about `axis`'s e3.
-// `tolerance` ≤ 0 takes default_periodic_tolerance.
+// `tolerance` ≤ 0 takes kDefaultPeriodicTolerance of the largest radius.
 PeriodicityCheck check_periodicity(const HexMesh& mesh, const AxisFrame& axis, std::uint32_t copies,
                                    double tolerance = 0);
+
+// What --periodic (BakeConfig::periodic) asks for besides a copy count N ≥ 2: fold as the input
+// declares (declared_periodic_copies), or never.
+inline constexpr std::uint32_t kPeriodicAuto = 0;
+inline constexpr std::uint32_t kPeriodicNone = 1;
+
+// The periodicity a bake (or its dry run) folds by: `periodic` (N, kPeriodicAuto, kPeriodicNone)
+// resolved against what the mesh declares, and checked against the mesh.
+struct RequestedPeriodicity {
+    PeriodicityCheck check;
+    bool declared_by_input = false;  // kPeriodicAuto took the input's declaration
+    std::string source() const { return declared_by_input ? "the input" : "--periodic"; }
+    // Why a bake refuses it (check.problem with who declared what), for one error line.
+    std::string refusal() const;
+};
+// The copies `periodic` asks to fold by: N, the input's declaration for kPeriodicAuto, or 0 (none).
+std::uint32_t requested_copies(const HexMesh& mesh, const AxisFrame& axis, std::uint32_t periodic);
+// nullopt when nothing is to be folded.
+std::optional<RequestedPeriodicity> requested_periodicity(const HexMesh& mesh, const AxisFrame& axis,
+                                                         std::uint32_t periodic, double tolerance);
 
 // The copies the input declares (a DeclaredPeriodicity that is a rotation about `axis`'s e3 by
 // 2π/N, N ≥ 2, about a point on the axis), or 0 when it declares none that fits.
