@@ -24,6 +24,23 @@ nlohmann::json sidecar(const std::string& name) {
     return nlohmann::json::parse(slurp(solver_fixture(name + ".json")));
 }
 
+// Renders `archive` with `options` (field, frame, interpolation) and checks that the render's value
+// range is that of `values`, as VTK's reader read them; returns the render report.
+nlohmann::json check_render_range(const std::filesystem::path& archive, const std::filesystem::path& dir,
+                                  const std::string& options, const std::vector<float>& values) {
+    const auto report = dir / "render.json";
+    const auto render = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "r.exr") + " --png " +
+                                              shell_quote(dir / "r.png") + " --json " + shell_quote(report) +
+                                              " --size 48x32 " + options);
+    INFO(render.err);
+    REQUIRE(render.exit_code == 0);
+    CHECK(slurp(dir / "r.png").substr(1, 3) == "PNG");
+    const auto r = nlohmann::json::parse(slurp(report));
+    CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
+    CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
+    return r;
+}
+
 // Bakes `name`, validates it with --exact --oracle 10000, renders `field` at `frame` and checks
 // that the render's value range is the range of that frame's values as VTK's reader read them.
 void bake_validate_render(const std::string& name, const std::string& field, std::size_t frame,
@@ -46,19 +63,10 @@ void bake_validate_render(const std::string& name, const std::string& field, std
         CHECK(s["surface_mismatches"] == 0);
     }
 
-    const auto report = dir / "render.json";
-    const auto render = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "r.exr") + " --png " +
-                                              shell_quote(dir / "r.png") + " --json " + shell_quote(report) +
-                                              " --size 48x32 --field " + field + " --frame " + std::to_string(frame));
-    INFO(render.err);
-    REQUIRE(render.exit_code == 0);
-    CHECK(slurp(dir / "r.png").substr(1, 3) == "PNG");
-    const auto r = nlohmann::json::parse(slurp(report));
+    const auto values = sidecar(sidecar_name.empty() ? name : sidecar_name)["fields"][field][frame].get<std::vector<float>>();
+    const auto r = check_render_range(archive, dir.path, "--field " + field + " --frame " + std::to_string(frame), values);
     CHECK(r["field"] == field);
     CHECK(r["frame"] == frame);
-    const auto values = sidecar(sidecar_name.empty() ? name : sidecar_name)["fields"][field][frame].get<std::vector<float>>();
-    CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
-    CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
 }
 
 }  // namespace
@@ -134,15 +142,8 @@ TEST_CASE("a CGNS file's cell-centred solution and its vector bake, validate and
     CHECK(validate.exit_code == 0);
 
     // Piecewise constant, the render's range is that of the cell values VTK's reader read.
-    const auto values = sidecar(name)["fields"]["Pressure"][1].get<std::vector<float>>();
-    const auto report = dir / "p.json";
-    const auto render = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "p.exr") + " --json " +
-                                              shell_quote(report) + " --size 48x32 --field Pressure --frame 1 --interpolation constant");
-    INFO(render.err);
-    REQUIRE(render.exit_code == 0);
-    const auto r = nlohmann::json::parse(slurp(report));
-    CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
-    CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
+    check_render_range(archive, dir.path, "--field Pressure --frame 1 --interpolation constant",
+                       sidecar(name)["fields"]["Pressure"][1].get<std::vector<float>>());
     const auto radial = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "u.exr") +
                                               " --size 48x32 --field Velocity:radial --interpolation constant");
     INFO(radial.err);
@@ -193,15 +194,8 @@ TEST_CASE("a CGNS file from ParaView's writer bakes, validates and renders its c
     CHECK(v["ok"] == true);
     CHECK(v["details"]["exact"]["violations"] == 0);
 
-    const auto values = sidecar(name)["fields"]["Pressure"][0].get<std::vector<float>>();
-    const auto report = dir / "p.json";
-    const auto render = run_tool(kRender, shell_quote(archive) + " -o " + shell_quote(dir / "p.exr") + " --json " +
-                                              shell_quote(report) + " --size 48x32 --field Pressure --interpolation constant");
-    INFO(render.err);
-    REQUIRE(render.exit_code == 0);
-    const auto r = nlohmann::json::parse(slurp(report));
-    CHECK(r["range"][0].get<float>() == *std::min_element(values.begin(), values.end()));
-    CHECK(r["range"][1].get<float>() == *std::max_element(values.begin(), values.end()));
+    check_render_range(archive, dir.path, "--field Pressure --interpolation constant",
+                       sidecar(name)["fields"]["Pressure"][0].get<std::vector<float>>());
 }
 
 TEST_CASE("cylacc-bake --export-mesh of a VTKHDF file writes its point and cell fields, vectors included") {
