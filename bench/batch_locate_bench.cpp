@@ -35,7 +35,7 @@ int run(const ParsedArgs& args) {
     // Converted into the axis frame before the clock starts: the baseline is the location alone.
     const std::vector<Vec3d> world = read_points(args.positionals()[1]);
     const AxisFramePoints view(archive, world);
-    std::vector<Vec3f> points(view.size());
+    std::vector<SplitPoint> points(view.size());
     for (std::size_t i = 0; i < points.size(); ++i) points[i] = view[i];
     std::optional<StructureKind> requested;
     if (args.has("--structure")) requested = named_value(args.text("--structure"), kAllStructures, structure_name);

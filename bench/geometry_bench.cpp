@@ -200,7 +200,7 @@ std::vector<Vec3f> mixed_points(const bench::PreparedPart& part, std::size_t cou
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (i % 2 == 0) {
             const std::size_t c = std::min(cells.hexes.size() - 1, std::size_t(unit(rng) * double(cells.hexes.size())));
-            const auto corners = cell_corners(cells, c);
+            const auto corners = stored_corners(cells, c);
             const double u = unit(rng), v = unit(rng), w = unit(rng);
             Vec3d p{};
             for (int k = 0; k < 8; ++k) {

@@ -46,6 +46,7 @@ std::span<const FindingCode> content_finding_codes() {
         FindingCode{"K062", Severity::kError, kContent, "cell neighbours malformed"},                // R
         FindingCode{"K063", Severity::kError, kContent, "cell neighbours differ from the mesh's shared faces"},
         FindingCode{"K064", Severity::kError, kContent, "periodic turns malformed"},                 // R
+        FindingCode{"K065", Severity::kError, kContent, "position residuals malformed"},             // R
     };
     return kCodes;
 }

@@ -201,6 +201,7 @@ void SceneArchive::index(ValidationReport& report, const ContentChecks& checks) 
     index_cell_bounds(report, checks);
     index_cell_neighbours(report, checks);
     index_periodic_turns(report, checks);
+    index_position_residuals(report);
     index_fields(report, checks);
     index_structures(report, checks);
     index_cold_extras(report, checks);
@@ -413,6 +414,39 @@ void SceneArchive::index_periodic_turns(ValidationReport& report, const ContentC
         }
     }
     periodic_turns_ = turns;
+}
+
+// K065: one residual per position, each finite and at most half the float32 spacing at its
+// position (what split_point gives), and no periodic turns beside them (the fold turns points
+// in float32, which two-float positions would outrun). Checked whatever the options skip: the
+// predicate reads a residual for every corner it reads.
+void SceneArchive::index_position_residuals(ValidationReport& report) {
+    const Archive& a = archive_;
+    const auto s = a.find(SectionKind::kPositionResiduals);
+    if (!s) return;
+    const std::span<const Vec3f> residuals = a.view<Vec3f>(*s);
+    if (residuals.size() != mesh_.positions.size()) {
+        add_content_finding(report, "K065", label(a, *s) + ": " + num(residuals.size()) + " residuals for " +
+                                                num(mesh_.positions.size()) + " positions", *s);
+        return;
+    }
+    if (!periodic_turns_.empty()) {
+        add_content_finding(report, "K065", label(a, *s) + ": two-float positions in a periodic archive", *s);
+        return;
+    }
+    for (std::size_t v = 0; v < residuals.size(); ++v) {
+        const Vec3f hi = mesh_.positions[v], lo = residuals[v];
+        for (int k = 0; k < 3; ++k) {
+            const double h = std::abs(double(hi[k]));
+            const double half_spacing = 0.5 * (double(std::nextafter(float(h), INFINITY)) - h);
+            if (std::abs(double(lo[k])) <= half_spacing) continue;  // false for a NaN or an infinity too
+            add_content_finding(report, "K065", label(a, *s) + ": vertex " + num(v) + " has residual " +
+                                                    std::to_string(lo[k]) + " on coordinate " + num(std::uint64_t(k)) +
+                                                    ", beyond half the float32 spacing at " + std::to_string(hi[k]), *s);
+            return;
+        }
+    }
+    mesh_.residuals = residuals;
 }
 
 // K060, K061: the bake metadata and the boundary surface, cold extras checked when present.

@@ -18,6 +18,7 @@ enum class SectionKind : std::uint32_t {
     kHexes = 0x0011,            // 8 u32 vertex indices per cell, VTK order
     kCellNeighbours = 0x0012,   // 6 u32 per cell: the cell across each face (format/geometry/cell_neighbours.h)
     kPeriodicTurns = 0x0013,    // one turn per copy of an N-fold periodic sector (format/geometry/periodic_fold.h); 1.3
+    kPositionResiduals = 0x0014,  // float32 x,y,z per vertex: position − (float)position, two-float positions; 1.4
     kCellAabbs = 0x0020,        // per cell: Cartesian box, float32 lo[3], hi[3]
     kCellCylBoxes = 0x0021,     // per box: cylindrical box, cell index, flags; seam cells twice
     kFieldValues = 0x0030,      // float32 per vertex of one (field, frame)

@@ -2,6 +2,15 @@
 // The geometry as the archive stores it and every point query reads it: float32 positions in
 // the axis frame and hexahedra in VTK order. Point location, bounds and the shaders all work
 // on these positions, so the cell a query tests is exactly the cell the GPU tests.
+//
+// Two-float positions (docs/DESIGN.md §1.7): a mesh whose cells float32 cannot resolve where
+// they lie (wall cells of 10⁻⁹ m at 0.1 m from the axis, or of aspect ratio beyond float's
+// reach) also stores each position's residual, lo = fl(x − hi) beside hi = fl(x), so that
+// hi + lo holds x to about 2^-48 of its size, and the predicate runs in double on hi + lo
+// (format/geometry/locate.h). The structures and the renderer's rays keep working on hi.
+// No residuals: hi is the position.
+#include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -17,15 +26,48 @@ struct CellMeshView {
     AxisFrame frame;
     std::span<const Vec3f> positions;
     std::span<const Hex> hexes;
+    std::span<const Vec3f> residuals;  // one per position for two-float positions; empty otherwise
+
+    bool two_float() const { return !residuals.empty(); }
 };
 
 struct CellMesh {
     AxisFrame frame;
     std::vector<Vec3f> positions;
     std::vector<Hex> hexes;
+    std::vector<Vec3f> residuals;
 
-    CellMeshView view() const { return {frame, positions, hexes}; }
+    CellMeshView view() const { return {frame, positions, hexes, residuals}; }
     friend bool operator==(const CellMesh&, const CellMesh&) = default;
 };
+
+// A position or a point in two floats: hi the nearest float32, lo the nearest float32 to what
+// is left (zero when hi is exact). hi + lo, taken in double, is exact.
+struct SplitPoint {
+    Vec3f hi;
+    Vec3f lo;
+};
+
+inline SplitPoint split_point(Vec3d x) {
+    const Vec3f hi{static_cast<float>(x.x), static_cast<float>(x.y), static_cast<float>(x.z)};
+    return {hi, {static_cast<float>(x.x - double(hi.x)), static_cast<float>(x.y - double(hi.y)),
+                 static_cast<float>(x.z - double(hi.z))}};
+}
+
+inline Vec3d joined(Vec3f hi, Vec3f lo) {
+    return {double(hi.x) + double(lo.x), double(hi.y) + double(lo.y), double(hi.z) + double(lo.z)};
+}
+
+// Vertex v as stored, exactly, in double: hi, plus its residual for two-float positions. The
+// caller checks v against the positions (and an archive's reader the residuals' count).
+inline Vec3d stored_position(const CellMeshView& mesh, std::uint32_t v) {
+    return joined(mesh.positions[v], mesh.two_float() ? mesh.residuals[v] : Vec3f{});
+}
+
+inline std::array<Vec3d, 8> stored_corners(const CellMeshView& mesh, std::size_t cell) {
+    std::array<Vec3d, 8> out;
+    for (std::size_t k = 0; k < 8; ++k) out[k] = stored_position(mesh, mesh.hexes[cell][k]);
+    return out;
+}
 
 }  // namespace cylacc

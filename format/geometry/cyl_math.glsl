@@ -62,6 +62,12 @@ CYL_CONST float kHexPolishStepF = 0.25f * kHexTauF;
 CYL_CONST int kHexPinnedStepsF = 2;
 CYL_CONST float kHexContractionF = 0.5f;
 CYL_CONST int kHexHullIterationF = 6;
+// Two-float positions (hi + lo, format/geometry/cell_mesh.h): the predicate runs in double with
+// these tolerances, powers of two that float holds exactly (hex_predicate.h says why they are
+// wider than the double oracle's). The other parameters are the float predicate's.
+CYL_CONST float kHexTauTwoFloat = 9.5367431640625e-7f;          // 2^-20, parametric
+CYL_CONST float kHexConvergeTwoFloat = 9.094947017729282e-13f;  // 2^-40, relative to the cell's extent
+CYL_CONST int kHexMaxIterationsTwoFloat = 32;
 
 // How a predicate call ended (HexOutcome in hex_predicate.h; the shaders' HexLocation.outcome).
 CYL_CONST int kHexOutcomeInside = 0;

@@ -32,17 +32,25 @@ float round_up(double x) {
     return f;
 }
 
-CellErrorScale cell_error_scale(const std::array<Vec3d, 8>& corners) {
+CellErrorScale cell_error_scale(const std::array<Vec3d, 8>& corners, bool two_float) {
     std::array<double, 3> longest{0, 0, 0};
     for (int e = 0; e < 12; ++e) {
         const double len = length(corners[kHexEdges[e][1]] - corners[kHexEdges[e][0]]);
         longest[kEdgeDirection[e]] = std::max(longest[kEdgeDirection[e]], len);
     }
-    return {longest[0] + longest[1] + longest[2], longest_side(corner_box(corners))};
+    CellErrorScale scale{longest[0] + longest[1] + longest[2], longest_side(corner_box(corners))};
+    if (two_float) {
+        double largest = 0;
+        for (const Vec3d& c : corners) largest = std::max({largest, std::abs(c.x), std::abs(c.y), std::abs(c.z)});
+        scale.point_spacing = 0x1p-23 * (largest + scale.extent);
+    }
+    return scale;
 }
 
-double accepted_distance(const CellErrorScale& scale) {
-    using Traits = HexPredicateTraits<float>;
+namespace {
+
+template <class Traits>
+double accepted_distance_of(const CellErrorScale& scale) {
     const double tau = Traits::kTau;
     const double eps = Traits::kConverge;
     const double u = Traits::kUnitRoundoff;
@@ -51,10 +59,18 @@ double accepted_distance(const CellErrorScale& scale) {
     return 1.01 * (parametric + physical);
 }
 
+}  // namespace
+
+double accepted_distance(const CellErrorScale& scale) {
+    return scale.point_spacing > 0 ? accepted_distance_of<TwoFloatPredicateTraits>(scale)
+                                   : accepted_distance_of<HexPredicateTraits<float>>(scale);
+}
+
 CellBounds<float> store_cell_bounds(const CellBounds<double>& exact, const CellErrorScale& scale) {
     CellBounds<float> out;
     out.flags = exact.flags & static_cast<std::uint8_t>(kCellOnAxis | kCellInverted | kCellDegenerate);
-    const double d = accepted_distance(scale);
+    // Step 7: a point given in double reaches the structures as its nearest float.
+    const double d = accepted_distance(scale) + 0.51 * std::sqrt(3.0) * scale.point_spacing;
     const CylBoxD& first = exact.cyl[0];
     const double r_max_exact = exact.cyl_count == 2 ? std::max(first.r_max, exact.cyl[1].r_max) : first.r_max;
     const double slack = kDoubleSlack * (r_max_exact + scale.extent);

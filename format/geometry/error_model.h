@@ -32,6 +32,12 @@
 //    r_min = 0 and the full circle [0, kCylTwoPiF]. The flags kCellOnAxis, kCellInverted and
 //    kCellDegenerate describe the exact cell and are copied; kCellCrossesSeam describes the
 //    stored boxes.
+// 7. Two-float positions (format/geometry/cell_mesh.h). The corners are hi + lo, exact in double,
+//    and the predicate runs in double (TwoFloatPredicateTraits: τ = 2^-20, ε = 2^-40, u = 2^-53)
+//    on them and on the point's hi + lo: steps 1 and 2 hold with those constants. The structures
+//    see the point's hi alone, at most σ/2 per coordinate from the point, σ = point_spacing
+//    (a point given in float32 has lo = 0 and is exact; one given in double is not): the stored
+//    boxes are grown by √3·σ/2 more (store_cell_bounds).
 #include <array>
 
 #include "format/geometry/cell_bounds.h"
@@ -43,6 +49,10 @@ namespace cylacc {
 struct CellErrorScale {
     double edge_sum = 0;  // L_u + L_v + L_w
     double extent = 0;    // S, the largest extent of the corners' AABB
+    // Two-float positions (format/geometry/cell_mesh.h): 2^-23 · (max |corner coordinate| + S), at
+    // least the float32 spacing of every coordinate within S of the cell. 0 for positions stored
+    // as float32 alone, whose predicate runs in float. Step 7 says what it changes.
+    double point_spacing = 0;
 };
 
 // Largest |coordinate| a stored position may have (in the axis frame). The float predicate
@@ -54,7 +64,8 @@ inline constexpr double kMaxCoordinate = 0x1p40;
 // Relative error of the double computations of the exact bounds (step 5).
 inline constexpr double kDoubleSlack = 1e-13;
 
-CellErrorScale cell_error_scale(const std::array<Vec3d, 8>& corners);
+// two_float: the cell's positions are stored as hi + lo (step 7).
+CellErrorScale cell_error_scale(const std::array<Vec3d, 8>& corners, bool two_float = false);
 
 // d of step 2: every point the float predicate accepts lies within this distance of the cell.
 double accepted_distance(const CellErrorScale& scale);

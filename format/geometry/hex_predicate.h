@@ -67,6 +67,12 @@
 //           τ = 2^-14 ≈ 6.1e-5 leaves a factor 6 and costs bounds of ≈ 2e-4 of the cell size.
 //           The rounding floor itself grows as 12u·S/t: ≲ 1e-4 at aspect 150.
 //   double: the same reasoning at 2^-53: ε = 2^-40 ≈ 9e-13, τ = 2^-30 ≈ 9.3e-10.
+//   two-float: cells with two-float positions (format/geometry/cell_mesh.h) run the algorithm
+//           in double on corners and point taken as hi + lo, with TwoFloatPredicateTraits. They
+//           are there for wall cells, 10⁻⁹ m thick beside extents of 10⁻³–10⁻² m: aspect ratios
+//           S/t up to ~10⁷, where float's floor 12u·S/t exceeds 1 and even the double oracle's
+//           τ = 2^-30 is below the double floor (≈ 1e-8 at S/t = 2^23). τ = 2^-20 ≈ 9.5e-7
+//           leaves a factor 85 there and costs bounds of ≈ 3e-6 of the cell size; ε = 2^-40.
 // 24 (float) and 32 (double) iterations: from the centre, Newton on valid cells converges in
 // 2–5 (tests/bounds prints the histogram); the rest is room for curved cells and halvings.
 #include <array>
@@ -111,6 +117,17 @@ struct HexPredicateTraits<double> {
     static constexpr int kHullIteration = glsl::kHexHullIterationF;
     static constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
 };
+
+// The predicate of cells with two-float positions: double arithmetic, the tolerances of the
+// header's "two-float" paragraph (shaders/hex_predicate.glsl runs the same in double).
+struct TwoFloatPredicateTraits : HexPredicateTraits<double> {
+    static constexpr double kTau = glsl::kHexTauTwoFloat;
+    static constexpr double kConverge = glsl::kHexConvergeTwoFloat;
+    static constexpr int kMaxIterations = glsl::kHexMaxIterationsTwoFloat;
+    static constexpr double kRejectMargin = 6 * kTau + 2 * kConverge;
+    static constexpr double kPolishStep = kTau / 4;
+};
+static_assert(TwoFloatPredicateTraits::kClampMargin == HexPredicateTraits<double>::kClampMargin);
 
 // How a call ended. Values shared with the shaders (format/geometry/cyl_math.glsl).
 enum class HexOutcome : int {
@@ -256,9 +273,9 @@ Vec3<T> direction_estimate(const std::array<Vec3<T>, 8>& c, Vec3<T> p) {
 
 }  // namespace hex_detail
 
-template <class T>
+// Traits: HexPredicateTraits<T>, or for T = double TwoFloatPredicateTraits (two-float positions).
+template <class T, class Traits = HexPredicateTraits<T>>
 HexLocation<T> locate_in_hex(const std::array<Vec3<T>, 8>& corners, Vec3<T> p, HexMode mode = HexMode::kBoxReject) {
-    using Traits = HexPredicateTraits<T>;
     HexLocation<T> out;
 
     // 1. Quick reject against the grown corner box.

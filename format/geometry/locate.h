@@ -18,6 +18,7 @@
 #include <optional>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "format/geometry/bvh_layout.h"
@@ -101,13 +102,56 @@ inline bool load_cell_corners(const CellMeshView& mesh, std::uint32_t cell, std:
     return true;
 }
 
-// One predicate call on mesh cell `cell`, counted; nullopt for an index out of range.
+// The residuals of mesh cell `cell`'s corners (two-float positions); false (counted) for an
+// index beyond them. Call after load_cell_corners passed.
+inline bool load_cell_residuals(const CellMeshView& mesh, std::uint32_t cell, std::array<Vec3f, 8>& residuals,
+                                LocateCounters& c) {
+    const Hex& hex = mesh.hexes[cell];
+    for (int k = 0; k < 8; ++k) {
+        const std::uint32_t v = hex[static_cast<std::size_t>(k)];
+        if (v >= mesh.residuals.size()) {
+            ++c.invalid_references;
+            return false;
+        }
+        residuals[static_cast<std::size_t>(k)] = mesh.residuals[v];
+    }
+    return true;
+}
+
+// Mesh cell `cell`'s corners as hi + lo in double (exact), two-float positions; false (counted)
+// for an index out of range.
+inline bool load_two_float_corners(const CellMeshView& mesh, std::uint32_t cell, std::array<Vec3d, 8>& corners,
+                               LocateCounters& c) {
+    std::array<Vec3f, 8> hi, lo;
+    if (!load_cell_corners(mesh, cell, hi, c) || !load_cell_residuals(mesh, cell, lo, c)) return false;
+    for (std::size_t k = 0; k < 8; ++k) corners[k] = joined(hi[k], lo[k]);
+    return true;
+}
+
+// A verdict of the two-float predicate (double) as the float predicate's callers take it.
+inline HexLocation<float> narrowed(const HexLocation<double>& d) {
+    return {d.inside, d.converged, d.outcome, d.iterations,
+            {static_cast<float>(d.uvw.x), static_cast<float>(d.uvw.y), static_cast<float>(d.uvw.z)}};
+}
+
+// One predicate call on mesh cell `cell`, counted; nullopt for an index out of range. With
+// two-float positions the call runs in double on the corners' hi + lo and the point p + p_residual
+// (TwoFloatPredicateTraits); otherwise in float on p, and p_residual is not read.
 inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p,
-                                                             LocateCounters& c, HexMode mode = HexMode::kBoxReject) {
-    std::array<Vec3f, 8> corners;
-    if (!load_cell_corners(mesh, cell, corners, c)) return std::nullopt;
-    ++c.cells_tested;
-    const HexLocation<float> loc = locate_in_hex(corners, p, mode);
+                                                             LocateCounters& c, HexMode mode = HexMode::kBoxReject,
+                                                             Vec3f p_residual = {}) {
+    HexLocation<float> loc;
+    if (mesh.two_float()) {
+        std::array<Vec3d, 8> corners;
+        if (!load_two_float_corners(mesh, cell, corners, c)) return std::nullopt;
+        ++c.cells_tested;
+        loc = narrowed(locate_in_hex<double, TwoFloatPredicateTraits>(corners, joined(p, p_residual), mode));
+    } else {
+        std::array<Vec3f, 8> corners;
+        if (!load_cell_corners(mesh, cell, corners, c)) return std::nullopt;
+        ++c.cells_tested;
+        loc = locate_in_hex(corners, p, mode);
+    }
     switch (loc.outcome) {
         case HexOutcome::kInside: ++c.cells_inside; break;
         case HexOutcome::kOutsideBox: ++c.cells_outside_box; break;
@@ -118,10 +162,25 @@ inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView&
     return loc;
 }
 
+// The walk's estimate of p + p_residual in mesh cell `cell` (hex_detail::direction_estimate, in
+// double for two-float positions); the centre for an index out of range.
+inline Vec3f locate_estimate_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c,
+                                Vec3f p_residual = {}) {
+    if (mesh.two_float()) {
+        std::array<Vec3d, 8> corners;
+        if (!load_two_float_corners(mesh, cell, corners, c)) return {0.5f, 0.5f, 0.5f};
+        const Vec3d e = hex_detail::direction_estimate(corners, joined(p, p_residual));
+        return {static_cast<float>(e.x), static_cast<float>(e.y), static_cast<float>(e.z)};
+    }
+    std::array<Vec3f, 8> corners;
+    if (!load_cell_corners(mesh, cell, corners, c)) return {0.5f, 0.5f, 0.5f};
+    return hex_detail::direction_estimate(corners, p);
+}
+
 // With `uvw`, a cell that contains p leaves the predicate's parametric coordinates there.
 inline bool locate_test_cell(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c,
-                             Vec3f* uvw = nullptr) {
-    const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh, cell, p, c);
+                             Vec3f* uvw = nullptr, Vec3f p_residual = {}) {
+    const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh, cell, p, c, HexMode::kBoxReject, p_residual);
     if (!loc || !loc->inside) return false;
     if (uvw) *uvw = loc->uvw;
     return true;
@@ -142,8 +201,9 @@ inline std::uint32_t locate_brute_force(const CellMeshView& mesh, Vec3f p, Locat
 // Grid: the one leaf holding p, its cells in ascending order, so the answer is the
 // lowest-numbered containing cell, as brute force gives. With `uvw`, the found cell's parametric
 // coordinates of p (those the predicate accepted p at) go there, as for every locate below.
+// p_residual: the rest of a point given in double (split_point), read with two-float positions only.
 inline std::uint32_t locate(const GridView& grid, const CellMeshView& mesh, Vec3f p, LocateCounters& c,
-                            Vec3f* uvw = nullptr) {
+                            Vec3f* uvw = nullptr, Vec3f p_residual = {}) {
     ++c.queries;
     const std::uint32_t leaf = grid_find_leaf(grid, structure_coordinates(grid.header.space, p));
     if (leaf == kNoGridLeaf) return kNoCell;
@@ -153,7 +213,7 @@ inline std::uint32_t locate(const GridView& grid, const CellMeshView& mesh, Vec3
         return kNoCell;
     }
     for (std::uint32_t i = range.start; i < range.end; ++i) {
-        if (locate_test_cell(mesh, grid.refs[i], p, c, uvw)) {
+        if (locate_test_cell(mesh, grid.refs[i], p, c, uvw, p_residual)) {
             ++c.found;
             return grid.refs[i];
         }
@@ -171,8 +231,9 @@ class BvhTraversal {
     using vec3 = Vec3f;
 
   public:
-    BvhTraversal(const BvhView& bvh, const CellMeshView& mesh, LocateCounters& counters, Vec3f* uvw)
-        : bvh_(bvh), mesh_(mesh), counters_(counters), uvw_(uvw) {}
+    BvhTraversal(const BvhView& bvh, const CellMeshView& mesh, LocateCounters& counters, Vec3f* uvw,
+                 Vec3f p_residual)
+        : bvh_(bvh), mesh_(mesh), counters_(counters), uvw_(uvw), p_residual_(p_residual) {}
 
 #include "format/geometry/bvh_traversal.glsl"
 
@@ -183,7 +244,7 @@ class BvhTraversal {
     BvhNode bvh_node(uint i) const { return bvh_.nodes[i]; }
     uint64_t bvh_ref_count() const { return bvh_.refs.size(); }
     uint bvh_ref(uint i) const { return bvh_.refs[i]; }
-    bool mesh_test_cell(uint cell, vec3 p) { return locate_test_cell(mesh_, cell, p, counters_, uvw_); }
+    bool mesh_test_cell(uint cell, vec3 p) { return locate_test_cell(mesh_, cell, p, counters_, uvw_, p_residual_); }
     void count_step() {}  // the CPU has no per-pass loop budget
     void count_internal_node() { ++counters_.internal_nodes_visited; }
     void count_leaf_node() { ++counters_.leaf_nodes_visited; }
@@ -193,6 +254,7 @@ class BvhTraversal {
     const CellMeshView& mesh_;
     LocateCounters& counters_;
     Vec3f* uvw_;
+    Vec3f p_residual_;
 };
 
 }  // namespace locate_detail
@@ -200,10 +262,10 @@ class BvhTraversal {
 // BVH: format/geometry/bvh_traversal.glsl, depth-first, left child first, stopping at the first cell
 // that contains p.
 inline std::uint32_t locate(const BvhView& bvh, const CellMeshView& mesh, Vec3f p, LocateCounters& c,
-                            Vec3f* uvw = nullptr) {
+                            Vec3f* uvw = nullptr, Vec3f p_residual = {}) {
     ++c.queries;
     const Vec3f q = structure_coordinates(bvh.header.space, p);
-    const std::uint32_t cell = locate_detail::BvhTraversal(bvh, mesh, c, uvw).bvh_locate(p, q);
+    const std::uint32_t cell = locate_detail::BvhTraversal(bvh, mesh, c, uvw, p_residual).bvh_locate(p, q);
     if (cell != kNoCell) ++c.found;
     return cell;
 }
@@ -218,24 +280,21 @@ class HintedWalk {
 
   public:
     HintedWalk(const CellMeshView& mesh, std::span<const std::uint32_t> neighbours, LocateCounters& counters,
-               Vec3f* uvw)
-        : mesh_(mesh), neighbours_(neighbours), counters_(counters), uvw_(uvw) {}
+               Vec3f* uvw, Vec3f p_residual = {})
+        : mesh_(mesh), neighbours_(neighbours), counters_(counters), uvw_(uvw), p_residual_(p_residual) {}
 
 #include "format/geometry/hinted_walk.glsl"
 
   private:
     uint walk_test_cell(uint cell, vec3 p) {
-        const std::optional<HexLocation<float>> loc = locate_test_cell_at(mesh_, cell, p, counters_, HexMode::kWalk);
+        const std::optional<HexLocation<float>> loc =
+            locate_test_cell_at(mesh_, cell, p, counters_, HexMode::kWalk, p_residual_);
         if (!loc) return gpu::kWalkLost;
         if (!loc->inside) return gpu::hex_exit_face(loc->uvw);
         if (uvw_) *uvw_ = loc->uvw;
         return gpu::kWalkInside;
     }
-    vec3 walk_estimate(uint cell, vec3 p) {
-        std::array<Vec3f, 8> corners;
-        if (!load_cell_corners(mesh_, cell, corners, counters_)) return {0.5f, 0.5f, 0.5f};
-        return hex_detail::direction_estimate(corners, p);
-    }
+    vec3 walk_estimate(uint cell, vec3 p) { return locate_estimate_at(mesh_, cell, p, counters_, p_residual_); }
     uint cell_neighbour(uint cell, uint face) {
         const std::uint64_t entry = std::uint64_t{cell} * kHexFaceCount + face;
         if (entry >= neighbours_.size()) {
@@ -253,6 +312,7 @@ class HintedWalk {
     std::span<const std::uint32_t> neighbours_;
     LocateCounters& counters_;
     Vec3f* uvw_;
+    Vec3f p_residual_;
 };
 
 }  // namespace locate_detail
@@ -263,10 +323,11 @@ class HintedWalk {
 // nodes visited included. View is a GridView or a BvhView.
 template <class View>
 std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::span<const std::uint32_t> neighbours,
-                            Vec3f p, std::uint32_t hint, LocateCounters& c, Vec3f* uvw = nullptr) {
+                            Vec3f p, std::uint32_t hint, LocateCounters& c, Vec3f* uvw = nullptr,
+                            Vec3f p_residual = {}) {
     if (hint != kNoCell && !neighbours.empty()) {
         ++c.walks;
-        const std::uint32_t cell = locate_detail::HintedWalk(mesh, neighbours, c, uvw).walk_locate(p, hint);
+        const std::uint32_t cell = locate_detail::HintedWalk(mesh, neighbours, c, uvw, p_residual).walk_locate(p, hint);
         if (cell != kNoCell) {
             ++c.queries;
             ++c.found;
@@ -274,7 +335,7 @@ std::uint32_t locate_hinted(const View& view, const CellMeshView& mesh, std::spa
         }
         ++c.fallbacks;
     }
-    return locate(view, mesh, p, c, uvw);
+    return locate(view, mesh, p, c, uvw, p_residual);
 }
 
 // A point's cell in a periodic archive: the cell of the stored sector and the copy k whose cell
@@ -323,6 +384,12 @@ PeriodicCell locate_periodic(const View& view, const CellMeshView& mesh, std::sp
     return {};
 }
 
+namespace locate_detail {
+// A batch's point as the structure's float32 point and the rest for the predicate.
+inline std::pair<Vec3f, Vec3f> point_parts(Vec3f p) { return {p, {}}; }
+inline std::pair<Vec3f, Vec3f> point_parts(const SplitPoint& p) { return {p.hi, p.lo}; }
+}  // namespace locate_detail
+
 // Batch location's guard against points that are not coherent (uniform in a box, shuffled): after a
 // walk gives up, the next points go straight to the structure, one after the first failure and
 // twice as many after each further one in a row (at most kMaxSkipped), so that incoherent input
@@ -366,7 +433,8 @@ class CoherenceBackoff {
 // copy each found point lies in (0 for a point found in no cell).
 //
 // Points is a span or vector of Vec3f, or any sized sequence whose operator[] gives one (a view
-// that converts points as they are read, say).
+// that converts points as they are read, say), or a SplitPoint: a point given in double, whose lo
+// part the predicate reads with two-float positions (a periodic archive never has them).
 template <class View, class Points>
 void locate_batch(const View& view, const CellMeshView& mesh, const Points& points,
                   std::span<std::uint32_t> out, LocateCounters& counters, unsigned threads = 0,
@@ -384,7 +452,7 @@ void locate_batch(const View& view, const CellMeshView& mesh, const Points& poin
         CoherenceBackoff backoff;
         for (std::size_t i = begin; i < end; ++i) {
             Vec3f* const uvw_slot = uvw.empty() ? nullptr : &uvw[i];
-            const Vec3f p = points[i];
+            const auto [p, p_residual] = locate_detail::point_parts(points[i]);
             if (!turns.empty()) {
                 const bool walk = !neighbours.empty() && backoff.walk_next();
                 const std::uint64_t fallbacks = local.fallbacks;
@@ -396,10 +464,10 @@ void locate_batch(const View& view, const CellMeshView& mesh, const Points& poin
                 if (uvw_slot && out[i] == kNoCell) *uvw_slot = Vec3f{kNaN, kNaN, kNaN};
                 continue;
             } else if (neighbours.empty() || !backoff.walk_next()) {
-                out[i] = locate(view, mesh, p, local, uvw_slot);
+                out[i] = locate(view, mesh, p, local, uvw_slot, p_residual);
             } else {
                 const std::uint64_t fallbacks = local.fallbacks;
-                out[i] = locate_hinted(view, mesh, neighbours, p, hint, local, uvw_slot);
+                out[i] = locate_hinted(view, mesh, neighbours, p, hint, local, uvw_slot, p_residual);
                 backoff.walked(local.fallbacks == fallbacks);
             }
             if (uvw_slot && out[i] == kNoCell) *uvw_slot = Vec3f{kNaN, kNaN, kNaN};

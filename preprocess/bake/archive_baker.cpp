@@ -107,10 +107,10 @@ HexMesh drop_unused_vertices(const HexMesh& in, std::vector<std::uint32_t>& kept
 }
 
 // Steps 1 and 2.
-StoredMesh store_mesh(const HexMesh& input, const AxisFrame& axis) {
+StoredMesh store_mesh(const HexMesh& input, const AxisFrame& axis, bool two_float = false) {
     check_mesh(input, input.name);
     StoredMesh stored;
-    stored.cells = make_cell_mesh(drop_unused_vertices(input, stored.kept), axis);
+    stored.cells = make_cell_mesh(drop_unused_vertices(input, stored.kept), axis, two_float);
     return stored;
 }
 
@@ -367,6 +367,8 @@ std::vector<BakedSection> write_archive(const BakeContents& contents, const std:
     LabelledWriter writer(mesh.frame);
     writer.add_text(SectionKind::kMetadata, metadata, "metadata");
     writer.add(SectionKind::kPositions, std::span<const Vec3f>(mesh.positions), "positions");
+    if (!mesh.residuals.empty())
+        writer.add(SectionKind::kPositionResiduals, std::span<const Vec3f>(mesh.residuals), "position_residuals");
     writer.add(SectionKind::kHexes, std::span<const Hex>(mesh.hexes), "hexes");
     if (!contents.neighbours.empty())
         writer.add(SectionKind::kCellNeighbours, std::span<const CellNeighbourRow>(contents.neighbours), "cell_neighbours");
@@ -470,7 +472,19 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
         }
         report.storage_rounding =
             check_storage_rounding(input, contents.mesh.cells.frame, contents.bounds, options.threads);
-        if (options.strict && report.storage_rounding.cells != 0)
+        // Two-float positions where float32 loses cells (or when asked), in the frame just chosen;
+        // a periodic fold turns points in float32, so a sector stays float32.
+        report.two_float = config.positions == PositionStorage::kTwoFloat ||
+                           (config.positions == PositionStorage::kAuto && !report.periodic &&
+                            report.storage_rounding.needs_two_float());
+        if (report.two_float && report.periodic)
+            throw InputError(subject, "--positions two-float cannot be folded periodically (the fold turns points "
+                                      "in float32); give --periodic none to store the whole mesh two-float");
+        if (report.two_float) {
+            contents.mesh = store_mesh(input, contents.mesh.cells.frame, true);
+            contents.bounds = compute_stored_bounds(contents.mesh.cells.view(), options.threads);
+        }
+        if (options.strict && !report.two_float && report.storage_rounding.cells != 0)
             throw InputError(subject, report.storage_rounding.summary() + " (--strict)");
     }
     const CellMeshView mesh = contents.mesh.cells.view();

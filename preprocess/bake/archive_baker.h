@@ -59,7 +59,8 @@ struct BakeReport {
     // θ = 0 of the stored frame: turned by seam_turn radians from the input frame's into the
     // middle of an empty arc seam_gap radians wide (both 0 when the cells cover the circle).
     double seam_turn = 0, seam_gap = 0;
-    StorageRounding storage_rounding;  // cells float32 storage collapses or folds
+    StorageRounding storage_rounding;  // cells float32 storage collapses or folds, or float arithmetic cannot resolve
+    bool two_float = false;            // positions stored two-float (position_residuals), cells located in double
     // An N-fold periodic sector: the check the bake folded by, and who declared it ("--periodic",
     // "the input"); unset when the archive holds the whole mesh.
     std::optional<PeriodicityCheck> periodic;

@@ -99,6 +99,14 @@ const ToolSpec kBake{
                            "Largest vertex mismatch between the periodic boundaries; 0: 1e-6 of the largest radius.",
                            NumberSign::non_negative)
                 .with_default(0.0),
+            option::text("--positions", "auto|float32|two-float",
+                         "How positions are stored. float32: 12 bytes per vertex, cells located in float "
+                         "arithmetic. two-float: each position also keeps its float32 residual (24 bytes per "
+                         "vertex, 48 significant bits) and cells are located in double arithmetic, for wall "
+                         "cells finer than float32's spacing (7.5e-9 m at 0.1 m from the axis) or of aspect "
+                         "ratio beyond 4096. auto: two-float where the mesh has such cells, float32 otherwise; a "
+                         "periodic sector is stored float32.")
+                .with_default("auto"),
             option::text("--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."),
             option::flag("--stats", "Print the paper's statistics per structure (Tables 2 and 3)."),
             option::threads("Threads for bounds and structures; 0 = all.", kStructureDefaults.threads),
@@ -110,7 +118,8 @@ const ToolSpec kBake{
             option::flag("--strict",
                          "Fail (exit 1, nothing written) if storing positions as float32 collapses or folds a "
                          "cell that is valid in the input (cells thinner than float32's spacing, e.g. wall cells "
-                         "of 1e-9 m at 0.1 m from the axis); without it the bake warns and stores them."),
+                         "of 1e-9 m at 0.1 m from the axis, with --positions float32 or in a periodic sector); "
+                         "without it the bake warns and stores them."),
             option::flag("--skip-non-hex", "Drop cells that are not hexahedra (and say how many) instead of failing."),
             option::flag("--point-vectors",
                          "Keep 3-component point arrays as vectors (NAME, stored once; render NAME:x, NAME:radial, "
@@ -140,6 +149,7 @@ BakeConfig make_bake_config(const ParsedArgs& args) {
     if (args.has("--no-neighbours")) config.neighbours = false;
     if (args.has("--periodic")) config.periodic = parse_periodic(args.text("--periodic"), "--periodic");
     if (args.has("--periodic-tolerance")) config.periodic_tolerance = args.number("--periodic-tolerance");
+    if (args.has("--positions")) config.positions = parse_position_storage(args.text("--positions"), "--positions");
     check_bake_config(config, "command line");
     return config;
 }

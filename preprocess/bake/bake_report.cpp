@@ -92,6 +92,7 @@ nlohmann::json BakeReport::to_json() const {
                       {"empty_arc_degrees", seam_gap * 180 / std::numbers::pi}}},
             {"space_choice", space_choice_json()},
             {"float32_storage", storage_rounding.to_json()},
+            {"positions", two_float ? "two-float" : "float32"},
             {"periodic", periodic ? [&] {
                  nlohmann::json j = periodic->to_json();
                  j["declared_by"] = periodic_source;
@@ -137,7 +138,15 @@ std::string BakeReport::to_text() const {
     if (dropped_vertices != 0) s << " (" << dropped_vertices << " unused vertices dropped)";
     s << "\n";
     if (skipped_cells != 0) s << "  " << skipped_cells << " cells that are not hexahedra skipped (--skip-non-hex)\n";
-    if (storage_rounding.cells != 0) s << "  warning: " << storage_rounding.summary() << "\n";
+    if (two_float) {
+        s << "  positions: two-float (24 bytes per vertex, cells located in double arithmetic)";
+        if (storage_rounding.needs_two_float()) s << ": " << storage_rounding.two_float_reason();
+        s << "\n";
+    } else if (storage_rounding.cells != 0) {
+        s << "  warning: " << storage_rounding.summary() << "\n";
+    } else if (storage_rounding.beyond_float_aspect != 0) {
+        s << "  warning: " << storage_rounding.two_float_reason() << "; stored float32 as asked\n";
+    }
     if (periodic)
         s << "  periodic: " << periodic->summary() << " (declared by " << periodic_source
           << "); the archive holds one sector and answers for the whole wheel\n";

@@ -26,14 +26,6 @@ double angle_between(Point2 a, Point2 b) {
 
 }  // namespace
 
-std::array<Vec3d, 8> cell_corners(const CellMeshView& mesh, std::size_t c) {
-    std::array<Vec3d, 8> out;
-    for (int i = 0; i < 8; ++i) {
-        const Vec3f& p = mesh.positions[mesh.hexes[c][i]];
-        out[i] = {p.x, p.y, p.z};
-    }
-    return out;
-}
 
 CellBounds<double> compute_cell_bounds(const std::array<Vec3d, 8>& corners) {
     CellBounds<double> out;
@@ -159,10 +151,11 @@ void check_position(Vec3d p, std::size_t index, const std::string& subject, cons
 
 std::vector<CellBounds<float>> compute_stored_bounds(const CellMeshView& mesh, unsigned threads) {
     const std::string subject = "cell mesh";
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        const Vec3f& q = mesh.positions[i];
-        check_position({q.x, q.y, q.z}, i, subject, "position");
-    }
+    if (mesh.two_float() && mesh.residuals.size() != mesh.positions.size())
+        throw InputError(subject, std::to_string(mesh.residuals.size()) + " residuals for " +
+                                      std::to_string(mesh.positions.size()) + " positions");
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        check_position(stored_position(mesh, static_cast<std::uint32_t>(i)), i, subject, "position");
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
         for (std::uint32_t v : mesh.hexes[c])
             if (v >= mesh.positions.size())
@@ -172,8 +165,8 @@ std::vector<CellBounds<float>> compute_stored_bounds(const CellMeshView& mesh, u
     std::vector<CellBounds<float>> out(mesh.hexes.size());
     const auto work = [&](std::size_t begin, std::size_t end) {
         for (std::size_t c = begin; c < end; ++c) {
-            const std::array<Vec3d, 8> corners = cell_corners(mesh, c);
-            out[c] = store_cell_bounds(compute_cell_bounds(corners), cell_error_scale(corners));
+            const std::array<Vec3d, 8> corners = stored_corners(mesh, c);
+            out[c] = store_cell_bounds(compute_cell_bounds(corners), cell_error_scale(corners, mesh.two_float()));
         }
     };
     // At least 1024 cells a thread: below that, starting threads costs more than it saves.
@@ -183,7 +176,7 @@ std::vector<CellBounds<float>> compute_stored_bounds(const CellMeshView& mesh, u
     return out;
 }
 
-CellMesh make_cell_mesh(const HexMesh& mesh, const AxisFrame& frame) {
+CellMesh make_cell_mesh(const HexMesh& mesh, const AxisFrame& frame, bool two_float) {
     const std::string subject = mesh.name.empty() ? std::string("mesh") : mesh.name;
     CellMesh out;
     out.frame = frame;
@@ -194,7 +187,9 @@ CellMesh make_cell_mesh(const HexMesh& mesh, const AxisFrame& frame) {
             check_position(world, i, subject, "vertex");  // throws, naming the coordinates
         const Vec3d local = frame.to_local(mesh.vertices[i]);
         check_position(local, i, subject, "vertex");
-        out.positions.push_back({static_cast<float>(local.x), static_cast<float>(local.y), static_cast<float>(local.z)});
+        const SplitPoint split = split_point(local);
+        out.positions.push_back(split.hi);
+        if (two_float) out.residuals.push_back(split.lo);
     }
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
         for (std::uint32_t v : mesh.hexes[c])

@@ -27,15 +27,17 @@ namespace cylacc {
 // distances and angles are double, within kDoubleSlack.
 CellBounds<double> compute_cell_bounds(const std::array<Vec3d, 8>& corners);
 
-// Stored float32 bounds of every cell, computed from the float32 positions taken exactly as
-// doubles, on `threads` threads (0: all hardware threads). Throws InputError("cell mesh", ...)
-// for an index out of range or a position that is not finite or beyond kMaxCoordinate.
+// Stored float32 bounds of every cell, computed from the stored positions taken exactly as
+// doubles (stored_corners: hi, or hi + lo for two-float positions), on `threads` threads (0: all
+// hardware threads). Throws InputError("cell mesh", ...) for an index out of range or a position
+// that is not finite or beyond kMaxCoordinate.
 std::vector<CellBounds<float>> compute_stored_bounds(const CellMeshView& mesh, unsigned threads = 0);
 
-// The mesh as archives store it: p' = Rᵀ(p − o) in double, then rounded to float32. Throws
-// InputError(mesh name, ...) naming the vertex for a non-finite coordinate, one whose frame
-// coordinate exceeds kMaxCoordinate, or an index out of range.
-CellMesh make_cell_mesh(const HexMesh& mesh, const AxisFrame& frame);
+// The mesh as archives store it: p' = Rᵀ(p − o) in double, then rounded to float32, and with
+// two_float each position's residual too (split_point). Throws InputError(mesh name, ...) naming
+// the vertex for a non-finite coordinate, one whose frame coordinate exceeds kMaxCoordinate, or
+// an index out of range.
+CellMesh make_cell_mesh(const HexMesh& mesh, const AxisFrame& frame, bool two_float = false);
 
 struct CellQuality {
     // Certified by the Jacobian's Bernstein coefficients (preprocess/bounds/cell_validity.h):
@@ -50,8 +52,5 @@ struct CellQuality {
 inline constexpr double kDegenerateVolume = 1e-15;
 
 CellQuality assess_cell(const std::array<Vec3d, 8>& corners);
-
-// The corners of cell `c` as doubles (exact).
-std::array<Vec3d, 8> cell_corners(const CellMeshView& mesh, std::size_t c);
 
 }  // namespace cylacc

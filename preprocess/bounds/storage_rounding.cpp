@@ -1,12 +1,31 @@
 #include "preprocess/bounds/storage_rounding.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "format/common/parallel.h"
 #include "preprocess/bounds/cell_bounds_builder.h"
 
 namespace cylacc {
+
+double cell_aspect_ratio(const std::array<Vec3d, 8>& c) {
+    // Four times the columns of J(½) (hex_detail::direction_estimate writes them out the same way).
+    const Vec3d eu = (c[1] - c[0]) + (c[2] - c[3]) + (c[5] - c[4]) + (c[6] - c[7]);
+    const Vec3d ev = (c[3] - c[0]) + (c[2] - c[1]) + (c[7] - c[4]) + (c[6] - c[5]);
+    const Vec3d ew = (c[4] - c[0]) + (c[5] - c[1]) + (c[6] - c[2]) + (c[7] - c[3]);
+    const double volume = std::abs(dot(eu, cross(ev, ew))) / 64;
+    Vec3d lo = c[0], hi = c[0];
+    for (const Vec3d& p : c)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], p[k]);
+            hi[k] = std::max(hi[k], p[k]);
+        }
+    const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    if (!(volume > 0)) return std::numeric_limits<double>::infinity();
+    return extent * extent * extent / volume;
+}
 
 StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& frame,
                                        std::span<const CellBounds<float>> stored_bounds, unsigned threads) {
@@ -18,10 +37,18 @@ StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& fra
         for (std::size_t c = begin; c < end; ++c) {
             const bool stored_degenerate = (stored_bounds[c].flags & kCellDegenerate) != 0;
             const bool stored_not_valid = (stored_bounds[c].flags & kCellInverted) != 0;
-            // A stored cell that is valid and not degenerate cannot have got worse.
-            if (!stored_degenerate && !stored_not_valid) continue;
             std::array<Vec3d, 8> exact;
             for (int k = 0; k < 8; ++k) exact[k] = frame.to_local(mesh.vertices[mesh.hexes[c][k]]);
+            // A stored cell that is valid and not degenerate cannot have got worse; only its
+            // aspect ratio is measured.
+            if (!stored_degenerate && !stored_not_valid) {
+                const double aspect = cell_aspect_ratio(exact);
+                if (aspect > kFloat32AspectLimit && std::isfinite(aspect)) {
+                    ++local.beyond_float_aspect;
+                    local.largest_aspect = std::max(local.largest_aspect, aspect);
+                }
+                continue;
+            }
             const CellQuality input = assess_cell(exact);
             const bool collapsed = stored_degenerate && !input.degenerate;
             const bool lost = stored_not_valid && input.validity == CellValidity::kValid;
@@ -38,6 +65,8 @@ StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& fra
         total.cells += w.cells;
         total.collapsed += w.collapsed;
         total.validity_lost += w.validity_lost;
+        total.beyond_float_aspect += w.beyond_float_aspect;
+        total.largest_aspect = std::max(total.largest_aspect, w.largest_aspect);
         total.examples.insert(total.examples.end(), w.examples.begin(), w.examples.end());
     }
     std::sort(total.examples.begin(), total.examples.end());
@@ -46,7 +75,12 @@ StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& fra
 }
 
 nlohmann::json StorageRounding::to_json() const {
-    return {{"cells", cells}, {"collapsed", collapsed}, {"validity_lost", validity_lost}, {"example_cells", examples}};
+    return {{"cells", cells},
+            {"collapsed", collapsed},
+            {"validity_lost", validity_lost},
+            {"example_cells", examples},
+            {"beyond_float_aspect", beyond_float_aspect},
+            {"largest_aspect", largest_aspect}};
 }
 
 std::string StorageRounding::summary() const {
@@ -57,6 +91,17 @@ std::string StorageRounding::summary() const {
     if (examples.size() > 1) s << "s";
     for (std::size_t i = 0; i < examples.size(); ++i) s << (i ? ", " : " ") << examples[i];
     s << ": they are thinner than float32's spacing at their distance from the axis frame's origin";
+    return s.str();
+}
+
+std::string StorageRounding::two_float_reason() const {
+    std::ostringstream s;
+    if (cells != 0) s << summary();
+    if (beyond_float_aspect != 0) {
+        s << (cells != 0 ? "; " : "") << beyond_float_aspect << " cells of aspect ratio beyond "
+          << static_cast<int>(kFloat32AspectLimit) << " (up to " << static_cast<long long>(largest_aspect)
+          << "), which float arithmetic cannot resolve";
+    }
     return s.str();
 }
 

@@ -91,6 +91,22 @@ std::string periodic_text(std::uint32_t periodic) {
     return periodic == kPeriodicAuto ? "auto" : periodic == kPeriodicNone ? "none" : std::to_string(periodic);
 }
 
+PositionStorage parse_position_storage(const std::string& text, const std::string& option) {
+    if (text == "auto") return PositionStorage::kAuto;
+    if (text == "float32") return PositionStorage::kFloat32;
+    if (text == "two-float") return PositionStorage::kTwoFloat;
+    throw InputError(option, "expected auto, float32 or two-float, got '" + text + "'");
+}
+
+std::string position_storage_text(PositionStorage positions) {
+    switch (positions) {
+        case PositionStorage::kFloat32: return "float32";
+        case PositionStorage::kTwoFloat: return "two-float";
+        case PositionStorage::kAuto: break;
+    }
+    return "auto";
+}
+
 void check_bake_config(const BakeConfig& c, const std::string& subject) {
     check_structure_params(c.structure_params, subject);
     if (!(c.periodic_tolerance >= 0) || !std::isfinite(c.periodic_tolerance))
@@ -102,7 +118,7 @@ void apply_scene_json(const nlohmann::json& scene, const std::string& subject, B
     if (!scene.is_object()) throw InputError(subject, "a scene file must hold a JSON object");
     static const std::set<std::string> kKeys = {"input",   "structures", "fields",   "frames", "lambda1",
                                                 "lambda2", "leaf_size",  "axis",     "boundary", "neighbours",
-                                                "views",   "periodic", "periodic_tolerance", "$schema"};
+                                                "views",   "periodic", "periodic_tolerance", "positions", "$schema"};
     for (const auto& [key, value] : scene.items())
         if (!kKeys.count(key)) throw InputError(subject, "unknown key '" + key + "'");
     const auto list_text = [&](const char* key) {
@@ -165,6 +181,10 @@ void apply_scene_json(const nlohmann::json& scene, const std::string& subject, B
         else throw InputError(subject, "'periodic' must be a copy count, \"auto\" or \"none\"");
     }
     if (scene.contains("periodic_tolerance")) c.periodic_tolerance = number("periodic_tolerance");
+    if (scene.contains("positions")) {
+        if (!scene["positions"].is_string()) throw InputError(subject, "'positions' must be \"auto\", \"float32\" or \"two-float\"");
+        c.positions = parse_position_storage(scene["positions"].get<std::string>(), where + " 'positions'");
+    }
     if (scene.contains("views")) {
         if (!scene["views"].is_array()) throw InputError(subject, "'views' must be a list of view objects");
         c.views = scene["views"];
@@ -198,6 +218,7 @@ nlohmann::json to_json(const BakeConfig& c) {
         {"neighbours", c.neighbours},
         {"periodic", c.periodic >= kPeriodicMinCopies ? nlohmann::json(c.periodic) : nlohmann::json(periodic_text(c.periodic))},
         {"periodic_tolerance", c.periodic_tolerance},
+        {"positions", position_storage_text(c.positions)},
         {"views", c.views},
     };
     j["fields"] = c.fields ? nlohmann::json(*c.fields) : nlohmann::json("all");

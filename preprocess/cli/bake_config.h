@@ -17,6 +17,13 @@
 
 namespace cylacc {
 
+// How the archive stores positions (format/geometry/cell_mesh.h): float32 alone, or two-float
+// (a float32 residual beside each, 12 more bytes per vertex, and cells located in double).
+// kAuto stores two-float positions where float32 cannot resolve the mesh's cells (any cell that
+// float32 storage collapses or folds, or whose aspect ratio float arithmetic cannot resolve:
+// preprocess/bounds/storage_rounding.h) and float32 elsewhere.
+enum class PositionStorage { kAuto, kFloat32, kTwoFloat };
+
 struct BakeConfig {
     std::optional<std::string> input;              // a scene file may name its mesh
     std::vector<StructureKind> structures{std::begin(kAllStructures), std::end(kAllStructures)};
@@ -39,6 +46,8 @@ struct BakeConfig {
     // mesh. JSON key "periodic": N, "auto" or "none"; "periodic_tolerance": metres (0: the default).
     std::uint32_t periodic = kPeriodicAuto;
     double periodic_tolerance = 0;
+    // JSON key "positions": "auto", "float32" or "two-float". A periodic archive stores float32.
+    PositionStorage positions = PositionStorage::kAuto;
     // The scene file's views, a list kept as given and recorded in the archive's metadata
     // ("views") and bake metadata; no tool renders them yet: cylacc-render takes its view from
     // its own options.
@@ -59,6 +68,10 @@ std::optional<std::vector<std::size_t>> parse_frame_list(const std::string& text
 std::uint32_t parse_periodic(const std::string& text, const std::string& option);
 // "auto", "none" or N.
 std::string periodic_text(std::uint32_t periodic);
+
+// "auto", "float32" or "two-float"; throws InputError(option, ...) otherwise.
+PositionStorage parse_position_storage(const std::string& text, const std::string& option);
+std::string position_storage_text(PositionStorage positions);
 
 // Reads a scene file into `config`. Unknown keys, wrong types and out-of-range values are
 // InputErrors naming the file and the key.

@@ -62,7 +62,7 @@ MeshStatistics compute_mesh_statistics(const HexMesh& mesh, const AxisFrame& fra
     s.valid_cells = stored.hexes.size();
     for (std::size_t c = 0; c < bounds.size(); ++c) {
         if (!(bounds[c].flags & kCellInverted)) continue;
-        const CellQuality q = assess_cell(cell_corners(stored.view(), c));
+        const CellQuality q = assess_cell(stored_corners(stored.view(), c));
         --s.valid_cells;
         s.invalid_cells += q.validity == CellValidity::kInvalid;
         s.undecided_cells += q.validity == CellValidity::kUndecided;
@@ -147,8 +147,10 @@ std::string to_text(const MeshStatistics& s) {
         << " undecided (certified";
     if (s.nine_point_only) out << "; " << s.nine_point_only << " of the others pass the corners-and-centre test";
     out << ")\n  float32        ";
-    if (s.storage_rounding.cells == 0) out << "every cell keeps its class when stored";
-    else out << "warning: " << s.storage_rounding.summary();
+    if (!s.storage_rounding.needs_two_float()) out << "every cell keeps its class when stored";
+    else if (s.storage_rounding.cells != 0) out << "warning: " << s.storage_rounding.summary();
+    else out << s.storage_rounding.two_float_reason();
+    if (s.storage_rounding.needs_two_float()) out << " (--positions auto stores two-float positions)";
     out << "\n  inverted       " << s.inverted_cells << " (flagged: not certified valid)\n  degenerate     "
         << s.degenerate_cells << "\n  fields        ";
     if (s.fields.empty()) out << " none";

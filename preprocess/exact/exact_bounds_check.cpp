@@ -80,7 +80,7 @@ ArcVerdict corner_in_boxes(const CellBounds<float>& b, const P2& c) {
 struct Corners {
     std::array<P3, 8> c3;
     std::array<P2, 8> c2;
-    std::array<Vec3f, 8> cf;
+    std::array<Vec3d, 8> cd;  // as stored, exactly (stored_corners: hi, or hi + lo)
 };
 
 Corners corners_of(const CellMeshView& mesh, std::size_t cell) {
@@ -91,17 +91,17 @@ Corners corners_of(const CellMeshView& mesh, std::size_t cell) {
             throw InputError("cell mesh", "cell " + std::to_string(cell) + " refers to vertex " +
                                               std::to_string(hex[i]) + " of " +
                                               std::to_string(mesh.positions.size()));
-        c.cf[i] = mesh.positions[hex[i]];
-        c.c3[i] = P3(c.cf[i].x, c.cf[i].y, c.cf[i].z);
-        c.c2[i] = P2(c.cf[i].x, c.cf[i].y);
+        c.cd[i] = stored_position(mesh, hex[i]);
+        c.c3[i] = P3(c.cd[i].x, c.cd[i].y, c.cd[i].z);
+        c.c2[i] = P2(c.cd[i].x, c.cd[i].y);
     }
     return c;
 }
 
 // The Cartesian box and every cylindrical box's h range hold the corners; counts each failure.
-bool box_and_h_hold(const std::array<Vec3f, 8>& cf, const CellBounds<float>& b, ExactCheckReport& report) {
+bool box_and_h_hold(const std::array<Vec3d, 8>& cd, const CellBounds<float>& b, ExactCheckReport& report) {
     bool box_ok = true, h_ok = true;
-    for (const Vec3f& p : cf) {
+    for (const Vec3d& p : cd) {
         box_ok = box_ok && p.x >= b.box.lo.x && p.x <= b.box.hi.x && p.y >= b.box.lo.y && p.y <= b.box.hi.y &&
                  p.z >= b.box.lo.z && p.z <= b.box.hi.z;
         for (int i = 0; i < b.cyl_count; ++i) h_ok = h_ok && p.z >= b.cyl[i].h_min && p.z <= b.cyl[i].h_max;
@@ -115,7 +115,7 @@ bool box_and_h_hold(const std::array<Vec3f, 8>& cf, const CellBounds<float>& b, 
 // preprocess/bounds/cell_validity.h with every sign certain. CGAL's intervals decide what they
 // can (a sign they give is the exact sign), its exact rationals the rest; the bake's own
 // floating-point filter is not used here.
-CellValidity exact_validity(const std::array<Vec3f, 8>& c) {
+CellValidity exact_validity(const std::array<Vec3d, 8>& c) {
     std::array<std::array<double, 3>, 8> d;
     for (int i = 0; i < 8; ++i) d[i] = {c[i].x, c[i].y, c[i].z};
     if (const CellValidity v = certify_validity_by_intervals(d); v != CellValidity::kUndecided) return v;
@@ -212,9 +212,9 @@ bool cell_violates(const CellMeshView& mesh, std::size_t cell, const CellBounds<
                    SlackSum& slack) {
     const Corners c = corners_of(mesh, cell);
     ++report.cells_checked;
-    bool bad = !box_and_h_hold(c.cf, b, report);
+    bool bad = !box_and_h_hold(c.cd, b, report);
 
-    const CellValidity validity = exact_validity(c.cf);
+    const CellValidity validity = exact_validity(c.cd);
     const bool inverted = validity != CellValidity::kValid;
     report.invalid_cells += validity == CellValidity::kInvalid;
     report.undecided_cells += validity == CellValidity::kUndecided;

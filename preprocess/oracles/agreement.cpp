@@ -97,10 +97,10 @@ struct Extent {
 
 Extent extent_of(const CellMeshView& mesh) {
     Extent e;
-    e.lo = e.hi = to_double(mesh.positions[mesh.hexes[0][0]]);
+    e.lo = e.hi = stored_position(mesh, mesh.hexes[0][0]);
     for (const Hex& h : mesh.hexes)
         for (std::uint32_t v : h) {
-            const Vec3d p = to_double(mesh.positions[v]);
+            const Vec3d p = stored_position(mesh, v);
             for (int k = 0; k < 3; ++k) {
                 e.lo[k] = std::min(e.lo[k], p[k]);
                 e.hi[k] = std::max(e.hi[k], p[k]);
@@ -110,11 +110,7 @@ Extent extent_of(const CellMeshView& mesh) {
     return e;
 }
 
-std::array<Vec3d, 8> corners_of(const CellMeshView& mesh, std::uint32_t cell) {
-    std::array<Vec3d, 8> c;
-    for (std::size_t k = 0; k < 8; ++k) c[k] = to_double(mesh.positions[mesh.hexes[cell][k]]);
-    return c;
-}
+std::array<Vec3d, 8> corners_of(const CellMeshView& mesh, std::uint32_t cell) { return stored_corners(mesh, cell); }
 
 }  // namespace
 
@@ -333,7 +329,7 @@ Outcome classify(const CellMeshView& mesh, Vec3f q, std::optional<std::uint32_t>
     const Outcome wrong = list.empty() ? Outcome::spurious : Outcome::wrong_cell;
     if (*a >= mesh.hexes.size()) return wrong;
     const double distance = distance_outside(mesh, *a, q);
-    const double allowed = accepted_distance(cell_error_scale(corners_of(mesh, *a)));
+    const double allowed = accepted_distance(cell_error_scale(corners_of(mesh, *a), mesh.two_float()));
     if (!(distance <= allowed)) return wrong;
     excused = {distance, allowed};
     return Outcome::face_tie;

@@ -16,8 +16,7 @@ BruteForceLocator::BruteForceLocator(const CellMeshView& mesh) {
             if (v >= mesh.positions.size())
                 throw InputError("cell mesh", "cell " + std::to_string(c) + " refers to vertex " + std::to_string(v) +
                                                   " of " + std::to_string(mesh.positions.size()));
-            const Vec3f p = mesh.positions[v];
-            corners[k] = {p.x, p.y, p.z};
+            corners[k] = stored_position(mesh, v);
         }
         corners_.push_back(corners);
     }

@@ -21,13 +21,7 @@ namespace {
 using Predicate = HexPredicateTraits<double>;
 
 std::array<Vec3d, 8> corners_of(const CellMeshView& mesh, std::uint32_t cell) {
-    std::array<Vec3d, 8> c;
-    const Hex& hex = mesh.hexes[cell];
-    for (std::size_t k = 0; k < 8; ++k) {
-        const Vec3f p = mesh.positions[hex[k]];
-        c[k] = {p.x, p.y, p.z};
-    }
-    return c;
+    return stored_corners(mesh, cell);
 }
 
 // A box holding every point the double predicate accepts for this cell. Two arguments, either

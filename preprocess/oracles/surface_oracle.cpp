@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "format/geometry/error_model.h"
 #include "format/geometry/hex.h"
 #include "preprocess/oracles/embree_device.h"
 #include "preprocess/oracles/oracle_threads.h"
@@ -201,9 +202,14 @@ struct SurfaceOracle::Impl {
 namespace {
 
 // How far beyond a cell the predicates accept (see the header): τ(1+2τ)²(L_u+L_v+L_w) + √3(ε+32u)·S.
+// With two-float positions the structures' predicate is the two-float one (error_model.h, step 7)
+// and the boundary triangles hold the positions' hi parts, up to a float spacing off.
 double cell_reach(const CellMeshView& mesh, std::size_t cell, double tau, double converge) {
-    std::array<Vec3d, 8> c;
-    for (std::size_t k = 0; k < 8; ++k) c[k] = to_double(mesh.positions[mesh.hexes[cell][k]]);
+    const std::array<Vec3d, 8> c = stored_corners(mesh, cell);
+    if (mesh.two_float()) {
+        const CellErrorScale scale = cell_error_scale(c, true);
+        return accepted_distance(scale) + scale.point_spacing;
+    }
     Vec3d lo = c[0], hi = c[0];
     for (const Vec3d& p : c)
         for (int k = 0; k < 3; ++k) {

@@ -9,7 +9,7 @@ namespace cylacc {
 SpaceChoice choose_structure_space(const CellMeshView& mesh, std::span<const CellBounds<float>> bounds) {
     double mesh_volume = 0, cartesian = 0, cylindrical = 0;
     for (std::size_t c = 0; c < bounds.size(); ++c) {
-        mesh_volume += std::fabs(assess_cell(cell_corners(mesh, c)).volume);
+        mesh_volume += std::fabs(assess_cell(stored_corners(mesh, c)).volume);
         const AabbF& a = bounds[c].box;
         cartesian += double(a.hi.x - a.lo.x) * double(a.hi.y - a.lo.y) * double(a.hi.z - a.lo.z);
         for (std::uint8_t k = 0; k < bounds[c].cyl_count; ++k) {

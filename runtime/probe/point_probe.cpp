@@ -62,21 +62,15 @@ void name_wheel_cells(const SceneArchive& archive, PointLocations& locations, un
 namespace {
 
 // `values` at p in `cell` (p in the stored sector's frame).
-double probe_one(const CellMeshView& mesh, std::span<const float> values, std::uint32_t cell, Vec3f p, Vec3f uvw,
+double probe_one(const CellMeshView& mesh, std::span<const float> values, std::uint32_t cell, Vec3d p, Vec3f uvw,
                  Interpolation interpolation) {
     if (cell == kNoCell) return std::numeric_limits<double>::quiet_NaN();
     if (interpolation == Interpolation::kCellConstant) return values[cell];  // one value per cell
     const Hex& hex = mesh.hexes[cell];
     std::array<double, 8> corner_values;
     for (std::size_t k = 0; k < 8; ++k) corner_values[k] = values[hex[k]];
-    if (interpolation == Interpolation::kInverseDistance) {
-        std::array<Vec3d, 8> corners;
-        for (std::size_t k = 0; k < 8; ++k) {
-            const Vec3f& v = mesh.positions[hex[k]];
-            corners[k] = {v.x, v.y, v.z};
-        }
-        return interpolate_inverse_distance(corners, corner_values, Vec3d{p.x, p.y, p.z});
-    }
+    if (interpolation == Interpolation::kInverseDistance)
+        return interpolate_inverse_distance(stored_corners(mesh, cell), corner_values, p);
     const Vec3d at{std::clamp(double(uvw.x), 0.0, 1.0), std::clamp(double(uvw.y), 0.0, 1.0),
                    std::clamp(double(uvw.z), 0.0, 1.0)};
     return interpolate_trilinear(corner_values, at);
@@ -110,7 +104,10 @@ std::vector<double> probe_values(const SceneArchive& archive, const AxisFramePoi
             const std::uint32_t copy = periodic && cell != kNoCell ? locations.copies[i] : 0;
             // In copy k the point is turned back into the sector, and a world vector component
             // turned with the copy (SampledField's turn parts), as the renderers do.
-            const Vec3f p = copy == 0 ? points[i] : periodic_unturn(points[i], turns[copy]);
+            // Two-float positions (never periodic) take the point's lo part too.
+            const SplitPoint split = points[i];
+            const Vec3f hi = copy == 0 ? split.hi : periodic_unturn(split.hi, turns[copy]);
+            const Vec3d p = mesh.two_float() ? joined(split.hi, split.lo) : Vec3d{hi.x, hi.y, hi.z};
             for (std::size_t k = 0; k < columns.size(); ++k) {
                 double v = probe_one(mesh, columns[k], cell, p, locations.uvw[i], interpolation);
                 if (copy != 0 && sampled[k].turns_with_copy())

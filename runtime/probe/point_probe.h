@@ -77,17 +77,16 @@ struct PointLocations {
 // the stored cells. Done in place, after any probe_values of the same locations.
 void name_wheel_cells(const SceneArchive& archive, PointLocations& locations, unsigned threads = 0);
 
-// World points as the structures see them: in the archive's axis frame, float32, each converted
-// when it is read (no second array of points, and no pass over them before location starts).
+// World points as the structures see them: in the archive's axis frame, each converted when it
+// is read (no second array of points, and no pass over them before location starts): the float32
+// point (hi) the structures take and what is left of the double (lo), which cells with two-float
+// positions are tested with (format/geometry/cell_mesh.h).
 class AxisFramePoints {
   public:
     AxisFramePoints(const SceneArchive& archive, std::span<const Vec3d> world)
         : frame_(archive.mesh().frame), world_(world) {}
     std::size_t size() const { return world_.size(); }
-    Vec3f operator[](std::size_t i) const {
-        const Vec3d q = frame_.to_local(world_[i]);
-        return {float(q.x), float(q.y), float(q.z)};
-    }
+    SplitPoint operator[](std::size_t i) const { return split_point(frame_.to_local(world_[i])); }
     std::span<const Vec3d> world() const { return world_; }
 
   private:

@@ -55,7 +55,7 @@ TEST_CASE("locate_points finds a cell exactly where brute force does, with the p
     LocateCounters work;
     std::size_t found = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        expected[i] = locate_brute_force(mesh, points[i], work);
+        expected[i] = locate_brute_force(mesh, points[i].hi, work);
         found += expected[i] != kNoCell;
     }
     REQUIRE(found > points.size() / 10);
@@ -74,7 +74,7 @@ TEST_CASE("locate_points finds a cell exactly where brute force does, with the p
                     }
                     // Grids without a walk answer the lowest-numbered cell, as brute force does.
                     if (is_grid(kind) && !coherent) CHECK(got.cells[i] == expected[i]);
-                    const HexLocation<float> loc = locate_in_hex(corners_of(mesh, got.cells[i]), points[i]);
+                    const HexLocation<float> loc = locate_in_hex(corners_of(mesh, got.cells[i]), points[i].hi);
                     REQUIRE(loc.inside);
                     CHECK(std::memcmp(&loc.uvw, &got.uvw[i], sizeof(Vec3f)) == 0);
                 }

@@ -73,7 +73,7 @@ inline PropertyStats check_accepted_points(const CellMeshView& mesh, const std::
     std::uniform_real_distribution<double> unit(0, 1);
     PropertyStats s;
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-        const std::array<Vec3d, 8> cd = cell_corners(mesh, c);
+        const std::array<Vec3d, 8> cd = stored_corners(mesh, c);
         const std::array<Vec3f, 8> cf = float_corners(mesh, c);
         const CellBounds<float>& b = bounds[c];
         const bool valid = resolvable(cd, b);

@@ -90,7 +90,7 @@ TEST_CASE("cell validity: simple cells get their classes") {
 
 TEST_CASE("cell validity: the corpus cell that folds between the corners and the centre") {
     const CellMesh mesh = corpus::degenerate_inverted_cells();
-    const std::array<Vec3d, 8> c = cell_corners(mesh.view(), 7);
+    const std::array<Vec3d, 8> c = stored_corners(mesh.view(), 7);
     const CellQuality q = assess_cell(c);
     CHECK(q.nine_point_valid);
     CHECK(q.validity == CellValidity::kInvalid);
@@ -134,7 +134,7 @@ TEST_CASE("cell validity: the validity classes of the corpus") {
           corpus::needle_pancake_cells(), corpus::tiny_far_cells(), corpus::degenerate_inverted_cells(),
           corpus::huge_cells()}) {
         for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-            const CellQuality q = assess_cell(cell_corners(mesh.view(), c));
+            const CellQuality q = assess_cell(stored_corners(mesh.view(), c));
             ++classes[int(q.validity)];
             nine_point_only += q.nine_point_valid && q.validity != CellValidity::kValid;
         }

@@ -14,7 +14,7 @@ namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
 CellBounds<double> exact_of(const CellMesh& mesh, std::size_t c) {
-    return compute_cell_bounds(cell_corners(mesh.view(), c));
+    return compute_cell_bounds(stored_corners(mesh.view(), c));
 }
 
 bool full_circle(const CellBounds<float>& b) {
@@ -122,12 +122,12 @@ TEST_CASE("corpus: nearly degenerate and inverted cells") {
     CHECK((exact_of(mesh, 3).flags & kCellInverted) != 0);
     CHECK((exact_of(mesh, 4).flags & kCellInverted) != 0);
     CHECK((exact_of(mesh, 5).flags & kCellInverted) != 0);
-    const CellQuality mirrored = assess_cell(cell_corners(mesh.view(), 6));
+    const CellQuality mirrored = assess_cell(stored_corners(mesh.view(), 6));
     CHECK(!mirrored.inverted);
     CHECK(mirrored.volume == Approx(-1.0).epsilon(1e-6));
-    CHECK(assess_cell(cell_corners(mesh.view(), 2)).volume == Approx(0.5).epsilon(1e-6));
+    CHECK(assess_cell(stored_corners(mesh.view(), 2)).volume == Approx(0.5).epsilon(1e-6));
     // Valid by the corners-and-centre test, folded by the certificate, so bounded by all corners.
-    const CellQuality folded = assess_cell(cell_corners(mesh.view(), 7));
+    const CellQuality folded = assess_cell(stored_corners(mesh.view(), 7));
     CHECK(folded.nine_point_valid);
     CHECK(folded.validity == CellValidity::kInvalid);
     CHECK((exact_of(mesh, 7).flags & kCellInverted) != 0);

@@ -19,7 +19,7 @@ TEST_CASE("contrast: 12-edge r_min overestimates on twisted cells and the face-h
     std::size_t valid = 0, edge_over = 0, hull_over = 0, theta_out = 0;
     double worst_edge_excess = 0;
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-        const std::array<Vec3d, 8> cd = cell_corners(mesh.view(), c);
+        const std::array<Vec3d, 8> cd = stored_corners(mesh.view(), c);
         const CellBounds<double> b = compute_cell_bounds(cd);
         if (b.flags & (kCellOnAxis | kCellInverted | kCellDegenerate)) continue;
         ++valid;

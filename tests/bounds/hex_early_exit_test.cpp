@@ -108,7 +108,7 @@ ExitStats check_mesh(const std::string& name, const CellMesh& mesh, std::size_t 
     std::mt19937_64 rng(31);
     ExitStats f, d;
     for (std::size_t cell = 0; cell < mesh.hexes.size(); cell += stride) {
-        const std::array<Vec3d, 8> c = cell_corners(mesh.view(), cell);
+        const std::array<Vec3d, 8> c = stored_corners(mesh.view(), cell);
         const bool resolvable = test::resolvable(c, bounds[cell]);
         for (const Vec3f& p : points_around(c, points_per_cell, rng)) {
             compare_modes<float>(c, p, f);
@@ -171,9 +171,9 @@ TEST_CASE("predicate early exits: an outside verdict's uvw names the face the po
     std::vector<std::array<Vec3d, 8>> cells = {
         corpus::box_cell({1, 2, 3}, {2, 3.5, 4}),
         corpus::sector_cell(1, 1.3, 0.2, 0.5, 0, 0.4),
-        cell_corners(corpus::twisted_cells(3, 7).view(), 1),
-        cell_corners(pump.view(), 0),
-        cell_corners(pump.view(), pump.hexes.size() / 2),
+        stored_corners(corpus::twisted_cells(3, 7).view(), 1),
+        stored_corners(pump.view(), 0),
+        stored_corners(pump.view(), pump.hexes.size() / 2),
     };
     // Far beyond a face only where the cell's trilinear extension does not fold back: the
     // straight box and sector; the others within a fifth of a cell.
@@ -213,7 +213,7 @@ TEST_CASE("predicate early exits: the locate counters split the outcomes of the 
     std::mt19937_64 rng(8);
     LocateCounters c;
     for (std::size_t cell = 0; cell < mesh.hexes.size(); ++cell)
-        for (const Vec3f& p : points_around(cell_corners(mesh.view(), cell), 500, rng))
+        for (const Vec3f& p : points_around(stored_corners(mesh.view(), cell), 500, rng))
             locate_test_cell(mesh.view(), static_cast<std::uint32_t>(cell), p, c);
     CHECK(c.cells_tested == mesh.hexes.size() * 500);
     CHECK(c.cells_inside + c.cells_outside_box + c.cells_outside_newton + c.not_converged == c.cells_tested);

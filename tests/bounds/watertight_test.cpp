@@ -70,7 +70,7 @@ WatertightFigures run_watertight(const corpus::StructuredMesh& m, bool wrap, std
     std::mt19937_64 rng(17);
     std::uniform_real_distribution<double> unit(0, 1);
     for (std::size_t c = 0; c < m.mesh.hexes.size(); ++c) {
-        const auto cd = cell_corners(m.mesh.view(), c);
+        const auto cd = stored_corners(m.mesh.view(), c);
         const long ci = long(c % m.ni), cj = long(c / m.ni % m.nj), ck = long(c / (m.ni * m.nj));
         for (std::size_t n = 0; n < per_cell; ++n) {
             // Interior.
@@ -148,7 +148,7 @@ TEST_CASE("watertight: jittered block through the axis") {
                                 : (n % 2 ? 1 : -1) * (1.001 + 0.5 * (unit(rng) + 1));
         outside.push_back(test::to_float(p));
     }
-    const auto exact_flags = [&](std::size_t c) { return compute_cell_bounds(cell_corners(m.mesh.view(), c)).flags; };
+    const auto exact_flags = [&](std::size_t c) { return compute_cell_bounds(stored_corners(m.mesh.view(), c)).flags; };
     std::size_t on_axis = 0;
     for (std::size_t c = 0; c < m.mesh.hexes.size(); ++c) on_axis += (exact_flags(c) & kCellOnAxis) != 0;
     CHECK(on_axis == 4 * 3);  // the four columns around the axis vertex line, three layers

@@ -82,6 +82,7 @@ json section(const Archive& a, std::size_t i, const std::optional<SceneArchive>&
     case K::kFieldTupleNames:
     case K::kBakeMetadata: return text(a, i);
     case K::kPositions: return records<Vec3f>(a, i);
+    case K::kPositionResiduals: return records<Vec3f>(a, i);
     case K::kHexes: return records<Hex>(a, i);
     case K::kCellNeighbours: return records<CellNeighbourRow>(a, i);
     case K::kPeriodicTurns: return records<PeriodicTurn>(a, i);

@@ -165,7 +165,7 @@ namespace {
 std::vector<CellBounds<float>> unpadded_bounds(const CellMeshView& mesh) {
     std::vector<CellBounds<float>> out(mesh.hexes.size());
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-        const CellBounds<double> exact = compute_cell_bounds(cell_corners(mesh, c));
+        const CellBounds<double> exact = compute_cell_bounds(stored_corners(mesh, c));
         CellBounds<float>& b = out[c];
         for (int k = 0; k < 3; ++k) {
             b.box.lo[k] = round_down(exact.box.lo[k]);
