@@ -66,7 +66,7 @@ CYL_CONST int kHexHullIterationF = 6;
 // these tolerances, powers of two that float holds exactly (hex_predicate.h says why they are
 // wider than the double oracle's). The other parameters are the float predicate's.
 CYL_CONST float kHexTauTwoFloat = 9.5367431640625e-7f;          // 2^-20, parametric
-CYL_CONST float kHexConvergeTwoFloat = 9.094947017729282e-13f;  // 2^-40, relative to the cell's extent
+CYL_CONST float kHexConvergeTwoFloat = 5.9604644775390625e-8f;  // 2^-24, relative to the cell's extent
 CYL_CONST int kHexMaxIterationsTwoFloat = 32;
 
 // How a predicate call ended (HexOutcome in hex_predicate.h; the shaders' HexLocation.outcome).

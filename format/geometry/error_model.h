@@ -33,7 +33,7 @@
 //    kCellDegenerate describe the exact cell and are copied; kCellCrossesSeam describes the
 //    stored boxes.
 // 7. Two-float positions (format/geometry/cell_mesh.h). The corners are hi + lo, exact in double,
-//    and the predicate runs in double (TwoFloatPredicateTraits: τ = 2^-20, ε = 2^-40, u = 2^-53)
+//    and the predicate runs in double (TwoFloatPredicateTraits: τ = 2^-20, ε = 2^-24, u = 2^-53)
 //    on them and on the point's hi + lo: steps 1 and 2 hold with those constants. The structures
 //    see the point's hi alone, at most σ/2 per coordinate from the point, σ = point_spacing
 //    (a point given in float32 has lo = 0 and is exact; one given in double is not): the stored

@@ -72,7 +72,11 @@
 //           are there for wall cells, 10⁻⁹ m thick beside extents of 10⁻³–10⁻² m: aspect ratios
 //           S/t up to ~10⁷, where float's floor 12u·S/t exceeds 1 and even the double oracle's
 //           τ = 2^-30 is below the double floor (≈ 1e-8 at S/t = 2^23). τ = 2^-20 ≈ 9.5e-7
-//           leaves a factor 85 there and costs bounds of ≈ 3e-6 of the cell size; ε = 2^-40.
+//           leaves a factor 85 there and costs bounds of ≈ 3e-6 of the cell size. ε = 2^-24, far
+//           above the floor (≈ 1e-15 of S) and a tenth of τ's share of the bounds: a thin cell's
+//           u is then settled by the polishing step (one Newton step on a map that is nearly
+//           affine across the cell's thickness), and a call takes two Newton steps fewer than at
+//           the oracle's 2^-40.
 // 24 (float) and 32 (double) iterations: from the centre, Newton on valid cells converges in
 // 2–5 (tests/bounds prints the histogram); the rest is room for curved cells and halvings.
 #include <array>

@@ -30,8 +30,10 @@ namespace cylacc {
 // beside 5·10⁻³ m, 10⁴.
 inline constexpr double kFloat32AspectLimit = 4096;
 
-// S / t of a cell, t = |det J(½)| / S² (its volume at the centre over the square of its largest
-// extent, at most its thinnest dimension); infinite for a cell whose centre Jacobian vanishes.
+// S / t of a cell: S its largest extent, t its thickness across its largest mid-section, the
+// volume at the centre |det J(½)| over the largest of the areas |J_u × J_v|, |J_v × J_w|,
+// |J_w × J_u| (a plate's thin side; a needle is as thick as its second dimension); infinite for a
+// cell whose centre Jacobian vanishes.
 double cell_aspect_ratio(const std::array<Vec3d, 8>& corners);
 
 struct StorageRounding {

@@ -109,19 +109,17 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
         std::array<Vec3d, 8> corners;
         std::array<double, 8> corner_values;
         for (int k = 0; k < 8; ++k) {
-            const Vec3f& v = mesh.positions[hex[k]];
-            corners[k] = {v.x, v.y, v.z};
+            corners[k] = stored_position(mesh, hex[k]);  // hi + lo for two-float positions
             corner_values[k] = value_at(hex[k]);
         }
         if (interpolation == Interpolation::kInverseDistance && !counters.gradient_wanted)
             return interpolate_inverse_distance(corners, corner_values, p);
         HexLocation<double> loc = locate_in_hex(corners, p);
         if (!loc.converged) {
-            // The float predicate accepted p; take its coordinates rather than drop the sample.
-            std::array<Vec3f, 8> cf;
-            for (int k = 0; k < 8; ++k) cf[k] = mesh.positions[hex[k]];
-            const HexLocation<float> lf = locate_in_hex(cf, pf_sector);
-            loc.uvw = {lf.uvw.x, lf.uvw.y, lf.uvw.z};
+            // The structure's predicate accepted p; take its coordinates rather than drop the sample.
+            LocateCounters unused;
+            const std::optional<HexLocation<float>> lf = locate_test_cell_at(mesh, cell, pf_sector, unused);
+            if (lf) loc.uvw = {lf->uvw.x, lf->uvw.y, lf->uvw.z};
         }
         for (int a = 0; a < 3; ++a) loc.uvw[a] = std::clamp(loc.uvw[a], 0.0, 1.0);
         if (counters.gradient_wanted) {

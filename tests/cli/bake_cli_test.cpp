@@ -149,7 +149,7 @@ TEST_CASE("cylacc-bake --dry-run reports the certified validity classes, and cel
     CHECK(text.out.find("0 valid, 1 invalid, 0 undecided") != std::string::npos);
 }
 
-TEST_CASE("cylacc-bake reports the wall cells float32 storage collapses, and --strict refuses them") {
+TEST_CASE("cylacc-bake reports the wall cells float32 storage collapses, and --strict refuses them stored float32") {
     TempDir dir;
     write_text(dir / "wall-1e-6.vtk", wall_sector_vtk(1e-6));
     write_text(dir / "wall-1e-9.vtk", wall_sector_vtk(1e-9));
@@ -165,13 +165,16 @@ TEST_CASE("cylacc-bake reports the wall cells float32 storage collapses, and --s
     const auto text = run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " --dry-run");
     CHECK(text.out.find("change in float32 storage") != std::string::npos);
 
-    // Baking warns and stores them; --strict fails with one line and writes nothing.
+    CHECK(text.out.find("--positions auto stores two-float positions") != std::string::npos);
+
+    // Stored float32 (the old way), the bake warns and stores them; --strict fails with one line
+    // and writes nothing.
     const auto baked = run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " -o " + shell_quote(dir / "a.cylacc") +
-                                           " --structures cyl-bvh");
+                                           " --structures cyl-bvh --positions float32");
     CHECK(baked.exit_code == 0);
     CHECK(baked.out.find("warning: ") != std::string::npos);
     const auto strict = run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " -o " + shell_quote(dir / "b.cylacc") +
-                                            " --structures cyl-bvh --strict");
+                                            " --structures cyl-bvh --strict --positions float32");
     CHECK(strict.exit_code == 1);
     CHECK(strict.err.find("change in float32 storage") != std::string::npos);
     CHECK(strict.err.find("--strict") != std::string::npos);
@@ -180,6 +183,88 @@ TEST_CASE("cylacc-bake reports the wall cells float32 storage collapses, and --s
     const auto strict_fine = run_tool(kBake, shell_quote(dir / "wall-1e-6.vtk") + " -o " +
                                                  shell_quote(dir / "c.cylacc") + " --structures cyl-bvh --strict");
     CHECK(strict_fine.exit_code == 0);
+}
+
+TEST_CASE("cylacc-bake --positions auto stores the wall cells two-float, loses none of them, and --strict accepts that") {
+    TempDir dir;
+    for (const char* first : {"1e-6", "1e-9"}) {
+        INFO("first cell " << first << " m");
+        const auto mesh = dir / (std::string("wall-") + first + ".vtk");
+        write_text(mesh, wall_sector_vtk(std::stod(first)));
+        const auto out = dir / (std::string("wall-") + first + ".cylacc");
+        // --strict: nothing is lost when the positions are two-float.
+        const auto run = run_tool(kBake, shell_quote(mesh) + " -o " + shell_quote(out) + " --strict --json");
+        REQUIRE(run.exit_code == 0);
+        const auto j = nlohmann::json::parse(run.out);
+        CHECK(j["positions"] == "two-float");
+        CHECK(j["float32_storage"]["beyond_float_aspect"].get<int>() > 0);
+        bool residuals = false;
+        for (const auto& s : j["sections"]) residuals = residuals || s["name"] == "position_residuals";
+        CHECK(residuals);
+        const auto text = run_tool(kBake, shell_quote(mesh) + " -o " + shell_quote(out));
+        CHECK(text.out.find("positions: two-float") != std::string::npos);
+        CHECK(text.out.find("aspect ratio beyond 4096") != std::string::npos);
+        // The oracles (Embree over the cells, double predicate) agree with every structure.
+        const auto valid = run_tool(kValidate, shell_quote(out) + " --exact --oracle 100000");
+        CHECK(valid.exit_code == 0);
+        CHECK(valid.out.find("(valid)") != std::string::npos);
+        CHECK(valid.out.find("O001") == std::string::npos);
+    }
+    // Stored float32, the 1e-9 m cells lose samples the oracles find: the validator says so.
+    const auto float32 = dir / "wall-1e-9-float32.cylacc";
+    REQUIRE(run_tool(kBake, shell_quote(dir / "wall-1e-9.vtk") + " -o " + shell_quote(float32) +
+                                " --positions float32 --quiet")
+                .exit_code == 0);
+    const auto lost = run_tool(kValidate, shell_quote(float32) + " --oracle 100000");
+    CHECK(lost.exit_code == 1);
+    CHECK(lost.out.find("O001") != std::string::npos);
+}
+
+TEST_CASE("cylacc-bake --positions: the pump and the OpenFOAM mixer stay float32, and impossible requests are refused") {
+    TempDir dir;
+    const auto pump = nlohmann::json::parse(run_tool(kBake, "synthetic:rotor:0.02 --dry-run --json").out);
+    CHECK(pump["float32_storage"]["cells"] == 0);
+    CHECK(pump["float32_storage"]["beyond_float_aspect"] == 0);
+    const auto rotor = run_tool(kBake, "synthetic:rotor:0.02 -o " + shell_quote(dir / "r.cylacc") + " --json");
+    REQUIRE(rotor.exit_code == 0);
+    CHECK(nlohmann::json::parse(rotor.out)["positions"] == "float32");
+    const auto mixer_mesh = std::filesystem::path(CYLACC_SOURCE_DIR) / "tests/mesh/data/openfoam_mixer.vtu";
+    const auto mixer = run_tool(kBake, shell_quote(mixer_mesh) + " -o " + shell_quote(dir / "m.cylacc") +
+                                           " --periodic none --json --structures cyl-bvh");
+    REQUIRE(mixer.exit_code == 0);
+    CHECK(nlohmann::json::parse(mixer.out)["positions"] == "float32");
+    // Asked for, two-float positions are stored whatever the mesh.
+    const auto asked = run_tool(kBake, "synthetic:rotor:0.02 -o " + shell_quote(dir / "r2.cylacc") +
+                                           " --positions two-float --json --structures cyl-bvh");
+    REQUIRE(asked.exit_code == 0);
+    CHECK(nlohmann::json::parse(asked.out)["positions"] == "two-float");
+    // The scene file's key.
+    write_text(dir / "scene.json", R"({"positions": "two-float", "structures": ["cart-grid"]})");
+    const auto scene = run_tool(kBake, "synthetic:rotor:0.02 -o " + shell_quote(dir / "r3.cylacc") + " --scene " +
+                                           shell_quote(dir / "scene.json") + " --json");
+    REQUIRE(scene.exit_code == 0);
+    CHECK(nlohmann::json::parse(scene.out)["positions"] == "two-float");
+    write_text(dir / "bad.json", R"({"positions": "half"})");
+    const auto bad_scene = run_tool(kBake, "synthetic:rotor:0.02 -o " + shell_quote(dir / "r4.cylacc") + " --scene " +
+                                               shell_quote(dir / "bad.json"));
+    CHECK(bad_scene.exit_code == 1);
+    CHECK(bad_scene.err.find("'positions'") != std::string::npos);
+    CHECK(std::count(bad_scene.err.begin(), bad_scene.err.end(), '\n') == 1);
+    // An unknown value, and two-float positions in a periodic sector: one line, exit 1, nothing written.
+    const auto bad = run_tool(kBake, "synthetic:rotor:0.02 -o " + shell_quote(dir / "r5.cylacc") + " --positions half");
+    CHECK(bad.exit_code == 1);
+    CHECK(bad.err.find("--positions") != std::string::npos);
+    CHECK(bad.err.find("two-float") != std::string::npos);
+    CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
+    const auto periodic = run_tool(kBake, "synthetic:rotor-passage:0.02 -o " + shell_quote(dir / "p.cylacc") +
+                                              " --positions two-float");
+    CHECK(periodic.exit_code == 1);
+    CHECK(periodic.err.find("--periodic none") != std::string::npos);
+    CHECK(std::count(periodic.err.begin(), periodic.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(dir / "p.cylacc"));
+    CHECK_FALSE(std::filesystem::exists(dir / "r5.cylacc"));
+    const auto help = run_tool(kBake, "--help");
+    CHECK(help.out.find("--positions auto|float32|two-float") != std::string::npos);
 }
 
 TEST_CASE("cylacc-bake reports the synthetic pump's hard cells") {

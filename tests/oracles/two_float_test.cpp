@@ -1,0 +1,146 @@
+// Two-float positions against known answers: wall cells from 10⁻⁶ down to 10⁻⁹ m at 0.1 m from
+// the axis, finer than float32's spacing there (7.5·10⁻⁹ m), and points whose cell is known
+// because they were made in it: random parametric coordinates in [0.01, 0.99]³ mapped through a
+// random cell by its trilinear map, in double. Every structure, with and without coherent
+// location, must answer the point's own cell or a cell that contains it by the double predicate;
+// the same mesh stored float32 must not manage that (so that the test can fail).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "format/geometry/cell_neighbours.h"
+#include "format/geometry/locate.h"
+#include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/mesh/face_neighbours.h"
+#include "preprocess/structures/structure_builder.h"
+
+namespace cylacc {
+namespace {
+
+// An annular sector about z: the wall at r = 0.1 m, radial layers from `first` metres thick
+// growing by 1.3 per layer, 16 cells over 22.5° in θ and 4 in h ∈ [0, 0.02] (the wall mesh of
+// tests/cli/bake_cli_test.cpp, made here in memory).
+HexMesh wall_sector(double first, int layers = 24) {
+    std::vector<double> radii{0.1};
+    for (int k = 0; k < layers; ++k) radii.push_back(radii.back() + first * std::pow(1.3, k));
+    constexpr int nt = 16, nh = 4;
+    const int nr = static_cast<int>(radii.size());
+    HexMesh m;
+    m.name = "wall sector";
+    for (int k = 0; k <= nh; ++k)
+        for (int j = 0; j <= nt; ++j)
+            for (int i = 0; i < nr; ++i) {
+                const double theta = (std::numbers::pi / 8) * j / nt;
+                m.vertices.push_back({radii[i] * std::cos(theta), radii[i] * std::sin(theta), 0.02 * k / nh});
+            }
+    const auto id = [&](int i, int j, int k) { return static_cast<std::uint32_t>((k * (nt + 1) + j) * nr + i); };
+    for (int k = 0; k < nh; ++k)
+        for (int j = 0; j < nt; ++j)
+            for (int i = 0; i + 1 < nr; ++i)
+                m.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+                                   id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+    return m;
+}
+
+struct KnownAnswers {
+    std::vector<SplitPoint> points;
+    std::vector<Vec3d> exact;
+    std::vector<std::uint32_t> cells;
+};
+
+// Points made inside random cells of `mesh` as stored (stored_corners: hi + lo, exact), in double.
+KnownAnswers known_answers(const CellMeshView& mesh, std::size_t n, std::uint32_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<std::size_t> cell(0, mesh.hexes.size() - 1);
+    std::uniform_real_distribution<double> parameter(0.01, 0.99);
+    KnownAnswers k;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t c = cell(rng);
+        const Vec3d uvw{parameter(rng), parameter(rng), parameter(rng)};
+        const std::array<double, 8> w = hex_detail::trilinear_weights(uvw);
+        const std::array<Vec3d, 8> corners = stored_corners(mesh, c);
+        Vec3d p{};
+        for (int j = 0; j < 8; ++j) p += w[j] * corners[j];
+        k.points.push_back(split_point(p));
+        k.exact.push_back(p);
+        k.cells.push_back(static_cast<std::uint32_t>(c));
+    }
+    return k;
+}
+
+struct Misses {
+    std::size_t missed = 0;     // located in no cell
+    std::size_t elsewhere = 0;  // in a cell that does not contain the point by the double predicate
+};
+
+// Locates the points through the `kinds` built on `stored`, with and without a walk.
+std::vector<Misses> locate_known_answers(const CellMesh& stored, const KnownAnswers& k,
+                                         std::span<const StructureKind> kinds = kAllStructures) {
+    const CellMeshView mesh = stored.view();
+    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(mesh);
+    const std::vector<CellNeighbourRow> rows = compute_face_neighbours(mesh);
+    const std::span<const std::uint32_t> neighbours = flat_neighbours(rows);
+    std::vector<Misses> out;
+    for (StructureKind kind : kinds) {
+        const BuiltStructure s = build_structure(kind, bounds, {});
+        for (bool coherent : {false, true}) {
+            INFO(structure_name(kind) << (coherent ? " coherent" : ""));
+            std::vector<std::uint32_t> cells(k.points.size());
+            LocateCounters counters;
+            s.visit_view([&](const auto& view) {
+                locate_batch(view, mesh, k.points, std::span<std::uint32_t>(cells), counters, 2,
+                             coherent ? neighbours : std::span<const std::uint32_t>{});
+            });
+            CHECK(counters.invalid_references == 0);
+            Misses m;
+            for (std::size_t i = 0; i < cells.size(); ++i) {
+                if (cells[i] == k.cells[i]) continue;
+                if (cells[i] == kNoCell) {
+                    ++m.missed;
+                } else if (!locate_in_hex(stored_corners(mesh, cells[i]), k.exact[i]).inside) {
+                    ++m.elsewhere;
+                }
+            }
+            out.push_back(m);
+        }
+    }
+    return out;
+}
+
+TEST_CASE("two-float positions locate known-answer points in wall cells down to 1e-9 m, which float32 loses") {
+    for (double first : {1e-6, 1e-7, 1e-8, 1e-9}) {
+        INFO("first cell " << first << " m");
+        const HexMesh input = wall_sector(first);
+        const CellMesh two_float = make_cell_mesh(input, AxisFrame{}, true);
+        const CellMesh float32 = make_cell_mesh(input, AxisFrame{}, false);
+        REQUIRE(two_float.residuals.size() == two_float.positions.size());
+        REQUIRE(float32.residuals.empty());
+        const KnownAnswers k = known_answers(two_float.view(), 100000, 17u);
+        std::size_t float32_wrong = 0;
+        for (const Misses& m : locate_known_answers(two_float, k)) {
+            CHECK(m.missed == 0);
+            CHECK(m.elsewhere == 0);
+        }
+        if (first == 1e-9) {  // 10^6 points through the cylindrical BVH, the finest mesh
+            const KnownAnswers million = known_answers(two_float.view(), 1000000, 23u);
+            const StructureKind bvh[] = {StructureKind::cyl_bvh};
+            for (const Misses& m : locate_known_answers(two_float, million, bvh)) {
+                CHECK(m.missed == 0);
+                CHECK(m.elsewhere == 0);
+            }
+        }
+        for (const Misses& m : locate_known_answers(float32, k)) float32_wrong += m.missed + m.elsewhere;
+        // The float32 mesh loses the layers finer than its spacing: some points go to a wrong
+        // cell or none. At 1e-6 m the float32 cells are ≈ 0.4% off and still hold most points.
+        if (first <= 1e-8) CHECK(float32_wrong > 0);
+        WARN("first cell " << first << " m: " << k.points.size() << " points, float32 storage misplaces "
+                           << float32_wrong << " over 8 locators; two-float none");
+    }
+}
+
+}  // namespace
+}  // namespace cylacc
