@@ -1,6 +1,6 @@
 meta:
   id: cylacc
-  title: cylacc archive, version 1.2
+  title: cylacc archive, version 1.4
   file-extension: cylacc
   endian: le
   license: CC0-1.0
@@ -143,6 +143,7 @@ types:
             'section_kind::hexes': hex_array
             'section_kind::cell_neighbours': cell_neighbours_array
             'section_kind::periodic_turns': periodic_turn_array
+            'section_kind::position_residuals': position_residual_array
             'section_kind::cell_aabbs': cell_aabb_array
             'section_kind::cell_cyl_boxes': cell_cyl_box_array
             'section_kind::field_values': f32_array
@@ -196,6 +197,14 @@ types:
     seq:
       - id: records
         type: periodic_turn
+        repeat: eos
+  position_residual_array:
+    doc: |
+      Two-float positions: vertex v's coordinate is positions[v] + records[v], summed in f64;
+      each residual finite and at most half the f32 spacing at its position.
+    seq:
+      - id: records
+        type: vec3f
         repeat: eos
   cell_aabb_array:
     seq:
@@ -411,6 +420,7 @@ enums:
     0x0011: hexes
     0x0012: cell_neighbours
     0x0013: periodic_turns
+    0x0014: position_residuals
     0x0020: cell_aabbs
     0x0021: cell_cyl_boxes
     0x0030: field_values

@@ -20,6 +20,7 @@ import sys
 import zlib
 
 import jsonschema
+import numpy
 
 from ksy_support import Failures, bake, compile_parser, parse, spec_fields, spec_rows, test_arguments
 
@@ -28,7 +29,8 @@ check = result.check
 
 # The record table of each record section kind, by the .ksy's kind name; None: u32 or f32 values.
 RECORD_TABLES = {
-    "positions": "Position", "hexes": "Hex", "cell_neighbours": "CellNeighbours", "periodic_turns": "PeriodicTurn", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
+    "positions": "Position", "hexes": "Hex", "cell_neighbours": "CellNeighbours", "periodic_turns": "PeriodicTurn",
+    "position_residuals": "PositionResidual", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
     "field_values": None,
     "field_tuples": None,
     "cart_grid_header": "GridHeader", "cart_grid_top_cells": "GridTopCell", "cart_grid_leaf_ranges": "GridLeaf",
@@ -106,6 +108,17 @@ def check_records(what, kind, entry, content, cxx, tables):
     return True
 
 
+def check_residual_rule(what, positions, residuals):
+    """The spec's rule for position_residuals, read through the .ksy: one residual per position,
+    each within half the f32 spacing at it, and some not zero (the archive stores what f32 drops)."""
+    check(len(residuals) == len(positions), "%s: %d residuals for %d positions" % (what, len(residuals), len(positions)))
+    hi = numpy.abs(numpy.array([[p.x, p.y, p.z] for p in positions], dtype=numpy.float32))
+    lo = numpy.array([[r.x, r.y, r.z] for r in residuals], dtype=numpy.float64)
+    half_spacing = 0.5 * (numpy.nextafter(hi, numpy.float32(numpy.inf)).astype(numpy.float64) - hi.astype(numpy.float64))
+    check(bool(numpy.all(numpy.abs(lo) <= half_spacing)), "%s: a residual beyond half the f32 spacing" % what)
+    check(bool(numpy.any(lo != 0)), "%s: every residual is zero" % what)
+
+
 def check_kind_registry(module, spec_text):
     """The .ksy's section_kind enum is the spec's registry: the same ids and names."""
     ksy = {int(k.value): k.name for k in module.Cylacc.SectionKind}
@@ -157,7 +170,10 @@ def main():
                   [str(src / "tests/mesh/data/openfoam_cavity_cells.vtu"), "--structures", "cart-grid"]),
              # One blade passage folded 7-fold (periodic_turns, version 1.3).
              bake(args.bake_exe, archives / "baked_passage.cylacc",
-                  ["synthetic:rotor-passage:0.002", "--structures", "cyl-bvh", "--frames", "0"])]
+                  ["synthetic:rotor-passage:0.002", "--structures", "cyl-bvh", "--frames", "0"]),
+             # Two-float positions (position_residuals, version 1.4), asked for: float32 resolves the rotor.
+             bake(args.bake_exe, archives / "baked_rotor_two_float.cylacc",
+                  ["synthetic:rotor:0.002", "--positions", "two-float", "--structures", "cart-bvh", "--frames", "0"])]
     subprocess.run([args.dump_exe, str(archives), *[str(p) for p in baked]], check=True)
 
     spec_text = (src / "schemas/ARCHIVE.md").read_text()
@@ -179,6 +195,9 @@ def main():
         parsed = parse(module, path.read_bytes(), debug=True)
         check_fields(path.name + " header", parsed.header, header_rows, cxx["header"])
         table = parsed.section_table
+        by_kind = {e.kind.name: e for e in table if hasattr(e.kind, "name")}
+        if "position_residuals" in by_kind:
+            check_residual_rule(path.name, by_kind["positions"].content.records, by_kind["position_residuals"].content.records)
         check(len(table) == len(cxx["sections"]), "%s: %d entries vs %d" % (path.name, len(table), len(cxx["sections"])))
         for i, (e, c) in enumerate(zip(table, cxx["sections"])):
             entries_seen += 1

@@ -16,6 +16,7 @@
 #include "format/geometry/bvh_layout.h"
 #include "format/geometry/periodic_fold.h"
 #include "format/geometry/cell_bounds.h"
+#include "format/geometry/cell_mesh.h"
 #include "format/archive/content_layout.h"
 #include "format/geometry/cyl_atan2.h"
 #include "format/geometry/grid_layout.h"
@@ -72,6 +73,39 @@ TEST_CASE("position and hex records match the spec tables") {
                  {FIELD(PeriodicTurn, cos_turn), FIELD(PeriodicTurn, sin_turn), FIELD(PeriodicTurn, reach),
                   FIELD(PeriodicTurn, reserved)},
                  sizeof(PeriodicTurn));
+    check_layout("PositionResidual", {FIELD(Vec3f, x), FIELD(Vec3f, y), FIELD(Vec3f, z)}, sizeof(Vec3f));
+}
+
+// The spec's rule for position_residuals (K065): lo = fl(x − hi) beside hi = fl(x), at most half
+// the float32 spacing at hi, and hi + lo in binary64 within 2^-47 of x. split_point, which the bake
+// stores, is held to it over coordinates of every magnitude a bake writes (up to 2^40), and the
+// bound is tight: one whole spacing is beyond it.
+TEST_CASE("split_point gives the position residuals the spec defines") {
+    std::mt19937_64 rng(0x5eed);
+    std::uniform_real_distribution<double> mantissa(-2.0, 2.0);
+    std::uniform_int_distribution<int> exponent(-40, 40);
+    const auto half_spacing = [](float hi) {
+        const double h = std::fabs(double(hi));
+        return 0.5 * (double(std::nextafter(float(h), INFINITY)) - h);
+    };
+    for (int n = 0; n < 100000; ++n) {
+        const Vec3d x{std::ldexp(mantissa(rng), exponent(rng)), std::ldexp(mantissa(rng), exponent(rng)),
+                      std::ldexp(mantissa(rng), exponent(rng))};
+        const SplitPoint s = split_point(x);
+        const Vec3d sum = joined(s.hi, s.lo);
+        for (int k = 0; k < 3; ++k) {
+            INFO("coordinate " << k << " of " << x[k]);
+            REQUIRE(s.hi[k] == static_cast<float>(x[k]));
+            REQUIRE(s.lo[k] == static_cast<float>(x[k] - double(s.hi[k])));
+            REQUIRE(std::fabs(double(s.lo[k])) <= half_spacing(s.hi[k]));
+            REQUIRE(std::fabs(sum[k] - x[k]) <= std::ldexp(std::fabs(x[k]), -47));
+        }
+    }
+    const float hi = 0.1f;
+    const float spacing = std::nextafter(hi, INFINITY) - hi;
+    CHECK(double(spacing) > half_spacing(hi));
+    CHECK(double(spacing / 2) <= half_spacing(hi));
+    CHECK(split_point(Vec3d{0.5, -3.0, 0.0}).lo == Vec3f{});  // float-exact coordinates: no residual
 }
 
 TEST_CASE("grid records match the spec tables") {

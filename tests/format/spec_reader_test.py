@@ -119,7 +119,9 @@ def main():
     args = test_arguments(__doc__)
     module = compile_parser(args.node, args.source_dir, args.work_dir / "generated", debug=False)
     constants = SpecConstants((args.source_dir / "schemas/ARCHIVE.md").read_text())
-    parts = {"inlet": ["synthetic:inlet:0.002", "--frames", "0"], "rotor": ["synthetic:rotor:0.002", "--frames", "0"]}
+    parts = {"inlet": ["synthetic:inlet:0.002", "--frames", "0"], "rotor": ["synthetic:rotor:0.002", "--frames", "0"],
+             # Two-float positions: the traversals read hi alone, the C++ tests cells in binary64.
+             "rotor_two_float": ["synthetic:rotor:0.002", "--frames", "0", "--positions", "two-float"]}
     total = found = seam = 0
     for seed, (name, options) in enumerate(parts.items()):
         path = bake(args.bake_exe, args.work_dir / (name + ".cylacc"), options)
