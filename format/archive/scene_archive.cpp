@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 
@@ -16,6 +17,14 @@ namespace cylacc {
 namespace {
 
 std::string num(std::uint64_t v) { return std::to_string(v); }
+
+// Enough digits to tell every float from its neighbours (std::to_string's six decimals show a
+// residual of 1e-9 as 0.000000).
+std::string digits(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", v);
+    return text;
+}
 
 std::string label(const Archive& a, std::size_t index) { return section_label(index, a.sections()[index].kind); }
 
@@ -441,8 +450,9 @@ void SceneArchive::index_position_residuals(ValidationReport& report) {
             const double half_spacing = 0.5 * (double(std::nextafter(float(h), INFINITY)) - h);
             if (std::abs(double(lo[k])) <= half_spacing) continue;  // false for a NaN or an infinity too
             add_content_finding(report, "K065", label(a, *s) + ": vertex " + num(v) + " has residual " +
-                                                    std::to_string(lo[k]) + " on coordinate " + num(std::uint64_t(k)) +
-                                                    ", beyond half the float32 spacing at " + std::to_string(hi[k]), *s);
+                                                    digits(lo[k]) + " on coordinate " + num(std::uint64_t(k)) +
+                                                    ", beyond " + digits(half_spacing) +
+                                                    ", half the float32 spacing at " + digits(hi[k]), *s);
             return;
         }
     }
