@@ -6,6 +6,8 @@
 #   build/preprocess/cylacc-bake synthetic:rotor:0.0005 --fields pressure --frames 0 -o corpus/baked_rotor.cylacc
 #   build/preprocess/cylacc-bake synthetic:inlet:0.0005 --fields velocity --frames 0 --boundary \
 #       --structures cyl-bvh,cart-grid -o corpus/baked_inlet.cylacc      (baked archives reach the content checks)
+#   build/preprocess/cylacc-bake synthetic:inlet:0.0005 --positions two-float --fields pressure --frames 0 \
+#       --structures cart-bvh -o corpus/baked_two_float.cylacc          (position_residuals, K065)
 #   build-fuzz/tests/fuzz/archive_fuzz corpus -max_total_time=600 -max_len=1048576
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CYLACC_FUZZ needs clang (libFuzzer); configure with CXX=clang++")

@@ -1,9 +1,13 @@
 // archive_fuzz_seeds DIR: a seed corpus for archive_fuzz, real archives from the format tests'
-// samples: the full sample, an empty archive, and one with an unknown optional kind.
+// samples: the full sample, an empty archive, one with an unknown optional kind, and the sample
+// with two-float positions (position_residuals, each a quarter of the float32 spacing at its
+// position, so that mutations land on both sides of K065's half-spacing bound).
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,8 +23,24 @@ struct Seed {
     std::vector<std::byte> bytes;
 };
 
+std::vector<Vec3f> quarter_spacing_residuals(std::span<const Vec3f> positions) {
+    std::vector<Vec3f> out;
+    for (const Vec3f& p : positions) {
+        Vec3f lo;
+        for (int k = 0; k < 3; ++k) {
+            const float h = std::fabs(p[k]);
+            lo[k] = (std::nextafter(h, std::numeric_limits<float>::infinity()) - h) / 4;
+        }
+        out.push_back(lo);
+    }
+    return out;
+}
+
 std::vector<Seed> seeds() {
     const test::SampleData data;
+    const std::vector<Vec3f> residuals = quarter_spacing_residuals(data.positions);
+    ArchiveWriter two_float = data.writer();
+    two_float.add(SectionKind::kPositionResiduals, std::span(residuals));
     ArchiveWriter odd(AxisFrame{});
     odd.add(SectionKind::kHexes, std::span(data.hexes));
     SectionSpec spec;
@@ -30,7 +50,8 @@ std::vector<Seed> seeds() {
     odd.add_raw(spec, std::as_bytes(std::span(data.metadata)));
     return {{"sample.cylacc", data.bytes()},
             {"empty.cylacc", ArchiveWriter(AxisFrame{}).to_bytes()},
-            {"unknown_optional.cylacc", odd.to_bytes()}};
+            {"unknown_optional.cylacc", odd.to_bytes()},
+            {"two_float.cylacc", two_float.to_bytes()}};
 }
 
 void save(const std::vector<std::byte>& bytes, const std::filesystem::path& path) {
