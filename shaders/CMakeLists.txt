@@ -24,49 +24,72 @@ file(GLOB shader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
 set(gen_dir ${PROJECT_BINARY_DIR}/generated/shaders)
 file(MAKE_DIRECTORY ${gen_dir})
 
+# Variants: a shader compiled again with a define, embedded as <name>_<variant>. raycast.comp's
+# two_float variant tests cells in double for archives with two-float positions; it alone needs
+# the Float64 capability, so the plain module still runs on a device without shaderFloat64.
+set(raycast_variants "two_float=CYLACC_TWO_FLOAT")
+
 set(embedded_sources)
 set(reflection_sources)
-foreach(src IN LISTS shader_sources)
-  get_filename_component(name ${src} NAME_WE)
-  if(NOT name MATCHES "^[a-z][a-z0-9_]*$")
-    message(FATAL_ERROR "shader ${src}: the name must be a C++ identifier in snake_case")
+# Compiles shaders/<source> (with -D<define> unless empty) into <name>.spv and, without
+# optimisation, <name>_reflection.spv, and embeds both.
+function(cylacc_add_shader name source define)
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+  set(defines)
+  if(define)
+    set(defines -D${define})
   endif()
   set(spv ${gen_dir}/${name}.spv)
   add_custom_command(
     OUTPUT ${spv}
-    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O -Werror ${shader_includes}
+    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O -Werror ${shader_includes} ${defines}
             -MD -MF ${spv}.d -MT ${spv} -o ${spv} ${src}
     COMMAND ${CYLACC_SPIRV_VAL} --target-env ${CYLACC_SPIRV_ENV} ${spv}
     DEPENDS ${src}
     DEPFILE ${spv}.d
-    COMMENT "glslc + spirv-val ${name}.comp"
+    COMMENT "glslc + spirv-val ${name} (${source} ${defines})"
     VERBATIM)
   add_custom_command(
     OUTPUT ${gen_dir}/${name}.spv.h ${gen_dir}/${name}.spv.cpp
-    COMMAND ${CMAKE_COMMAND} -DSPV=${spv} -DNAME=${name} -DOUT_DIR=${gen_dir}
+    COMMAND ${CMAKE_COMMAND} -DSPV=${spv} -DNAME=${name} -DSOURCE=${source} -DOUT_DIR=${gen_dir}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
     DEPENDS ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
     COMMENT "embed ${name}.spv"
     VERBATIM)
-  list(APPEND embedded_sources ${gen_dir}/${name}.spv.cpp)
+  set(embedded_sources ${embedded_sources} ${gen_dir}/${name}.spv.cpp PARENT_SCOPE)
 
   set(named_spv ${gen_dir}/${name}_reflection.spv)
   add_custom_command(
     OUTPUT ${named_spv}
-    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O0 -Werror ${shader_includes}
+    COMMAND Vulkan::glslc --target-env=${CYLACC_SPIRV_ENV} -O0 -Werror ${shader_includes} ${defines}
             -MD -MF ${named_spv}.d -MT ${named_spv} -o ${named_spv} ${src}
     DEPENDS ${src}
     DEPFILE ${named_spv}.d
-    COMMENT "glslc -O0 ${name}.comp (names kept for the layout test)"
+    COMMENT "glslc -O0 ${name} (names kept for the layout test)"
     VERBATIM)
   add_custom_command(
     OUTPUT ${gen_dir}/${name}_reflection.spv.h ${gen_dir}/${name}_reflection.spv.cpp
-    COMMAND ${CMAKE_COMMAND} -DSPV=${named_spv} -DNAME=${name}_reflection -DSOURCE=${name}.comp
+    COMMAND ${CMAKE_COMMAND} -DSPV=${named_spv} -DNAME=${name}_reflection -DSOURCE=${source}
             -DOUT_DIR=${gen_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
     DEPENDS ${named_spv} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
     COMMENT "embed ${name}_reflection.spv"
     VERBATIM)
-  list(APPEND reflection_sources ${gen_dir}/${name}_reflection.spv.cpp)
+  set(reflection_sources ${reflection_sources} ${gen_dir}/${name}_reflection.spv.cpp PARENT_SCOPE)
+endfunction()
+
+foreach(src IN LISTS shader_sources)
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(source ${src} NAME)
+  if(NOT name MATCHES "^[a-z][a-z0-9_]*$")
+    message(FATAL_ERROR "shader ${src}: the name must be a C++ identifier in snake_case")
+  endif()
+  cylacc_add_shader(${name} ${source} "")
+  foreach(variant IN LISTS ${name}_variants)
+    string(REPLACE "=" ";" parts ${variant})
+    list(GET parts 0 suffix)
+    list(GET parts 1 define)
+    cylacc_add_shader(${name}_${suffix} ${source} ${define})
+  endforeach()
 endforeach()
 
 add_library(cylacc_shaders STATIC ${embedded_sources})

@@ -12,6 +12,10 @@
 // pass stops a ray once it has used the pass's budget of samples or of loop iterations, counted in
 // W.loop_iterations, and the next pass resumes it at the same sample. format/geometry/render_params.h
 // describes the inputs and outputs.
+//
+// Compiled twice (shaders/CMakeLists.txt): raycast for float32 archives, and with CYLACC_TWO_FLOAT
+// raycast_two_float for archives with two-float positions, whose cells are tested in double
+// (raycast_mesh.glsl). Only the second uses double, so only it needs shaderFloat64.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -112,6 +116,8 @@ uint locate_cell(vec3 p) {
     g_copy = 0u;
     g_sector_point = p;
     uint copies = periodic_copies();
+    // locate_periodic passes no residual: a point folded into the sector is its float turn.
+    if (copies != 0u) g_point_residual = vec3(0.0f);
     if (copies == 0u) {
         if (kCoherent != 0u && g_hint != kNoCell) {
             uint cell = walk_locate(p, g_hint);
@@ -207,6 +213,10 @@ void locate_point(uint index) {
     vec3 p = input_point.xyz;
     g_hint = floatBitsToUint(input_point.w);
     g_hint_copy = 0u;
+#ifdef CYLACC_TWO_FLOAT
+    // The point's lo part (a SplitPoint), when the host gave one.
+    if (P.point_lo.x != uint64_t(0)) g_point_residual = Vec4InRef(P.point_lo.x).v[index].xyz;
+#endif
     float value = 0.0f;
     uint cell = locate_cell(p);
     if (cell != kNoCell && kInterpolation == kInterpolationCellConstant) {

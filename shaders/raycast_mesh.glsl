@@ -5,6 +5,13 @@
 //
 // Needs, before the include: the extensions of device_address.glsl, `RenderParams P` (the
 // dispatch's parameters) and `RaycastWork W` (the current ray's counters and loop iterations).
+//
+// Two-float archives (CYLACC_TWO_FLOAT, format/geometry/cell_mesh.h): each corner's residual is
+// read beside it (P.residuals) and the cell tested in double on hi + lo, the point taken as
+// p + g_point_residual, as locate_test_cell_at and locate_estimate_at of format/geometry/locate.h
+// do. Interpolation, the gradient and inverse-distance weighting keep the float hi corners
+// (g_cell_corners), as the CPU reference renderer's float path does: only which cell holds a
+// point, and where, needs the residuals.
 #ifndef CYLACC_SHADERS_RAYCAST_MESH_GLSL
 #define CYLACC_SHADERS_RAYCAST_MESH_GLSL
 
@@ -21,6 +28,21 @@ vec3 g_cell_uvw;
 // The cell whose vertices and corners g_cell_vertices and g_cell_corners hold (kNoCell: none), so
 // that a walk's test of the cell its estimate was just made in reads no corner twice.
 uint g_loaded_cell = kNoCell;
+
+// The rest of the point being located beyond its float p (locate mode: the lo part of a
+// SplitPoint); zero for a ray's samples, which are float, and for a point folded into the sector.
+vec3 g_point_residual = vec3(0.0f);
+
+#ifdef CYLACC_TWO_FLOAT
+// The corners of the cell in g_cell_corners as hi + lo, exact in double (joined).
+dvec3 g_cell_corners_two_float[8];
+
+// The point p + g_point_residual in double (joined of format/geometry/cell_mesh.h), exact.
+dvec3 joined_point(vec3 p) {
+    precise dvec3 x = dvec3(p) + dvec3(g_point_residual);
+    return x;
+}
+#endif
 
 // Loads mesh cell `cell` into g_cell_vertices and g_cell_corners; false (counted) for a bad index.
 bool mesh_load_cell(uint cell) {
@@ -41,6 +63,19 @@ bool mesh_load_cell(uint cell) {
         g_cell_vertices[k] = v;
         g_cell_corners[k] = vec3(c.x, c.y, c.z);
     }
+#ifdef CYLACC_TWO_FLOAT
+    // load_cell_residuals: every corner's residual, checked against the residuals' own count.
+    for (int k = 0; k < 8; ++k) {
+        uint v = g_cell_vertices[k];
+        if (!section_has(P.residuals, v)) {
+            ++W.invalid_references;
+            return false;
+        }
+        MeshPosition r = section_position(P.residuals, v);
+        precise dvec3 x = dvec3(g_cell_corners[k]) + dvec3(r.x, r.y, r.z);
+        g_cell_corners_two_float[k] = x;
+    }
+#endif
     g_loaded_cell = cell;
     return true;
 }
@@ -52,7 +87,13 @@ bool mesh_load_and_test_cell(uint cell, vec3 p, bool walk, out HexLocation loc) 
     loc = HexLocation(false, false, kHexOutcomeNotConverged, 0, vec3(0.0f));
     if (!mesh_load_cell(cell)) return false;
     ++W.cells_tested;
+#ifdef CYLACC_TWO_FLOAT
+    dvec3 x = joined_point(p);
+    loc = hex_narrowed(walk ? locate_in_hex_walk_two_float(g_cell_corners_two_float, x)
+                            : locate_in_hex_two_float(g_cell_corners_two_float, x));
+#else
     loc = walk ? locate_in_hex_walk(g_cell_corners, p) : locate_in_hex(g_cell_corners, p);
+#endif
     W.loop_iterations += uint(loc.iterations) + 1u;  // Newton steps, and the final residual check
     if (!loc.converged) {
         ++W.not_converged;
@@ -75,11 +116,15 @@ uint walk_test_cell(uint cell, vec3 p) {
     return loc.inside ? kWalkInside : hex_exit_face(loc.uvw);
 }
 
-// The walk's estimate (HintedWalk::walk_estimate): hex_direction_estimate in `cell`, the centre
-// for a bad index.
+// The walk's estimate (HintedWalk::walk_estimate, locate_estimate_at): hex_direction_estimate in
+// `cell`, in double on hi + lo for two-float archives; the centre for a bad index.
 vec3 walk_estimate(uint cell, vec3 p) {
     if (!mesh_load_cell(cell)) return vec3(0.5f);
+#ifdef CYLACC_TWO_FLOAT
+    return vec3(hex_direction_estimate_two_float(g_cell_corners_two_float, joined_point(p)));
+#else
     return hex_direction_estimate(g_cell_corners, p);
+#endif
 }
 
 // Corner values of the last tested cell; false when the field is shorter than a vertex index

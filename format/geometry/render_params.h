@@ -3,7 +3,7 @@
 // device buffer; the push constant is only its address (RaycastPush), since the block is larger
 // than the 128 bytes of push constants Vulkan guarantees.
 //
-// RenderParams (560 B, 35 rows)
+// RenderParams (608 B, 38 rows)
 //   row 0   eye_step        eye.xyz (f32)            step (f32): sampling distance
 //   row 1   forward_sor     forward.xyz              step / reference step
 //   row 2   right_term      right_extent.xyz         termination alpha (≤ 2; > 1: never)
@@ -36,6 +36,12 @@
 //   rows 31-32  turn_cos    SectionBinding, f32 per field value: the part of a world vector
 //   rows 33-34  turn_sin    component that turns with the copy (format/archive/field_spec.h's
 //                           SampledField); no elements: the field is the same in every copy
+//   rows 35-36  residuals   SectionBinding, Vec3f (12 B) per vertex: the position_residuals of a
+//                           two-float archive (format/geometry/cell_mesh.h), read only by the
+//                           CYLACC_TWO_FLOAT variant of raycast.comp; no elements otherwise
+//   row 37  point_lo (u64)  x: address of the input points' residuals (locate mode with the
+//                           two-float variant: vec4 per point, xyz the lo part of SplitPoint),
+//                           else 0; y: reserved, zero
 //
 // Resumable marching. lavapipe (Mesa 22.3 gallivm) ends every loop of an invocation once all its
 // loops together have run 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter shared by
@@ -154,8 +160,10 @@ CYLACC_GPU_STRUCT(RenderParams) {
     SectionBinding periodic;
     SectionBinding turn_cos;
     SectionBinding turn_sin;
+    SectionBinding residuals;
+    u64vec2 point_lo;
 }
-CYLACC_GPU_STRUCT_END(RenderParams, 35);
+CYLACC_GPU_STRUCT_END(RenderParams, 38);
 
 // Per pixel, with counters on (saturating at 2^32 − 1).
 //   row 0  work   samples taken, cells tested, internal nodes visited, leaf nodes visited

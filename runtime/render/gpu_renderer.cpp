@@ -12,6 +12,7 @@
 #include "format/geometry/cell_neighbours.h"
 #include "runtime/vulkan/vulkan_context.h"
 #include "shaders/raycast.spv.h"
+#include "shaders/raycast_two_float.spv.h"
 
 namespace cylacc {
 namespace {
@@ -32,9 +33,10 @@ static_assert(gpu::kStructureCartesianGrid == static_cast<std::uint32_t>(Structu
               gpu::kStructureCartesianBvh == static_cast<std::uint32_t>(StructureKind::cart_bvh) &&
               gpu::kStructureCylindricalBvh == static_cast<std::uint32_t>(StructureKind::cyl_bvh));
 
-std::uint32_t kernel_key(StructureKind s, Interpolation i, bool counters, std::uint32_t mode, bool coherent) {
+std::uint32_t kernel_key(StructureKind s, Interpolation i, bool counters, std::uint32_t mode, bool coherent,
+                         bool two_float) {
     return static_cast<std::uint32_t>(s) | static_cast<std::uint32_t>(i) << 4 | (counters ? 1u : 0u) << 8 |
-           mode << 12 | (coherent ? 1u : 0u) << 16;
+           mode << 12 | (coherent ? 1u : 0u) << 16 | (two_float ? 1u : 0u) << 20;
 }
 
 void check_config(const GpuRenderConfig& c, const TransferFunction& tf) {
@@ -79,11 +81,22 @@ GpuScene GpuScene::upload_scene(VulkanContext& context, const CellMeshView& mesh
     if (field.size() != expected)
         throw InputError("scene", "the field frame has " + std::to_string(field.size()) + " values for " +
                                       std::to_string(expected) + (config.per_cell_field ? " cells" : " vertices"));
+    if (mesh.two_float()) {
+        // SceneArchive refuses such a section (K065); a mesh from elsewhere is checked here.
+        if (mesh.residuals.size() != mesh.positions.size())
+            throw InputError("scene", "the mesh has " + std::to_string(mesh.residuals.size()) + " position residuals for " +
+                                          std::to_string(mesh.positions.size()) + " positions");
+        if (!context.has_float64()) throw InputError("scene", std::string("the mesh ") + kNeedsFloat64);
+    }
     GpuScene s;
     s.structure_ = structure;
     s.part_bounds_ = config.part_bounds ? *config.part_bounds : positions_box(mesh);
     s.add(context, s.positions_, {"positions", bytes_of(mesh.positions), sizeof(Vec3f)}, config);
     s.add(context, s.hexes_, {"hexes", bytes_of(mesh.hexes), sizeof(Hex)}, config);
+    if (mesh.two_float()) {
+        s.add(context, s.residuals_, {"position residuals", bytes_of(mesh.residuals), sizeof(Vec3f)}, config);
+        s.two_float_ = true;
+    }
     s.add(context, s.field_, {"field", bytes_of(field), sizeof(float)}, config);
     s.add(context, s.nodes_, sections[0], config);
     s.add(context, s.leaves_, sections[1], config);
@@ -163,6 +176,7 @@ void GpuScene::fill(gpu::RenderParams& p) const {
     p.periodic = periodic_ ? periodic_turns_.binding() : gpu::SectionBinding{};
     p.turn_cos = field_turns_ ? field_turn_cos_.binding() : gpu::SectionBinding{};
     p.turn_sin = field_turns_ ? field_turn_sin_.binding() : gpu::SectionBinding{};
+    p.residuals = two_float_ ? residuals_.binding() : gpu::SectionBinding{};
 }
 
 // --- GpuRenderer ------------------------------------------------------------------------
@@ -264,19 +278,21 @@ GpuRenderer::GpuRenderer(VulkanContext& context) : context_(context) {}
 GpuRenderer::~GpuRenderer() = default;
 
 ComputeKernel& GpuRenderer::kernel(StructureKind structure, Interpolation interpolation, bool counters,
-                                   std::uint32_t mode, bool coherent) {
-    const std::uint32_t key = kernel_key(structure, interpolation, counters, mode, coherent);
+                                   std::uint32_t mode, bool coherent, bool two_float) {
+    const std::uint32_t key = kernel_key(structure, interpolation, counters, mode, coherent, two_float);
     auto it = kernels_.find(key);
     if (it == kernels_.end()) {
         ComputeKernel::Config config;
-        config.name = std::string("raycast ") + structure_name(structure);
+        config.name = std::string(two_float ? "raycast two-float " : "raycast ") + structure_name(structure);
         config.spec_constants = {{gpu::kRaycastStructureId, static_cast<std::uint32_t>(structure)},
                                  {gpu::kRaycastInterpolationId, static_cast<std::uint32_t>(interpolation)},
                                  {gpu::kRaycastCountersId, counters ? 1u : 0u},
                                  {gpu::kRaycastModeId, mode},
                                  {gpu::kRaycastCoherentId, coherent ? 1u : 0u}};
         config.push_constant_bytes = sizeof(gpu::RaycastPush);
-        it = kernels_.emplace(key, std::make_unique<ComputeKernel>(context_, shaders::raycast(), config)).first;
+        // Only archives with two-float positions take the module that uses double.
+        const std::span<const std::uint32_t> module = two_float ? shaders::raycast_two_float() : shaders::raycast();
+        it = kernels_.emplace(key, std::make_unique<ComputeKernel>(context_, module, config)).first;
     }
     return *it->second;
 }
@@ -305,7 +321,8 @@ RenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera, co
     // 2. Every pass. The counters carry each ray's state, so one kernel serves counters on and off.
     RenderResult result;
     const bool coherent = settings.coherent && scene.has_neighbours();
-    ComputeKernel& k = kernel(scene.structure(), settings.interpolation, true, gpu::kModeRender, coherent);
+    ComputeKernel& k =
+        kernel(scene.structure(), settings.interpolation, true, gpu::kModeRender, coherent, scene.two_float());
     const std::vector<gpu::RaycastCounters> rays =
         march_all_rays(k, gpu::RaycastPush{{params.address(), 0}}, counters, config, result);
 
@@ -326,6 +343,23 @@ RenderResult GpuRenderer::render(const GpuScene& scene, const Camera& camera, co
 
 std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::span<const Vec3f> points,
                                                  Interpolation interpolation, std::span<const std::uint32_t> hints) {
+    return locate_points(scene, points, {}, interpolation, hints);
+}
+
+std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::span<const SplitPoint> points,
+                                                 Interpolation interpolation, std::span<const std::uint32_t> hints) {
+    std::vector<Vec3f> hi(points.size()), lo(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        hi[i] = points[i].hi;
+        lo[i] = points[i].lo;
+    }
+    return locate_points(scene, hi, lo, interpolation, hints);
+}
+
+// residuals: one per point (the lo parts), or empty; read only by the two-float kernel.
+std::vector<GpuLocateResult> GpuRenderer::locate_points(const GpuScene& scene, std::span<const Vec3f> points,
+                                                        std::span<const Vec3f> residuals, Interpolation interpolation,
+                                                        std::span<const std::uint32_t> hints) {
     std::vector<GpuLocateResult> out(points.size());
     if (points.empty()) return out;
     // Points as rows of a square-ish image, one invocation each.
@@ -338,6 +372,12 @@ std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::spa
         rows[i] = row(points[i], std::bit_cast<float>(i < hints.size() ? hints[i] : gpu::kNoCell));
     const bool coherent = !hints.empty() && scene.has_neighbours();
     const DeviceBuffer input = filled_buffer(context_, "points", rows.data(), slots * 16);
+    std::optional<DeviceBuffer> lo_input;
+    if (scene.two_float() && !residuals.empty()) {
+        std::vector<gpu::vec4> lo_rows(slots, gpu::vec4{0, 0, 0, 0});
+        for (std::size_t i = 0; i < points.size() && i < residuals.size(); ++i) lo_rows[i] = row(residuals[i], 0);
+        lo_input = filled_buffer(context_, "point residuals", lo_rows.data(), slots * 16);
+    }
     DeviceBuffer values = DeviceBuffer::output(context_, "locate values", slots * 16);
     DeviceBuffer counters = DeviceBuffer::output(context_, "locate counters", slots * sizeof(gpu::RaycastCounters));
 
@@ -346,9 +386,10 @@ std::vector<GpuLocateResult> GpuRenderer::locate(const GpuScene& scene, std::spa
     scene.fill(p);
     p.tables = {0, input.address()};
     p.outputs = {values.address(), counters.address()};
+    p.point_lo = {lo_input ? lo_input->address() : 0, 0};
     const DeviceBuffer params = filled_buffer(context_, "locate params", &p, sizeof(p));
     const gpu::RaycastPush push{{params.address(), 0}};
-    kernel(scene.structure(), interpolation, true, gpu::kModeLocate, coherent)
+    kernel(scene.structure(), interpolation, true, gpu::kModeLocate, coherent, scene.two_float())
         .dispatch_image(w, h, push, ComputeKernel::DispatchConfig{.tile_width = 256, .tile_height = 64});
 
     std::vector<gpu::vec4> v(slots);

@@ -5,6 +5,10 @@
 // cells tested in the same order (format/geometry/locate.h), table transfer function and compositing, so
 // images agree closely and the per-pixel work counters exactly.
 //
+// An archive with two-float positions (CellMeshView::residuals) is rendered by the two-float
+// variant of the kernel, which tests cells in double on hi + lo as format/geometry/locate.h does;
+// it needs a device with shaderFloat64 (VulkanContext::has_float64).
+//
 // Inputs are plain spans (positions, hexahedra, field values, structure arrays), typically
 // sections of a memory-mapped archive. With UploadConfig's kAuto they are imported zero-copy
 // where the device shares host memory and the span is page-aligned (or `enclosing` says the
@@ -64,7 +68,8 @@ public:
     };
 
     // Throws InputError("scene", ...) when the field does not have one value per vertex (or per
-    // cell, with per_cell_field), the
+    // cell, with per_cell_field), the mesh has residuals but not one per position, or two-float
+    // positions on a device without shaderFloat64 (kNeedsFloat64 says so), the
     // structure's space is unknown, or the mesh is empty. Structure contents are not validated
     // here (that is cylacc-validate's job): the shader range-checks every index.
     static GpuScene upload(VulkanContext& context, const CellMeshView& mesh, std::span<const float> field,
@@ -76,6 +81,8 @@ public:
     StructureKind structure() const { return structure_; }
     const AabbD& part_bounds() const { return part_bounds_; }
     bool has_neighbours() const { return has_neighbours_; }
+    // The mesh has two-float positions: the two-float kernel renders it.
+    bool two_float() const { return two_float_; }
     const std::vector<SectionLoad>& loads() const { return loads_; }
     double load_seconds() const;   // sum of the sections' upload times
     std::string load_summary() const;  // "positions imported 1.2 MB 0.3 ms, ..."
@@ -99,11 +106,16 @@ private:
     AabbD part_bounds_{};
     GridHeader grid_header_{};
     DeviceBuffer positions_, hexes_, field_, nodes_, leaves_, refs_, neighbours_;
-    DeviceBuffer periodic_turns_, field_turn_cos_, field_turn_sin_;
+    DeviceBuffer periodic_turns_, field_turn_cos_, field_turn_sin_, residuals_;
     bool has_neighbours_ = false;
+    bool two_float_ = false;
     bool periodic_ = false, field_turns_ = false;
     std::vector<SectionLoad> loads_;
 };
+
+// Why a device cannot render an archive with two-float positions (the error's text after its subject).
+inline constexpr const char* kNeedsFloat64 =
+    "has two-float positions and needs a GPU with 64-bit floats (shaderFloat64); render it with --device cpu";
 
 struct GpuRenderConfig {
     RenderSettings settings;  // size, steps, termination, sample cap, interpolation, counters
@@ -152,10 +164,18 @@ public:
     std::vector<GpuLocateResult> locate(const GpuScene& scene, std::span<const Vec3f> points,
                                         Interpolation interpolation = Interpolation::kTrilinear,
                                         std::span<const std::uint32_t> hints = {});
+    // Points given in double (split_point): with two-float positions each is located as
+    // locate_batch locates a SplitPoint, its lo part read by the double predicate; otherwise as hi.
+    std::vector<GpuLocateResult> locate(const GpuScene& scene, std::span<const SplitPoint> points,
+                                        Interpolation interpolation = Interpolation::kTrilinear,
+                                        std::span<const std::uint32_t> hints = {});
 
 private:
+    std::vector<GpuLocateResult> locate_points(const GpuScene& scene, std::span<const Vec3f> points,
+                                               std::span<const Vec3f> residuals, Interpolation interpolation,
+                                               std::span<const std::uint32_t> hints);
     ComputeKernel& kernel(StructureKind structure, Interpolation interpolation, bool counters, std::uint32_t mode,
-                          bool coherent);
+                          bool coherent, bool two_float);
 
     VulkanContext& context_;
     std::map<std::uint32_t, std::unique_ptr<ComputeKernel>> kernels_;  // by specialization

@@ -16,7 +16,9 @@ const GpuScene& RenderContext::scene(StructureKind structure, const std::string&
     if (scene_ && scene_key_ == key) return *scene_;
     scene_.reset();  // its device memory goes before the next scene's is allocated
     scene_key_.reset();
+    // The archive's own mesh view: its residuals are the ones SceneArchive checked (K065).
     const CellMeshView mesh = archive_.mesh();
+    if (mesh.two_float() && !vulkan_.has_float64()) throw InputError(archive_.subject(), kNeedsFloat64);
     const FieldSpec spec = resolve_field_spec(archive_, field);
     sampled_ = sample_field(archive_, archive_.field(spec.name), spec, frame, interpolation);
     const std::span<const float> values = sampled_.values();

@@ -76,6 +76,9 @@ public:
         std::string device_name;
         // Enable VK_EXT_external_memory_host when the device has it (zero-copy import).
         bool external_memory_host = true;
+        // Enable shaderFloat64 when the device has it: the two-float ray caster tests cells in
+        // double (shaders/raycast.comp). false: run as a device without it would (tests).
+        bool float64 = true;
         // How long one wait for the device may take before it counts as hung.
         std::uint64_t wait_timeout_ns = 600'000'000'000ull;
     };
@@ -108,6 +111,8 @@ public:
     double timestamp_period_ns() const { return properties_.limits.timestampPeriod; }
     std::uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }
     bool has_storage_16bit() const { return storage_16bit_; }
+    // shaderFloat64 is enabled: archives with two-float positions can be rendered here.
+    bool has_float64() const { return float64_; }
 
     // A memory type among `type_bits` with all of `required` flags, preferring one with all of
     // `preferred`; throws VulkanError naming `what` when none fits.
@@ -142,7 +147,7 @@ private:
     // In vulkan_device.cpp.
     void choose_device(const Config& config);
     void create_device(const Config& config);
-    void create_logical_device(bool host_import);
+    void create_logical_device(bool host_import, bool float64);
     void destroy() noexcept;
 
     VkInstance instance_ = VK_NULL_HANDLE;
@@ -154,6 +159,7 @@ private:
     std::uint32_t queue_family_ = 0;
     std::uint32_t timestamp_valid_bits_ = 0;
     bool storage_16bit_ = false;
+    bool float64_ = false;
     VkDeviceSize host_import_alignment_ = 0;
     VkDeviceSize max_allocation_bytes_ = 0;
     std::uint64_t wait_timeout_ns_ = 0;

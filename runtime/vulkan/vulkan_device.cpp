@@ -279,7 +279,7 @@ void VulkanContext::create_device(const Config& config) {
     max_allocation_bytes_ = limits.max_allocation_bytes;
     info_ = limits.info;
 
-    create_logical_device(host_import);
+    create_logical_device(host_import, config.float64);
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 
     if (host_import) {
@@ -298,7 +298,7 @@ void VulkanContext::create_device(const Config& config) {
 }
 
 // Features: the ones the kernels need, plus what is there of the optional ones.
-void VulkanContext::create_logical_device(bool host_import) {
+void VulkanContext::create_logical_device(bool host_import, bool float64) {
     VkPhysicalDeviceVulkan11Features have11{};
     have11.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES;
     VkPhysicalDeviceVulkan12Features have12{};
@@ -326,7 +326,8 @@ void VulkanContext::create_logical_device(bool host_import) {
     want.pNext = &want12;
     want.features.shaderInt64 = VK_TRUE;
     want.features.shaderInt16 = have.features.shaderInt16;
-    want.features.shaderFloat64 = have.features.shaderFloat64;
+    want.features.shaderFloat64 = float64 ? have.features.shaderFloat64 : VK_FALSE;
+    float64_ = want.features.shaderFloat64 == VK_TRUE;
 
     std::vector<const char*> enabled;
     if (host_import) {
