@@ -1,12 +1,13 @@
 // Point in hexahedron: the GLSL transcription of format/geometry/hex_predicate.h, step for step,
 // in float and, in a module compiled with CYLACC_TWO_FLOAT, in double with the two-float traits
 // (one text, shaders/hex_predicate_body.glsl, included once per type): quick reject, relative
-// coordinates, damped Newton from the centre with the nodal residual, Cramer solve, step capped at kHexStepCapF, iterate clamped to [−½, 1½]³,
-// backtracking by halving, one polishing step after convergence when it would move the iterate
-// by more than kHexPolishStepF, the early "outside" exits A, B and C. Tolerances come from
-// format/geometry/cyl_math.glsl, the single definition the C++ side also compiles. Keep the two
-// in lockstep: the stored bounds (format/geometry/error_model.h) are only valid for exactly this
-// arithmetic, and the GPU tests compare verdicts, (u, v, w) and counters bit for bit.
+// coordinates, damped Newton from the centre with the nodal residual, Cramer solve, step capped
+// at kHexStepCapF, iterate clamped to [−½, 1½]³, backtracking by halving, one polishing step
+// after convergence when it would move the iterate by more than the polishing step, the early
+// "outside" exits A, B and C. Tolerances come from format/geometry/cyl_math.glsl, the single
+// definition the C++ side also compiles. Keep the two in lockstep: the stored bounds
+// (format/geometry/error_model.h) are only valid for exactly this arithmetic, and the GPU tests
+// compare verdicts, (u, v, w) and counters bit for bit.
 //
 // Every intermediate is `precise` and every dot and cross product is spelled out in the C++
 // order (hex_dot, hex_cross), so that no driver fuses a multiply and an add where the C++ rounds
