@@ -63,7 +63,7 @@ cylacc_test_suite(bake       cylacc_bake cylacc_probe)
 cylacc_test_suite(validate   cylacc_validate_passes)
 cylacc_test_suite(runtime    cylacc_runtime cylacc_shader_reflection)
 cylacc_test_suite(render     cylacc_runtime)
-cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic)
+cylacc_test_suite(render_gpu cylacc_runtime cylacc_structures cylacc_synthetic cylacc_bake)  # bake: a two-float archive
 cylacc_test_suite(install    cylacc_format)
 cylacc_test_suite(periodic   cylacc_validate_passes cylacc_runtime)
 

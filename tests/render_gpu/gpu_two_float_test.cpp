@@ -9,8 +9,14 @@
 #include <numbers>
 #include <random>
 
+#include <filesystem>
+#include <unistd.h>
+
+#include "format/archive/scene_archive.h"
 #include "format/common/error.h"
 #include "gpu_scenes.h"
+#include "preprocess/bake/archive_baker.h"
+#include "runtime/render/render_context.h"
 
 using namespace cylacc;
 
@@ -424,4 +430,49 @@ TEST_CASE("gpu two-float: a device without shaderFloat64 refuses the archive in 
     hostile.residuals = hostile.residuals.first(hostile.residuals.size() - 1);
     CHECK_THROWS_WITH(GpuScene::upload(context, hostile, s.field, s.cylindrical_bvh.view(), {}),
                       Catch::Contains("position residuals for"));
+}
+
+TEST_CASE("gpu two-float: a baked two-float archive is refused by a device without shaderFloat64 in one line naming "
+          "it, and goes up with its residuals on one with it") {
+    HexMesh mesh = wall_sector_mesh();
+    const std::size_t vertices = mesh.vertices.size();
+    mesh.fields.push_back(Field{.name = "f", .frame_count = 1, .read = [vertices](std::size_t, std::span<float> out) {
+                                    for (std::size_t v = 0; v < vertices; ++v) out[v] = static_cast<float>(v % 25);
+                                }});
+    BakeConfig config;
+    config.structures = {StructureKind::cyl_bvh};
+    config.positions = PositionStorage::kTwoFloat;
+    BakeOptions options;
+    options.input_text = "wall";
+    options.progress = false;
+    options.threads = 2;
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("cylacc-gpu-two-float-" + std::to_string(::getpid()) + ".cylacc");
+    bake_archive(mesh, config, options, path);
+    {
+        const SceneArchive archive = SceneArchive::open(path);
+        REQUIRE(archive.mesh().two_float());
+        const AabbD bounds = wall_two_float().bounds;
+        VulkanContext::Config no_float64 = test::validated();
+        no_float64.float64 = false;
+        RenderContext refusing(archive, no_float64);
+        try {
+            (void)refusing.scene(StructureKind::cyl_bvh, "f", 0, bounds);
+            FAIL("a two-float archive went up to a device without shaderFloat64");
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            std::cout << "without shaderFloat64: " << what << "\n";
+            CHECK(what.find(path.string()) != std::string::npos);
+            CHECK(what.find("needs a GPU with 64-bit floats (shaderFloat64); render it with --device cpu") !=
+                  std::string::npos);
+            CHECK(what.find('\n') == std::string::npos);
+        }
+        CHECK(refusing.uploads() == 0);
+        RenderContext context(archive, test::validated());
+        const GpuScene& scene = context.scene(StructureKind::cyl_bvh, "f", 0, bounds);
+        CHECK(scene.two_float());
+        CHECK(scene.load_summary().find("position residuals") != std::string::npos);
+        CYLACC_REQUIRE_VALIDATION_SILENT(context.vulkan());
+    }
+    std::filesystem::remove(path);
 }
