@@ -241,6 +241,10 @@ TEST_CASE("gpu two-float: wall points in double give the CPU's cell, uvw and cou
     VulkanContext context(test::validated());
     REQUIRE(context.has_float64());
     GpuRenderer renderer(context);
+    // Outside verdicts of both kinds are compared: Newton's (converged outside the cell or stopped
+    // by an early exit) in every structure, the box reject's where a structure's boxes exceed the
+    // cells' (the grids).
+    std::uint64_t outside_box = 0;
     for (StructureKind st : kAllStructures) {
         const HintedSplitPoints h = wall_points(s, st);
         for (const bool coherent : {false, true}) {
@@ -254,11 +258,15 @@ TEST_CASE("gpu two-float: wall points in double give the CPU's cell, uvw and cou
             const Comparison m = compare(s, st, h, coherent, gpu);
             std::cout << s.name << " " << structure_name(st) << (coherent ? " coherent" : "") << ": " << h.points.size()
                       << " points, " << m.found << " found, " << m.cpu.cells_tested << " cells tested, "
-                      << m.cpu.not_converged << " not converged, " << m.cpu.hint_hits << " hint hits, "
+                      << m.cpu.cells_outside_box << " outside the box, " << m.cpu.cells_outside_newton
+                      << " outside by Newton, " << m.cpu.not_converged << " not converged, " << m.cpu.hint_hits
+                      << " hint hits, "
                       << m.cpu.walk_steps << " walk steps; mismatches: cell " << m.cell << ", counters " << m.counters
                       << ", uvw " << m.uvw << ", value " << m.value << "\n";
             INFO(structure_name(st) << (coherent ? " coherent" : ""));
             CHECK(m.found > h.points.size() / 2);
+            outside_box += m.cpu.cells_outside_box;
+            CHECK(m.cpu.cells_outside_newton > 0);
             CHECK(m.cell == 0);
             CHECK(m.counters == 0);
             CHECK(m.uvw == 0);
@@ -283,6 +291,7 @@ TEST_CASE("gpu two-float: wall points in double give the CPU's cell, uvw and cou
             }
         }
     }
+    CHECK(outside_box > 0);
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
@@ -401,7 +410,7 @@ TEST_CASE_METHOD(test::GpuDevice, "gpu two-float: the wall renders as the CPU fl
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("gpu two-float: a device without shaderFloat64 refuses the archive in one line; bad residuals are "
+TEST_CASE("gpu two-float: a device without shaderFloat64 refuses the archive in one line, and bad residuals are "
           "refused before the device sees them") {
     const test::PartScene& s = wall_two_float();
     VulkanContext::Config no_float64 = test::validated();
