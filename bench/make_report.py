@@ -423,6 +423,26 @@ def write_periodic(w, pr):
               f"{e['size_share']:.4f}", f"{e['size_allowed']:.4f}", f"{e['render_ratio']:.2f}"] for e in pr["results"]]))
 
 
+def write_two_float(w, tf):
+    """Two-float positions against float32 on the same mesh and path (bench/two_float_bench.py)."""
+    w("## Two-float positions against float32\n")
+    w(f"`bench/two_float_bench.py`: each mesh baked `--positions float32` and `--positions two-float` with the same "
+      f"structures, the same points located through each by the C++ batch locate, one thread, alternated, best of "
+      f"{tf['rounds']}. {tf['machine']}, load {tf['load_before'][0]:.2f} before and {tf['load_after'][0]:.2f} after. "
+      "Two-float positions cost 12 more bytes per vertex; points found differ where float32 loses the wall cells' "
+      "samples, and by a few at the mesh's boundary, where the float predicate's wider tolerance accepts points "
+      "just outside.\n")
+    rows = []
+    for m in tf["meshes"]:
+        for r in m["runs"]:
+            rows.append([m["mesh"], r["points"], r["structure"], f"{r['count'] / r['seconds']['float32'] / 1e6:.2f}",
+                         f"{r['count'] / r['seconds']['two-float'] / 1e6:.2f}", f"{r['two_float_over_float32_time']:.3f}",
+                         f"{r['found']['float32']} / {r['found']['two-float']}",
+                         f"{m['bytes_per_vertex']['float32']:.0f} / {m['bytes_per_vertex']['two-float']:.0f}"])
+    w(table(["mesh", "points", "structure", "float32 M/s", "two-float M/s", "time two-float / float32",
+             "found float32 / two-float", "B per vertex"], rows))
+
+
 def write_notes(w):
     """The run's own notes (notes.txt, one a line), where there are any."""
     notes_path = os.path.join(RESULTS, "notes.txt")
@@ -457,6 +477,9 @@ def main():
     pr = load("periodic.json")
     if pr:
         write_periodic(w, pr)
+    tf = load("two_float.json")
+    if tf:
+        write_two_float(w, tf)
     write_notes(w)
     with open(os.path.join(RESULTS, "REPORT.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
