@@ -21,24 +21,15 @@ import argparse
 import json
 import math
 import os
-import platform
 import subprocess
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from machine import cpu_name
+
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def cpu_name() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def wall_radii(first: float, layers: int = 24) -> list[float]:

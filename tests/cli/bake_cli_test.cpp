@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "tests/bounds/wall_sector.h"
 #include "tests/cli/run_tool.h"
 
 using namespace cylacc::test;
@@ -25,35 +26,22 @@ std::string one_cube_vtk(const std::string& x0 = "0") {
            " 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
 }
 
-// A wall-resolved annular sector about z as a VTK legacy ASCII file (coordinates to 17 digits):
-// the wall at r = 0.1 m, radial layers from `first` metres thick growing by 1.3 per layer,
-// 16 cells over 22.5° in θ and 4 in h ∈ [0, 0.02].
-std::string wall_sector_vtk(double first, int layers = 24) {
-    std::vector<double> radii{0.1};
-    for (int k = 0; k < layers; ++k) radii.push_back(radii.back() + first * std::pow(1.3, k));
-    constexpr int nt = 16, nh = 4;
-    const int nr = static_cast<int>(radii.size());
+// The wall sector of tests/bounds/wall_sector.h as a VTK legacy ASCII file, coordinates to 17 digits.
+std::string wall_sector_vtk(double first) {
+    const cylacc::HexMesh m = cylacc::test::wall_sector_mesh(first);
     std::ostringstream vtk;
     vtk.precision(17);
-    vtk << "# vtk DataFile Version 4.2\nwall sector\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
-        << nr * (nt + 1) * (nh + 1) << " double\n";
-    const auto id = [&](int i, int j, int k) { return (k * (nt + 1) + j) * nr + i; };
-    for (int k = 0; k <= nh; ++k)
-        for (int j = 0; j <= nt; ++j)
-            for (int i = 0; i < nr; ++i) {
-                const double theta = (std::numbers::pi / 8) * j / nt;
-                vtk << radii[i] * std::cos(theta) << ' ' << radii[i] * std::sin(theta) << ' ' << 0.02 * k / nh << '\n';
-            }
-    const int cells = (nr - 1) * nt * nh;
-    vtk << "CELLS " << cells << ' ' << 9 * cells << '\n';
-    for (int k = 0; k < nh; ++k)
-        for (int j = 0; j < nt; ++j)
-            for (int i = 0; i + 1 < nr; ++i)
-                vtk << "8 " << id(i, j, k) << ' ' << id(i + 1, j, k) << ' ' << id(i + 1, j + 1, k) << ' '
-                    << id(i, j + 1, k) << ' ' << id(i, j, k + 1) << ' ' << id(i + 1, j, k + 1) << ' '
-                    << id(i + 1, j + 1, k + 1) << ' ' << id(i, j + 1, k + 1) << '\n';
-    vtk << "CELL_TYPES " << cells << '\n';
-    for (int c = 0; c < cells; ++c) vtk << "12\n";
+    vtk << "# vtk DataFile Version 4.2\nwall sector\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << m.vertices.size()
+        << " double\n";
+    for (const cylacc::Vec3d& v : m.vertices) vtk << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    vtk << "CELLS " << m.hexes.size() << ' ' << 9 * m.hexes.size() << '\n';
+    for (const cylacc::Hex& h : m.hexes) {
+        vtk << '8';
+        for (std::uint32_t v : h) vtk << ' ' << v;
+        vtk << '\n';
+    }
+    vtk << "CELL_TYPES " << m.hexes.size() << '\n';
+    for (std::size_t c = 0; c < m.hexes.size(); ++c) vtk << "12\n";
     return vtk.str();
 }
 }  // namespace

@@ -17,60 +17,14 @@
 #include "preprocess/bounds/cell_bounds_builder.h"
 #include "preprocess/mesh/face_neighbours.h"
 #include "preprocess/structures/structure_builder.h"
+#include "tests/bounds/wall_sector.h"
 
 namespace cylacc {
 namespace {
 
-// An annular sector about z: the wall at r = 0.1 m, radial layers from `first` metres thick
-// growing by 1.3 per layer, 16 cells over 22.5° in θ and 4 in h ∈ [0, 0.02] (the wall mesh of
-// tests/cli/bake_cli_test.cpp, made here in memory).
-HexMesh wall_sector(double first, int layers = 24) {
-    std::vector<double> radii{0.1};
-    for (int k = 0; k < layers; ++k) radii.push_back(radii.back() + first * std::pow(1.3, k));
-    constexpr int nt = 16, nh = 4;
-    const int nr = static_cast<int>(radii.size());
-    HexMesh m;
-    m.name = "wall sector";
-    for (int k = 0; k <= nh; ++k)
-        for (int j = 0; j <= nt; ++j)
-            for (int i = 0; i < nr; ++i) {
-                const double theta = (std::numbers::pi / 8) * j / nt;
-                m.vertices.push_back({radii[i] * std::cos(theta), radii[i] * std::sin(theta), 0.02 * k / nh});
-            }
-    const auto id = [&](int i, int j, int k) { return static_cast<std::uint32_t>((k * (nt + 1) + j) * nr + i); };
-    for (int k = 0; k < nh; ++k)
-        for (int j = 0; j < nt; ++j)
-            for (int i = 0; i + 1 < nr; ++i)
-                m.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
-                                   id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
-    return m;
-}
-
-struct KnownAnswers {
-    std::vector<SplitPoint> points;
-    std::vector<Vec3d> exact;
-    std::vector<std::uint32_t> cells;
-};
-
-// Points made inside random cells of `mesh` as stored (stored_corners: hi + lo, exact), in double.
-KnownAnswers known_answers(const CellMeshView& mesh, std::size_t n, std::uint32_t seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_int_distribution<std::size_t> cell(0, mesh.hexes.size() - 1);
-    std::uniform_real_distribution<double> parameter(0.01, 0.99);
-    KnownAnswers k;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t c = cell(rng);
-        const Vec3d uvw{parameter(rng), parameter(rng), parameter(rng)};
-        const std::array<double, 8> w = hex_detail::trilinear_weights(uvw);
-        const std::array<Vec3d, 8> corners = stored_corners(mesh, c);
-        Vec3d p{};
-        for (int j = 0; j < 8; ++j) p += w[j] * corners[j];
-        k.points.push_back(split_point(p));
-        k.exact.push_back(p);
-        k.cells.push_back(static_cast<std::uint32_t>(c));
-    }
-    return k;
-}
+using test::KnownAnswers;
+using test::known_answers;
+using test::wall_sector_mesh;
 
 struct Misses {
     std::size_t missed = 0;     // located in no cell
@@ -114,7 +68,7 @@ std::vector<Misses> locate_known_answers(const CellMesh& stored, const KnownAnsw
 TEST_CASE("two-float positions locate known-answer points in wall cells down to 1e-9 m, which float32 loses") {
     for (double first : {1e-6, 1e-7, 1e-8, 1e-9}) {
         INFO("first cell " << first << " m");
-        const HexMesh input = wall_sector(first);
+        const HexMesh input = wall_sector_mesh(first);
         const CellMesh two_float = make_cell_mesh(input, AxisFrame{}, true);
         const CellMesh float32 = make_cell_mesh(input, AxisFrame{}, false);
         REQUIRE(two_float.residuals.size() == two_float.positions.size());

@@ -114,29 +114,35 @@ struct PartScene {
     }
 };
 
+// The four structures over the scene's stored bounds, its neighbours, its box and a transfer
+// function over its field, once its mesh and field are set.
+inline void build_scene_structures(PartScene& scene) {
+    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(scene.mesh.view(), 2);
+    const StructureParams params{.threads = 2};
+    scene.cartesian_grid = build_two_level_grid(bounds, StructureSpace::kCartesian, params);
+    scene.cylindrical_grid = build_two_level_grid(bounds, StructureSpace::kCylindrical, params);
+    scene.cartesian_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCartesian, params);
+    scene.cylindrical_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCylindrical, params);
+    scene.neighbours = compute_face_neighbours(scene.mesh.view());
+    Vec3f lo = scene.mesh.positions[0], hi = lo;
+    for (const Vec3f& p : scene.mesh.positions)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], p[k]);
+            hi[k] = std::max(hi[k], p[k]);
+        }
+    scene.bounds = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
+    const auto [fmin, fmax] = std::minmax_element(scene.field.begin(), scene.field.end());
+    scene.tf = builtin_transfer_function("viridis");
+    scene.tf.set_range(*fmin, *fmax);
+}
+
 inline std::unique_ptr<PartScene> make_part_scene(PumpPart part, double scale) {
     auto s = std::make_unique<PartScene>();
     s->name = std::string(pump_part_name(part));
     const HexMesh hm = make_pump_part(part, {.scale = scale, .frame_count = 1, .threads = 2});
     s->mesh = make_cell_mesh(hm, AxisFrame{});
     s->field = hm.find_field("pressure")->frame(0, hm.vertices.size());
-    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(s->mesh.view(), 2);
-    const StructureParams params{.threads = 2};
-    s->cartesian_grid = build_two_level_grid(bounds, StructureSpace::kCartesian, params);
-    s->cylindrical_grid = build_two_level_grid(bounds, StructureSpace::kCylindrical, params);
-    s->cartesian_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCartesian, params);
-    s->cylindrical_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCylindrical, params);
-    s->neighbours = compute_face_neighbours(s->mesh.view());
-    Vec3f lo = s->mesh.positions[0], hi = lo;
-    for (const Vec3f& p : s->mesh.positions)
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], p[k]);
-            hi[k] = std::max(hi[k], p[k]);
-        }
-    s->bounds = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
-    const auto [fmin, fmax] = std::minmax_element(s->field.begin(), s->field.end());
-    s->tf = builtin_transfer_function("viridis");
-    s->tf.set_range(*fmin, *fmax);
+    build_scene_structures(*s);
     return s;
 }
 

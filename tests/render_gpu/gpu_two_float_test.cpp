@@ -15,6 +15,7 @@
 #include "format/archive/scene_archive.h"
 #include "format/common/error.h"
 #include "gpu_scenes.h"
+#include "tests/bounds/wall_sector.h"
 #include "preprocess/bake/archive_baker.h"
 #include "runtime/render/render_context.h"
 
@@ -24,43 +25,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kWallRadius = 0.1;
+// The wall of tests/bounds/wall_sector.h with first layers of 1e-9 m: float32's spacing at
+// 0.1 m is 7.5e-9 m, so they collapse when stored in float32 alone.
 constexpr double kFirstLayer = 1e-9;
-constexpr int kLayers = 24;
-constexpr int kSectorCells = 16, kHeightCells = 4;
-constexpr double kSectorAngle = std::numbers::pi / 8, kHeight = 0.02;
+constexpr int kLayers = test::kWallLayers, kSectorCells = test::kWallSectorCells, kHeightCells = test::kWallHeightCells;
+constexpr double kHeight = 0.02;
 
-// The radii of the wall's layers: r = 0.1 m, then 1e-9 m growing by 1.3 (the wall sector of
-// tests/cli/bake_cli_test.cpp, built in memory). float32's spacing at 0.1 m is 7.5e-9 m, so the
-// first layers collapse when stored in float32 alone.
-std::vector<double> wall_radii() {
-    std::vector<double> radii{kWallRadius};
-    for (int k = 0; k < kLayers; ++k) radii.push_back(radii.back() + kFirstLayer * std::pow(1.3, k));
-    return radii;
-}
-
-// An annular sector of π/8, 0.02 m high, graded towards the wall at r = 0.1 m; VTK hex order.
-HexMesh wall_sector_mesh() {
-    const std::vector<double> radii = wall_radii();
-    const int nr = static_cast<int>(radii.size());
-    HexMesh m;
-    m.name = "wall";
-    const auto id = [&](int i, int j, int k) {
-        return static_cast<std::uint32_t>((k * (kSectorCells + 1) + j) * nr + i);
-    };
-    for (int k = 0; k <= kHeightCells; ++k)
-        for (int j = 0; j <= kSectorCells; ++j)
-            for (int i = 0; i < nr; ++i) {
-                const double theta = kSectorAngle * j / kSectorCells;
-                m.vertices.push_back({radii[i] * std::cos(theta), radii[i] * std::sin(theta), kHeight * k / kHeightCells});
-            }
-    for (int k = 0; k < kHeightCells; ++k)
-        for (int j = 0; j < kSectorCells; ++j)
-            for (int i = 0; i + 1 < nr; ++i)
-                m.hexes.push_back(Hex{id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-                                      id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
-    return m;
-}
+std::vector<double> wall_radii() { return test::wall_radii(kFirstLayer); }
+HexMesh wall_sector_mesh() { return test::wall_sector_mesh(kFirstLayer); }
 
 // The wall with two-float positions or float32 alone, a field that changes across every layer, the
 // four structures over its stored bounds and its neighbours.
@@ -73,23 +45,7 @@ std::unique_ptr<test::PartScene> make_wall_scene(bool two_float) {
     const std::size_t nr = wall_radii().size();
     for (std::size_t v = 0; v < hm.vertices.size(); ++v)
         s->field.push_back(static_cast<float>(double(v % nr) / kLayers + 10.0 * hm.vertices[v].z));
-    const std::vector<CellBounds<float>> bounds = compute_stored_bounds(s->mesh.view(), 2);
-    const StructureParams params{.threads = 2};
-    s->cartesian_grid = build_two_level_grid(bounds, StructureSpace::kCartesian, params);
-    s->cylindrical_grid = build_two_level_grid(bounds, StructureSpace::kCylindrical, params);
-    s->cartesian_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCartesian, params);
-    s->cylindrical_bvh = build_binned_sah_bvh(bounds, StructureSpace::kCylindrical, params);
-    s->neighbours = compute_face_neighbours(s->mesh.view());
-    Vec3f lo = s->mesh.positions[0], hi = lo;
-    for (const Vec3f& p : s->mesh.positions)
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], p[k]);
-            hi[k] = std::max(hi[k], p[k]);
-        }
-    s->bounds = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
-    const auto [fmin, fmax] = std::minmax_element(s->field.begin(), s->field.end());
-    s->tf = builtin_transfer_function("viridis");
-    s->tf.set_range(*fmin, *fmax);
+    test::build_scene_structures(*s);
     return s;
 }
 
@@ -102,31 +58,9 @@ const test::PartScene& wall_float32() {
     return *s;
 }
 
-// `count` points of known cells: random parametric coordinates in [0.01, 0.99]³ mapped through
-// random cells by the trilinear map of the stored corners (hi + lo) in double.
-struct KnownPoints {
-    std::vector<SplitPoint> points;
-    std::vector<Vec3d> exact;
-    std::vector<std::uint32_t> cells;
-};
-
+using KnownPoints = test::KnownAnswers;
 KnownPoints known_answer_points(const CellMeshView& stored, std::size_t count, std::uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<std::uint32_t> any_cell(0, static_cast<std::uint32_t>(stored.hexes.size() - 1));
-    std::uniform_real_distribution<double> inner(0.01, 0.99);
-    KnownPoints k;
-    for (std::size_t i = 0; i < count; ++i) {
-        const std::uint32_t cell = any_cell(rng);
-        const Vec3d uvw{inner(rng), inner(rng), inner(rng)};
-        const std::array<Vec3d, 8> corners = stored_corners(stored, cell);
-        const std::array<double, 8> n = hex_detail::trilinear_weights(uvw);
-        Vec3d x{};
-        for (std::size_t c = 0; c < 8; ++c) x += n[c] * corners[c];
-        k.points.push_back(split_point(x));
-        k.exact.push_back(x);
-        k.cells.push_back(cell);
-    }
-    return k;
+    return test::known_answers(stored, count, seed);
 }
 
 // Points given in double with the hint each takes: known-answer points and points uniform in the
