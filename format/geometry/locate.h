@@ -83,9 +83,10 @@ inline Vec3f structure_coordinates(std::uint32_t space, Vec3f p) {
     return structure_coordinates(static_cast<StructureSpace>(space), p);
 }
 
-// The corners of mesh cell `cell`; false (counted) for an index out of range.
-inline bool load_cell_corners(const CellMeshView& mesh, std::uint32_t cell, std::array<Vec3f, 8>& corners,
-                              LocateCounters& c) {
+// The entries of a per-vertex table (positions or residuals) at mesh cell `cell`'s corners;
+// false (counted) for a cell or vertex index out of range.
+inline bool load_cell_vertices(const CellMeshView& mesh, std::span<const Vec3f> table, std::uint32_t cell,
+                               std::array<Vec3f, 8>& out, LocateCounters& c) {
     if (cell >= mesh.hexes.size()) {
         ++c.invalid_references;
         return false;
@@ -93,35 +94,32 @@ inline bool load_cell_corners(const CellMeshView& mesh, std::uint32_t cell, std:
     const Hex& hex = mesh.hexes[cell];
     for (int k = 0; k < 8; ++k) {
         const std::uint32_t v = hex[static_cast<std::size_t>(k)];
-        if (v >= mesh.positions.size()) {
+        if (v >= table.size()) {
             ++c.invalid_references;
             return false;
         }
-        corners[static_cast<std::size_t>(k)] = mesh.positions[v];
+        out[static_cast<std::size_t>(k)] = table[v];
     }
     return true;
 }
 
+// The corners of mesh cell `cell`; false (counted) for an index out of range.
+inline bool load_cell_corners(const CellMeshView& mesh, std::uint32_t cell, std::array<Vec3f, 8>& corners,
+                              LocateCounters& c) {
+    return load_cell_vertices(mesh, mesh.positions, cell, corners, c);
+}
+
 // The residuals of mesh cell `cell`'s corners (two-float positions); false (counted) for an
-// index beyond them. Call after load_cell_corners passed.
+// index out of range.
 inline bool load_cell_residuals(const CellMeshView& mesh, std::uint32_t cell, std::array<Vec3f, 8>& residuals,
                                 LocateCounters& c) {
-    const Hex& hex = mesh.hexes[cell];
-    for (int k = 0; k < 8; ++k) {
-        const std::uint32_t v = hex[static_cast<std::size_t>(k)];
-        if (v >= mesh.residuals.size()) {
-            ++c.invalid_references;
-            return false;
-        }
-        residuals[static_cast<std::size_t>(k)] = mesh.residuals[v];
-    }
-    return true;
+    return load_cell_vertices(mesh, mesh.residuals, cell, residuals, c);
 }
 
 // Mesh cell `cell`'s corners as hi + lo in double (exact), two-float positions; false (counted)
 // for an index out of range.
 inline bool load_two_float_corners(const CellMeshView& mesh, std::uint32_t cell, std::array<Vec3d, 8>& corners,
-                               LocateCounters& c) {
+                                   LocateCounters& c) {
     std::array<Vec3f, 8> hi, lo;
     if (!load_cell_corners(mesh, cell, hi, c) || !load_cell_residuals(mesh, cell, lo, c)) return false;
     for (std::size_t k = 0; k < 8; ++k) corners[k] = joined(hi[k], lo[k]);

@@ -17,13 +17,7 @@ double cell_aspect_ratio(const std::array<Vec3d, 8>& c) {
     const Vec3d ew = (c[4] - c[0]) + (c[5] - c[1]) + (c[6] - c[2]) + (c[7] - c[3]);
     const double volume = std::abs(dot(eu, cross(ev, ew))) / 64;
     const double largest_face = std::max({length(cross(eu, ev)), length(cross(ev, ew)), length(cross(ew, eu))}) / 16;
-    Vec3d lo = c[0], hi = c[0];
-    for (const Vec3d& p : c)
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], p[k]);
-            hi[k] = std::max(hi[k], p[k]);
-        }
-    const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    const double extent = longest_side(corner_box(c));
     if (!(volume > 0)) return std::numeric_limits<double>::infinity();
     return extent * largest_face / volume;
 }
