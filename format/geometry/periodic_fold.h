@@ -74,7 +74,10 @@ CYLACC_GPU_FN uint periodic_try_copy(uint first, uint attempt, uint copies) {
 CYLACC_GPU_FN vec3 periodic_unturn(vec3 p, PeriodicTurn t) {
     CYLACC_GPU_PRECISE float x = t.cos_turn * p.x + t.sin_turn * p.y;
     CYLACC_GPU_PRECISE float y = t.cos_turn * p.y - t.sin_turn * p.x;
-    return vec3(x, y, p.z);
+    vec3 turned = p;  // set by member, which GLSL and C++ both read alike (no parenthesized aggregate)
+    turned.x = x;
+    turned.y = y;
+    return turned;
 }
 
 // v turned by +kα about e3: a vector (a field's, a gradient) of the stored sector carried into
@@ -82,7 +85,10 @@ CYLACC_GPU_FN vec3 periodic_unturn(vec3 p, PeriodicTurn t) {
 CYLACC_GPU_FN vec3 periodic_turn(vec3 v, PeriodicTurn t) {
     CYLACC_GPU_PRECISE float x = t.cos_turn * v.x - t.sin_turn * v.y;
     CYLACC_GPU_PRECISE float y = t.sin_turn * v.x + t.cos_turn * v.y;
-    return vec3(x, y, v.z);
+    vec3 turned = v;
+    turned.x = x;
+    turned.y = y;
+    return turned;
 }
 
 CYLACC_GPU_NAMESPACE_END
