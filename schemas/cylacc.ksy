@@ -1,6 +1,6 @@
 meta:
   id: cylacc
-  title: cylacc archive, version 1.4
+  title: cylacc archive, version 1.5
   file-extension: cylacc
   endian: le
   license: CC0-1.0
@@ -144,6 +144,7 @@ types:
             'section_kind::cell_neighbours': cell_neighbours_array
             'section_kind::periodic_turns': periodic_turn_array
             'section_kind::position_residuals': position_residual_array
+            'section_kind::double_cells': u32_array
             'section_kind::cell_aabbs': cell_aabb_array
             'section_kind::cell_cyl_boxes': cell_cyl_box_array
             'section_kind::field_values': f32_array
@@ -421,6 +422,7 @@ enums:
     0x0012: cell_neighbours
     0x0013: periodic_turns
     0x0014: position_residuals
+    0x0015: double_cells
     0x0020: cell_aabbs
     0x0021: cell_cyl_boxes
     0x0030: field_values

@@ -6,10 +6,11 @@
 // Needs, before the include: the extensions of device_address.glsl, `RenderParams P` (the
 // dispatch's parameters) and `RaycastWork W` (the current ray's counters and loop iterations).
 //
-// Two-float archives (CYLACC_TWO_FLOAT, format/geometry/cell_mesh.h): each corner's residual is
-// read beside it (P.residuals) and the cell tested in double on hi + lo, the point taken as
-// p + g_point_residual, as locate_test_cell_at and locate_estimate_at of format/geometry/locate.h
-// do. Interpolation, the gradient and inverse-distance weighting keep the float hi corners
+// Two-float archives (CYLACC_TWO_FLOAT, format/geometry/cell_mesh.h): for a cell located in double
+// (P.double_cells, CellMeshView::cell_in_double) each corner's residual is read beside it
+// (P.residuals) and the cell tested in double on hi + lo, the point taken as p + g_point_residual,
+// as locate_test_cell_at and locate_estimate_at of format/geometry/locate.h do; the archive's
+// other cells are tested in float on hi, as in a float32 archive. Interpolation, the gradient and inverse-distance weighting keep the float hi corners
 // (g_cell_corners), as the CPU reference renderer's float path does: only which cell holds a
 // point, and where, needs the residuals.
 #ifndef CYLACC_SHADERS_RAYCAST_MESH_GLSL
@@ -34,8 +35,18 @@ uint g_loaded_cell = kNoCell;
 vec3 g_point_residual = vec3(0.0f);
 
 #ifdef CYLACC_TWO_FLOAT
-// The corners of the cell in g_cell_corners as hi + lo, exact in double (joined).
+// Whether the cell in g_cell_corners is located in double, and then its corners as hi + lo,
+// exact in double (joined).
+bool g_cell_in_double = false;
 dvec3 g_cell_corners_two_float[8];
+
+// CellMeshView::cell_in_double: bit cell % 32 of word cell / 32; no word for it (no set: every
+// cell), double.
+bool cell_in_double(uint cell) {
+    uint word = cell >> 5u;
+    if (!section_has(P.double_cells, word)) return true;
+    return ((section_u32(P.double_cells, word) >> (cell & 31u)) & 1u) != 0u;
+}
 
 // The point p + g_point_residual in double (joined of format/geometry/cell_mesh.h), exact.
 dvec3 joined_point(vec3 p) {
@@ -65,7 +76,8 @@ bool mesh_load_cell(uint cell) {
     }
 #ifdef CYLACC_TWO_FLOAT
     // load_cell_residuals: every corner's residual, checked against the residuals' own count.
-    for (int k = 0; k < 8; ++k) {
+    g_cell_in_double = cell_in_double(cell);
+    for (int k = 0; k < 8 && g_cell_in_double; ++k) {
         uint v = g_cell_vertices[k];
         if (!section_has(P.residuals, v)) {
             ++W.invalid_references;
@@ -88,9 +100,13 @@ bool mesh_load_and_test_cell(uint cell, vec3 p, bool walk, out HexLocation loc) 
     if (!mesh_load_cell(cell)) return false;
     ++W.cells_tested;
 #ifdef CYLACC_TWO_FLOAT
-    dvec3 x = joined_point(p);
-    loc = hex_narrowed(walk ? locate_in_hex_walk_two_float(g_cell_corners_two_float, x)
-                            : locate_in_hex_two_float(g_cell_corners_two_float, x));
+    if (g_cell_in_double) {
+        dvec3 x = joined_point(p);
+        loc = hex_narrowed(walk ? locate_in_hex_walk_two_float(g_cell_corners_two_float, x)
+                                : locate_in_hex_two_float(g_cell_corners_two_float, x));
+    } else {
+        loc = walk ? locate_in_hex_walk(g_cell_corners, p) : locate_in_hex(g_cell_corners, p);
+    }
 #else
     loc = walk ? locate_in_hex_walk(g_cell_corners, p) : locate_in_hex(g_cell_corners, p);
 #endif
@@ -121,10 +137,9 @@ uint walk_test_cell(uint cell, vec3 p) {
 vec3 walk_estimate(uint cell, vec3 p) {
     if (!mesh_load_cell(cell)) return vec3(0.5f);
 #ifdef CYLACC_TWO_FLOAT
-    return vec3(hex_direction_estimate_two_float(g_cell_corners_two_float, joined_point(p)));
-#else
-    return hex_direction_estimate(g_cell_corners, p);
+    if (g_cell_in_double) return vec3(hex_direction_estimate_two_float(g_cell_corners_two_float, joined_point(p)));
 #endif
+    return hex_direction_estimate(g_cell_corners, p);
 }
 
 // Corner values of the last tested cell; false when the field is shorter than a vertex index

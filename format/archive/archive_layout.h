@@ -27,8 +27,8 @@ static_assert(std::endian::native == std::endian::little,
 inline constexpr std::array<std::uint8_t, 8> kMagic = {0x89, 'C', 'Y', 'L', '\r', '\n', 0x1A, '\n'};
 inline constexpr std::uint16_t kMajorVersion = 1;  // bumped when an existing layout changes
 // Bumped when something is added (1.1: cell_neighbours; 1.2: field_tuples and field_tuple_names;
-// 1.3: periodic_turns; 1.4: position_residuals).
-inline constexpr std::uint16_t kMinorVersion = 4;
+// 1.3: periodic_turns; 1.4: position_residuals; 1.5: double_cells).
+inline constexpr std::uint16_t kMinorVersion = 5;
 inline constexpr std::uint64_t kAlignment = 4096;  // every section starts on this boundary
 inline constexpr std::uint64_t kTableOffset = 256; // the table follows the header directly
 

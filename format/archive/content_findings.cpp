@@ -47,6 +47,7 @@ std::span<const FindingCode> content_finding_codes() {
         FindingCode{"K063", Severity::kError, kContent, "cell neighbours differ from the mesh's shared faces"},
         FindingCode{"K064", Severity::kError, kContent, "periodic turns malformed"},                 // R
         FindingCode{"K065", Severity::kError, kContent, "position residuals malformed"},             // R
+        FindingCode{"K066", Severity::kError, kContent, "double cells malformed"},                   // R
     };
     return kCodes;
 }

@@ -211,6 +211,7 @@ void SceneArchive::index(ValidationReport& report, const ContentChecks& checks) 
     index_cell_neighbours(report, checks);
     index_periodic_turns(report, checks);
     index_position_residuals(report);
+    index_double_cells(report);
     index_fields(report, checks);
     index_structures(report, checks);
     index_cold_extras(report, checks);
@@ -457,6 +458,45 @@ void SceneArchive::index_position_residuals(ValidationReport& report) {
         }
     }
     mesh_.residuals = residuals;
+}
+
+// K066: the cells located in double, only beside position residuals (a float32 archive has no
+// double to locate in), a bit per cell in ceil(cells / 32) words, no bit set past the last cell,
+// and only zero residuals at the corners of a cell not in the set: a vertex has one geometry,
+// hi + lo, which a cell tested in float on hi would not see. Checked whatever the options skip,
+// as K065 is.
+void SceneArchive::index_double_cells(ValidationReport& report) {
+    const Archive& a = archive_;
+    const auto s = a.find(SectionKind::kDoubleCells);
+    if (!s) return;
+    if (a.find(SectionKind::kPositionResiduals) == std::nullopt) {
+        add_content_finding(report, "K066", label(a, *s) + ": double cells without position residuals", *s);
+        return;
+    }
+    if (mesh_.residuals.empty()) return;  // the residuals were refused (K065)
+    const std::span<const std::uint32_t> words = a.view<std::uint32_t>(*s);
+    const std::size_t cells = mesh_.hexes.size(), expected = (cells + 31) / 32;
+    if (words.size() != expected) {
+        add_content_finding(report, "K066", label(a, *s) + ": " + num(words.size()) + " words for " + num(cells) +
+                                                " cells, which need " + num(expected), *s);
+        return;
+    }
+    if (cells % 32 != 0 && (words.back() >> (cells % 32)) != 0) {
+        add_content_finding(report, "K066", label(a, *s) + ": bits set past the last cell, " + num(cells - 1), *s);
+        return;
+    }
+    for (std::size_t c = 0; c < cells; ++c) {
+        if ((words[c / 32] >> (c % 32)) & 1u) continue;
+        for (const std::uint32_t v : mesh_.hexes[c]) {
+            if (v >= mesh_.residuals.size()) continue;  // K010's to report, where the options ask for it
+            const Vec3f lo = mesh_.residuals[v];
+            if (lo.x == 0 && lo.y == 0 && lo.z == 0) continue;
+            add_content_finding(report, "K066", label(a, *s) + ": cell " + num(c) + " is located in float but its vertex " +
+                                                    num(v) + " has a nonzero residual", *s);
+            return;
+        }
+    }
+    mesh_.double_cells = words;
 }
 
 // K060, K061: the bake metadata and the boundary surface, cold extras checked when present.

@@ -11,7 +11,7 @@
 //   - per-cell bounds: one AABB per cell, one or two cylindrical boxes per cell in ascending cell
 //     order, each containing its cell's corners (converted to (r, θ, h) as the shader does);
 //   - position_residuals: one per position, each within half the float32 spacing at it, and
-//     never beside periodic_turns;
+//     never beside periodic_turns; double_cells only beside them, one bit per cell and no more;
 //   - periodic_turns: 2 to 4096 copies, each turn the float make_periodic_turns gives, every
 //     vertex within the fold's reach;
 //   - fields: each field_values section is listed in field_names and holds one value per vertex;
@@ -149,6 +149,7 @@ private:
     void index_cell_neighbours(ValidationReport& report, const ContentChecks& checks);
     void index_periodic_turns(ValidationReport& report, const ContentChecks& checks);
     void index_position_residuals(ValidationReport& report);
+    void index_double_cells(ValidationReport& report);
     void index_fields(ValidationReport& report, const ContentChecks& checks);
     void index_structures(ValidationReport& report, const ContentChecks& checks);
     void index_cold_extras(ValidationReport& report, const ContentChecks& checks);

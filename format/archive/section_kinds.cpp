@@ -28,6 +28,7 @@ constexpr std::array kKinds = {
     SectionKindInfo{K::kCellNeighbours, "cell_neighbours", ElementType::kU32, 24, S::kGpu, false, false, "format/geometry/cell_neighbours.h"},
     SectionKindInfo{K::kPeriodicTurns, "periodic_turns", ElementType::kRecord, sizeof(PeriodicTurn), S::kGpu, false, true, "format/geometry/periodic_fold.h"},
     SectionKindInfo{K::kPositionResiduals, "position_residuals", ElementType::kF32, 12, S::kGpu, false, true, "format/geometry/cell_mesh.h"},
+    SectionKindInfo{K::kDoubleCells, "double_cells", ElementType::kU32, 4, S::kGpu, false, true, "format/geometry/cell_mesh.h"},
     SectionKindInfo{K::kCellAabbs, "cell_aabbs", ElementType::kRecord, sizeof(AabbF), S::kGpu, false, true, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kCellCylBoxes, "cell_cyl_boxes", ElementType::kRecord, 32, S::kGpu, false, true, "schemas/ARCHIVE.md"},
     SectionKindInfo{K::kFieldValues, "field_values", ElementType::kF32, 4, S::kAny, true, false, "schemas/ARCHIVE.md"},

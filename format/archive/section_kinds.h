@@ -19,6 +19,7 @@ enum class SectionKind : std::uint32_t {
     kCellNeighbours = 0x0012,   // 6 u32 per cell: the cell across each face (format/geometry/cell_neighbours.h)
     kPeriodicTurns = 0x0013,    // one turn per copy of an N-fold periodic sector (format/geometry/periodic_fold.h); 1.3
     kPositionResiduals = 0x0014,  // float32 x,y,z per vertex: position − (float)position, two-float positions; 1.4
+    kDoubleCells = 0x0015,      // u32 words, a bit per cell: the cells of two-float positions located in double; 1.5
     kCellAabbs = 0x0020,        // per cell: Cartesian box, float32 lo[3], hi[3]
     kCellCylBoxes = 0x0021,     // per box: cylindrical box, cell index, flags; seam cells twice
     kFieldValues = 0x0030,      // float32 per vertex of one (field, frame)

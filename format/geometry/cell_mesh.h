@@ -7,8 +7,13 @@
 // they lie (wall cells of 10⁻⁹ m at 0.1 m from the axis, or of aspect ratio beyond float's
 // reach) also stores each position's residual, lo = fl(x − hi) beside hi = fl(x), so that
 // hi + lo holds x to about 2^-48 of its size, and the predicate runs in double on hi + lo
-// (format/geometry/locate.h). The structures and the renderer's rays keep working on hi.
-// No residuals: hi is the position.
+// (format/geometry/locate.h) for the cells that `double_cells` names (bit c % 32 of word c / 32:
+// cell c), or for every cell when there is no such set. The bake names the cells float32 loses
+// and those that share a vertex with them, and keeps residuals only at the vertices of the cells
+// float32 loses: every other cell has zero residuals at its corners, so its geometry is hi, and
+// it is tested in float as in a mesh without residuals, where its neighbours in double see the
+// same corners. Only the cells that need double pay for it. The structures and the renderer's
+// rays keep working on hi. No residuals: hi is the position.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -27,8 +32,17 @@ struct CellMeshView {
     std::span<const Vec3f> positions;
     std::span<const Hex> hexes;
     std::span<const Vec3f> residuals;  // one per position for two-float positions; empty otherwise
+    // With residuals: the cells located in double, a bit per cell; empty: every cell.
+    std::span<const std::uint32_t> double_cells;
 
     bool two_float() const { return !residuals.empty(); }
+    // Whether cell `cell` is located in double on hi + lo. A set too short for the cell (a mesh
+    // from elsewhere; an archive's reader checks the length, K066) answers double.
+    bool cell_in_double(std::size_t cell) const {
+        if (residuals.empty()) return false;
+        if (double_cells.empty() || cell / 32 >= double_cells.size()) return true;
+        return ((double_cells[cell / 32] >> (cell % 32)) & 1u) != 0;
+    }
 };
 
 struct CellMesh {
@@ -36,8 +50,9 @@ struct CellMesh {
     std::vector<Vec3f> positions;
     std::vector<Hex> hexes;
     std::vector<Vec3f> residuals;
+    std::vector<std::uint32_t> double_cells;
 
-    CellMeshView view() const { return {frame, positions, hexes, residuals}; }
+    CellMeshView view() const { return {frame, positions, hexes, residuals, double_cells}; }
     friend bool operator==(const CellMesh&, const CellMesh&) = default;
 };
 
@@ -64,10 +79,20 @@ inline Vec3d stored_position(const CellMeshView& mesh, std::uint32_t v) {
     return joined(mesh.positions[v], mesh.two_float() ? mesh.residuals[v] : Vec3f{});
 }
 
+// Cell `cell`'s corners as stored, exactly, in double: hi + lo (only hi for a cell not located in
+// double, whose corners have zero residuals: the archive's reader checks that, K066).
 inline std::array<Vec3d, 8> stored_corners(const CellMeshView& mesh, std::size_t cell) {
     std::array<Vec3d, 8> out;
     for (std::size_t k = 0; k < 8; ++k) out[k] = stored_position(mesh, mesh.hexes[cell][k]);
     return out;
+}
+
+// The set of cells `in_double` names, as `double_cells` holds it: bit c % 32 of word c / 32.
+inline std::vector<std::uint32_t> cell_bit_set(const std::vector<bool>& in_double) {
+    std::vector<std::uint32_t> words((in_double.size() + 31) / 32, 0u);
+    for (std::size_t c = 0; c < in_double.size(); ++c)
+        if (in_double[c]) words[c / 32] |= 1u << (c % 32);
+    return words;
 }
 
 }  // namespace cylacc

@@ -132,14 +132,15 @@ inline HexLocation<float> narrowed(const HexLocation<double>& d) {
             {static_cast<float>(d.uvw.x), static_cast<float>(d.uvw.y), static_cast<float>(d.uvw.z)}};
 }
 
-// One predicate call on mesh cell `cell`, counted; nullopt for an index out of range. With
-// two-float positions the call runs in double on the corners' hi + lo and the point p + p_residual
-// (TwoFloatPredicateTraits); otherwise in float on p, and p_residual is not read.
+// One predicate call on mesh cell `cell`, counted; nullopt for an index out of range. For a cell
+// located in double (CellMeshView::cell_in_double: two-float positions) the call runs in double on
+// the corners' hi + lo and the point p + p_residual (TwoFloatPredicateTraits); otherwise in float
+// on p, and p_residual is not read.
 inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p,
                                                              LocateCounters& c, HexMode mode = HexMode::kBoxReject,
                                                              Vec3f p_residual = {}) {
     HexLocation<float> loc;
-    if (mesh.two_float()) {
+    if (mesh.cell_in_double(cell)) {
         std::array<Vec3d, 8> corners;
         if (!load_two_float_corners(mesh, cell, corners, c)) return std::nullopt;
         ++c.cells_tested;
@@ -161,10 +162,10 @@ inline std::optional<HexLocation<float>> locate_test_cell_at(const CellMeshView&
 }
 
 // The walk's estimate of p + p_residual in mesh cell `cell` (hex_detail::direction_estimate, in
-// double for two-float positions); the centre for an index out of range.
+// double for a cell located in double); the centre for an index out of range.
 inline Vec3f locate_estimate_at(const CellMeshView& mesh, std::uint32_t cell, Vec3f p, LocateCounters& c,
                                 Vec3f p_residual = {}) {
-    if (mesh.two_float()) {
+    if (mesh.cell_in_double(cell)) {
         std::array<Vec3d, 8> corners;
         if (!load_two_float_corners(mesh, cell, corners, c)) return {0.5f, 0.5f, 0.5f};
         const Vec3d e = hex_detail::direction_estimate(corners, joined(p, p_residual));

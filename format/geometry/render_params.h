@@ -3,7 +3,7 @@
 // device buffer; the push constant is only its address (RaycastPush), since the block is larger
 // than the 128 bytes of push constants Vulkan guarantees.
 //
-// RenderParams (608 B, 38 rows)
+// RenderParams (640 B, 40 rows)
 //   row 0   eye_step        eye.xyz (f32)            step (f32): sampling distance
 //   row 1   forward_sor     forward.xyz              step / reference step
 //   row 2   right_term      right_extent.xyz         termination alpha (≤ 2; > 1: never)
@@ -42,6 +42,9 @@
 //   row 37  point_lo (u64)  x: address of the input points' residuals (locate mode with the
 //                           two-float variant: vec4 per point, xyz the lo part of SplitPoint),
 //                           else 0; y: reserved, zero
+//   rows 38-39  double_cells  SectionBinding, u32: the double_cells section of a two-float
+//                           archive, bit c % 32 of word c / 32 for cell c (format/geometry/cell_mesh.h,
+//                           CellMeshView::cell_in_double); no elements: every cell in double
 //
 // Resumable marching. lavapipe (Mesa 22.3 gallivm) ends every loop of an invocation once all its
 // loops together have run 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter shared by
@@ -162,8 +165,9 @@ CYLACC_GPU_STRUCT(RenderParams) {
     SectionBinding turn_sin;
     SectionBinding residuals;
     u64vec2 point_lo;
+    SectionBinding double_cells;
 }
-CYLACC_GPU_STRUCT_END(RenderParams, 38);
+CYLACC_GPU_STRUCT_END(RenderParams, 40);
 
 // Per pixel, with counters on (saturating at 2^32 − 1).
 //   row 0  work   samples taken, cells tested, internal nodes visited, leaf nodes visited

@@ -369,6 +369,8 @@ std::vector<BakedSection> write_archive(const BakeContents& contents, const std:
     writer.add(SectionKind::kPositions, std::span<const Vec3f>(mesh.positions), "positions");
     if (!mesh.residuals.empty())
         writer.add(SectionKind::kPositionResiduals, std::span<const Vec3f>(mesh.residuals), "position_residuals");
+    if (!mesh.double_cells.empty())
+        writer.add(SectionKind::kDoubleCells, std::span<const std::uint32_t>(mesh.double_cells), "double_cells");
     writer.add(SectionKind::kHexes, std::span<const Hex>(mesh.hexes), "hexes");
     if (!contents.neighbours.empty())
         writer.add(SectionKind::kCellNeighbours, std::span<const CellNeighbourRow>(contents.neighbours), "cell_neighbours");
@@ -481,7 +483,12 @@ BakeReport bake_archive(const HexMesh& input, const BakeConfig& config, const Ba
             throw InputError(subject, "--positions two-float cannot be folded periodically (the fold turns points "
                                       "in float32); give --periodic none to store the whole mesh two-float");
         if (report.two_float) {
+            // Asked for, every cell is located in double; chosen, only the cells float32 loses and
+            // their neighbours.
             contents.mesh = store_mesh(input, contents.mesh.cells.frame, true);
+            report.double_cells = config.positions == PositionStorage::kAuto
+                                      ? limit_two_float(contents.mesh.cells, report.storage_rounding.lost_cells)
+                                      : contents.mesh.cells.hexes.size();
             contents.bounds = compute_stored_bounds(contents.mesh.cells.view(), options.threads);
         }
         if (options.strict && !report.two_float && report.storage_rounding.cells != 0)

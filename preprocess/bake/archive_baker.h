@@ -61,6 +61,7 @@ struct BakeReport {
     double seam_turn = 0, seam_gap = 0;
     StorageRounding storage_rounding;  // cells float32 storage collapses or folds, or float arithmetic cannot resolve
     bool two_float = false;            // positions stored two-float (position_residuals), cells located in double
+    std::size_t double_cells = 0;      // of those, the cells located in double (all, or double_cells' set)
     // An N-fold periodic sector: the check the bake folded by, and who declared it ("--periodic",
     // "the input"); unset when the archive holds the whole mesh.
     std::optional<PeriodicityCheck> periodic;

@@ -102,9 +102,10 @@ const ToolSpec kBake{
             option::text("--positions", "auto|float32|two-float",
                          "How positions are stored. float32: 12 bytes per vertex, cells located in float "
                          "arithmetic. two-float: each position also keeps its float32 residual (24 bytes per "
-                         "vertex, 48 significant bits) and cells are located in double arithmetic, for wall "
+                         "vertex, 48 significant bits) and every cell is located in double arithmetic, for wall "
                          "cells finer than float32's spacing (7.5e-9 m at 0.1 m from the axis) or of aspect "
-                         "ratio beyond 4096. auto: two-float where the mesh has such cells, float32 otherwise; a "
+                         "ratio beyond 4096. auto: two-float where the mesh has such cells, and only those cells "
+                         "and their neighbours located in double, the others in float; float32 otherwise; a "
                          "periodic sector is stored float32.")
                 .with_default("auto"),
             option::text("--export-boundary", "FILE", "Also write the boundary surface as .ply or .obj."),

@@ -93,6 +93,7 @@ nlohmann::json BakeReport::to_json() const {
             {"space_choice", space_choice_json()},
             {"float32_storage", storage_rounding.to_json()},
             {"positions", two_float ? "two-float" : "float32"},
+            {"double_cells", double_cells},
             {"periodic", periodic ? [&] {
                  nlohmann::json j = periodic->to_json();
                  j["declared_by"] = periodic_source;
@@ -139,7 +140,10 @@ std::string BakeReport::to_text() const {
     s << "\n";
     if (skipped_cells != 0) s << "  " << skipped_cells << " cells that are not hexahedra skipped (--skip-non-hex)\n";
     if (two_float) {
-        s << "  positions: two-float (24 bytes per vertex, cells located in double arithmetic)";
+        s << "  positions: two-float (24 bytes per vertex; " << double_cells << " of " << cells
+          << " cells located in double arithmetic";
+        if (double_cells != cells) s << ", those float32 loses and their neighbours; the others in float";
+        s << ")";
         if (storage_rounding.needs_two_float()) s << ": " << storage_rounding.two_float_reason();
         s << "\n";
     } else if (storage_rounding.cells != 0) {

@@ -166,7 +166,7 @@ std::vector<CellBounds<float>> compute_stored_bounds(const CellMeshView& mesh, u
     const auto work = [&](std::size_t begin, std::size_t end) {
         for (std::size_t c = begin; c < end; ++c) {
             const std::array<Vec3d, 8> corners = stored_corners(mesh, c);
-            out[c] = store_cell_bounds(compute_cell_bounds(corners), cell_error_scale(corners, mesh.two_float()));
+            out[c] = store_cell_bounds(compute_cell_bounds(corners), cell_error_scale(corners, mesh.cell_in_double(c)));
         }
     };
     // At least 1024 cells a thread: below that, starting threads costs more than it saves.

@@ -11,9 +11,11 @@
 // is about 12u·S/t of a parametric coordinate (format/geometry/hex_predicate.h), so a cell much
 // thinner (t) than it is long (S) has neighbours whose faces the predicate cannot tell apart.
 // Cells whose aspect ratio S/t exceeds kFloat32AspectLimit are counted too. Either count makes
-// `--positions auto` store two-float positions (format/geometry/cell_mesh.h), which keep both.
+// `--positions auto` store two-float positions (format/geometry/cell_mesh.h), which keep both,
+// for the cells counted (limit_two_float); the rest stay float32 cells.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -21,6 +23,7 @@
 
 #include "format/geometry/axis_frame.h"
 #include "format/geometry/cell_bounds.h"
+#include "format/geometry/cell_mesh.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc {
@@ -46,6 +49,8 @@ struct StorageRounding {
     // and the largest aspect ratio of such a cell (0 when none).
     std::size_t beyond_float_aspect = 0;
     double largest_aspect = 0;
+    // The cells of either count, as CellMesh::double_cells holds a set (cell_bit_set).
+    std::vector<std::uint32_t> lost_cells;
 
     // Whether float32 positions and float arithmetic lose some cell: the bake's reason for two-float.
     bool needs_two_float() const { return cells != 0 || beyond_float_aspect != 0; }
@@ -62,5 +67,12 @@ struct StorageRounding {
 // the flagged cells are classed again, in double. Every cell's aspect ratio is measured in double.
 StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& frame,
                                        std::span<const CellBounds<float>> stored_bounds, unsigned threads = 0);
+
+// Keeps `mesh`'s two-float positions where they are needed: residuals at the vertices of the
+// cells in `lost_cells` (a cell_bit_set), zero elsewhere, and double_cells naming those cells and
+// every cell that shares a vertex with them, so that each vertex has one geometry, hi + lo, that
+// the cells around it read alike: a cell outside the set has only zero residuals, hi is its
+// geometry and the float test its test. Returns the number of cells in double_cells.
+std::size_t limit_two_float(CellMesh& mesh, std::span<const std::uint32_t> lost_cells);
 
 }  // namespace cylacc

@@ -80,18 +80,19 @@ ArcVerdict corner_in_boxes(const CellBounds<float>& b, const P2& c) {
 struct Corners {
     std::array<P3, 8> c3;
     std::array<P2, 8> c2;
-    std::array<Vec3d, 8> cd;  // as stored, exactly (stored_corners: hi, or hi + lo)
+    std::array<Vec3d, 8> cd;  // as stored, exactly (stored_corners: hi, or hi + lo for a cell in double)
 };
 
 Corners corners_of(const CellMeshView& mesh, std::size_t cell) {
     const Hex& hex = mesh.hexes[cell];
     Corners c;
-    for (int i = 0; i < 8; ++i) {
+    for (int i = 0; i < 8; ++i)
         if (hex[i] >= mesh.positions.size())
             throw InputError("cell mesh", "cell " + std::to_string(cell) + " refers to vertex " +
                                               std::to_string(hex[i]) + " of " +
                                               std::to_string(mesh.positions.size()));
-        c.cd[i] = stored_position(mesh, hex[i]);
+    c.cd = stored_corners(mesh, cell);
+    for (int i = 0; i < 8; ++i) {
         c.c3[i] = P3(c.cd[i].x, c.cd[i].y, c.cd[i].z);
         c.c2[i] = P2(c.cd[i].x, c.cd[i].y);
     }

@@ -329,7 +329,7 @@ Outcome classify(const CellMeshView& mesh, Vec3f q, std::optional<std::uint32_t>
     const Outcome wrong = list.empty() ? Outcome::spurious : Outcome::wrong_cell;
     if (*a >= mesh.hexes.size()) return wrong;
     const double distance = distance_outside(mesh, *a, q);
-    const double allowed = accepted_distance(cell_error_scale(corners_of(mesh, *a), mesh.two_float()));
+    const double allowed = accepted_distance(cell_error_scale(corners_of(mesh, *a), mesh.cell_in_double(*a)));
     if (!(distance <= allowed)) return wrong;
     excused = {distance, allowed};
     return Outcome::face_tie;

@@ -10,15 +10,11 @@ namespace cylacc {
 BruteForceLocator::BruteForceLocator(const CellMeshView& mesh) {
     corners_.reserve(mesh.hexes.size());
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-        std::array<Vec3d, 8> corners;
-        for (std::size_t k = 0; k < 8; ++k) {
-            const std::uint32_t v = mesh.hexes[c][k];
+        for (const std::uint32_t v : mesh.hexes[c])
             if (v >= mesh.positions.size())
                 throw InputError("cell mesh", "cell " + std::to_string(c) + " refers to vertex " + std::to_string(v) +
                                                   " of " + std::to_string(mesh.positions.size()));
-            corners[k] = stored_position(mesh, v);
-        }
-        corners_.push_back(corners);
+        corners_.push_back(stored_corners(mesh, c));
     }
 }
 

@@ -202,11 +202,11 @@ struct SurfaceOracle::Impl {
 namespace {
 
 // How far beyond a cell the predicates accept (see the header): τ(1+2τ)²(L_u+L_v+L_w) + √3(ε+32u)·S.
-// With two-float positions the structures' predicate is the two-float one (error_model.h, step 7)
-// and the boundary triangles hold the positions' hi parts, up to a float spacing off.
+// For a cell located in double the structures' predicate is the two-float one (error_model.h,
+// step 7) and the boundary triangles hold the positions' hi parts, up to a float spacing off.
 double cell_reach(const CellMeshView& mesh, std::size_t cell, double tau, double converge) {
     const std::array<Vec3d, 8> c = stored_corners(mesh, cell);
-    if (mesh.two_float()) {
+    if (mesh.cell_in_double(cell)) {
         const CellErrorScale scale = cell_error_scale(c, true);
         return accepted_distance(scale) + scale.point_spacing;
     }

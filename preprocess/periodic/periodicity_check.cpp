@@ -170,7 +170,7 @@ PeriodicityCheck check_periodicity(const HexMesh& mesh, const AxisFrame& axis, s
     }
 
     // The boundary faces: faces no other cell shares by vertex indices.
-    const CellMeshView topology{AxisFrame{}, {}, mesh.hexes, {}};
+    const CellMeshView topology{AxisFrame{}, {}, mesh.hexes, {}, {}};
     const std::vector<CellNeighbourRow> neighbours = compute_face_neighbours(topology);
     std::vector<BoundaryFace> faces;
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c)

@@ -86,6 +86,10 @@ GpuScene GpuScene::upload_scene(VulkanContext& context, const CellMeshView& mesh
         if (mesh.residuals.size() != mesh.positions.size())
             throw InputError("scene", "the mesh has " + std::to_string(mesh.residuals.size()) + " position residuals for " +
                                           std::to_string(mesh.positions.size()) + " positions");
+        if (!mesh.double_cells.empty() && mesh.double_cells.size() != (mesh.hexes.size() + 31) / 32)
+            throw InputError("scene", "the mesh's set of cells located in double has " +
+                                          std::to_string(mesh.double_cells.size()) + " words for " +
+                                          std::to_string(mesh.hexes.size()) + " cells");
         if (!context.has_float64()) throw InputError("scene", std::string("the mesh ") + kNeedsFloat64);
     }
     GpuScene s;
@@ -95,6 +99,8 @@ GpuScene GpuScene::upload_scene(VulkanContext& context, const CellMeshView& mesh
     s.add(context, s.hexes_, {"hexes", bytes_of(mesh.hexes), sizeof(Hex)}, config);
     if (mesh.two_float()) {
         s.add(context, s.residuals_, {"position residuals", bytes_of(mesh.residuals), sizeof(Vec3f)}, config);
+        if (!mesh.double_cells.empty())
+            s.add(context, s.double_cells_, {"double cells", bytes_of(mesh.double_cells), sizeof(std::uint32_t)}, config);
         s.two_float_ = true;
     }
     s.add(context, s.field_, {"field", bytes_of(field), sizeof(float)}, config);
@@ -177,6 +183,8 @@ void GpuScene::fill(gpu::RenderParams& p) const {
     p.turn_cos = field_turns_ ? field_turn_cos_.binding() : gpu::SectionBinding{};
     p.turn_sin = field_turns_ ? field_turn_sin_.binding() : gpu::SectionBinding{};
     p.residuals = two_float_ ? residuals_.binding() : gpu::SectionBinding{};
+    // No set: every cell of a two-float archive in double (CellMeshView::cell_in_double).
+    p.double_cells = double_cells_.size() != 0 ? double_cells_.binding() : gpu::SectionBinding{};
 }
 
 // --- GpuRenderer ------------------------------------------------------------------------

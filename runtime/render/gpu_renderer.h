@@ -106,7 +106,7 @@ private:
     AabbD part_bounds_{};
     GridHeader grid_header_{};
     DeviceBuffer positions_, hexes_, field_, nodes_, leaves_, refs_, neighbours_;
-    DeviceBuffer periodic_turns_, field_turn_cos_, field_turn_sin_, residuals_;
+    DeviceBuffer periodic_turns_, field_turn_cos_, field_turn_sin_, residuals_, double_cells_;
     bool has_neighbours_ = false;
     bool two_float_ = false;
     bool periodic_ = false, field_turns_ = false;

@@ -106,12 +106,9 @@ SampleFunction cpu_sample_function(const SceneArchive& archive, StructureKind ki
             if (counters.gradient_wanted) counters.gradient = {0, 0, 0};
             return value_at(cell);
         }
-        std::array<Vec3d, 8> corners;
+        const std::array<Vec3d, 8> corners = stored_corners(mesh, cell);  // hi + lo for a cell in double
         std::array<double, 8> corner_values;
-        for (int k = 0; k < 8; ++k) {
-            corners[k] = stored_position(mesh, hex[k]);  // hi + lo for two-float positions
-            corner_values[k] = value_at(hex[k]);
-        }
+        for (int k = 0; k < 8; ++k) corner_values[k] = value_at(hex[k]);
         if (interpolation == Interpolation::kInverseDistance && !counters.gradient_wanted)
             return interpolate_inverse_distance(corners, corner_values, p);
         HexLocation<double> loc = locate_in_hex(corners, p);

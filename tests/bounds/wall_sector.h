@@ -1,6 +1,6 @@
 #pragma once
 // The wall-resolved mesh that float32 cannot hold, and points whose cell is known, for the
-// two-float tests (tests/oracles, tests/render_gpu, tests/cli): an annular sector about z, the
+// two-float tests (tests/oracles, tests/render_gpu, tests/cli; wall_sector.py writes it for Python): an annular sector about z, the
 // wall at r = 0.1 m, radial layers from `first` metres thick growing by 1.3 per layer, 16 cells
 // over 22.5° in θ and 4 in h ∈ [0, 0.02]. float32's spacing at 0.1 m is 7.5·10⁻⁹ m.
 #include <array>
@@ -12,6 +12,8 @@
 
 #include "format/geometry/cell_mesh.h"
 #include "format/geometry/hex_predicate.h"
+#include "preprocess/bounds/cell_bounds_builder.h"
+#include "preprocess/bounds/storage_rounding.h"
 #include "preprocess/mesh/hex_mesh.h"
 
 namespace cylacc::test {
@@ -44,6 +46,20 @@ inline HexMesh wall_sector_mesh(double first) {
                 m.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
                                    id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
     return m;
+}
+
+// `mesh` stored as `cylacc-bake --positions auto` stores it: float32 when float32 loses no cell,
+// else two-float positions with only the cells it loses and their neighbours located in double
+// (limit_two_float); returns the cells in double through `in_double` when given.
+inline CellMesh auto_stored_mesh(const HexMesh& mesh, std::size_t* in_double = nullptr) {
+    const CellMesh float32 = make_cell_mesh(mesh, AxisFrame{}, false);
+    const StorageRounding rounding = check_storage_rounding(mesh, AxisFrame{}, compute_stored_bounds(float32.view()));
+    if (in_double != nullptr) *in_double = 0;
+    if (!rounding.needs_two_float()) return float32;
+    CellMesh two_float = make_cell_mesh(mesh, AxisFrame{}, true);
+    const std::size_t count = limit_two_float(two_float, rounding.lost_cells);
+    if (in_double != nullptr) *in_double = count;
+    return two_float;
 }
 
 // `count` points of known cells: random parametric coordinates in [0.01, 0.99]³ mapped through

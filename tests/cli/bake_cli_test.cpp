@@ -186,11 +186,23 @@ TEST_CASE("cylacc-bake --positions auto stores the wall cells two-float, loses n
         const auto j = nlohmann::json::parse(run.out);
         CHECK(j["positions"] == "two-float");
         CHECK(j["float32_storage"]["beyond_float_aspect"].get<int>() > 0);
-        bool residuals = false;
-        for (const auto& s : j["sections"]) residuals = residuals || s["name"] == "position_residuals";
+        bool residuals = false, double_cells = false;
+        for (const auto& s : j["sections"]) {
+            residuals = residuals || s["name"] == "position_residuals";
+            double_cells = double_cells || s["name"] == "double_cells";
+        }
         CHECK(residuals);
+        // Chosen, only the cells float32 loses and their neighbours are located in double: at
+        // 1e-6 m the thinnest layers (the rest of the sector stays float), at 1e-9 m all of it.
+        const auto cells = j["cells"].get<std::size_t>(), in_double = j["double_cells"].get<std::size_t>();
+        CHECK(double_cells);
+        CHECK(in_double >= j["float32_storage"]["beyond_float_aspect"].get<std::size_t>());
+        if (std::string(first) == "1e-6") CHECK(in_double < cells / 4);
+        if (std::string(first) == "1e-9") CHECK(in_double == cells);
         const auto text = run_tool(kBake, shell_quote(mesh) + " -o " + shell_quote(out));
         CHECK(text.out.find("positions: two-float") != std::string::npos);
+        CHECK(text.out.find(std::to_string(in_double) + " of " + std::to_string(cells) +
+                            " cells located in double arithmetic") != std::string::npos);
         CHECK(text.out.find("aspect ratio beyond 4096") != std::string::npos);
         // The oracles (Embree over the cells, double predicate) agree with every structure.
         const auto valid = run_tool(kValidate, shell_quote(out) + " --exact --oracle 100000");
@@ -225,7 +237,11 @@ TEST_CASE("cylacc-bake --positions: the pump and the OpenFOAM mixer stay float32
     const auto asked = run_tool(kBake, "synthetic:rotor:0.02 -o " + shell_quote(dir / "r2.cylacc") +
                                            " --positions two-float --json --structures cyl-bvh");
     REQUIRE(asked.exit_code == 0);
-    CHECK(nlohmann::json::parse(asked.out)["positions"] == "two-float");
+    const auto asked_json = nlohmann::json::parse(asked.out);
+    CHECK(asked_json["positions"] == "two-float");
+    // Asked for, every cell is located in double: no double_cells set.
+    CHECK(asked_json["double_cells"] == asked_json["cells"]);
+    for (const auto& s : asked_json["sections"]) CHECK(s["name"] != "double_cells");
     // The scene file's key.
     write_text(dir / "scene.json", R"({"positions": "two-float", "structures": ["cart-grid"]})");
     const auto scene = run_tool(kBake, "synthetic:rotor:0.02 -o " + shell_quote(dir / "r3.cylacc") + " --scene " +

@@ -96,6 +96,7 @@ json section(const Archive& a, std::size_t i, const std::optional<SceneArchive>&
     case K::kCylGridTopCells: return records<GridTopCell>(a, i);
     case K::kCartGridLeafRanges:
     case K::kCylGridLeafRanges: return records<GridLeaf>(a, i);
+    case K::kDoubleCells:
     case K::kCartGridRefs:
     case K::kCylGridRefs:
     case K::kCartBvhLeafRefs:

@@ -15,6 +15,7 @@ usage: ksy_parse_test.py --node NODE --source-dir DIR --dump-exe EXE --bake-exe 
 """
 import json
 import math
+import pathlib
 import subprocess
 import sys
 import zlib
@@ -24,13 +25,16 @@ import numpy
 
 from ksy_support import Failures, bake, compile_parser, parse, spec_fields, spec_rows, test_arguments
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "bounds"))
+from wall_sector import write_wall_sector  # noqa: E402
+
 result = Failures("ksy_parse_test")
 check = result.check
 
 # The record table of each record section kind, by the .ksy's kind name; None: u32 or f32 values.
 RECORD_TABLES = {
     "positions": "Position", "hexes": "Hex", "cell_neighbours": "CellNeighbours", "periodic_turns": "PeriodicTurn",
-    "position_residuals": "PositionResidual", "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
+    "position_residuals": "PositionResidual", "double_cells": None, "cell_aabbs": "CellAabb", "cell_cyl_boxes": "CellCylBox",
     "field_values": None,
     "field_tuples": None,
     "cart_grid_header": "GridHeader", "cart_grid_top_cells": "GridTopCell", "cart_grid_leaf_ranges": "GridLeaf",
@@ -119,6 +123,20 @@ def check_residual_rule(what, positions, residuals):
     check(bool(numpy.any(lo != 0)), "%s: every residual is zero" % what)
 
 
+def check_double_cells_rule(what, hexes, residuals, words):
+    """The spec's rule for double_cells, read through the .ksy: a bit per cell in ceil(cells / 32)
+    words, none past the last cell, some cells in double and some not, and zero residuals at every
+    corner of a cell not in the set."""
+    check(len(words) == (len(hexes) + 31) // 32, "%s: %d words for %d cells" % (what, len(words), len(hexes)))
+    bits = [(words[c // 32] >> (c % 32)) & 1 for c in range(len(hexes))]
+    check(sum(bits) == sum(bin(w).count("1") for w in words), "%s: bits set past the last cell" % what)
+    check(0 < sum(bits) < len(hexes), "%s: %d of %d cells in double, not a part" % (what, sum(bits), len(hexes)))
+    zero = [r.x == 0 and r.y == 0 and r.z == 0 for r in residuals]
+    float_cells = [c for c in range(len(hexes)) if not bits[c]]
+    check(all(zero[v] for c in float_cells for v in hexes[c].vertices),
+          "%s: a cell located in float has a nonzero residual" % what)
+
+
 def check_kind_registry(module, spec_text):
     """The .ksy's section_kind enum is the spec's registry: the same ids and names."""
     ksy = {int(k.value): k.name for k in module.Cylacc.SectionKind}
@@ -155,6 +173,14 @@ def check_entry(what, e, entry_rows, c):
     return True
 
 
+def wall_mesh(work_dir, first):
+    """The wall sector of tests/bounds/wall_sector.h, as a VTK file in `work_dir`."""
+    path = work_dir / ("wall-%g.vtk" % first)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_wall_sector(path, first)
+    return path
+
+
 def main():
     args = test_arguments(__doc__)
     src = args.source_dir
@@ -173,7 +199,11 @@ def main():
                   ["synthetic:rotor-passage:0.002", "--structures", "cyl-bvh", "--frames", "0"]),
              # Two-float positions (position_residuals, version 1.4), asked for: float32 resolves the rotor.
              bake(args.bake_exe, archives / "baked_rotor_two_float.cylacc",
-                  ["synthetic:rotor:0.002", "--positions", "two-float", "--structures", "cart-bvh", "--frames", "0"])]
+                  ["synthetic:rotor:0.002", "--positions", "two-float", "--structures", "cart-bvh", "--frames", "0"]),
+             # Wall cells of 1e-7 m at 0.1 m chosen two-float (double_cells, version 1.5): only the
+             # cells float32 loses and their neighbours are located in double.
+             bake(args.bake_exe, archives / "baked_wall_two_float.cylacc",
+                  [str(wall_mesh(args.work_dir, 1e-7)), "--structures", "cyl-grid"])]
     subprocess.run([args.dump_exe, str(archives), *[str(p) for p in baked]], check=True)
 
     spec_text = (src / "schemas/ARCHIVE.md").read_text()
@@ -198,6 +228,9 @@ def main():
         by_kind = {e.kind.name: e for e in table if hasattr(e.kind, "name")}
         if "position_residuals" in by_kind:
             check_residual_rule(path.name, by_kind["positions"].content.records, by_kind["position_residuals"].content.records)
+        if "double_cells" in by_kind:
+            check_double_cells_rule(path.name, by_kind["hexes"].content.records,
+                                    by_kind["position_residuals"].content.records, by_kind["double_cells"].content.records)
         check(len(table) == len(cxx["sections"]), "%s: %d entries vs %d" % (path.name, len(table), len(cxx["sections"])))
         for i, (e, c) in enumerate(zip(table, cxx["sections"])):
             entries_seen += 1

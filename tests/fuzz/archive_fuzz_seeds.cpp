@@ -1,8 +1,11 @@
 // archive_fuzz_seeds DIR: a seed corpus for archive_fuzz, real archives from the format tests'
 // samples: the full sample, an empty archive, one with an unknown optional kind, and the sample
 // with two-float positions (position_residuals, each a quarter of the float32 spacing at its
-// position, so that mutations land on both sides of K065's half-spacing bound).
+// position, so that mutations land on both sides of K065's half-spacing bound), and that sample
+// with residuals at the first cell's corners only and double_cells naming the cells around them
+// (K066: mutations flip bits in and out of the set).
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -41,6 +44,16 @@ std::vector<Seed> seeds() {
     const std::vector<Vec3f> residuals = quarter_spacing_residuals(data.positions);
     ArchiveWriter two_float = data.writer();
     two_float.add(SectionKind::kPositionResiduals, std::span(residuals));
+    // Residuals at the first cell's corners alone; in double, the cells that touch them.
+    std::vector<Vec3f> first_cell_residuals(residuals.size(), Vec3f{});
+    for (std::uint32_t v : data.hexes.front()) first_cell_residuals[v] = residuals[v];
+    std::vector<std::uint32_t> in_double((data.hexes.size() + 31) / 32, 0u);
+    for (std::size_t c = 0; c < data.hexes.size(); ++c)
+        for (std::uint32_t v : data.hexes[c])
+            if (!(first_cell_residuals[v] == Vec3f{})) in_double[c / 32] |= 1u << (c % 32);
+    ArchiveWriter mixed = data.writer();
+    mixed.add(SectionKind::kPositionResiduals, std::span<const Vec3f>(first_cell_residuals));
+    mixed.add(SectionKind::kDoubleCells, std::span<const std::uint32_t>(in_double));
     ArchiveWriter odd(AxisFrame{});
     odd.add(SectionKind::kHexes, std::span(data.hexes));
     SectionSpec spec;
@@ -51,7 +64,8 @@ std::vector<Seed> seeds() {
     return {{"sample.cylacc", data.bytes()},
             {"empty.cylacc", ArchiveWriter(AxisFrame{}).to_bytes()},
             {"unknown_optional.cylacc", odd.to_bytes()},
-            {"two_float.cylacc", two_float.to_bytes()}};
+            {"two_float.cylacc", two_float.to_bytes()},
+            {"double_cells.cylacc", mixed.to_bytes()}};
 }
 
 void save(const std::vector<std::byte>& bytes, const std::filesystem::path& path) {

@@ -96,5 +96,47 @@ TEST_CASE("two-float positions locate known-answer points in wall cells down to 
     }
 }
 
+TEST_CASE("auto storage locates known-answer wall points with only the cells float32 loses and their neighbours "
+          "in double") {
+    for (double first : {1e-6, 1e-7, 1e-8, 1e-9}) {
+        INFO("first cell " << first << " m");
+        const HexMesh input = wall_sector_mesh(first);
+        std::size_t in_double = 0;
+        const CellMesh mixed = test::auto_stored_mesh(input, &in_double);
+        const CellMeshView view = mixed.view();
+        REQUIRE(view.two_float());
+        REQUIRE(view.double_cells.size() == (view.hexes.size() + 31) / 32);
+        // The set is what limit_two_float counted, and a cell outside it has zero residuals at
+        // every corner (what the archive's reader requires, K066).
+        std::size_t counted = 0, float_cells_with_residuals = 0;
+        for (std::size_t c = 0; c < view.hexes.size(); ++c) {
+            counted += view.cell_in_double(c);
+            if (view.cell_in_double(c)) continue;
+            for (std::uint32_t v : view.hexes[c]) float_cells_with_residuals += !(view.residuals[v] == Vec3f{});
+        }
+        CHECK(counted == in_double);
+        CHECK(float_cells_with_residuals == 0);
+        // The thinnest layers need double, the rest of the sector not: at 1e-6 m only the first
+        // layers are beyond float's aspect ratio, at 1e-9 m every layer is.
+        CHECK(in_double > 0);
+        if (first >= 1e-7) CHECK(in_double < view.hexes.size() / 2);
+        const KnownAnswers k = known_answers(view, 100000, 29u);
+        for (const Misses& m : locate_known_answers(mixed, k)) {
+            CHECK(m.missed == 0);
+            CHECK(m.elsewhere == 0);
+        }
+        if (first == 1e-7) {  // 10^6 points through the cylindrical BVH, half the cells in double
+            const KnownAnswers million = known_answers(view, 1000000, 31u);
+            const StructureKind bvh[] = {StructureKind::cyl_bvh};
+            for (const Misses& m : locate_known_answers(mixed, million, bvh)) {
+                CHECK(m.missed == 0);
+                CHECK(m.elsewhere == 0);
+            }
+        }
+        WARN("first cell " << first << " m: " << in_double << " of " << view.hexes.size()
+                           << " cells in double, none of " << k.points.size() << " points missed over 8 locators");
+    }
+}
+
 }  // namespace
 }  // namespace cylacc

@@ -34,14 +34,20 @@ constexpr double kHeight = 0.02;
 std::vector<double> wall_radii() { return test::wall_radii(kFirstLayer); }
 HexMesh wall_sector_mesh() { return test::wall_sector_mesh(kFirstLayer); }
 
-// The wall with two-float positions or float32 alone, a field that changes across every layer, the
-// four structures over its stored bounds and its neighbours.
-std::unique_ptr<test::PartScene> make_wall_scene(bool two_float) {
+// How a wall scene stores its positions: float32 alone, two-float with every cell in double, or as
+// `--positions auto` stores them (only the cells float32 loses and their neighbours in double).
+enum class WallStorage { kFloat32, kTwoFloat, kAuto };
+
+// The wall (first layers of `first` metres) stored so, a field that changes across every layer,
+// the four structures over its stored bounds and its neighbours.
+std::unique_ptr<test::PartScene> make_wall_scene(WallStorage storage, double first = kFirstLayer) {
     auto s = std::make_unique<test::PartScene>();
-    s->name = two_float ? "wall two-float" : "wall float32";
-    const HexMesh hm = wall_sector_mesh();
-    s->mesh = make_cell_mesh(hm, AxisFrame{}, two_float);
-    REQUIRE(s->mesh.view().two_float() == two_float);
+    s->name = storage == WallStorage::kFloat32 ? "wall float32" : storage == WallStorage::kTwoFloat ? "wall two-float"
+                                                                                                    : "wall auto";
+    const HexMesh hm = test::wall_sector_mesh(first);
+    s->mesh = storage == WallStorage::kAuto ? test::auto_stored_mesh(hm)
+                                            : make_cell_mesh(hm, AxisFrame{}, storage == WallStorage::kTwoFloat);
+    REQUIRE(s->mesh.view().two_float() == (storage != WallStorage::kFloat32));
     const std::size_t nr = wall_radii().size();
     for (std::size_t v = 0; v < hm.vertices.size(); ++v)
         s->field.push_back(static_cast<float>(double(v % nr) / kLayers + 10.0 * hm.vertices[v].z));
@@ -50,11 +56,16 @@ std::unique_ptr<test::PartScene> make_wall_scene(bool two_float) {
 }
 
 const test::PartScene& wall_two_float() {
-    static const std::unique_ptr<test::PartScene> s = make_wall_scene(true);
+    static const std::unique_ptr<test::PartScene> s = make_wall_scene(WallStorage::kTwoFloat);
     return *s;
 }
 const test::PartScene& wall_float32() {
-    static const std::unique_ptr<test::PartScene> s = make_wall_scene(false);
+    static const std::unique_ptr<test::PartScene> s = make_wall_scene(WallStorage::kFloat32);
+    return *s;
+}
+// First layers of 1e-7 m stored as the bake chooses: 704 of the 1536 cells in double.
+const test::PartScene& wall_auto() {
+    static const std::unique_ptr<test::PartScene> s = make_wall_scene(WallStorage::kAuto, 1e-7);
     return *s;
 }
 
@@ -110,7 +121,7 @@ Vec3d column_point(const CellMeshView& stored, int j, int k, double v, double w,
 
 HintedSplitPoints wall_points(const test::PartScene& s, StructureKind st) {
     HintedSplitPoints h;
-    const CellMeshView stored = wall_two_float().mesh.view();
+    const CellMeshView stored = s.mesh.view();
     const KnownPoints known = known_answer_points(stored, 3000, 11u);
     h.points = known.points;
     std::mt19937 rng(5u);
@@ -169,9 +180,11 @@ Comparison compare(const test::PartScene& s, StructureKind st, const HintedSplit
 
 }  // namespace
 
-TEST_CASE("gpu two-float: wall points in double give the CPU's cell, uvw and counters bit for bit, every "
-          "structure, coherent and not") {
-    const test::PartScene& s = wall_two_float();
+namespace {
+
+// Every structure, coherent and not: the GPU's cell, (u, v, w), counters and value against the
+// CPU's for wall_points of scene `s`.
+void check_wall_points_bit_for_bit(const test::PartScene& s) {
     VulkanContext context(test::validated());
     REQUIRE(context.has_float64());
     GpuRenderer renderer(context);
@@ -226,6 +239,46 @@ TEST_CASE("gpu two-float: wall points in double give the CPU's cell, uvw and cou
         }
     }
     CHECK(outside_box > 0);
+    CYLACC_REQUIRE_VALIDATION_SILENT(context);
+}
+
+}  // namespace
+
+TEST_CASE("gpu two-float: wall points in double give the CPU's cell, uvw and counters bit for bit, every "
+          "structure, coherent and not") {
+    check_wall_points_bit_for_bit(wall_two_float());
+}
+
+TEST_CASE("gpu two-float: with only the cells float32 loses and their neighbours in double (double_cells), the "
+          "wall gives the CPU's cell, uvw and counters bit for bit, and its known-answer points are all found") {
+    const test::PartScene& s = wall_auto();
+    const CellMeshView stored = s.mesh.view();
+    std::size_t in_double = 0;
+    for (std::size_t c = 0; c < stored.hexes.size(); ++c) in_double += stored.cell_in_double(c);
+    REQUIRE(in_double > 0);
+    REQUIRE(in_double < stored.hexes.size());
+    check_wall_points_bit_for_bit(s);
+    // Known-answer points, found in their own cell or one that holds them by the double predicate.
+    const KnownPoints known = known_answer_points(stored, 30000, 77u);
+    VulkanContext context(test::validated());
+    GpuRenderer renderer(context);
+    for (StructureKind st : {StructureKind::cyl_bvh, StructureKind::cyl_grid}) {
+        const std::vector<GpuLocateResult> gpu = renderer.locate(s.upload(context, st), known.points);
+        std::size_t missed = 0, in_float = 0;
+        for (std::size_t i = 0; i < known.points.size(); ++i) {
+            const std::uint32_t cell = gpu[i].cell;
+            in_float += cell != kNoCell && !stored.cell_in_double(cell);
+            if (cell == known.cells[i]) continue;
+            if (cell != kNoCell && locate_in_hex<double>(stored_corners(stored, cell), known.exact[i]).inside) continue;
+            ++missed;
+        }
+        std::cout << "wall auto " << structure_name(st) << ": " << in_double << " of " << stored.hexes.size()
+                  << " cells in double; " << known.points.size() << " known-answer points, " << missed << " missed, "
+                  << in_float << " found in float cells\n";
+        INFO(structure_name(st));
+        CHECK(missed == 0);
+        CHECK(in_float > 0);
+    }
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 

@@ -163,7 +163,8 @@ std::vector<CppStruct> cpp_structs() {
           CYLACC_MEMBER(RenderParams, outputs), CYLACC_MEMBER(RenderParams, march),
           CYLACC_MEMBER(RenderParams, neighbours), CYLACC_MEMBER(RenderParams, periodic),
           CYLACC_MEMBER(RenderParams, turn_cos), CYLACC_MEMBER(RenderParams, turn_sin),
-          CYLACC_MEMBER(RenderParams, residuals), CYLACC_MEMBER(RenderParams, point_lo)}},
+          CYLACC_MEMBER(RenderParams, residuals), CYLACC_MEMBER(RenderParams, point_lo),
+          CYLACC_MEMBER(RenderParams, double_cells)}},
         {"RaycastCounters", sizeof(RaycastCounters),
          {CYLACC_MEMBER(RaycastCounters, work), CYLACC_MEMBER(RaycastCounters, misc),
           CYLACC_MEMBER(RaycastCounters, walk), CYLACC_MEMBER(RaycastCounters, fold)}},
@@ -213,8 +214,8 @@ TEST_CASE("gpu layout: the ray caster's structs match the row maps in format/geo
     std::vector<std::size_t> rows;
     for (const test::SpirvMember& m : params) rows.push_back(m.offset / gpu::kRowBytes);
     INFO(print("RenderParams", sizeof(RenderParams), params));
-    CHECK(rows == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 14, 16, 18, 20, 22, 24, 25, 26, 27, 29, 31, 33, 35, 37});
-    CHECK(sizeof(RenderParams) == 38 * gpu::kRowBytes);
+    CHECK(rows == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 14, 16, 18, 20, 22, 24, 25, 26, 27, 29, 31, 33, 35, 37, 38});
+    CHECK(sizeof(RenderParams) == 40 * gpu::kRowBytes);
     CHECK(offsetof(RaycastCounters, misc) == 16);
     CHECK(offsetof(RaycastCounters, walk) == 32);
     CHECK(offsetof(RaycastCounters, fold) == 48);

@@ -550,7 +550,7 @@ TEST_CASE("hostile grid views report invalid references or nothing, and never re
 
     std::vector<Hex> hexes = c.mesh.hexes;
     for (Hex& hx : hexes) hx[3] = 0xffffff00u;
-    const CellMeshView broken{mesh.frame, mesh.positions, hexes, {}};
+    const CellMeshView broken{mesh.frame, mesh.positions, hexes, {}, {}};
     LocateCounters f;
     CHECK(locate(g.view(), broken, p, f) == kNoCell);
     CHECK(f.invalid_references > 0);

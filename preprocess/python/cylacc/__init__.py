@@ -228,8 +228,9 @@ def bake(input: str, output: PathLike, quiet: bool = True, **options: Any) -> di
     Takes ``cylacc-bake``'s options as keywords: ``structures="cyl-bvh,cart-grid"`` (or a list,
     default all four), ``fields``, ``frames="0-3"``, ``lambda1``, ``lambda2``, ``leaf_size``,
     ``axis=(ox, oy, oz, dx, dy, dz)``, ``boundary=True``, ``no_neighbours=True``,
-    ``skip_non_hex=True``, ``positions="two-float"`` (or ``"float32"``; default ``"auto"``: two-float
-    where float32 cannot resolve the cells), ``threads``, ``scene="pump.json"``. ``quiet=False``
+    ``skip_non_hex=True``, ``positions="two-float"`` (every cell in double; or ``"float32"``; default
+    ``"auto"``: two-float where float32 cannot resolve the cells, only those and their neighbours
+    located in double), ``threads``, ``scene="pump.json"``. ``quiet=False``
     shows progress.
     """
     words = [input, "-o", os.fspath(output), "--json"] + _option_words(dict(options, quiet=quiet))
