@@ -426,21 +426,33 @@ def write_periodic(w, pr):
 def write_two_float(w, tf):
     """Two-float positions against float32 on the same mesh and path (bench/two_float_bench.py)."""
     w("## Two-float positions against float32\n")
-    w(f"`bench/two_float_bench.py`: each mesh baked `--positions float32` and `--positions two-float` with the same "
-      f"structures, the same points located through each by the C++ batch locate, one thread, alternated, best of "
-      f"{tf['rounds']}. {tf['machine']}, load {tf['load_before'][0]:.2f} before and {tf['load_after'][0]:.2f} after. "
-      "Two-float positions cost 12 more bytes per vertex; points found differ where float32 loses the wall cells' "
-      "samples, and by a few at the mesh's boundary, where the float predicate's wider tolerance accepts points "
-      "just outside.\n")
+    w(f"`bench/two_float_bench.py`: each mesh baked `--positions float32`, `--positions auto` (as the bake chooses: "
+      "two-float where float32 loses cells, only those cells and their neighbours located in double) and "
+      "`--positions two-float` (every cell in double) with the same structures, the same points located through "
+      f"each by the C++ batch locate, one thread, alternated, best of {tf['rounds']}. {tf['machine']}, load "
+      f"{tf['load_before'][0]:.2f} before and {tf['load_after'][0]:.2f} after. Two-float positions cost 12 more "
+      "bytes per vertex; points found differ where float32 loses the wall cells' samples, and by a few at the "
+      "mesh's boundary, where the float predicate's wider tolerance accepts points just outside. In the wall "
+      "sectors, where the archives differ, callgrind counts the instructions of locating the first points of each "
+      "set too, which the machine's load does not move; the rotor's and the mixer's auto archives are their float32 "
+      "ones, so there the auto column measures the noise of the run.\n")
     rows = []
     for m in tf["meshes"]:
+        auto = "float32" if m["stored"]["auto"] == "float32" else f"{m['double_cells']['auto']} / {m['cells']}"
         for r in m["runs"]:
-            rows.append([m["mesh"], r["points"], r["structure"], f"{r['count'] / r['seconds']['float32'] / 1e6:.2f}",
-                         f"{r['count'] / r['seconds']['two-float'] / 1e6:.2f}", f"{r['two_float_over_float32_time']:.3f}",
-                         f"{r['found']['float32']} / {r['found']['two-float']}",
-                         f"{m['bytes_per_vertex']['float32']:.0f} / {m['bytes_per_vertex']['two-float']:.0f}"])
-    w(table(["mesh", "points", "structure", "float32 M/s", "two-float M/s", "time two-float / float32",
-             "found float32 / two-float", "B per vertex"], rows))
+            rate = {p: f"{r['count'] / r['seconds'][p] / 1e6:.2f}" for p in ("float32", "auto", "two-float")}
+            rows.append([m["mesh"], auto, r["points"], r["structure"], rate["float32"], rate["auto"],
+                         f"{r['time_over_float32']['auto']:.3f}", rate["two-float"],
+                         f"{r['time_over_float32']['two-float']:.3f}",
+                         (f"{r['callgrind']['over_float32']['auto']:.3f} / {r['callgrind']['over_float32']['two-float']:.3f}"
+                          if "callgrind" in r else "same archive" if m["stored"]["auto"] == "float32" else ""),
+                         f"{r['found']['float32']} / {r['found']['auto']} / {r['found']['two-float']}",
+                         f"{m['bytes_per_vertex']['float32']:.0f} / {m['bytes_per_vertex']['auto']:.0f} / "
+                         f"{m['bytes_per_vertex']['two-float']:.0f}"])
+    w(table(["mesh", "auto: cells in double", "points", "structure", "float32 M/s", "auto M/s", "time auto / float32",
+             "two-float M/s", "time two-float / float32", "instructions auto / two-float over float32 (callgrind)",
+             "found float32 / auto / two-float",
+             "B per vertex float32 / auto / two-float"], rows))
 
 
 def write_notes(w):

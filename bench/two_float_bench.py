@@ -2,16 +2,20 @@
 """Two-float positions against float32 on the same mesh and the same path: location throughput,
 bytes per vertex and archive size, in the same run.
 
-Each mesh is baked twice with the same structures, `--positions float32` and `--positions
-two-float` (a float32 residual beside each position, cells located in double: docs/DESIGN.md
-§1.7), and the same points are located through each archive by bench/batch_locate_bench (one
-thread, the C++ batch locate of cylacc-probe and Python), alternating the two archives, best of
---rounds. Two point sets: uniform in the mesh's box, and lines (consecutive points along random
-rays, what coherent location walks); in the wall sectors, points in the layers themselves and
-radial lines across them. Meshes: wall sectors with first cells of 1e-6 and 1e-9 m at
-0.1 m from the axis (written here; float32 loses samples in them, tests/oracles/two_float_test.cpp),
-the synthetic rotor, and the OpenFOAM mixer (tests/mesh/data/openfoam_mixer.vtu). The figures are
-ratios two-float / float32 of this run, with the machine and its load named.
+Each mesh is baked three times with the same structures: `--positions float32`; `--positions
+auto`, as the bake chooses (two-float positions where float32 loses cells, with only those cells
+and their neighbours located in double, the `double_cells` set: docs/DESIGN.md §1.7); and
+`--positions two-float`, every cell located in double. The same points are located through each
+archive by bench/batch_locate_bench (one thread, the C++ batch locate of cylacc-probe and
+Python), alternating the three archives, best of --rounds. Two point sets: uniform in the mesh's
+box, and lines (consecutive points along random rays, what coherent location walks); in the wall
+sectors, points in the layers themselves and radial lines across them. Meshes: wall sectors with
+first cells of 1e-6, 1e-7 and 1e-9 m at 0.1 m from the axis (tests/bounds/wall_sector.py; float32
+loses samples in them, tests/oracles/two_float_test.cpp), the synthetic rotor, and the OpenFOAM
+mixer (tests/mesh/data/openfoam_mixer.vtu), where auto stores float32. The figures are ratios
+against float32 of this run, with the machine and its load named; in the wall sectors, where the
+archives differ, callgrind's instruction counts for the first --callgrind-points points too, which
+a shared machine's load does not move.
 
     .venv/bin/python bench/two_float_bench.py --build build [--rounds 5] [--points 300000] [--out bench/results/two_float.json]
 """
@@ -21,7 +25,10 @@ import argparse
 import json
 import math
 import os
+import re
+import shutil
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -30,39 +37,13 @@ import numpy as np
 from machine import cpu_name
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests/bounds"))
+from wall_sector import wall_radii, write_wall_sector  # noqa: E402
 
 
-def wall_radii(first: float, layers: int = 24) -> list[float]:
-    radii = [0.1]
-    for k in range(layers):
-        radii.append(radii[-1] + first * 1.3**k)
-    return radii
-
-
-def write_wall_sector(path: Path, first: float) -> None:
-    """The wall mesh of tests/cli/bake_cli_test.cpp: an annular sector about z, the wall at
-    r = 0.1 m, radial layers from `first` metres growing by 1.3, 16 cells over 22.5° in θ, 4 in h."""
-    radii = wall_radii(first)
-    nt, nh, nr = 16, 4, len(radii)
-    lines = ["# vtk DataFile Version 4.2", "wall sector", "ASCII", "DATASET UNSTRUCTURED_GRID",
-             f"POINTS {nr * (nt + 1) * (nh + 1)} double"]
-    for k in range(nh + 1):
-        for j in range(nt + 1):
-            theta = (math.pi / 8) * j / nt
-            for r in radii:
-                lines.append(f"{r * math.cos(theta):.17g} {r * math.sin(theta):.17g} {0.02 * k / nh:.17g}")
-
-    def vid(i: int, j: int, k: int) -> int:
-        return (k * (nt + 1) + j) * nr + i
-
-    cells = [(vid(i, j, k), vid(i + 1, j, k), vid(i + 1, j + 1, k), vid(i, j + 1, k), vid(i, j, k + 1),
-              vid(i + 1, j, k + 1), vid(i + 1, j + 1, k + 1), vid(i, j + 1, k + 1))
-             for k in range(nh) for j in range(nt) for i in range(nr - 1)]
-    lines.append(f"CELLS {len(cells)} {9 * len(cells)}")
-    lines += ["8 " + " ".join(map(str, c)) for c in cells]
-    lines.append(f"CELL_TYPES {len(cells)}")
-    lines += ["12"] * len(cells)
-    path.write_text("\n".join(lines) + "\n")
+# float32 alone; as the bake chooses (two-float with only the cells float32 loses and their
+# neighbours in double, where it loses some); two-float with every cell in double.
+CONTENDERS = ("float32", "auto", "two-float")
 
 
 def point_sets(lo: np.ndarray, hi: np.ndarray, n: int, seed: int) -> dict[str, np.ndarray]:
@@ -125,6 +106,17 @@ def locate_seconds(locate: str, archive: Path, points: Path, structure: str) -> 
     return j["best_seconds"], j["found"]
 
 
+def locate_instructions(locate: str, archive: Path, points: Path, one_point: Path, structure: str) -> int:
+    """Instructions callgrind counts in locating `points` (best_seconds aside, repeatable): the whole
+    run's count less that of a run over one point, which opens the same archive and reads a file."""
+    def collected(path: Path) -> int:
+        run = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", locate, str(archive),
+                              str(path), "--structure", structure, "--threads", "1", "--repeats", "1"],
+                             check=True, capture_output=True, text=True)
+        return int(re.search(r"Collected : (\d+)", run.stderr).group(1))
+    return collected(points) - collected(one_point)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", type=Path, default=Path("build"))
@@ -132,6 +124,9 @@ def main() -> None:
     parser.add_argument("--points", type=int, default=300000)
     parser.add_argument("--rotor-scale", type=float, default=0.25)
     parser.add_argument("--structures", default="cyl-bvh,cyl-grid")
+    parser.add_argument("--callgrind-points", type=int, default=20000,
+                        help="points per set whose location callgrind counts in the wall sectors, where the "
+                             "archives differ (0: none)")
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     bake = str(args.build / "preprocess/cylacc-bake")
@@ -142,65 +137,90 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp_text:
         tmp = Path(tmp_text)
         meshes = []
-        for first in (1e-6, 1e-9):
+        for first in (1e-6, 1e-7, 1e-9):
             path = tmp / f"wall-{first:g}.vtk"
             write_wall_sector(path, first)
             meshes.append((f"wall sector, first cell {first:g} m", str(path), first))
         meshes.append((f"synthetic rotor, scale {args.rotor_scale:g}", f"synthetic:rotor:{args.rotor_scale:g}", None))
         meshes.append(("OpenFOAM mixer (blockMesh, foamToVTK)", str(ROOT / "tests/mesh/data/openfoam_mixer.vtu"), None))
         for name, source, wall_first in meshes:
-            archives = {}
-            for positions in ("float32", "two-float"):
+            archives, reports = {}, {}
+            for positions in CONTENDERS:
                 archives[positions] = tmp / f"{len(results)}-{positions}.cylacc"
                 report = json.loads(subprocess.run(
                     [bake, source, "-o", str(archives[positions]), "--positions", positions, "--periodic", "none",
                      "--structures", args.structures, "--json"], check=True, capture_output=True, text=True).stdout)
                 sections = {s["name"]: s["uncompressed_bytes"] for s in report["sections"]}
-                archives[positions + " report"] = {
+                reports[positions] = {
                     "vertices": report["vertices"], "cells": report["cells"], "file_bytes": report["file_bytes"],
+                    "stored": report["positions"], "double_cells": report["double_cells"],
                     "position_bytes_per_vertex": (sections.get("positions", 0) + sections.get("position_residuals", 0))
                     / report["vertices"]}
             lo, hi = mesh_box(bake, source)
-            entry = {"mesh": name, "cells": archives["float32 report"]["cells"],
-                     "vertices": archives["float32 report"]["vertices"],
-                     "bytes_per_vertex": {p: archives[p + " report"]["position_bytes_per_vertex"] for p in ("float32", "two-float")},
-                     "file_bytes": {p: archives[p + " report"]["file_bytes"] for p in ("float32", "two-float")},
+            entry = {"mesh": name, "cells": reports["float32"]["cells"], "vertices": reports["float32"]["vertices"],
+                     "stored": {p: reports[p]["stored"] for p in CONTENDERS},
+                     "double_cells": {p: reports[p]["double_cells"] for p in CONTENDERS},
+                     "bytes_per_vertex": {p: reports[p]["position_bytes_per_vertex"] for p in CONTENDERS},
+                     "file_bytes": {p: reports[p]["file_bytes"] for p in CONTENDERS},
                      "runs": []}
             sets = wall_point_sets(wall_first, args.points, 7) if wall_first else point_sets(lo, hi, args.points, 7)
             for set_name, pts in sets.items():
                 points = tmp / f"{set_name}.npy"
                 np.save(points, pts)
                 for structure in structures:
-                    best = {"float32": math.inf, "two-float": math.inf}
+                    best = {p: math.inf for p in CONTENDERS}
                     found = {}
                     for _ in range(args.rounds):
-                        for positions in ("float32", "two-float"):  # alternated
+                        for positions in CONTENDERS:  # alternated
                             seconds, hits = locate_seconds(locate, archives[positions], points, structure)
                             best[positions] = min(best[positions], seconds)
                             found[positions] = hits
-                    entry["runs"].append({
-                        "points": set_name, "structure": structure, "count": len(pts),
-                        "seconds": best, "found": found,
-                        "two_float_over_float32_time": best["two-float"] / best["float32"]})
+                    run = {"points": set_name, "structure": structure, "count": len(pts), "seconds": best,
+                           "found": found,
+                           "time_over_float32": {p: best[p] / best["float32"] for p in CONTENDERS if p != "float32"}}
+                    if wall_first and args.callgrind_points > 0 and shutil.which("valgrind"):
+                        few, one = tmp / f"{set_name}-few.npy", tmp / f"{set_name}-one.npy"
+                        np.save(few, pts[:args.callgrind_points])
+                        np.save(one, pts[:1])
+                        count = {p: locate_instructions(locate, archives[p], few, one, structure) for p in CONTENDERS}
+                        run["callgrind"] = {"points": min(len(pts), args.callgrind_points), "instructions": count,
+                                            "over_float32": {p: count[p] / count["float32"] for p in CONTENDERS
+                                                             if p != "float32"}}
+                    entry["runs"].append(run)
             results.append(entry)
     load_after = os.getloadavg()
     out = {"machine": f"{cpu_name()}, {os.cpu_count()} hardware threads", "threads": 1,
            "rounds": args.rounds, "load_before": load_before, "load_after": load_after, "meshes": results}
-    lines = [f"Two-float against float32 positions, same mesh, same path ({out['machine']}; one thread; best of "
-             f"{args.rounds}, alternated; load {load_before[0]:.2f} before, {load_after[0]:.2f} after)", ""]
-    for m in results:
-        lines.append(f"{m['mesh']}: {m['cells']} cells, {m['vertices']} vertices; positions "
-                     f"{m['bytes_per_vertex']['float32']:.0f} -> {m['bytes_per_vertex']['two-float']:.0f} B per vertex, "
-                     f"archive {m['file_bytes']['two-float'] / m['file_bytes']['float32']:.3f}x")
-        for r in m["runs"]:
-            lines.append(f"  {r['points']:12s} {r['structure']:9s} float32 {r['count'] / r['seconds']['float32'] / 1e6:6.2f} M/s"
-                         f" ({r['found']['float32']} found), two-float {r['count'] / r['seconds']['two-float'] / 1e6:6.2f} M/s"
-                         f" ({r['found']['two-float']} found): time {r['two_float_over_float32_time']:.3f}x")
-    text = "\n".join(lines) + "\n"
-    print(text, end="")
+    print(report_text(out), end="")
     if args.out:
         args.out.write_text(json.dumps(out, indent=2) + "\n")
-        args.out.with_suffix(".txt").write_text(text)
+        args.out.with_suffix(".txt").write_text(report_text(out))
+
+
+def report_text(out: dict) -> str:
+    lines = [f"Positions as the bake chooses them (auto) and two-float for every cell against float32, same mesh, same "
+             f"path ({out['machine']}; one thread; best of {out['rounds']}, alternated; load "
+             f"{out['load_before'][0]:.2f} before, {out['load_after'][0]:.2f} after)", ""]
+    for m in out["meshes"]:
+        auto = ("auto stores float32 (the same archive)" if m["stored"]["auto"] == "float32" else
+                f"auto stores two-float, {m['double_cells']['auto']} of {m['cells']} cells in double")
+        lines.append(f"{m['mesh']}: {m['cells']} cells, {m['vertices']} vertices; {auto}; positions "
+                     f"{m['bytes_per_vertex']['float32']:.0f} B per vertex float32, {m['bytes_per_vertex']['auto']:.0f} "
+                     f"auto, {m['bytes_per_vertex']['two-float']:.0f} two-float; archive "
+                     f"{m['file_bytes']['auto'] / m['file_bytes']['float32']:.3f}x auto, "
+                     f"{m['file_bytes']['two-float'] / m['file_bytes']['float32']:.3f}x two-float")
+        for r in m["runs"]:
+            rate = {p: r["count"] / r["seconds"][p] / 1e6 for p in CONTENDERS}
+            lines.append(f"  {r['points']:12s} {r['structure']:9s} float32 {rate['float32']:5.2f} M/s "
+                         f"({r['found']['float32']} found); auto {rate['auto']:5.2f} M/s ({r['found']['auto']}): time "
+                         f"{r['time_over_float32']['auto']:.3f}x; every cell in double {rate['two-float']:5.2f} M/s "
+                         f"({r['found']['two-float']}): time {r['time_over_float32']['two-float']:.3f}x")
+            if "callgrind" in r:
+                cg = r["callgrind"]
+                lines.append(f"  {'':12s} {'':9s} callgrind, {cg['points']} points: float32 "
+                             f"{cg['instructions']['float32'] / cg['points']:.0f} instructions per point; auto "
+                             f"{cg['over_float32']['auto']:.3f}x; every cell in double {cg['over_float32']['two-float']:.3f}x")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
