@@ -282,9 +282,11 @@ TEST_CASE("gpu two-float: with only the cells float32 loses and their neighbours
     CYLACC_REQUIRE_VALIDATION_SILENT(context);
 }
 
-TEST_CASE("gpu two-float: 10^5 points of known wall cells are all found in a cell that holds them, and "
+TEST_CASE("gpu two-float: 10^6 points of known wall cells are all found in a cell that holds them, and "
           "float32 storage of the same wall misses some") {
-    constexpr std::size_t kPoints = 100000;
+    // 10^6 through the cylindrical BVH, the first 10^5 of them through the Cartesian grid and
+    // through the float32 storage.
+    constexpr std::size_t kPoints = 1000000, kFewer = 100000;
     const test::PartScene& two_float = wall_two_float();
     const test::PartScene& float32 = wall_float32();
     const CellMeshView stored = two_float.mesh.view();
@@ -295,7 +297,7 @@ TEST_CASE("gpu two-float: 10^5 points of known wall cells are all found in a cel
     // corners (hi + lo, the wall as the mesh gave it) accepts the point.
     const auto misses = [&](const std::vector<GpuLocateResult>& gpu) {
         std::size_t missed = 0;
-        for (std::size_t i = 0; i < kPoints; ++i) {
+        for (std::size_t i = 0; i < gpu.size(); ++i) {
             const std::uint32_t cell = gpu[i].cell;
             if (cell == known.cells[i]) continue;
             if (cell != kNoCell && locate_in_hex<double>(stored_corners(stored, cell), known.exact[i]).inside) continue;
@@ -308,19 +310,22 @@ TEST_CASE("gpu two-float: 10^5 points of known wall cells are all found in a cel
         const GpuScene scene_float32 = float32.upload(context, st);
         REQUIRE(scene_two_float.two_float());
         REQUIRE_FALSE(scene_float32.two_float());
+        const std::span<const SplitPoint> all(known.points);
+        const std::span<const SplitPoint> points = st == StructureKind::cyl_bvh ? all : all.first(kFewer);
         const auto t0 = Clock::now();
-        const std::vector<GpuLocateResult> a = renderer.locate(scene_two_float, known.points);
+        const std::vector<GpuLocateResult> a = renderer.locate(scene_two_float, points);
         const auto t1 = Clock::now();
-        const std::vector<GpuLocateResult> b = renderer.locate(scene_float32, known.points);
+        const std::vector<GpuLocateResult> b = renderer.locate(scene_float32, all.first(kFewer));
         const auto t2 = Clock::now();
+        REQUIRE(a.size() == points.size());
         const std::size_t missed_two_float = misses(a), missed_float32 = misses(b);
         std::size_t own = 0;
-        for (std::size_t i = 0; i < kPoints; ++i) own += a[i].cell == known.cells[i] ? 1 : 0;
-        std::cout << "wall " << structure_name(st) << ", " << kPoints << " known-answer points: two-float "
+        for (std::size_t i = 0; i < a.size(); ++i) own += a[i].cell == known.cells[i] ? 1 : 0;
+        std::cout << "wall " << structure_name(st) << ": two-float " << a.size() << " known-answer points, "
                   << missed_two_float << " missed (" << own << " in their own cell), "
-                  << std::chrono::duration<double>(t1 - t0).count() << " s; float32 " << missed_float32
-                  << " missed, " << std::chrono::duration<double>(t2 - t1).count() << " s (" << context.info().summary()
-                  << ")\n";
+                  << std::chrono::duration<double>(t1 - t0).count() << " s; float32 " << kFewer << " points, "
+                  << missed_float32 << " missed, " << std::chrono::duration<double>(t2 - t1).count() << " s ("
+                  << context.info().summary() << ")\n";
         INFO(structure_name(st));
         CHECK(missed_two_float == 0);
         CHECK(missed_float32 > 0);

@@ -181,6 +181,17 @@ DoubleCells double_cells_of(std::vector<std::byte>& file) {
             {reinterpret_cast<std::uint32_t*>(file.data() + de.offset), de.count}};
 }
 
+// The validator's every pass, exact bounds and oracles included, finds no error in `path`.
+void check_passes_every_pass(const std::filesystem::path& path) {
+    ValidateConfig config;
+    config.exact = true;
+    config.oracle_points = 20000;
+    const ValidateResult result = validate_scene_archive(path, config);
+    INFO(result.to_text());
+    CHECK(result.report.count(Severity::kError) == 0);
+    CHECK(result.ok());
+}
+
 }  // namespace
 
 TEST_CASE("an untouched two-float archive passes every pass, exact and oracle included") {
@@ -190,13 +201,7 @@ TEST_CASE("an untouched two-float archive passes every pass, exact and oracle in
     CHECK(std::any_of(s.residuals.begin(), s.residuals.end(), [](Vec3f lo) { return !(lo == Vec3f{}); }));
     const SceneArchive scene = SceneArchive::from_bytes(file, "pristine");
     CHECK(scene.mesh().two_float());
-    ValidateConfig config;
-    config.exact = true;
-    config.oracle_points = 20000;
-    const ValidateResult result = validate_scene_archive(two_float_path(), config);
-    INFO(result.to_text());
-    CHECK(result.report.count(Severity::kError) == 0);
-    CHECK(result.ok());
+    check_passes_every_pass(two_float_path());
 }
 
 TEST_CASE("a position_residuals section of the wrong count is K065") {
@@ -262,13 +267,7 @@ TEST_CASE("an untouched archive with double_cells passes every pass, and its flo
     CHECK(float_corners_with_residuals == 0);
     const SceneArchive scene = SceneArchive::from_bytes(file, "pristine");
     CHECK(scene.mesh().double_cells.size() == d.words.size());
-    ValidateConfig config;
-    config.exact = true;
-    config.oracle_points = 20000;
-    const ValidateResult result = validate_scene_archive(auto_wall_path(), config);
-    INFO(result.to_text());
-    CHECK(result.report.count(Severity::kError) == 0);
-    CHECK(result.ok());
+    check_passes_every_pass(auto_wall_path());
 }
 
 TEST_CASE("a double_cells section of the wrong word count is K066") {
