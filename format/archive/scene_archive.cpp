@@ -486,7 +486,7 @@ void SceneArchive::index_double_cells(ValidationReport& report) {
         return;
     }
     for (std::size_t c = 0; c < cells; ++c) {
-        if ((words[c / 32] >> (c % 32)) & 1u) continue;
+        if (cell_bit(words, c)) continue;
         for (const std::uint32_t v : mesh_.hexes[c]) {
             if (v >= mesh_.residuals.size()) continue;  // K010's to report, where the options ask for it
             const Vec3f lo = mesh_.residuals[v];

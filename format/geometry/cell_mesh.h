@@ -38,11 +38,7 @@ struct CellMeshView {
     bool two_float() const { return !residuals.empty(); }
     // Whether cell `cell` is located in double on hi + lo. A set too short for the cell (a mesh
     // from elsewhere; an archive's reader checks the length, K066) answers double.
-    bool cell_in_double(std::size_t cell) const {
-        if (residuals.empty()) return false;
-        if (double_cells.empty() || cell / 32 >= double_cells.size()) return true;
-        return ((double_cells[cell / 32] >> (cell % 32)) & 1u) != 0;
-    }
+    bool cell_in_double(std::size_t cell) const;
 };
 
 struct CellMesh {
@@ -87,12 +83,22 @@ inline std::array<Vec3d, 8> stored_corners(const CellMeshView& mesh, std::size_t
     return out;
 }
 
-// The set of cells `in_double` names, as `double_cells` holds it: bit c % 32 of word c / 32.
-inline std::vector<std::uint32_t> cell_bit_set(const std::vector<bool>& in_double) {
-    std::vector<std::uint32_t> words((in_double.size() + 31) / 32, 0u);
-    for (std::size_t c = 0; c < in_double.size(); ++c)
-        if (in_double[c]) words[c / 32] |= 1u << (c % 32);
+// A set of cells as `double_cells` holds it: bit c % 32 of word c / 32 for cell c. Whether `cell`
+// is in `words` (not when past its end), and the set of the cells whose flag in `flags` is set.
+inline bool cell_bit(std::span<const std::uint32_t> words, std::size_t cell) {
+    return cell / 32 < words.size() && ((words[cell / 32] >> (cell % 32)) & 1u) != 0;
+}
+template <class Flags>
+std::vector<std::uint32_t> cell_bit_set(const Flags& flags) {
+    std::vector<std::uint32_t> words((flags.size() + 31) / 32, 0u);
+    for (std::size_t c = 0; c < flags.size(); ++c)
+        if (flags[c]) words[c / 32] |= 1u << (c % 32);
     return words;
+}
+
+inline bool CellMeshView::cell_in_double(std::size_t cell) const {
+    if (residuals.empty()) return false;
+    return double_cells.empty() || cell / 32 >= double_cells.size() || cell_bit(double_cells, cell);
 }
 
 }  // namespace cylacc

@@ -27,7 +27,7 @@ StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& fra
     const std::size_t n = std::min(mesh.hexes.size(), stored_bounds.size());
     const unsigned workers = resolve_thread_count(threads);
     std::vector<StorageRounding> per_worker(workers);
-    std::vector<std::uint8_t> in_double(n, 0);  // a byte per cell, so that threads write apart
+    std::vector<std::uint8_t> lost_cell(n, 0);  // a byte per cell, so that threads write apart
     parallel_chunks(n, workers, 4096, [&](std::size_t begin, std::size_t end, unsigned worker) {
         StorageRounding& local = per_worker[worker];
         for (std::size_t c = begin; c < end; ++c) {
@@ -40,7 +40,7 @@ StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& fra
             if (!stored_degenerate && !stored_not_valid) {
                 const double aspect = cell_aspect_ratio(exact);
                 if (aspect > kFloat32AspectLimit && std::isfinite(aspect)) {
-                    in_double[c] = 1;
+                    lost_cell[c] = 1;
                     ++local.beyond_float_aspect;
                     local.largest_aspect = std::max(local.largest_aspect, aspect);
                 }
@@ -52,7 +52,7 @@ StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& fra
             local.collapsed += collapsed;
             local.validity_lost += lost;
             if (collapsed || lost) {
-                in_double[c] = 1;
+                lost_cell[c] = 1;
                 ++local.cells;
                 if (local.examples.size() < StorageRounding::kMaxExamples) local.examples.push_back(c);
             }
@@ -67,19 +67,16 @@ StorageRounding check_storage_rounding(const HexMesh& mesh, const AxisFrame& fra
         total.largest_aspect = std::max(total.largest_aspect, w.largest_aspect);
         total.examples.insert(total.examples.end(), w.examples.begin(), w.examples.end());
     }
-    std::vector<bool> marked(n);
-    for (std::size_t c = 0; c < n; ++c) marked[c] = in_double[c] != 0;
-    total.lost_cells = cell_bit_set(marked);
+    total.lost_cells = cell_bit_set(lost_cell);
     std::sort(total.examples.begin(), total.examples.end());
     if (total.examples.size() > StorageRounding::kMaxExamples) total.examples.resize(StorageRounding::kMaxExamples);
     return total;
 }
 
 std::size_t limit_two_float(CellMesh& mesh, std::span<const std::uint32_t> lost_cells) {
-    const auto lost = [&](std::size_t c) { return c / 32 < lost_cells.size() && ((lost_cells[c / 32] >> (c % 32)) & 1u); };
     std::vector<bool> exact_vertex(mesh.positions.size(), false);
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
-        if (lost(c))
+        if (cell_bit(lost_cells, c))
             for (std::uint32_t v : mesh.hexes[c]) exact_vertex[v] = true;
     for (std::size_t v = 0; v < mesh.residuals.size(); ++v)
         if (!exact_vertex[v]) mesh.residuals[v] = {};

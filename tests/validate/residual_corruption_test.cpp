@@ -40,23 +40,23 @@ const std::vector<std::byte>& two_float() {
     return bytes;
 }
 
+// The records of `file`'s section of kind `kind`, writable in place (the sections are stored raw).
+template <class T>
+std::span<T> records_of(std::vector<std::byte>& file, SectionKind kind) {
+    const Archive a = Archive::from_bytes(file, "archive");
+    const auto i = a.find(kind);
+    REQUIRE(i);
+    const archive::SectionEntry& e = a.sections()[*i];
+    return {reinterpret_cast<T*>(file.data() + e.offset), e.count};
+}
+
 struct Sections {
     std::span<const Vec3f> positions;
     std::span<Vec3f> residuals;
-    std::size_t residual_index = 0;
 };
 
 Sections sections_of(std::vector<std::byte>& file) {
-    const Archive a = Archive::from_bytes(file, "two-float");
-    const auto p = a.find(SectionKind::kPositions);
-    const auto r = a.find(SectionKind::kPositionResiduals);
-    REQUIRE(p);
-    REQUIRE(r);
-    const archive::SectionEntry& pe = a.sections()[*p];
-    const archive::SectionEntry& re = a.sections()[*r];
-    return {{reinterpret_cast<const Vec3f*>(file.data() + pe.offset), pe.count},
-            {reinterpret_cast<Vec3f*>(file.data() + re.offset), re.count},
-            *r};
+    return {records_of<const Vec3f>(file, SectionKind::kPositions), records_of<Vec3f>(file, SectionKind::kPositionResiduals)};
 }
 
 // The reader refuses `file` with one line carrying `code` and `says`; the validator reports
@@ -165,20 +165,12 @@ struct DoubleCells {
     std::span<const Hex> hexes;
     std::span<Vec3f> residuals;
     std::span<std::uint32_t> words;
-    bool has(std::size_t c) const { return ((words[c / 32] >> (c % 32)) & 1u) != 0; }
+    bool has(std::size_t c) const { return cell_bit(words, c); }
 };
 
 DoubleCells double_cells_of(std::vector<std::byte>& file) {
-    const Archive a = Archive::from_bytes(file, "auto wall");
-    const auto h = a.find(SectionKind::kHexes);
-    const auto d = a.find(SectionKind::kDoubleCells);
-    REQUIRE(h);
-    REQUIRE(d);
-    const archive::SectionEntry& he = a.sections()[*h];
-    const archive::SectionEntry& de = a.sections()[*d];
-    return {{reinterpret_cast<const Hex*>(file.data() + he.offset), he.count},
-            sections_of(file).residuals,
-            {reinterpret_cast<std::uint32_t*>(file.data() + de.offset), de.count}};
+    return {records_of<const Hex>(file, SectionKind::kHexes), records_of<Vec3f>(file, SectionKind::kPositionResiduals),
+            records_of<std::uint32_t>(file, SectionKind::kDoubleCells)};
 }
 
 // The validator's every pass, exact bounds and oracles included, finds no error in `path`.
